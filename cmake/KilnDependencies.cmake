@@ -1,0 +1,23 @@
+# Every dependency is a Debian 12 package installed by ./kiln setup (see kiln, DEPENDENCIES).
+find_package(toml11 3.7 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(fmt 9 REQUIRED CONFIG)
+find_package(spdlog 1.10 REQUIRED CONFIG)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(cppzmq 4.9 REQUIRED CONFIG)
+find_package(HDF5 1.10 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+if(KILN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+
+# HDF5 from FindHDF5 has no imported target in CMake 3.25 for every layout; wrap it once.
+if(NOT TARGET kiln::hdf5)
+  add_library(kiln_hdf5 INTERFACE)
+  target_include_directories(kiln_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(kiln_hdf5 INTERFACE ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+  target_compile_definitions(kiln_hdf5 INTERFACE ${HDF5_DEFINITIONS} H5_USE_110_API)
+  add_library(kiln::hdf5 ALIAS kiln_hdf5)
+endif()

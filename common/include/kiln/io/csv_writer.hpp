@@ -1,0 +1,23 @@
+#pragma once
+// A CSV table written row by row and flushed after each row, so a run that stops early still
+// leaves every completed row on disk.
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace kiln {
+
+class CsvWriter {
+ public:
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+  void write_row(std::span<const double> values);
+  [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return columns_; }
+
+ private:
+  std::ofstream out_;
+  std::vector<std::string> columns_;
+};
+
+}  // namespace kiln

@@ -1,0 +1,100 @@
+#pragma once
+// Small RAII layer over the HDF5 C API (1.10): files, groups, whole datasets, datasets that grow by
+// rows (time series), and attributes. Every hid_t is owned by exactly one object.
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <hdf5.h>
+
+namespace kiln::h5 {
+
+/// Owns one HDF5 identifier and closes it with the matching H5*close.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t));
+  Handle(Handle&& other) noexcept;
+  Handle& operator=(Handle&& other) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle();
+  [[nodiscard]] hid_t get() const noexcept { return id_; }
+  [[nodiscard]] bool valid() const noexcept { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+class Group;
+
+/// A dataset of doubles with a fixed number of columns that grows one row at a time.
+class GrowingTable {
+ public:
+  GrowingTable(const Group& parent, const std::string& name, std::size_t columns, std::string_view unit);
+  void append(std::span<const double> row);
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+  [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
+
+ private:
+  Handle dataset_;
+  std::size_t columns_;
+  std::size_t rows_ = 0;
+};
+
+class Group {
+ public:
+  explicit Group(Handle handle) : handle_(std::move(handle)) {}
+  [[nodiscard]] hid_t id() const noexcept { return handle_.get(); }
+
+  [[nodiscard]] Group create_group(const std::string& name) const;
+  [[nodiscard]] Group open_group(const std::string& name) const;
+  [[nodiscard]] bool has(const std::string& name) const;
+
+  /// Writes a dense array of the given shape (row-major), with a "unit" attribute when not empty.
+  void write(const std::string& name, std::span<const double> data, std::vector<std::size_t> shape,
+             std::string_view unit = "") const;
+  void write(const std::string& name, std::span<const std::int64_t> data, std::vector<std::size_t> shape,
+             std::string_view unit = "") const;
+  void write_bytes(const std::string& name, std::span<const std::uint8_t> data) const;
+
+  [[nodiscard]] std::vector<double> read_doubles(const std::string& name, std::vector<std::size_t>* shape = nullptr) const;
+  [[nodiscard]] std::vector<std::int64_t> read_ints(const std::string& name) const;
+  [[nodiscard]] std::vector<std::uint8_t> read_bytes(const std::string& name) const;
+
+  void set_attribute(const std::string& name, std::string_view value) const;
+  void set_attribute(const std::string& name, double value) const;
+  void set_attribute(const std::string& name, std::int64_t value) const;
+  [[nodiscard]] std::string string_attribute(const std::string& name) const;
+  [[nodiscard]] double double_attribute(const std::string& name) const;
+  [[nodiscard]] std::int64_t int_attribute(const std::string& name) const;
+
+ private:
+  Handle handle_;
+};
+
+class File {
+ public:
+  /// Creates (truncates) a file for writing.
+  static File create(const std::filesystem::path& path);
+  static File open_read(const std::filesystem::path& path);
+  [[nodiscard]] Group& root() noexcept { return root_; }
+  [[nodiscard]] const Group& root() const noexcept { return root_; }
+  /// Pushes buffered data to disk so that a run that is killed later leaves a readable file.
+  void flush() const;
+
+ private:
+  explicit File(Handle file);
+  Handle file_;
+  Group root_;
+};
+
+/// Sets an attribute on a dataset inside `group` (e.g. the unit of a dataset written by write()).
+void set_dataset_attribute(const Group& group, const std::string& dataset, const std::string& name,
+                           std::string_view value);
+
+}  // namespace kiln::h5
