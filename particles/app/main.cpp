@@ -1,0 +1,72 @@
+// kiln-particles: the particle process. The scene's [run] mode picks standalone prescribed-gas runs,
+// standalone DEM, or (with a fluid attached through the bridge) a coupled run.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <vector>
+
+#include "kiln/log/logging.hpp"
+#include "kiln/scene/scene_file.hpp"
+#include "standalone/model_catalogue.hpp"
+#include "standalone/run_modes.hpp"
+
+namespace {
+
+std::vector<std::string> mode_names() {
+  std::vector<std::string> names;
+  for (const auto& m : kiln::particles::run_modes()) names.emplace_back(m.name);
+  return names;
+}
+
+int run(const kiln::particles::RunOptions& options) {
+  const auto scene = kiln::SceneFile::load(options.scene_file);
+  const auto run_table = scene.table("run");
+  const std::string mode = run_table.choice("mode", mode_names());
+  const auto modes = kiln::particles::run_modes();
+  const auto it = std::ranges::find(modes, std::string_view{mode}, &kiln::particles::RunMode::name);
+  spdlog::info("scene {}: mode {} ({})", options.scene_file.string(), it->name, it->description);
+  return it->run(scene, options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"kiln-particles: per-particle heat, moisture and DEM motion for kiln drying simulations.\n"
+               "Logs go to stderr; results go to the output folder."};
+  kiln::particles::RunOptions options;
+  std::string log_level = "info";
+  bool list_models = false;
+  std::string scene;
+  app.add_option("scene", scene, "scene file (TOML)")->check(CLI::ExistingFile);
+  app.add_option("--out,-o", options.output_dir, "output folder (created if missing)")->default_str("out");
+  app.add_option("--threads,-t", options.threads, "OpenMP threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--check", options.check_only, "validate the scene and build its models, run nothing");
+  app.add_flag("--list-models", list_models, "print every selectable model with its reference and parameters");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  app.set_version_flag("--version", fmt::format("kiln-particles {}", KILN_VERSION));
+  CLI11_PARSE(app, argc, argv);
+
+  kiln::log::setup("particles", log_level);
+  if (list_models) {
+    std::fputs(kiln::particles::model_catalogue_markdown().c_str(), stdout);
+    return 0;
+  }
+  if (scene.empty()) {
+    std::fputs(app.help().c_str(), stderr);
+    return 2;
+  }
+  options.scene_file = scene;
+  if (options.output_dir.empty()) options.output_dir = "out";
+  try {
+    return run(options);
+  } catch (const kiln::SceneError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,1 @@
+# drying sources

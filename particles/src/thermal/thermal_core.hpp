@@ -1,0 +1,84 @@
+#pragma once
+// The per-particle heat and moisture core: temperature, moisture and (derived) wet-core diameter of
+// every particle, integrated over one coupling window at a time with the gas around each particle
+// held fixed for that window.
+//
+// Contract with the rest of the particle process (DEM, coupling, standalone runs):
+//  - particles are appended and removed by index; the DEM keeps its arrays in the same order and
+//    calls swap_remove(i) on both (the last particle moves into slot i);
+//  - advance(t, dt, gas, external_heat_W) integrates [t, t+dt]: `gas` has one sample per particle or
+//    is empty (no gas: no convection, no drying); `external_heat_W` is the window-average contact and
+//    wall heat per particle (W, positive into the particle) or empty;
+//  - after advance(), exchange() holds what each particle exchanged in that window, for the cell
+//    sources and the conservation ledger.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "kiln/scene/scene_file.hpp"
+#include "thermal/gas_sample.hpp"
+#include "thermal/material.hpp"
+
+namespace kiln::particles {
+
+/// Drying regime of a particle (the numbers are stored in HDF5 output).
+enum class Regime : std::int8_t {
+  wet_surface = 0,    // liquid reaches the surface: pre-heating and constant-rate period
+  receding_core = 1,  // dry crust around a wet core: falling-rate period
+  dry = 2,            // no liquid left (heating only; condensation can wet it again)
+};
+
+/// What one particle is at insertion.
+struct ParticleSpec {
+  double diameter_m = 0;
+  double temperature_K = 0;
+  double moisture_dry_basis = 0;  // kg water per kg dry solid (ignored without a drying model)
+  /// For pure liquid droplets (material without solids): the liquid mass is set from the diameter.
+};
+
+/// Energy and water each particle exchanged during the last window (all positive into the particle,
+/// except vapour_released_kg which is positive for evaporation).
+struct WindowExchange {
+  std::vector<double> heat_from_gas_J;      // convective heat received from the gas
+  std::vector<double> external_heat_J;      // contact and wall heat received
+  std::vector<double> vapour_released_kg;   // water evaporated (negative when condensing)
+  std::vector<double> vapour_enthalpy_J;    // enthalpy carried away by that vapour
+};
+
+class ThermalCore {
+ public:
+  /// Builds the models the scene names ([material], optional [heat_transfer], [mass_transfer],
+  /// [drying], [integrator]); a family the scene leaves out is never built.
+  explicit ThermalCore(const SceneFile& scene);
+  ~ThermalCore();
+  ThermalCore(ThermalCore&&) noexcept;
+  ThermalCore& operator=(ThermalCore&&) noexcept;
+
+  [[nodiscard]] std::size_t size() const noexcept;
+  void append(const ParticleSpec& spec);
+  void swap_remove(std::size_t index);
+
+  void advance(double t_s, double dt_s, std::span<const GasSample> gas, std::span<const double> external_heat_W);
+
+  [[nodiscard]] std::span<const double> temperature_K() const;
+  [[nodiscard]] std::span<const double> moisture_kg() const;  // empty without a drying model
+  [[nodiscard]] std::span<const double> dry_mass_kg() const;
+  [[nodiscard]] std::span<const double> diameter_m() const;
+  /// Total mass (solid + liquid) of particle i [kg]; the DEM reads it after each window.
+  [[nodiscard]] double mass_kg(std::size_t i) const;
+  [[nodiscard]] Regime regime(std::size_t i) const;
+  [[nodiscard]] const WindowExchange& exchange() const;
+  [[nodiscard]] const Material& material() const;
+  [[nodiscard]] bool has_drying() const;
+  [[nodiscard]] bool has_gas_heat_transfer() const;
+  /// Enthalpy of particle i [J] relative to 298.15 K (liquid water and solid); for ledgers.
+  [[nodiscard]] double enthalpy_J(std::size_t i) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kiln::particles
