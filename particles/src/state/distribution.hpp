@@ -1,0 +1,36 @@
+#pragma once
+// A scalar property drawn per particle (diameter, initial moisture, ...). In a scene either a plain
+// number (every particle the same) or a table:
+//   { distribution = "monodisperse", value = x }
+//   { distribution = "uniform", min = a, max = b }
+//   { distribution = "normal", mean = m, std = s }              (truncated to the allowed range)
+//   { distribution = "log_normal", median = m, geometric_std = g }  (g > 1; ln-space std = ln g)
+//   { distribution = "discrete", values = [...], weights = [...] }  (weights by number)
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "kiln/scene/params.hpp"
+
+namespace kiln::particles {
+
+class Distribution {
+ public:
+  /// Reads `key` of `p` as a number or a distribution table; every drawn value must be in `range`.
+  static Distribution from_scene(const Params& p, std::string_view key, Range range);
+  static Distribution fixed(double value);
+
+  [[nodiscard]] double sample(std::mt19937_64& rng) const;
+  [[nodiscard]] double mean() const;
+  /// The largest value it can produce (for packing and time-step checks).
+  [[nodiscard]] double upper_bound() const;
+
+ private:
+  enum class Kind { fixed, uniform, normal, log_normal, discrete };
+  Kind kind_ = Kind::fixed;
+  double a_ = 0, b_ = 0;
+  std::vector<double> values_, weights_;
+  Range range_;
+};
+
+}  // namespace kiln::particles
