@@ -80,6 +80,10 @@ void Params::wrong_type(std::string_view key, std::string_view expected) const {
                         display(as_value(value_of(key)))));
 }
 
+bool Params::is_table(std::string_view key) const {
+  return has(key) && as_value(value_of(key)).is_table();
+}
+
 double Params::number(std::string_view key, Range range) const {
   if (!has(key)) fail(key, fmt::format("missing; expected {}", range.describe()));
   const toml::value& v = as_value(value_of(key));

@@ -16,7 +16,8 @@ Distribution Distribution::from_scene(const Params& p, std::string_view key, Ran
   Distribution d;
   d.range_ = range;
   if (!p.has(key)) p.fail(key, "missing; expected a number or a distribution table");
-  if (auto t = p.optional_table(key); t && !t->keys().empty()) {
+  if (p.is_table(key)) {
+    const auto t = p.optional_table(key);
     const std::string kind = t->choice("distribution", {"monodisperse", "uniform", "normal", "log_normal", "discrete"});
     if (kind == "monodisperse") {
       d.a_ = t->number("value", range);

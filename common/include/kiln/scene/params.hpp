@@ -33,6 +33,8 @@ class Params {
 
   /// True when the key is present; also declares the key as known.
   [[nodiscard]] bool has(std::string_view key) const;
+  /// True when the key is present and holds a table.
+  [[nodiscard]] bool is_table(std::string_view key) const;
 
   [[nodiscard]] double number(std::string_view key, Range range = Range::any()) const;
   [[nodiscard]] double number_or(std::string_view key, double fallback, Range range = Range::any()) const;
