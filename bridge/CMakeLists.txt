@@ -1,1 +1,28 @@
-# placeholder until the component lands
+# kiln_bridge: the coupling protocol (PROTOCOL.md) over ZeroMQ: C++ API (include/kiln/bridge/),
+# C API (include/kiln/bridge.h), trace record/replay. Knows neither solver.
+add_library(kiln_bridge STATIC
+  src/message/error.cpp
+  src/message/fields.cpp
+  src/message/cells.cpp
+  src/message/wire.cpp
+  src/message/header.cpp
+  src/message/bodies.cpp
+  src/message/inbound.cpp
+  src/message/schema.cpp
+  src/connection/endpoint.cpp
+  src/connection/link.cpp
+  src/session/buffer_pool.cpp
+  src/session/data.cpp
+  src/session/peer_info.cpp
+  src/session/session_core.cpp
+  src/session/controller.cpp
+  src/session/fluid_peer.cpp
+  src/trace/recorder.cpp)
+add_library(kiln::bridge ALIAS kiln_bridge)
+target_include_directories(kiln_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kiln_bridge PUBLIC kiln::common PRIVATE cppzmq Threads::Threads kiln_warnings)
+set_target_properties(kiln_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(KILN_BUILD_TESTS)
+  include(tests/tests.cmake)
+endif()

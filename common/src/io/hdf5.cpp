@@ -71,6 +71,34 @@ std::vector<T> read_dataset(hid_t group, const std::string& name, hid_t type, st
   return out;
 }
 
+// Extendible datasets of the Growing* classes: rank 1 (bytes) or 2 (rows of `columns`).
+Handle create_extendible(hid_t parent, const std::string& name, hid_t type, std::size_t columns, hsize_t chunk_rows) {
+  const int rank = columns == 0 ? 1 : 2;
+  const std::vector<hsize_t> dims{0, columns};
+  const std::vector<hsize_t> max{H5S_UNLIMITED, columns};
+  Handle space(check(H5Screate_simple(rank, dims.data(), max.data()), "H5Screate_simple"), H5Sclose);
+  Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate"), H5Pclose);
+  const hsize_t chunk[2] = {chunk_rows, std::max<std::size_t>(columns, 1)};
+  check_status(H5Pset_chunk(props.get(), rank, chunk), "H5Pset_chunk");
+  return Handle(check(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
+                      fmt::format("create dataset '{}'", name)),
+                H5Dclose);
+}
+
+// Appends `rows` rows (rank 2) or `rows` elements (rank 1, columns == 0) after `done`.
+void append_extendible(hid_t dataset, hid_t type, std::size_t columns, hsize_t done, hsize_t rows, const void* data) {
+  if (rows == 0) return;
+  const int rank = columns == 0 ? 1 : 2;
+  const hsize_t new_dims[2] = {done + rows, columns};
+  check_status(H5Dset_extent(dataset, new_dims), "H5Dset_extent");
+  Handle file_space(check(H5Dget_space(dataset), "H5Dget_space"), H5Sclose);
+  const hsize_t start[2] = {done, 0};
+  const hsize_t count[2] = {rows, columns};
+  check_status(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
+  Handle mem_space(check(H5Screate_simple(rank, count, nullptr), "H5Screate_simple"), H5Sclose);
+  check_status(H5Dwrite(dataset, type, mem_space.get(), file_space.get(), H5P_DEFAULT, data), "H5Dwrite");
+}
+
 }  // namespace
 
 Handle::Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
@@ -125,6 +153,26 @@ void GrowingTable::append(std::span<const double> row) {
   ++rows_;
 }
 
+GrowingBytes::GrowingBytes(const Group& parent, const std::string& name)
+    : dataset_(create_extendible(parent.id(), name, H5T_NATIVE_UINT8, 0, 1 << 20)) {}
+
+void GrowingBytes::append(std::span<const std::uint8_t> bytes) {
+  append_extendible(dataset_.get(), H5T_NATIVE_UINT8, 0, size_, bytes.size(), bytes.data());
+  size_ += bytes.size();
+}
+
+GrowingIntTable::GrowingIntTable(const Group& parent, const std::string& name, std::size_t columns)
+    : dataset_(create_extendible(parent.id(), name, H5T_NATIVE_INT64, std::max<std::size_t>(columns, 1),
+                                 std::max<hsize_t>(1, 8192 / std::max<std::size_t>(columns, 1)))),
+      columns_(std::max<std::size_t>(columns, 1)) {}
+
+void GrowingIntTable::append(std::span<const std::int64_t> row) {
+  if (row.size() != columns_)
+    throw std::invalid_argument(fmt::format("GrowingIntTable: row of {} values, table has {} columns", row.size(), columns_));
+  append_extendible(dataset_.get(), H5T_NATIVE_INT64, columns_, rows_, 1, row.data());
+  ++rows_;
+}
+
 Group Group::create_group(const std::string& name) const {
   return Group(Handle(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                             fmt::format("create group '{}'", name)),
@@ -161,6 +209,23 @@ std::vector<std::int64_t> Group::read_ints(const std::string& name) const {
 
 std::vector<std::uint8_t> Group::read_bytes(const std::string& name) const {
   return read_dataset<std::uint8_t>(id(), name, H5T_NATIVE_UINT8, nullptr);
+}
+
+std::vector<std::uint8_t> Group::read_bytes(const std::string& name, std::size_t offset, std::size_t count) const {
+  Handle set(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), fmt::format("open dataset '{}'", name)), H5Dclose);
+  Handle space(check(H5Dget_space(set.get()), "H5Dget_space"), H5Sclose);
+  hsize_t size = 0;
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) throw std::runtime_error(fmt::format("HDF5: '{}' is not 1-D", name));
+  H5Sget_simple_extent_dims(space.get(), &size, nullptr);
+  if (offset > size || count > size - offset)
+    throw std::out_of_range(fmt::format("HDF5: bytes {}..{} of '{}' which has {}", offset, offset + count, name, size));
+  std::vector<std::uint8_t> out(count);
+  if (count == 0) return out;
+  const hsize_t start = offset, n = count;
+  check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &start, nullptr, &n, nullptr), "hyperslab");
+  Handle mem(check(H5Screate_simple(1, &n, nullptr), "H5Screate_simple"), H5Sclose);
+  check_status(H5Dread(set.get(), H5T_NATIVE_UINT8, mem.get(), space.get(), H5P_DEFAULT, out.data()), "H5Dread");
+  return out;
 }
 
 void Group::set_attribute(const std::string& name, std::string_view value) const {

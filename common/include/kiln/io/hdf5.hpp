@@ -46,6 +46,31 @@ class GrowingTable {
   std::size_t rows_ = 0;
 };
 
+/// A 1-D dataset of bytes that grows at the end (raw message traces of the bridge).
+class GrowingBytes {
+ public:
+  GrowingBytes(const Group& parent, const std::string& name);
+  void append(std::span<const std::uint8_t> bytes);
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+
+ private:
+  Handle dataset_;
+  std::size_t size_ = 0;
+};
+
+/// A dataset of int64 with a fixed number of columns that grows one row at a time.
+class GrowingIntTable {
+ public:
+  GrowingIntTable(const Group& parent, const std::string& name, std::size_t columns);
+  void append(std::span<const std::int64_t> row);
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+
+ private:
+  Handle dataset_;
+  std::size_t columns_;
+  std::size_t rows_ = 0;
+};
+
 class Group {
  public:
   explicit Group(Handle handle) : handle_(std::move(handle)) {}
@@ -65,6 +90,8 @@ class Group {
   [[nodiscard]] std::vector<double> read_doubles(const std::string& name, std::vector<std::size_t>* shape = nullptr) const;
   [[nodiscard]] std::vector<std::int64_t> read_ints(const std::string& name) const;
   [[nodiscard]] std::vector<std::uint8_t> read_bytes(const std::string& name) const;
+  /// `count` bytes from `offset` of a 1-D byte dataset (throws when the range is outside it).
+  [[nodiscard]] std::vector<std::uint8_t> read_bytes(const std::string& name, std::size_t offset, std::size_t count) const;
 
   void set_attribute(const std::string& name, std::string_view value) const;
   void set_attribute(const std::string& name, double value) const;

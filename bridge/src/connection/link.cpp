@@ -1,0 +1,736 @@
+#include "connection/link.hpp"
+
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <zmq.hpp>
+
+#include "connection/endpoint.hpp"
+#include "trace/recorder.hpp"
+
+namespace kiln::bridge::detail {
+
+namespace {
+
+constexpr const char* monitor_address = "inproc://kiln-bridge-monitor";
+constexpr const char* zap_address = "inproc://zeromq.zap.01";
+constexpr int linger_ms = 1000;
+constexpr int max_receives_per_turn = 64;
+
+int ms(double seconds) { return static_cast<int>(std::lround(seconds * 1000.0)); }
+
+std::span<const std::byte> bytes_of(const zmq::message_t& m) {
+  return {static_cast<const std::byte*>(m.data()), m.size()};
+}
+
+/// A received frame as a Payload that keeps the zmq message alive.
+wire::Payload hold(zmq::message_t&& m) {
+  auto owned = std::make_shared<zmq::message_t>(std::move(m));
+  return wire::Payload{bytes_of(*owned), owned};
+}
+
+void release_payload(void*, void* hint) noexcept { delete static_cast<std::shared_ptr<const void>*>(hint); }
+
+/// A zero-copy frame over the payload; libzmq calls release_payload when it is done with it.
+zmq::message_t frame_of(const wire::Payload& p) {
+  if (p.empty()) return zmq::message_t();
+  auto* hint = new std::shared_ptr<const void>(p.owner);
+  return zmq::message_t(const_cast<std::byte*>(p.bytes.data()), p.size(), release_payload, hint);
+}
+
+std::string routing_text(const std::string& rid) {
+  std::string s;
+  for (unsigned char c : rid) s += fmt::format("{:02x}", c);
+  return s;
+}
+
+struct Outgoing {
+  bool to_peer = true;
+  std::string routing_id;
+  wire::Header header;
+  wire::Payload payload;
+  bool counted = true;  // counts towards flush()
+};
+
+struct Adoption {
+  std::string routing_id;
+  PeerInfo peer;
+  std::optional<wire::Inbound::Config> validation;
+  Liveness liveness;
+};
+
+}  // namespace
+
+struct Link::Impl {
+  LinkSettings s;
+  zmq::context_t ctx{1};
+  std::optional<zmq::socket_t> sock, monitor, zap;
+  std::string endpoint;
+  int wake_fd = -1;
+  std::thread io;
+
+  // Shared between the solver thread and the I/O thread.
+  mutable std::mutex m;
+  std::condition_variable cv;
+  std::deque<Outgoing> queue;
+  std::deque<LinkEvent> inbox;
+  std::optional<Adoption> adoption_request;
+  std::optional<BridgeError> failure;
+  Clock::time_point failure_at;
+  bool failure_observed = false;
+  bool stop = false;
+  bool closing = false;
+  std::size_t unflushed = 0;
+  wire::PeerState state = wire::PeerState::handshaking;
+  std::uint64_t window = 0;
+  double progress = -1.0;
+  std::optional<wire::Status> peer_status;
+  Clock::time_point peer_status_at;
+  std::string peer_desc;
+  std::string note;
+
+  // I/O thread only.
+  std::deque<Outgoing> pending;
+  bool adopted = false;
+  std::string peer_rid;
+  int peer_fd = -1;
+  std::optional<wire::Inbound> inbound;
+  Liveness live;
+  std::uint64_t out_seq = 0;
+  Clock::time_point last_sent = Clock::now();
+  Clock::time_point last_heard = Clock::now();
+  Clock::time_point next_retry = Clock::now();
+  std::unique_ptr<trace::Recorder> recorder;
+  std::vector<std::array<std::uint8_t, 32>> allowed_keys;
+
+  explicit Impl(LinkSettings settings) : s(std::move(settings)), live(s.liveness) {
+    peer_desc = s.role == Role::controller ? "the fluid" : "the controller";
+    open_socket();
+    wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    if (wake_fd < 0) throw BridgeError(ErrorCode::internal, "", "eventfd failed");
+    if (!s.trace.empty()) {
+      try {
+        recorder = std::make_unique<trace::Recorder>(s.trace, s.role, s.code_name, endpoint);
+      } catch (const std::exception& e) {
+        throw BridgeError(ErrorCode::bad_settings, "", fmt::format("cannot record the trace: {}", e.what()));
+      }
+    }
+    io = std::thread([this] { run(); });
+  }
+
+  ~Impl() {
+    {
+      std::lock_guard lock(m);
+      stop = true;
+    }
+    wake();
+    if (io.joinable()) io.join();
+    if (wake_fd >= 0) ::close(wake_fd);
+    if (recorder) {
+      try {
+        recorder->flush();
+      } catch (...) {
+      }
+    }
+  }
+
+  void wake() const noexcept {
+    const std::uint64_t one = 1;
+    [[maybe_unused]] const auto n = ::write(wake_fd, &one, sizeof one);
+  }
+
+  void open_socket() {
+    const Endpoint ep = parse_endpoint(s.endpoint);
+    const bool router = s.role == Role::controller;
+    if (router) check_bind_endpoint(ep, s.endpoint, s.allow_remote);
+    try {
+      sock.emplace(ctx, router ? zmq::socket_type::router : zmq::socket_type::dealer);
+      sock->set(zmq::sockopt::linger, linger_ms);
+      sock->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(s.max_frame_bytes + 65536));
+      sock->set(zmq::sockopt::heartbeat_ivl, ms(s.liveness.heartbeat_s));
+      sock->set(zmq::sockopt::heartbeat_timeout, ms(s.liveness.peer_timeout_s));
+      sock->set(zmq::sockopt::heartbeat_ttl, std::min(ms(s.liveness.peer_timeout_s), 6553500));
+      if (ep.ipv6()) sock->set(zmq::sockopt::ipv6, 1);
+      if (router) sock->set(zmq::sockopt::router_mandatory, 1);
+      if (s.curve) set_up_curve(router);
+      zmq_socket_monitor(sock->handle(), monitor_address, ZMQ_EVENT_ALL);
+      monitor.emplace(ctx, zmq::socket_type::pair);
+      monitor->connect(monitor_address);
+      if (router) {
+        sock->bind(s.endpoint);
+        endpoint = sock->get(zmq::sockopt::last_endpoint);
+      } else {
+        sock->connect(s.endpoint);
+        endpoint = s.endpoint;
+      }
+    } catch (const zmq::error_t& e) {
+      throw BridgeError(ErrorCode::bad_settings, "",
+                        fmt::format("cannot {} '{}': {}", router ? "bind" : "connect to", s.endpoint, e.what()));
+    }
+  }
+
+  void set_up_curve(bool router) {
+    if (s.curve->public_key.size() != 40 || s.curve->secret_key.size() != 40)
+      throw BridgeError(ErrorCode::bad_settings, "", "CURVE keys must be 40-character Z85 texts");
+    if (router) {
+      for (const auto& k : s.curve_allowed_clients) {
+        std::array<std::uint8_t, 32> key{};
+        if (k.size() != 40 || !zmq_z85_decode(key.data(), k.c_str()))
+          throw BridgeError(ErrorCode::bad_settings, "", fmt::format("allowed client key '{}' is not 40-character Z85", k));
+        allowed_keys.push_back(key);
+      }
+      zap.emplace(ctx, zmq::socket_type::rep);
+      zap->bind(zap_address);
+      sock->set(zmq::sockopt::curve_server, 1);
+      sock->set(zmq::sockopt::curve_secretkey, s.curve->secret_key);
+      sock->set(zmq::sockopt::zap_domain, "kiln");
+    } else {
+      if (s.curve_server_key.size() != 40)
+        throw BridgeError(ErrorCode::bad_settings, "", "CURVE needs the controller's 40-character Z85 public key");
+      sock->set(zmq::sockopt::curve_serverkey, s.curve_server_key);
+      sock->set(zmq::sockopt::curve_publickey, s.curve->public_key);
+      sock->set(zmq::sockopt::curve_secretkey, s.curve->secret_key);
+    }
+  }
+
+  // ---- failure ---------------------------------------------------------------------------------
+
+  /// Sets the failure once; returns false when there was one already.
+  bool set_failure(const BridgeError& e) {
+    std::lock_guard lock(m);
+    if (failure) return false;
+    failure = e;
+    failure_at = Clock::now();
+    cv.notify_all();
+    return true;
+  }
+
+  /// On the I/O thread: fail, and tell the peer with ABORT.
+  void fail_io(ErrorCode code, const std::string& cause, bool tell_peer) {
+    const BridgeError e(code, peer_description(), cause);
+    if (!set_failure(e)) return;
+    spdlog::debug("bridge: {}", e.what());
+    if (tell_peer && adopted) queue_abort(code, cause);
+  }
+
+  void queue_abort(ErrorCode code, const std::string& reason) {
+    wire::Abort a{s.role, s.code_name, code, reason};
+    wire::Header h;
+    h.type = wire::MessageType::abort;
+    pending.push_back({true, peer_rid, h, wire::Payload::own(wire::encode(a)), false});
+  }
+
+  std::string peer_description() const {
+    std::lock_guard lock(m);
+    return peer_desc;
+  }
+
+  void set_note(std::string text) {
+    std::lock_guard lock(m);
+    note = std::move(text);
+  }
+
+  // ---- the loop --------------------------------------------------------------------------------
+
+  void run() {
+    try {
+      loop();
+    } catch (const std::exception& e) {
+      set_failure(BridgeError(ErrorCode::internal, peer_description(), fmt::format("I/O thread: {}", e.what())));
+    }
+  }
+
+  void loop() {
+    for (;;) {
+      take_commands();
+      {
+        std::lock_guard lock(m);
+        if (stop) break;
+      }
+      send_pending();
+      std::array<zmq::pollitem_t, 4> items{};
+      items[0] = {sock->handle(), 0, ZMQ_POLLIN, 0};
+      items[1] = {nullptr, wake_fd, ZMQ_POLLIN, 0};
+      items[2] = {monitor->handle(), 0, ZMQ_POLLIN, 0};
+      std::size_t n = 3;
+      if (zap) items[n++] = {zap->handle(), 0, ZMQ_POLLIN, 0};
+      zmq::poll(items.data(), n, std::chrono::milliseconds(poll_timeout_ms()));
+      if (items[1].revents & ZMQ_POLLIN) {
+        std::uint64_t v;
+        [[maybe_unused]] const auto r = ::read(wake_fd, &v, sizeof v);
+      }
+      if (items[0].revents & ZMQ_POLLIN) receive();
+      if (items[2].revents & ZMQ_POLLIN) monitor_events();
+      if (zap && (items[3].revents & ZMQ_POLLIN)) answer_zap();
+      timers();
+    }
+  }
+
+  long poll_timeout_ms() const {
+    const auto now = Clock::now();
+    auto due = now + std::chrono::milliseconds(ms(std::min(live.heartbeat_s, 1.0)));
+    if (!pending.empty()) due = std::min(due, next_retry);
+    return std::max<long>(0, std::chrono::duration_cast<std::chrono::milliseconds>(due - now).count() + 1);
+  }
+
+  void take_commands() {
+    std::deque<Outgoing> fresh;
+    std::optional<Adoption> adoption;
+    {
+      std::lock_guard lock(m);
+      fresh.swap(queue);
+      adoption.swap(adoption_request);
+    }
+    if (adoption) adopt_now(std::move(*adoption));
+    for (auto& o : fresh) pending.push_back(std::move(o));
+  }
+
+  void adopt_now(Adoption a) {
+    adopted = true;
+    peer_rid = a.routing_id;
+    if (auto it = fd_of.find(peer_rid); it != fd_of.end()) peer_fd = it->second;
+    fd_of.clear();
+    live = a.liveness;
+    if (a.validation) inbound.emplace(std::move(*a.validation));
+    last_heard = Clock::now();
+    std::deque<LinkEvent> earlier;
+    {
+      std::lock_guard lock(m);
+      peer_desc = a.peer.describe();
+      earlier.swap(inbox);
+    }
+    // Messages that arrived before the adoption: the peer's go through the checks now.
+    for (auto& e : earlier) {
+      if (auto* raw = std::get_if<RawFrames>(&e); raw && raw->routing_id == peer_rid)
+        from_peer(raw->frames);
+      else if (auto* raw2 = std::get_if<RawFrames>(&e))
+        from_stranger(raw2->routing_id, raw2->frames);
+      else
+        deliver(std::move(e));
+    }
+  }
+
+  void deliver(LinkEvent e) {
+    std::lock_guard lock(m);
+    inbox.push_back(std::move(e));
+    cv.notify_all();
+  }
+
+  // ---- sending ---------------------------------------------------------------------------------
+
+  void send_pending() {
+    while (!pending.empty()) {
+      Outgoing& o = pending.front();
+      const bool session = o.to_peer && (s.role == Role::fluid || adopted);
+      const bool numbered = session && o.header.type != wire::MessageType::status;
+      o.header.sequence = session ? (numbered ? out_seq + 1 : out_seq) : 1;
+      const auto header = wire::encode(o.header);
+      const auto flags = zmq::send_flags::dontwait;
+      try {
+        const std::string& rid = o.to_peer ? peer_rid : o.routing_id;
+        // ROUTER: EAGAIN (peer's queue full) can only come at the routing id; DEALER: at the header.
+        if (s.role == Role::controller && !sock->send(zmq::buffer(rid), flags | zmq::send_flags::sndmore)) {
+          next_retry = Clock::now() + std::chrono::milliseconds(2);
+          return;
+        }
+        zmq::message_t hm(header.data(), header.size());
+        const bool more = !o.payload.empty();
+        if (!sock->send(hm, more ? flags | zmq::send_flags::sndmore : flags)) {
+          next_retry = Clock::now() + std::chrono::milliseconds(2);
+          return;
+        }
+        if (more) {
+          zmq::message_t pm = frame_of(o.payload);
+          (void)sock->send(pm, flags);
+        }
+      } catch (const zmq::error_t& e) {
+        if (e.num() != EHOSTUNREACH)
+          fail_io(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
+        else if (session && !is_closing())
+          fail_io(ErrorCode::peer_lost, "the connection is closed: the process exited or was killed", false);
+        pop_sent();
+        continue;
+      }
+      if (numbered) ++out_seq;
+      if (session) after_sent(o.header);
+      if (recorder) recorder->record(trace::Direction::sent, session, header, o.payload.bytes);
+      last_sent = Clock::now();
+      pop_sent();
+    }
+  }
+
+  void pop_sent() {
+    const bool counted = pending.front().counted;
+    pending.pop_front();
+    if (counted) {
+      std::lock_guard lock(m);
+      --unflushed;
+      cv.notify_all();
+    }
+  }
+
+  void after_sent(const wire::Header& h) {
+    if (!inbound) return;
+    if (h.type == wire::MessageType::window) inbound->sent_window(Window{h.window, h.t, h.dT, h.iteration});
+    if (h.type == wire::MessageType::goodbye) inbound->sent_goodbye();
+  }
+
+  bool is_closing() const {
+    std::lock_guard lock(m);
+    return closing;
+  }
+
+  // ---- receiving -------------------------------------------------------------------------------
+
+  void receive() {
+    for (int turn = 0; turn < max_receives_per_turn; ++turn) {
+      std::vector<zmq::message_t> parts;
+      zmq::message_t first;
+      if (!sock->recv(first, zmq::recv_flags::dontwait)) return;
+      bool more = first.more();
+      parts.push_back(std::move(first));
+      while (more) {
+        zmq::message_t part;
+        (void)sock->recv(part, zmq::recv_flags::none);
+        more = part.more();
+        if (parts.size() < 8) parts.push_back(std::move(part));  // longer messages are invalid anyway
+      }
+      std::string rid;
+      std::size_t begin = 0;
+      if (s.role == Role::controller) {
+        rid.assign(static_cast<const char*>(parts[0].data()), parts[0].size());
+        begin = 1;
+      }
+      const int fd = parts.size() > begin ? parts[begin].get(ZMQ_SRCFD) : -1;
+      std::vector<wire::Payload> frames;
+      for (std::size_t i = begin; i < parts.size(); ++i) frames.push_back(hold(std::move(parts[i])));
+      const bool from_session_peer = s.role == Role::fluid ? adopted : (adopted && rid == peer_rid);
+      if (recorder && !frames.empty())
+        recorder->record(trace::Direction::received, from_session_peer || !adopted, frames[0].bytes,
+                         frames.size() > 1 ? frames[1].bytes : std::span<const std::byte>());
+      if (from_session_peer) {
+        from_peer(frames);
+      } else if (adopted) {
+        from_stranger(rid, frames);
+      } else {
+        if (s.role == Role::controller && fd >= 0) fd_of[rid] = fd;
+        deliver(RawFrames{rid, std::move(frames)});
+      }
+    }
+  }
+
+  std::map<std::string, int> fd_of;  // connection of each peer seen before adoption
+
+  void from_stranger(const std::string& rid, const std::vector<wire::Payload>& frames) {
+    // A second peer after the session started: answer a HELLO with REJECT, ignore the rest.
+    const auto prefix = frames.empty() ? std::nullopt : wire::peek_prefix(frames[0].bytes);
+    if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::hello)) {
+      spdlog::warn("bridge: a second peer ({}) sent HELLO while {} is attached; rejected", routing_text(rid),
+                   peer_description());
+      wire::Reject r{ErrorCode::duplicate_role,
+                     fmt::format("the fluid role is taken by {}", peer_description()), s.version_min, s.version_max};
+      wire::Header h;
+      h.type = wire::MessageType::reject;
+      pending.push_back({false, rid, h, wire::Payload::own(wire::encode(r)), false});
+    } else {
+      spdlog::warn("bridge: ignored a message from {}, which is not the session peer", routing_text(rid));
+    }
+  }
+
+  void from_peer(const std::vector<wire::Payload>& frames) {
+    last_heard = Clock::now();
+    if (has_failed()) return;
+    if (!inbound) {  // raw session (replay): pass everything on except STATUS
+      const auto prefix = frames.empty() ? std::nullopt : wire::peek_prefix(frames[0].bytes);
+      if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::status)) return;
+      if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::abort) && frames.size() == 2) {
+        try {
+          const auto a = wire::decode_abort(frames[1].bytes);
+          fail_io(ErrorCode::peer_aborted, fmt::format("aborted the run: {} [{}]", a.reason, to_string(a.code)), false);
+        } catch (const BridgeError&) {
+        }
+        return;
+      }
+      deliver(RawFrames{peer_rid, frames});
+      return;
+    }
+    try {
+      if (frames.empty() || frames.size() > 2)
+        throw BridgeError(ErrorCode::malformed_message, "",
+                          fmt::format("message of {} frames (a header and at most one payload)", frames.size()));
+      const std::optional<std::size_t> payload_size =
+          frames.size() == 2 ? std::optional<std::size_t>(frames[1].size()) : std::nullopt;
+      const auto h = wire::decode_header(frames[0].bytes, payload_size, s.max_frame_bytes, s.version_min, s.version_max);
+      const wire::Payload payload = frames.size() == 2 ? frames[1] : wire::Payload{};
+      auto event = inbound->accept(h, payload);
+      if (!event) return;
+      if (auto* st = std::get_if<wire::PeerStatus>(&*event)) {
+        std::lock_guard lock(m);
+        peer_status = st->status;
+        peer_status_at = Clock::now();
+        return;
+      }
+      if (auto* a = std::get_if<wire::PeerAbort>(&*event)) {
+        fail_io(ErrorCode::peer_aborted,
+                fmt::format("aborted the run: {} [{}]", a->abort.reason, to_string(a->abort.code)), false);
+        return;
+      }
+      if (std::holds_alternative<wire::PeerGoodbye>(*event)) {
+        std::lock_guard lock(m);
+        closing = true;
+      }
+      deliver(std::move(*event));
+    } catch (const BridgeError& e) {
+      fail_io(e.code(), fmt::format("sent a message that breaks the protocol: {}", e.cause()), true);
+    }
+  }
+
+  bool has_failed() const {
+    std::lock_guard lock(m);
+    return failure.has_value();
+  }
+
+  // ---- monitor and ZAP -------------------------------------------------------------------------
+
+  void monitor_events() {
+    for (;;) {
+      zmq::message_t ev;
+      if (!monitor->recv(ev, zmq::recv_flags::dontwait)) return;
+      zmq::message_t addr;
+      if (ev.more()) (void)monitor->recv(addr, zmq::recv_flags::none);
+      if (ev.size() < 6) continue;
+      std::uint16_t event = 0;
+      std::uint32_t value = 0;
+      std::memcpy(&event, ev.data(), 2);
+      std::memcpy(&value, static_cast<const char*>(ev.data()) + 2, 4);
+      const std::string where(static_cast<const char*>(addr.data()), addr.size());
+      on_event(event, static_cast<int>(value), where);
+    }
+  }
+
+  void on_event(std::uint16_t event, int value, const std::string& where) {
+    const bool router = s.role == Role::controller;
+    switch (event) {
+      case ZMQ_EVENT_ACCEPTED: set_note(fmt::format("a peer connected to {} but sent no valid HELLO", where)); break;
+      case ZMQ_EVENT_CONNECTED: set_note(fmt::format("connected to {}, but no answer to HELLO", where)); break;
+      case ZMQ_EVENT_CONNECT_RETRIED:
+        if (!adopted) set_note(fmt::format("nothing listens at {} (connection refused; retrying)", where));
+        break;
+      case ZMQ_EVENT_HANDSHAKE_FAILED_AUTH:
+        if (router)
+          set_note("a peer failed CURVE authentication (its public key is not allowed)");
+        else
+          fail_io(ErrorCode::auth_failed,
+                  "CURVE authentication refused by the controller (is this client's public key allowed?)", false);
+        break;
+      case ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL:
+      case ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL:
+        if (router)
+          set_note(fmt::format("a connection to {} failed the ZMTP handshake (not a ZeroMQ peer, or CURVE settings differ)", where));
+        else
+          set_note(fmt::format("the ZMTP handshake with {} failed (not a kiln bridge, or CURVE settings differ: "
+                               "check the server key)", where));
+        break;
+      case ZMQ_EVENT_DISCONNECTED:
+        if (adopted && !is_closing() && (!router || value == peer_fd))
+          fail_io(ErrorCode::peer_lost,
+                  "the connection closed: the process exited or was killed, or heartbeats stopped", false);
+        break;
+      default: break;
+    }
+  }
+
+  void answer_zap() {
+    std::vector<zmq::message_t> req;
+    for (;;) {
+      zmq::message_t part;
+      if (!zap->recv(part, zmq::recv_flags::dontwait)) break;
+      const bool more = part.more();
+      req.push_back(std::move(part));
+      if (!more) break;
+    }
+    if (req.size() < 6) return;
+    bool ok = true;
+    if (!allowed_keys.empty()) {
+      ok = req.size() >= 7 && req[6].size() == 32 &&
+           std::ranges::any_of(allowed_keys, [&](const auto& k) { return std::memcmp(k.data(), req[6].data(), 32) == 0; });
+    }
+    const std::array<std::string, 6> reply{"1.0", req[1].to_string(), ok ? "200" : "400",
+                                           ok ? "OK" : "client key not allowed", "", ""};
+    for (std::size_t i = 0; i < reply.size(); ++i)
+      (void)zap->send(zmq::buffer(reply[i]), i + 1 < reply.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
+  }
+
+  // ---- timers ----------------------------------------------------------------------------------
+
+  void timers() {
+    const auto now = Clock::now();
+    std::optional<BridgeError> failed;
+    bool observed;
+    Clock::time_point failed_at;
+    bool is_close;
+    {
+      std::lock_guard lock(m);
+      failed = failure;
+      observed = failure_observed;
+      failed_at = failure_at;
+      is_close = closing;
+    }
+    if (failed) {
+      if (!observed && s.exit_grace_s >= 0 &&
+          now - failed_at > std::chrono::duration<double>(s.exit_grace_s)) {
+        const BridgeError& e = *failed;
+        spdlog::error("{} (the solver did not stop within {} s; exiting)", e.what(), s.exit_grace_s);
+        std::fflush(nullptr);
+        std::_Exit(e.exit_status());
+      }
+      return;
+    }
+    if (!adopted || is_close) return;
+    if (now - last_heard > std::chrono::duration<double>(live.peer_timeout_s)) {
+      fail_io(ErrorCode::peer_lost,
+              fmt::format("nothing heard for {:.1f} s (no data, no STATUS): the process is frozen or its host or "
+                          "network is down", live.peer_timeout_s),
+              true);
+      return;
+    }
+    if (now - last_sent > std::chrono::duration<double>(live.heartbeat_s) && pending.empty()) {
+      wire::Status st;
+      {
+        std::lock_guard lock(m);
+        st = wire::Status{state, window, progress};
+      }
+      wire::Header h;
+      h.type = wire::MessageType::status;
+      pending.push_back({true, peer_rid, h, wire::Payload::own(wire::encode(st)), false});
+      send_pending();
+    }
+  }
+};
+
+Link::Link(LinkSettings settings) : impl_(std::make_unique<Impl>(std::move(settings))) {}
+Link::~Link() = default;
+
+const std::string& Link::endpoint() const noexcept { return impl_->endpoint; }
+
+void Link::send(wire::Header h, wire::Payload payload) {
+  {
+    std::lock_guard lock(impl_->m);
+    impl_->queue.push_back({true, "", h, std::move(payload), true});
+    ++impl_->unflushed;
+  }
+  impl_->wake();
+}
+
+void Link::send_to(std::string routing_id, wire::Header h, wire::Payload payload) {
+  {
+    std::lock_guard lock(impl_->m);
+    impl_->queue.push_back({false, std::move(routing_id), h, std::move(payload), true});
+    ++impl_->unflushed;
+  }
+  impl_->wake();
+}
+
+void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
+                 Liveness liveness) {
+  {
+    std::lock_guard lock(impl_->m);
+    impl_->adoption_request = Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness};
+  }
+  impl_->wake();
+}
+
+std::optional<LinkEvent> Link::next(Clock::time_point deadline) {
+  std::unique_lock lock(impl_->m);
+  for (;;) {
+    if (!impl_->inbox.empty() && !impl_->failure) {
+      LinkEvent e = std::move(impl_->inbox.front());
+      impl_->inbox.pop_front();
+      return e;
+    }
+    if (impl_->failure) {
+      impl_->failure_observed = true;
+      throw *impl_->failure;
+    }
+    if (impl_->cv.wait_until(lock, deadline) == std::cv_status::timeout && impl_->inbox.empty() && !impl_->failure)
+      return std::nullopt;
+  }
+}
+
+void Link::set_state(wire::PeerState state, std::uint64_t window) noexcept {
+  std::lock_guard lock(impl_->m);
+  impl_->state = state;
+  impl_->window = window;
+  impl_->progress = -1.0;
+}
+
+void Link::set_progress(double fraction) noexcept {
+  std::lock_guard lock(impl_->m);
+  impl_->progress = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : -1.0;
+}
+
+std::optional<Link::PeerStatusAge> Link::peer_status() const {
+  std::lock_guard lock(impl_->m);
+  if (!impl_->peer_status) return std::nullopt;
+  return PeerStatusAge{*impl_->peer_status,
+                       std::chrono::duration<double>(Clock::now() - impl_->peer_status_at).count()};
+}
+
+void Link::fail(const BridgeError& error, bool tell_peer) noexcept {
+  {
+    std::lock_guard lock(impl_->m);
+    if (impl_->failure) return;
+    impl_->failure = error;
+    impl_->failure_at = Clock::now();
+    impl_->failure_observed = true;  // the solver thread knows: it is the one failing
+    if (tell_peer) {
+      wire::Abort a{impl_->s.role, impl_->s.code_name, error.code(), error.cause()};
+      wire::Header h;
+      h.type = wire::MessageType::abort;
+      impl_->queue.push_back({true, "", h, wire::Payload::own(wire::encode(a)), true});
+      ++impl_->unflushed;
+    }
+    impl_->cv.notify_all();
+  }
+  impl_->wake();
+}
+
+void Link::check() {
+  std::lock_guard lock(impl_->m);
+  if (impl_->failure) {
+    impl_->failure_observed = true;
+    throw *impl_->failure;
+  }
+}
+
+void Link::closing() noexcept {
+  std::lock_guard lock(impl_->m);
+  impl_->closing = true;
+}
+
+bool Link::flush(Clock::time_point deadline) {
+  std::unique_lock lock(impl_->m);
+  return impl_->cv.wait_until(lock, deadline, [&] { return impl_->unflushed == 0; });
+}
+
+std::string Link::peer_description() const { return impl_->peer_description(); }
+
+std::string Link::connection_note() const {
+  std::lock_guard lock(impl_->m);
+  return impl_->note;
+}
+
+}  // namespace kiln::bridge::detail

@@ -1,0 +1,106 @@
+#pragma once
+// One connection of a session: the socket, the I/O thread that owns it, and everything that keeps
+// the session alive or declares it dead (PROTOCOL.md section 9):
+//  - ZMTP heartbeats (ZMQ_HEARTBEAT_IVL / TIMEOUT / TTL),
+//  - STATUS to the peer whenever nothing else was sent for heartbeat_s,
+//  - "peer lost" when the connection closes (monitor, EHOSTUNREACH) or nothing is heard for
+//    peer_timeout_s, ABORT received, or a message that breaks the protocol (checked by wire::Inbound
+//    on this thread, so a bad message is answered with ABORT even while the solver computes),
+//  - exit after exit_grace_s when the solver thread does not pick a failure up.
+// Sends are zero-copy: a Payload's owner stays alive until libzmq releases the frame.
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "kiln/bridge/error.hpp"
+#include "kiln/bridge/settings.hpp"
+#include "message/bodies.hpp"
+#include "message/header.hpp"
+#include "message/inbound.hpp"
+#include "message/payload.hpp"
+
+namespace kiln::bridge::detail {
+
+using Clock = std::chrono::steady_clock;
+
+struct LinkSettings {
+  Role role = Role::controller;  // controller: ROUTER that binds; fluid: DEALER that connects
+  std::string endpoint;
+  std::string code_name;         // origin named in ABORT
+  bool allow_remote = false;
+  std::size_t max_frame_bytes = default_max_frame_bytes;
+  Liveness liveness;             // ZMTP heartbeats; app-level timeouts until adopt() brings the session's
+  double exit_grace_s = 5.0;
+  std::optional<CurveKeyPair> curve;
+  std::vector<std::string> curve_allowed_clients;
+  std::string curve_server_key;
+  std::filesystem::path trace;
+  std::uint16_t version_min = protocol_version_min;
+  std::uint16_t version_max = protocol_version_max;
+};
+
+/// A message from a peer that is not (yet) the session peer: the session judges it itself.
+struct RawFrames {
+  std::string routing_id;
+  std::vector<wire::Payload> frames;  // without the routing id
+};
+using LinkEvent = std::variant<RawFrames, wire::InboundEvent>;
+
+class Link {
+ public:
+  explicit Link(LinkSettings settings);
+  ~Link();
+  Link(const Link&) = delete;
+  Link& operator=(const Link&) = delete;
+
+  [[nodiscard]] const std::string& endpoint() const noexcept;
+
+  /// Queues a message to the session peer (the only peer of a DEALER). The I/O thread numbers it.
+  void send(wire::Header h, wire::Payload payload = {});
+  /// Queues a message to a peer that is not the session peer (REJECT before or after adoption).
+  void send_to(std::string routing_id, wire::Header h, wire::Payload payload = {});
+
+  /// Makes `routing_id` the session peer: from now on its messages are checked with `validation`
+  /// (nullopt: passed on raw, for the replay peer), STATUS is sent and liveness is watched with
+  /// the session's `liveness`.
+  void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
+             Liveness liveness);
+
+  /// The next event, or nullopt at the deadline. Throws the pending failure.
+  std::optional<LinkEvent> next(Clock::time_point deadline);
+
+  /// What STATUS tells the peer about this side.
+  void set_state(wire::PeerState state, std::uint64_t window) noexcept;
+  void set_progress(double fraction) noexcept;
+
+  struct PeerStatusAge {
+    wire::Status status;
+    double age_s;
+  };
+  [[nodiscard]] std::optional<PeerStatusAge> peer_status() const;
+
+  /// Records a local failure (sends ABORT to the session peer when `tell_peer`); later calls throw it.
+  void fail(const BridgeError& error, bool tell_peer) noexcept;
+  /// Throws the pending failure, if any.
+  void check();
+  /// GOODBYE was exchanged (or is being): a closing connection is no longer a failure.
+  void closing() noexcept;
+  /// Waits until every queued message was handed to libzmq; false at the deadline.
+  bool flush(Clock::time_point deadline);
+
+  /// The session peer ("fluid 'x' (pid 1 on h)"), or a placeholder before adoption.
+  [[nodiscard]] std::string peer_description() const;
+  /// The latest connection event worth mentioning in a timeout message (may be empty).
+  [[nodiscard]] std::string connection_note() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kiln::bridge::detail

@@ -1,0 +1,165 @@
+#include "session/session_core.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace kiln::bridge::detail {
+
+namespace {
+constexpr auto flush_on_exit = std::chrono::seconds(1);
+}
+
+wire::Header window_header(wire::MessageType type, const Window& w) {
+  wire::Header h;
+  h.type = type;
+  h.window = w.index;
+  h.t = w.t;
+  h.dT = w.dT;
+  h.iteration = w.iteration;
+  return h;
+}
+
+SessionCore::SessionCore(Role r, LinkSettings link_settings)
+    : role(r), max_frame_bytes(link_settings.max_frame_bytes), link(std::make_unique<Link>(std::move(link_settings))) {}
+
+SessionCore::~SessionCore() {
+  if (!finished) {
+    abort(std::uncaught_exceptions() > 0
+              ? fmt::format("the {} stopped on an error", role == Role::controller ? "controller" : "fluid")
+              : fmt::format("the {} closed the bridge without finishing the run", role == Role::controller ? "controller" : "fluid"),
+          ErrorCode::local_failure);
+  }
+}
+
+const std::vector<FieldSpec>& SessionCore::writes() const {
+  return role == Role::controller ? schema.controller_writes : schema.fluid_writes;
+}
+const std::vector<FieldSpec>& SessionCore::reads() const {
+  return role == Role::controller ? schema.fluid_writes : schema.controller_writes;
+}
+
+void SessionCore::require_connected(std::string_view call) const {
+  if (!connected) throw std::logic_error(fmt::format("bridge: {}() before the handshake", call));
+  if (finished) throw std::logic_error(fmt::format("bridge: {}() after the session ended", call));
+}
+
+Outbox SessionCore::outbox(Outbox::Init init) {
+  require_connected("outbox");
+  Outbox o;
+  o.specs_ = writes();
+  o.items_ = static_cast<std::size_t>(cells);
+  for (const auto& f : o.specs_) {
+    const std::size_t n = o.items_ * f.components;
+    auto buffer = pool->get(n);
+    if (init == Outbox::Init::zero) std::fill_n(buffer.get(), n, 0.0);
+    o.buffers_.push_back(std::move(buffer));
+    o.sizes_.push_back(n);
+  }
+  return o;
+}
+
+void SessionCore::open_window(const Window& w) {
+  if (!sent || !received)
+    throw std::logic_error(fmt::format("bridge: window {} still needs {}", window->index,
+                                       !sent && !received ? "send() and receive()" : !sent ? "send()" : "receive()"));
+  window = w;
+  sent = false;
+  received = false;
+  link->set_state(wire::PeerState::computing, w.index);
+}
+
+void SessionCore::send_array(wire::Header h, const wire::Payload& whole, std::size_t element_bytes) {
+  const std::size_t total = whole.size() / element_bytes;
+  const std::size_t per_chunk = std::max<std::size_t>(1, chunk_bytes / element_bytes);
+  const std::size_t count = std::max<std::size_t>(1, (total + per_chunk - 1) / per_chunk);
+  h.total = total;
+  h.chunk_count = static_cast<std::uint32_t>(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t first = i * per_chunk;
+    const std::size_t n = std::min(per_chunk, total - std::min(total, first));
+    h.offset = first;
+    h.chunk_index = static_cast<std::uint32_t>(i);
+    h.payload_bytes = static_cast<std::uint32_t>(n * element_bytes);
+    link->send(h, wire::Payload{whole.bytes.subspan(first * element_bytes, n * element_bytes), whole.owner});
+  }
+}
+
+void SessionCore::send(Outbox&& out) {
+  require_connected("send");
+  if (!window) throw std::logic_error("bridge: send() before a window is open");
+  if (sent) throw std::logic_error(fmt::format("bridge: send() twice in window {}", window->index));
+  if (out.specs_ != writes() || out.items_ != cells)
+    throw std::logic_error("bridge: send() with an outbox that was not made by this session's outbox()");
+  link->check();
+  for (std::size_t f = 0; f < out.specs_.size(); ++f) {
+    wire::Header h = window_header(wire::MessageType::field, *window);
+    h.array = static_cast<std::uint32_t>(f);
+    const auto& buffer = out.buffers_[f];
+    const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(buffer.get()), out.sizes_[f] * sizeof(double));
+    send_array(h, wire::Payload{bytes, std::shared_ptr<const void>(buffer, buffer.get())}, sizeof(double));
+  }
+  out = Outbox();
+  sent = true;
+}
+
+Fields SessionCore::receive() {
+  require_connected("receive");
+  if (!window) throw std::logic_error("bridge: receive() before a window is open");
+  if (received) throw std::logic_error(fmt::format("bridge: receive() twice in window {}", window->index));
+  received = true;
+  if (reads().empty()) {
+    link->check();
+    return Fields(*window, {});
+  }
+  link->set_state(wire::PeerState::waiting, window->index);
+  auto e = await(fmt::format("fields for window {}", window->index), schema.liveness.stall_timeout_s,
+                 ErrorCode::stall_timeout);
+  link->set_state(wire::PeerState::computing, window->index);
+  auto* f = std::get_if<wire::FieldsReceived>(&e);
+  if (!f) fail(ErrorCode::internal, "the peer's fields did not come next");
+  return std::move(f->fields);
+}
+
+wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, ErrorCode code) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  for (;;) {
+    auto e = link->next(deadline);
+    if (!e) {
+      fail(code, fmt::format("no {} within {} s {}{}", what, timeout_s, peer_state_note(),
+                             code == ErrorCode::stall_timeout ? "; raise stall_timeout_s if its windows take longer" : ""));
+    }
+    if (auto* ev = std::get_if<wire::InboundEvent>(&*e)) return std::move(*ev);
+    // RawFrames after the handshake only come from a raw (replay) session; they are not expected here.
+    fail(ErrorCode::internal, "raw message in a checked session");
+  }
+}
+
+std::string SessionCore::peer_state_note() const {
+  const auto st = link->peer_status();
+  if (!st) return "(no STATUS received from it)";
+  const auto& s = st->status;
+  return fmt::format("(it last reported: {} window {}{}, {:.1f} s ago)", wire::to_string(s.state), s.window,
+                     s.progress >= 0 ? fmt::format(", {:.0f} % done", 100 * s.progress) : std::string(), st->age_s);
+}
+
+void SessionCore::fail(ErrorCode code, const std::string& cause) {
+  const BridgeError e(code, link->peer_description(), cause);
+  link->fail(e, true);
+  link->flush(Clock::now() + flush_on_exit);
+  finished = true;
+  throw e;
+}
+
+void SessionCore::abort(std::string_view reason, ErrorCode code) noexcept {
+  try {
+    link->fail(BridgeError(code, link->peer_description(), std::string(reason)), true);
+    link->flush(Clock::now() + flush_on_exit);
+  } catch (...) {
+  }
+  finished = true;
+}
+
+}  // namespace kiln::bridge::detail

@@ -1,0 +1,60 @@
+#pragma once
+// What the controller and the fluid peer share once the handshake is done: field sending in
+// chunks, waiting for the peer with the stall timeout, window bookkeeping and the ways to end.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "connection/link.hpp"
+#include "kiln/bridge/data.hpp"
+#include "kiln/bridge/settings.hpp"
+#include "session/buffer_pool.hpp"
+
+namespace kiln::bridge::detail {
+
+struct SessionCore {
+  SessionCore(Role role, LinkSettings link_settings);
+  ~SessionCore();
+
+  Role role;
+  std::size_t max_frame_bytes;
+  std::unique_ptr<Link> link;
+  Schema schema;
+  PeerInfo peer;
+  std::uint64_t cells = 0;
+  std::size_t chunk_bytes = default_max_frame_bytes;  // min of both sides' max_frame_bytes
+  std::shared_ptr<BufferPool> pool = BufferPool::create();
+  bool connected = false;
+  bool finished = false;
+
+  // Window bookkeeping: each open window needs one send() and one receive().
+  std::optional<Window> window;
+  bool sent = true;
+  bool received = true;
+
+  [[nodiscard]] const std::vector<FieldSpec>& writes() const;
+  [[nodiscard]] const std::vector<FieldSpec>& reads() const;
+  [[nodiscard]] Outbox outbox(Outbox::Init init);
+  void send(Outbox&& out);
+  [[nodiscard]] Fields receive();
+  void open_window(const Window& w);
+
+  /// Sends `whole` as chunks of at most chunk_bytes (FIELD or CELLS).
+  void send_array(wire::Header h, const wire::Payload& whole, std::size_t element_bytes);
+
+  /// Waits for the next session event. At the deadline: tells the peer (ABORT) and throws `code`.
+  wire::InboundEvent await(std::string_view what, double timeout_s, ErrorCode code);
+  /// Throws a failure of this side (and ABORTs the peer).
+  [[noreturn]] void fail(ErrorCode code, const std::string& cause);
+  void abort(std::string_view reason, ErrorCode code) noexcept;
+  void require_connected(std::string_view call) const;
+  /// "(it last reported: computing window 3, 40 % done, 0.2 s ago)" or "(no STATUS received)".
+  [[nodiscard]] std::string peer_state_note() const;
+};
+
+/// WINDOW header for window w.
+wire::Header window_header(wire::MessageType type, const Window& w);
+
+}  // namespace kiln::bridge::detail
