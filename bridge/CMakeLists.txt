@@ -17,7 +17,8 @@ add_library(kiln_bridge STATIC
   src/session/session_core.cpp
   src/session/controller.cpp
   src/session/fluid_peer.cpp
-  src/trace/recorder.cpp)
+  src/trace/recorder.cpp
+  src/c_api/bridge_c.cpp)
 add_library(kiln::bridge ALIAS kiln_bridge)
 target_include_directories(kiln_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kiln_bridge PUBLIC kiln::common PRIVATE cppzmq Threads::Threads kiln_warnings)

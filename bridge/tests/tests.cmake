@@ -1,9 +1,32 @@
 # Bridge tests: codec and checks (unit), conformance and faults with real processes (integration).
+set(BRIDGE_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
+
+# The toy exchange and the peers the conformance suite runs as processes.
+add_library(bridge_toy STATIC ${BRIDGE_TEST_DIR}/peers/toy_exchange.cpp)
+target_include_directories(bridge_toy PUBLIC ${BRIDGE_TEST_DIR})
+target_link_libraries(bridge_toy PUBLIC kiln::bridge PRIVATE kiln_warnings)
+foreach(peer toy_fluid toy_controller)
+  add_executable(bridge_${peer} ${BRIDGE_TEST_DIR}/peers/${peer}.cpp)
+  target_link_libraries(bridge_${peer} PRIVATE bridge_toy CLI11::CLI11 kiln_warnings)
+endforeach()
+add_executable(bridge_toy_fluid_c ${BRIDGE_TEST_DIR}/peers/toy_fluid_c.c)
+target_link_libraries(bridge_toy_fluid_c PRIVATE kiln::bridge)
+set_target_properties(bridge_toy_fluid_c PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 11)
+target_compile_options(bridge_toy_fluid_c PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${KILN_WERROR}>:-Werror>)
+
 kiln_add_tests(bridge_tests
   SOURCES
-    ${CMAKE_CURRENT_LIST_DIR}/message/header_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/message/bodies_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/message/inbound_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/message/schema_test.cpp
-  LIBS kiln::bridge)
-target_include_directories(bridge_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/../src ${CMAKE_CURRENT_LIST_DIR})
+    ${BRIDGE_TEST_DIR}/message/header_test.cpp
+    ${BRIDGE_TEST_DIR}/message/bodies_test.cpp
+    ${BRIDGE_TEST_DIR}/message/inbound_test.cpp
+    ${BRIDGE_TEST_DIR}/message/schema_test.cpp
+    ${BRIDGE_TEST_DIR}/support/process.cpp
+    ${BRIDGE_TEST_DIR}/conformance/conformance_test.cpp
+  LIBS bridge_toy)
+target_include_directories(bridge_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
+target_compile_definitions(bridge_tests PRIVATE
+  KILN_BRIDGE_TOY_FLUID="$<TARGET_FILE:bridge_toy_fluid>"
+  KILN_BRIDGE_TOY_FLUID_C="$<TARGET_FILE:bridge_toy_fluid_c>"
+  KILN_BRIDGE_TOY_CONTROLLER="$<TARGET_FILE:bridge_toy_controller>"
+  KILN_BRIDGE_SOURCE_DIR="${BRIDGE_TEST_DIR}/..")
+add_dependencies(bridge_tests bridge_toy_fluid bridge_toy_fluid_c bridge_toy_controller)

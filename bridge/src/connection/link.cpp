@@ -337,6 +337,7 @@ struct Link::Impl {
       const bool session = o.to_peer && (s.role == Role::fluid || adopted);
       const bool numbered = session && o.header.type != wire::MessageType::status;
       o.header.sequence = session ? (numbered ? out_seq + 1 : out_seq) : 1;
+      o.header.payload_bytes = static_cast<std::uint32_t>(o.payload.size());
       const auto header = wire::encode(o.header);
       const auto flags = zmq::send_flags::dontwait;
       try {
