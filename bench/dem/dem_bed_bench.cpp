@@ -1,0 +1,117 @@
+// Throughput of kiln's DEM on the settled LIGGGHTS peer bed (../shared/bench/liggghts): 18,000
+// spheres of 6 mm, Hertz with tangential history and constant directional rolling torque (cdt),
+// walls at x = 0, x = W, z = 0, periodic in y, dt = 2e-5 s, skin 1 mm - the inputs of bench.in and
+// common_materials.in. Starts from the particles LIGGGHTS settled (bed.dump, from dump_bed.in).
+//
+//   dem_bed_bench --bed bed.dump [--threads 1] [--steps 5000] [--warmup 200] [--scale 1.0] [--rolling cdt|none]
+//
+// --scale f cuts (f < 1) or tiles (f > 1) the bed along x, keeping its depth and density, so the
+// particle count grows with f at constant environment per particle (scaling runs).
+// Prints one line of key=value figures; it asserts nothing.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "contact/registry.hpp"
+#include "dem/dem_system.hpp"
+#include "kiln/scene/scene_file.hpp"
+#include "walls/plane_walls.hpp"
+
+namespace dem = kiln::particles::dem;
+
+namespace {
+
+struct BedParticle {
+  dem::Vec3 x, v, w;
+  double r = 0, m = 0;
+};
+
+std::vector<BedParticle> read_dump(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open " + file + " (run bench/dem/stage_liggghts.sh first)");
+  std::string line;
+  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {}
+  std::vector<BedParticle> bed;
+  long id = 0;
+  BedParticle p;
+  while (in >> id >> p.x.x >> p.x.y >> p.x.z >> p.r >> p.m >> p.v.x >> p.v.y >> p.v.z >> p.w.x >> p.w.y >> p.w.z)
+    bed.push_back(p);
+  if (bed.empty()) throw std::runtime_error("no particles in " + file);
+  return bed;
+}
+
+std::string arg(int argc, char** argv, const std::string& key, const std::string& fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (argv[i] == key) return argv[i + 1];
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_level(spdlog::level::warn);  // figures go to stdout, nothing else
+  try {
+    const auto bed = read_dump(arg(argc, argv, "--bed", "bed.dump"));
+    const int threads = std::stoi(arg(argc, argv, "--threads", "1"));
+    const int steps = std::stoi(arg(argc, argv, "--steps", "5000"));
+    const int warmup = std::stoi(arg(argc, argv, "--warmup", "200"));
+    const double scale = std::stod(arg(argc, argv, "--scale", "1.0"));
+    const std::string rolling = arg(argc, argv, "--rolling", "cdt");
+    const double width = 0.6 * scale;
+
+    // The same contact parameters as common_materials.in, through the scene registry.
+    const auto scene = kiln::SceneFile::parse(
+        "[contact]\nmodel = \"hertz_mindlin\"\nyoungs_modulus_Pa = 1e7\npoisson_ratio = 0.25\n"
+        "restitution = 0.8\nfriction = 0.4\nrolling_friction = " +
+            std::string(rolling == "cdt" ? "0.05" : "0.0") + "\n",
+        "bench.toml");
+    auto contact = kiln::select<kiln::particles::contact::ContactModel>(
+        kiln::particles::contact::contact_models(), "contact", scene.table("contact"));
+    dem::DemSettings s;
+    s.time_step_s = 2e-5;
+    s.gravity = {0, 0, -9.81};
+    s.skin_m = 0.001;
+    s.domain.periodic = {false, true, false};
+    s.domain.lo = {0, 0, 0};
+    s.domain.hi = {width, 0.024, 1.2};
+    std::vector<std::unique_ptr<kiln::particles::walls::Wall>> walls;
+    walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{0, 0, 0}, dem::Vec3{1, 0, 0}));
+    walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{width, 0, 0}, dem::Vec3{-1, 0, 0}));
+    walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{0, 0, 0}, dem::Vec3{0, 0, 1}));
+    dem::DemSystem system(s, std::move(contact), std::move(walls));
+    system.set_threads(threads);
+    const int tiles = static_cast<int>(std::ceil(scale));
+    for (int t = 0; t < tiles; ++t)
+      for (const auto& p : bed) {
+        const double x = p.x.x + 0.6 * t;
+        if (x >= width) continue;  // cut beds keep every particle whose centre is inside
+        system.add({{x, p.x.y, p.x.z}, p.v, p.w, p.r, p.m});
+      }
+    for (int k = 0; k < warmup; ++k) system.step();
+    const auto rebuilds0 = system.rebuilds();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) system.step();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = static_cast<double>(system.size());
+    double zmax = 0;
+    for (std::size_t i = 0; i < system.size(); ++i) zmax = std::max(zmax, system.position(i).z);
+    std::printf("code=kiln threads=%d particles=%zu steps=%d loop_s=%.4f ms_per_step=%.4f "
+                "particle_steps_per_s=%.4e ns_per_particle_step=%.2f bytes_per_particle=%.0f contacts=%zu "
+                "listed_pairs=%zu rebuilds=%lld ke_J=%.4e zmax_m=%.5f\n",
+                threads, system.size(), steps, wall_s, 1e3 * wall_s / steps, n * steps / wall_s,
+                1e9 * wall_s / (n * steps), system.bytes_per_particle(), system.contacts(), system.listed_pairs(),
+                static_cast<long long>(system.rebuilds() - rebuilds0), system.kinetic_energy_J(), zmax);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem_bed_bench: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,6 @@
+# Contact force models ([contact] model = ...): one file pair per model, one row in registry.cpp.
+target_sources(kiln_particles PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/linear_spring_dashpot.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hertz_mindlin.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/walton_hysteresis.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/registry.cpp)

@@ -1,0 +1,119 @@
+#include "contact_heat/conduction.hpp"
+
+#include <stdexcept>
+
+namespace kiln::particles::contact_heat {
+
+namespace {
+
+// Calls f(owner, partner, pair index, centre distance) for every overlapping listed pair.
+template <class F>
+void for_each_touching_pair(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, F&& f) {
+  for (std::size_t i = 0; i < L.owners(); ++i) {
+    for (std::int32_t k = L.offset[i]; k < L.offset[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto j = static_cast<std::size_t>(L.partner[kk]);
+      dem::Vec3 d = p.position(i) - p.position(j);
+      if (L.image[kk] != dem::Domain::no_image) d -= domain.image_shift(L.image[kk]);
+      const double r = dem::norm(d);
+      if (r < p.radius[i] + p.radius[j]) f(i, j, kk, r);
+    }
+  }
+}
+
+}  // namespace
+
+Chaudhuri::Chaudhuri(const Params& p, bool pairs) : pairs_(pairs) {
+  if (p.has("youngs_modulus_Pa")) youngs_ = p.number("youngs_modulus_Pa", Range::positive());
+  if (p.has("poisson_ratio")) poisson_ = p.number("poisson_ratio", Range::right_open(-1, 0.5));
+}
+
+void Chaudhuri::configure(const HeatMaterial& m) {
+  material_ = m;
+  if (material_.pair_modulus_Pa <= 0 || material_.wall_modulus_Pa <= 0) {
+    if (!youngs_ || !poisson_)
+      throw std::invalid_argument("[contact_heat] chaudhuri needs elastic moduli: the contact model has none, so "
+                                  "give youngs_modulus_Pa and poisson_ratio in [contact_heat]");
+    const double e = 1.0 / (2.0 * (1.0 - *poisson_ * *poisson_) / *youngs_);
+    material_.pair_modulus_Pa = e;
+    material_.wall_modulus_Pa = e;
+  }
+  if (material_.conductivity_W_per_mK <= 0)
+    throw std::invalid_argument("[contact_heat] chaudhuri needs [material] solid_conductivity_W_per_mK > 0");
+}
+
+void Chaudhuri::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, double,
+                          std::vector<double>& heat_W) const {
+  if (!pairs_) return;
+  const double k = material_.conductivity_W_per_mK;
+  for_each_touching_pair(p, L, domain, [&](std::size_t i, std::size_t j, std::size_t kk, double) {
+    const double fn = L.normal_force[kk];
+    if (fn <= 0) return;
+    const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+    const double q = chaudhuri_conductance(k, k, hertz_contact_radius(fn, r_eff, material_.pair_modulus_Pa)) *
+                     (p.temperature[j] - p.temperature[i]);
+    heat_W[i] += q;
+    heat_W[j] -= q;
+  });
+}
+
+void Chaudhuri::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
+                          const std::vector<dem::WallContactPoint>& geometry,
+                          std::span<const walls::WallThermal* const> wall_thermal, double, std::vector<double>& heat_W,
+                          std::vector<double>& wall_W) const {
+  const double k = material_.conductivity_W_per_mK;
+  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
+    for (std::int32_t c = W.offset[s]; c < W.offset[s + 1]; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      const auto w = static_cast<std::size_t>(W.wall[cc]);
+      const auto& th = *wall_thermal[w];
+      if (!th.temperature_K || !geometry[cc].touching || W.normal_force[cc] <= 0) continue;
+      const double kw = th.conductivity_W_per_mK > 0 ? th.conductivity_W_per_mK : k;
+      const double a = hertz_contact_radius(W.normal_force[cc], p.radius[s], material_.wall_modulus_Pa);
+      const double q = chaudhuri_conductance(k, kw, a) * (*th.temperature_K - p.temperature[s]);
+      heat_W[s] += q;
+      wall_W[w] -= q;
+    }
+  }
+}
+
+SunChen::SunChen(const Params&) {}
+
+void SunChen::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, double dt,
+                        std::vector<double>& heat_W) const {
+  const double eff = std::sqrt(material_.density_kg_per_m3 * material_.heat_capacity_J_per_kgK *
+                               material_.conductivity_W_per_mK);
+  for_each_touching_pair(p, L, domain, [&](std::size_t i, std::size_t j, std::size_t, double r) {
+    const double rc = lens_radius(p.radius[i], p.radius[j], r);
+    const double q = sun_chen_heat_J(p.temperature[i], p.temperature[j], rc, dt, eff, eff) / dt;
+    heat_W[i] += q;
+    heat_W[j] -= q;
+  });
+}
+
+void SunChen::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
+                        const std::vector<dem::WallContactPoint>& geometry,
+                        std::span<const walls::WallThermal* const> wall_thermal, double dt, std::vector<double>& heat_W,
+                        std::vector<double>& wall_W) const {
+  const double eff = std::sqrt(material_.density_kg_per_m3 * material_.heat_capacity_J_per_kgK *
+                               material_.conductivity_W_per_mK);
+  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
+    for (std::int32_t c = W.offset[s]; c < W.offset[s + 1]; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      const auto w = static_cast<std::size_t>(W.wall[cc]);
+      const auto& th = *wall_thermal[w];
+      const auto& g = geometry[cc];
+      if (!th.temperature_K || !g.touching || g.distance >= p.radius[s]) continue;
+      const double eff_w = std::sqrt(th.density_kg_per_m3 * th.heat_capacity_J_per_kgK * th.conductivity_W_per_mK);
+      if (eff_w <= 0) continue;  // a wall without thermal properties conducts nothing
+      const double rc = plane_cut_radius(p.radius[s], p.radius[s] - g.distance);
+      const double q = sun_chen_heat_J(p.temperature[s], *th.temperature_K, rc, dt, eff, eff_w) / dt;
+      heat_W[s] += q;
+      wall_W[w] -= q;
+    }
+  }
+}
+
+std::unique_ptr<ContactHeatModel> make_wall_conduction(const Params& p) { return std::make_unique<Chaudhuri>(p, false); }
+
+}  // namespace kiln::particles::contact_heat

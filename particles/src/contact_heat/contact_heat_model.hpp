@@ -1,0 +1,46 @@
+#pragma once
+// Conductive heat through particle-particle and particle-wall contacts ([contact_heat] model =
+// "..."). A scene without [contact_heat] builds none and computes none of it.
+//
+// Every model adds the heat rate of each touching pair as +q to one particle and -q to the other,
+// so what one gains the other loses exactly; heat from walls at a fixed temperature is booked per
+// wall for the energy ledger.
+#include <span>
+#include <vector>
+
+#include "dem/force_context.hpp"
+#include "walls/wall.hpp"
+
+namespace kiln::particles::contact_heat {
+
+/// Solid properties the conduction formulas need ([material] of the scene, moduli from [contact]).
+struct HeatMaterial {
+  double conductivity_W_per_mK = 0;
+  double density_kg_per_m3 = 0;
+  double heat_capacity_J_per_kgK = 0;
+  double pair_modulus_Pa = 0;  // effective E* of two particles
+  double wall_modulus_Pa = 0;  // effective E* of a particle and a wall
+};
+
+class ContactHeatModel {
+ public:
+  virtual ~ContactHeatModel() = default;
+  /// Called once after construction with the solid properties of the scene.
+  virtual void configure(const HeatMaterial& m) { material_ = m; }
+  /// True when the model needs the elastic normal force of each contact (Chaudhuri).
+  [[nodiscard]] virtual bool needs_normal_force() const { return false; }
+  /// Adds the heat rate [W] of every touching pair: +q to the owner slot, -q to the partner.
+  virtual void pair_heat(const dem::ParticleArrays& p, const dem::PairList& pairs, const dem::Domain& domain,
+                         double dt, std::vector<double>& heat_W) const = 0;
+  /// Adds the heat rate [W] from walls that have a temperature into touching particles and
+  /// subtracts it from wall_W (one entry per wall).
+  virtual void wall_heat(const dem::ParticleArrays& p, const dem::WallList& walls,
+                         const std::vector<dem::WallContactPoint>& geometry,
+                         std::span<const walls::WallThermal* const> wall_thermal, double dt,
+                         std::vector<double>& heat_W, std::vector<double>& wall_W) const = 0;
+
+ protected:
+  HeatMaterial material_;
+};
+
+}  // namespace kiln::particles::contact_heat

@@ -1,0 +1,338 @@
+#include "dem/dem_system.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <omp.h>
+
+namespace kiln::particles::dem {
+
+DemSystem::DemSystem(DemSettings settings, std::unique_ptr<contact::ContactModel> contact,
+                     std::vector<std::unique_ptr<walls::Wall>> walls,
+                     std::unique_ptr<contact_heat::ContactHeatModel> heat)
+    : settings_(std::move(settings)), contact_(std::move(contact)), walls_(std::move(walls)), heat_(std::move(heat)) {
+  const int stride = contact_->history_stride();
+  for (auto* l : {&pairs_, &old_pairs_}) l->stride = stride;
+  for (auto* l : {&wall_list_, &old_wall_list_}) l->stride = stride;
+  const bool fn = heat_ && heat_->needs_normal_force();
+  pairs_.keep_normal_force = old_pairs_.keep_normal_force = fn;
+  wall_list_.keep_normal_force = old_wall_list_.keep_normal_force = fn;
+  for (const auto& w : walls_) wall_thermal_.push_back(&w->thermal);
+  wall_heat_W_.assign(walls_.size(), 0.0);
+  wall_heat_out_J_.assign(walls_.size(), 0.0);
+  threads_ = std::max(1, omp_get_max_threads());
+}
+
+DemSystem::~DemSystem() = default;
+DemSystem::DemSystem(DemSystem&&) noexcept = default;
+DemSystem& DemSystem::operator=(DemSystem&&) noexcept = default;
+
+void DemSystem::set_threads(int threads) {
+  threads_ = std::max(1, threads);
+  omp_set_num_threads(threads_);
+  buffers_.resize(threads_, p_.size());
+}
+
+std::size_t DemSystem::add(const NewParticle& n) {
+  const auto ext = static_cast<std::int32_t>(size());
+  p_.append(n.position, n.velocity, n.omega, n.radius_m, n.mass_kg, n.temperature_K, next_id_++, ext);
+  slot_of_ext_.push_back(static_cast<std::int32_t>(p_.size() - 1));
+  build_slot_.push_back(-1);
+  for (auto* v : {&x0_, &y0_, &z0_}) v->push_back(0.0);
+  needs_rebuild_ = true;
+  return static_cast<std::size_t>(ext);
+}
+
+void DemSystem::swap_remove(std::size_t i) {
+  const std::size_t last_ext = size() - 1;
+  const auto s = static_cast<std::size_t>(slot_of_ext_[i]);
+  if (i != last_ext) {  // the last external particle takes index i
+    const auto s2 = static_cast<std::size_t>(slot_of_ext_[last_ext]);
+    p_.ext[s2] = static_cast<std::int32_t>(i);
+    slot_of_ext_[i] = static_cast<std::int32_t>(s2);
+  }
+  slot_of_ext_.pop_back();
+  const std::size_t last = p_.size() - 1;  // the last slot moves into slot s
+  if (s != last) {
+    slot_of_ext_[static_cast<std::size_t>(p_.ext[last])] = static_cast<std::int32_t>(s);
+    build_slot_[s] = build_slot_[last];
+    x0_[s] = x0_[last]; y0_[s] = y0_[last]; z0_[s] = z0_[last];
+  }
+  p_.swap_remove(s);
+  build_slot_.pop_back();
+  for (auto* v : {&x0_, &y0_, &z0_}) v->pop_back();
+  needs_rebuild_ = true;
+}
+
+Vec3 DemSystem::force(std::size_t i) const {
+  const std::size_t s = slot(i);
+  return {p_.fx[s], p_.fy[s], p_.fz[s]};
+}
+
+void DemSystem::set_position(std::size_t i, const Vec3& x) {
+  const std::size_t s = slot(i);
+  p_.x[s] = x.x; p_.y[s] = x.y; p_.z[s] = x.z;
+  needs_rebuild_ = true;
+}
+void DemSystem::set_velocity(std::size_t i, const Vec3& v) {
+  const std::size_t s = slot(i);
+  p_.vx[s] = v.x; p_.vy[s] = v.y; p_.vz[s] = v.z;
+}
+void DemSystem::set_omega(std::size_t i, const Vec3& w) {
+  const std::size_t s = slot(i);
+  p_.wx[s] = w.x; p_.wy[s] = w.y; p_.wz[s] = w.z;
+}
+void DemSystem::set_mass_radius(std::size_t i, double mass_kg, double radius_m) {
+  const std::size_t s = slot(i);
+  if (radius_m > p_.radius[s]) needs_rebuild_ = true;  // a grown particle may reach unlisted partners
+  p_.set_mass_radius(s, mass_kg, radius_m);
+}
+void DemSystem::set_external_force(std::size_t i, const Vec3& f) {
+  const std::size_t s = slot(i);
+  p_.ex[s] = f.x; p_.ey[s] = f.y; p_.ez[s] = f.z;
+}
+void DemSystem::set_temperature(std::size_t i, double temperature_K) { p_.temperature[slot(i)] = temperature_K; }
+
+void DemSystem::step() {
+  const double dt = settings_.time_step_s, h = 0.5 * dt;
+  const Vec3 g = settings_.gravity;
+  if (!forces_ready_) {
+    rebuild();
+    const auto n0 = static_cast<std::int64_t>(p_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::int64_t s = 0; s < n0; ++s) reset_force(static_cast<std::size_t>(s), g);
+    force_pass(false);
+    forces_ready_ = true;
+  }
+  const auto n = static_cast<std::int64_t>(p_.size());
+  double max_d2 = 0;
+  // Velocity Verlet: half kick and drift in one pass, with the largest displacement since the
+  // rebuild; the forces just used are reset to gravity plus the external force.
+#pragma omp parallel for schedule(static) reduction(max : max_d2) num_threads(threads_)
+  for (std::int64_t s = 0; s < n; ++s) {
+    const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
+    p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
+    p_.wx[s] += h * p_.tx[s] * ii; p_.wy[s] += h * p_.ty[s] * ii; p_.wz[s] += h * p_.tz[s] * ii;
+    p_.x[s] += dt * p_.vx[s]; p_.y[s] += dt * p_.vy[s]; p_.z[s] += dt * p_.vz[s];
+    const double dx = p_.x[s] - x0_[s], dy = p_.y[s] - y0_[s], dz = p_.z[s] - z0_[s];
+    max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+    reset_force(static_cast<std::size_t>(s), g);
+  }
+  time_ += dt;
+  ++steps_;
+  for (auto& w : walls_) w->move_to(time_);
+  if (needs_rebuild_ || 4.0 * max_d2 > skin_ * skin_) rebuild();
+  force_pass(true);
+}
+
+void DemSystem::reset_force(std::size_t s, const Vec3& g) {
+  const double m = p_.mass[s];
+  p_.fx[s] = m * g.x + p_.ex[s]; p_.fy[s] = m * g.y + p_.ey[s]; p_.fz[s] = m * g.z + p_.ez[s];
+  p_.tx[s] = 0.0; p_.ty[s] = 0.0; p_.tz[s] = 0.0;
+}
+
+void DemSystem::rebuild() {
+  const std::size_t n = p_.size();
+  double r_max = 0;
+  for (double r : p_.radius) r_max = std::max(r_max, r);
+  if (skin_ <= 0) skin_ = settings_.skin_m > 0 ? settings_.skin_m : 0.2 * r_max;
+  if (skin_ <= 0) skin_ = 1e-3;  // no particles yet
+  const Domain& dom = settings_.domain;
+  for (int d = 0; d < 3; ++d) {
+    if (!dom.periodic[static_cast<std::size_t>(d)]) continue;
+    auto& c = d == 0 ? p_.x : (d == 1 ? p_.y : p_.z);
+    for (double& v : c) v = dom.wrap(v, d);
+  }
+  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + skin_);
+  std::vector<std::int32_t> old_of_new(n);
+  for (std::size_t k = 0; k < n; ++k) old_of_new[k] = build_slot_[static_cast<std::size_t>(order[k])];
+  p_.permute(order);
+  for (std::size_t s = 0; s < n; ++s) slot_of_ext_[static_cast<std::size_t>(p_.ext[s])] = static_cast<std::int32_t>(s);
+
+  std::swap(old_pairs_, pairs_);
+  grid_.build_pairs(p_, dom, skin_, pairs_);
+  carry_pair_history(old_pairs_, old_of_new, pairs_);
+
+  std::swap(old_wall_list_, wall_list_);
+  auto& wl = wall_list_;
+  wl.offset.assign(n + 1, 0);
+  wl.wall.clear();
+  wl.element.clear();
+  std::vector<std::int32_t> found;
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      found.clear();
+      walls_[w]->candidates(p_.position(s), p_.radius[s] + skin_, found);
+      for (std::int32_t e : found) {
+        wl.wall.push_back(static_cast<std::int16_t>(w));
+        wl.element.push_back(e);
+      }
+    }
+    wl.offset[s + 1] = static_cast<std::int32_t>(wl.wall.size());
+  }
+  wl.history.assign(wl.size() * static_cast<std::size_t>(wl.stride), 0.0);
+  if (wl.keep_normal_force) wl.normal_force.assign(wl.size(), 0.0);
+  carry_wall_history(old_wall_list_, old_of_new, wl);
+  wall_geometry_.assign(wl.size(), WallContactPoint{});
+
+  x0_ = p_.x; y0_ = p_.y; z0_ = p_.z;
+  build_slot_.resize(n);
+  std::iota(build_slot_.begin(), build_slot_.end(), 0);
+  needs_rebuild_ = false;
+  ++rebuilds_;
+}
+
+void DemSystem::force_pass(bool kick_after) {
+  const auto n = static_cast<std::int64_t>(p_.size());
+  const double dt = settings_.time_step_s, h = 0.5 * dt;
+  if (buffers_.threads != threads_ || (!buffers_.extra.empty() && buffers_.extra[0].fx.size() != p_.size()))
+    buffers_.resize(threads_, p_.size());
+  PairContext pc{p_, pairs_, settings_.domain, buffers_, dt};
+  WallContext wc{p_, wall_list_, wall_geometry_, dt};
+  auto& wl = wall_list_;
+  // One parallel region for all force work of a step (few barriers: the machine may be shared).
+#pragma omp parallel num_threads(threads_)
+  {
+    contact_->pair_forces(pc);
+    if (!walls_.empty()) {
+#pragma omp for schedule(static)
+      for (std::int64_t s = 0; s < n; ++s) {
+        std::int32_t k = wl.offset[s];
+        while (k < wl.offset[s + 1]) {  // one call per wall with that wall's elements
+          std::int32_t e = k;
+          while (e < wl.offset[s + 1] && wl.wall[static_cast<std::size_t>(e)] == wl.wall[static_cast<std::size_t>(k)]) ++e;
+          const auto len = static_cast<std::size_t>(e - k);
+          walls_[static_cast<std::size_t>(wl.wall[static_cast<std::size_t>(k)])]->contacts(
+              p_.position(static_cast<std::size_t>(s)), p_.radius[s],
+              std::span<const std::int32_t>(&wl.element[static_cast<std::size_t>(k)], len),
+              std::span<WallContactPoint>(&wall_geometry_[static_cast<std::size_t>(k)], len));
+          k = e;
+        }
+      }
+      contact_->wall_forces(wc);
+    }
+    if (heat_) {
+#pragma omp single
+      heat_pass();
+    }
+    if (kick_after) {
+#pragma omp for schedule(static)
+      for (std::int64_t s = 0; s < n; ++s) {
+        const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
+        p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
+        p_.wx[s] += h * p_.tx[s] * ii; p_.wy[s] += h * p_.ty[s] * ii; p_.wz[s] += h * p_.tz[s] * ii;
+      }
+    }
+  }
+}
+
+void DemSystem::heat_pass() {
+  const double dt = settings_.time_step_s;
+  heat_W_.assign(p_.size(), 0.0);
+  std::fill(wall_heat_W_.begin(), wall_heat_W_.end(), 0.0);
+  heat_->pair_heat(p_, pairs_, settings_.domain, dt, heat_W_);
+  if (!walls_.empty()) heat_->wall_heat(p_, wall_list_, wall_geometry_, wall_thermal_, dt, heat_W_, wall_heat_W_);
+  for (std::size_t s = 0; s < p_.size(); ++s) p_.heat_J[s] += heat_W_[s] * dt;
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_heat_out_J_[w] -= wall_heat_W_[w] * dt;
+}
+
+std::vector<double> DemSystem::take_heat_W(double window_s) {
+  std::vector<double> out(size(), 0.0);
+  for (std::size_t s = 0; s < p_.size(); ++s) {
+    out[static_cast<std::size_t>(p_.ext[s])] = p_.heat_J[s] / window_s;
+    p_.heat_J[s] = 0.0;
+  }
+  return out;
+}
+
+TimeStepReport DemSystem::time_step_report() const {
+  double r_min = 0, m_min = 0;
+  for (std::size_t s = 0; s < p_.size(); ++s)
+    if (s == 0 || p_.mass[s] < m_min) { m_min = p_.mass[s]; r_min = p_.radius[s]; }
+  return check_time_step(settings_, *contact_, r_min, m_min);
+}
+
+double DemSystem::kinetic_energy_J() const {
+  double e = 0;
+  for (std::size_t s = 0; s < p_.size(); ++s) {
+    const Vec3 v = p_.velocity(s), w = p_.omega(s);
+    e += 0.5 * p_.mass[s] * dot(v, v) + 0.5 * dot(w, w) / p_.inv_inertia[s];
+  }
+  return e;
+}
+
+Vec3 DemSystem::linear_momentum() const {
+  Vec3 m{};
+  for (std::size_t s = 0; s < p_.size(); ++s) m += p_.mass[s] * p_.velocity(s);
+  return m;
+}
+
+Vec3 DemSystem::angular_momentum() const {
+  Vec3 l{};
+  for (std::size_t s = 0; s < p_.size(); ++s)
+    l += p_.mass[s] * cross(p_.position(s), p_.velocity(s)) + p_.omega(s) * (1.0 / p_.inv_inertia[s]);
+  return l;
+}
+
+std::size_t DemSystem::contacts() const {
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const double* h = &pairs_.history[k * static_cast<std::size_t>(pairs_.stride)];
+    bool any = false;
+    for (int q = 0; q < pairs_.stride; ++q) any |= h[q] != 0.0;
+    c += any ? 1 : 0;
+  }
+  return c;
+}
+
+double DemSystem::bytes_per_particle() const {
+  auto bytes = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
+  double b = 0;
+  const auto& a = p_;
+  for (const auto* v : {&a.x, &a.y, &a.z, &a.vx, &a.vy, &a.vz, &a.wx, &a.wy, &a.wz, &a.fx, &a.fy, &a.fz, &a.tx,
+                        &a.ty, &a.tz, &a.ex, &a.ey, &a.ez, &a.radius, &a.mass, &a.inv_mass, &a.inv_inertia,
+                        &a.temperature, &a.heat_J, &x0_, &y0_, &z0_})
+    b += bytes(*v);
+  b += bytes(a.id) + bytes(a.ext) + bytes(slot_of_ext_) + bytes(build_slot_);
+  for (const auto* l : {&pairs_, &old_pairs_})
+    b += bytes(l->offset) + bytes(l->partner) + bytes(l->image) + bytes(l->history) + bytes(l->normal_force);
+  for (const auto* l : {&wall_list_, &old_wall_list_})
+    b += bytes(l->offset) + bytes(l->wall) + bytes(l->element) + bytes(l->history) + bytes(l->normal_force);
+  b += bytes(wall_geometry_) + bytes(heat_W_);
+  for (const auto& buf : buffers_.extra) b += 6 * bytes(buf.fx);
+  return p_.size() ? b / static_cast<double>(p_.size()) : 0.0;
+}
+
+DemSystem::State DemSystem::state() const {
+  State s;
+  s.particles = p_;
+  s.pairs = pairs_;
+  s.wall_list = wall_list_;
+  s.time = time_;
+  s.steps = steps_;
+  s.next_id = next_id_;
+  s.wall_heat_out_J = wall_heat_out_J_;
+  s.build_slot = build_slot_;
+  s.skin_m = skin_;
+  return s;
+}
+
+void DemSystem::restore(State s) {
+  p_ = std::move(s.particles);
+  pairs_ = std::move(s.pairs);
+  wall_list_ = std::move(s.wall_list);
+  time_ = s.time;
+  steps_ = s.steps;
+  next_id_ = s.next_id;
+  wall_heat_out_J_ = std::move(s.wall_heat_out_J);
+  build_slot_ = std::move(s.build_slot);
+  skin_ = s.skin_m;
+  slot_of_ext_.assign(p_.size(), 0);
+  for (std::size_t k = 0; k < p_.size(); ++k) slot_of_ext_[static_cast<std::size_t>(p_.ext[k])] = static_cast<std::int32_t>(k);
+  x0_ = p_.x; y0_ = p_.y; z0_ = p_.z;
+  for (auto& w : walls_) w->move_to(time_);
+  buffers_.resize(threads_, p_.size());
+  needs_rebuild_ = true;  // the continuing run rebuilds at the same step (restart points force one)
+  forces_ready_ = true;   // the forces of the last step came with the state
+}
+
+}  // namespace kiln::particles::dem
