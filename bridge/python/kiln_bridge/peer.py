@@ -1,0 +1,640 @@
+"""The fluid role of the kiln bridge in pure Python (numpy + pyzmq).
+
+One I/O thread owns the DEALER socket: it answers ZMTP heartbeats (libzmq), sends STATUS while the
+solver computes, checks every message from the controller (sequence, state machine, array lengths)
+and notices a lost controller, so a Python fluid never hangs (PROTOCOL.md section 9).
+
+    from kiln_bridge import FluidPeer, CartesianBlock, catalogue
+    with FluidPeer("ipc:///run/dir/kiln-bridge.sock", code_name="my-fluid") as bridge:
+        bridge.connect(writes=catalogue.fields("gas_temperature"), reads=catalogue.reads("heat_source"),
+                       cells=CartesianBlock(origin, spacing, counts))
+        while (w := bridge.next_window()) is not None:
+            bridge.send({"gas_temperature": T})
+            src = bridge.receive()            # dict of numpy arrays, (n,) or (n, components)
+            T += w.dT * src["heat_source"] / rho_cp
+"""
+import collections
+import itertools
+import math
+import os
+import queue
+import socket
+import sys
+import threading
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import zmq
+from zmq.utils.monitor import recv_monitor_message
+
+from . import wire
+from .errors import BridgeError, ErrorCode
+from .wire import Header, MessageType, PeerState, Role, Scheme
+
+_wake_ids = itertools.count()
+
+
+@dataclass(frozen=True)
+class Window:
+    index: int
+    t: float
+    dT: float
+    iteration: int = 0
+
+
+@dataclass
+class Schema:
+    version: int
+    scheme: Scheme
+    controller_writes: list
+    fluid_writes: list
+    liveness: wire.Liveness
+
+
+class Fields(dict):
+    """Fields received in one window: name -> numpy array ((n,) or (n, components), read-only)."""
+
+    def __init__(self, window, arrays):
+        super().__init__(arrays)
+        self.window = window
+
+
+class _Inbound:
+    """What the fluid accepts from the controller after WELCOME (mirror of wire::Inbound)."""
+
+    def __init__(self, schema, cells):
+        self.specs = schema.controller_writes
+        self.cells = cells
+        self.expected = 2
+        self.window = None
+        self.fields_done = True
+        self.field = 0
+        self.chunks = None
+        self.parts = []
+        self.arrays = {}
+
+    def unexpected(self, h, why):
+        raise BridgeError(ErrorCode.UNEXPECTED_MESSAGE, "", f"unexpected {h.type.name}: {why}")
+
+    def accept(self, h, payload):
+        if h.type == MessageType.STATUS:
+            if h.sequence + 1 != self.expected:
+                wire.malformed(f"STATUS after message {h.sequence} but {self.expected - 1} messages arrived")
+            return ("status", wire.decode_status(payload.buffer if payload is not None else b""))
+        if h.sequence != self.expected:
+            wire.malformed(f"{h.type.name} with sequence number {h.sequence}, expected {self.expected} "
+                           "(lost, duplicated or reordered message)")
+        self.expected += 1
+        body = payload.buffer if payload is not None else b""
+        if h.type == MessageType.ABORT:
+            return ("abort", wire.decode_abort(body))
+        if h.type == MessageType.WINDOW:
+            if not self.fields_done:
+                self.unexpected(h, f"window {h.window} opened before the controller's fields of window "
+                                   f"{self.window.index} were complete")
+            if not h.dT > 0:
+                self.unexpected(h, f"window {h.window} with dT = {h.dT} (must be > 0)")
+            if self.window is not None and h.window != self.window.index + 1:
+                self.unexpected(h, f"window {h.window} after window {self.window.index} (windows advance by one)")
+            if h.iteration:
+                raise BridgeError(ErrorCode.UNSUPPORTED, "", "window iterations are not part of protocol version 1")
+            self.window = Window(h.window, h.t, h.dT, h.iteration)
+            self.field, self.chunks, self.parts, self.arrays = 0, None, [], {}
+            self.fields_done = not self.specs
+            return ("window", self.window)
+        if h.type == MessageType.FIELD:
+            return self.accept_field(h, payload)
+        if h.type == MessageType.GOODBYE:
+            if not self.fields_done:
+                self.unexpected(h, f"GOODBYE in the middle of the fields of window {self.window.index}")
+            return ("goodbye", wire.decode_goodbye(body))
+        self.unexpected(h, "not allowed after the handshake")
+
+    def accept_field(self, h, payload):
+        if self.window is None:
+            self.unexpected(h, "no window is open")
+        if self.fields_done:
+            self.unexpected(h, f"all fields of window {self.window.index} have arrived already")
+        w = self.window
+        if (h.window, h.t, h.dT, h.iteration) != (w.index, w.t, w.dT, w.iteration):
+            raise BridgeError(ErrorCode.BAD_ARRAY, "", f"FIELD for window {h.window} but window {w.index} is open")
+        if h.array != self.field:
+            raise BridgeError(ErrorCode.BAD_ARRAY, "", f"field id {h.array} where field {self.field} "
+                              f"('{self.specs[self.field].name}') was due: fields come in schema order")
+        spec = self.specs[self.field]
+        if self.chunks is None:
+            self.chunks = wire.ChunkSequence(f"field '{spec.name}' ({self.cells} cells x {spec.components})",
+                                             self.cells * spec.components, 8)
+        self.chunks.accept(h)
+        if payload is not None:
+            self.parts.append((h.offset, np.frombuffer(payload.buffer, dtype="<f8")))
+        if not self.chunks.complete:
+            return None
+        if len(self.parts) == 1:
+            values = self.parts[0][1]  # a read-only view on the received frame: no copy
+        else:
+            values = np.empty(self.chunks.total, dtype="<f8")
+            for offset, part in self.parts:
+                values[offset:offset + part.size] = part
+        if spec.components > 1:
+            values = values.reshape(-1, spec.components)
+        self.arrays[spec.name] = values
+        self.chunks, self.parts = None, []
+        self.field += 1
+        if self.field < len(self.specs):
+            return None
+        self.fields_done = True
+        return ("fields", Fields(self.window, self.arrays))
+
+
+class FluidPeer:
+    def __init__(self, endpoint, *, code_name="python-fluid", code_version="", connect_timeout_s=60.0,
+                 exit_grace_s=5.0, max_frame_bytes=4 << 20, schemes=(Scheme.SERIAL, Scheme.PARALLEL),
+                 heartbeat_s=1.0, peer_timeout_s=10.0, version_min=wire.PROTOCOL_VERSION_MIN,
+                 version_max=wire.PROTOCOL_VERSION_MAX, curve_server_key=None, curve_public_key=None,
+                 curve_secret_key=None):
+        self.endpoint = endpoint
+        self.code_name, self.code_version = code_name, code_version
+        self.connect_timeout_s, self.exit_grace_s = connect_timeout_s, exit_grace_s
+        self.max_frame_bytes = int(max_frame_bytes)
+        self.schemes = [Scheme(s) for s in schemes]
+        self.version_min, self.version_max = version_min, version_max
+        self.schema = None
+        self.peer = f"the controller at {endpoint}"
+        self._cells = 0
+        self._chunk_bytes = self.max_frame_bytes
+        self._writes = []
+        self._window = None
+        self._sent = self._received = True
+        self._connected = self._finished = False
+        self._live = wire.Liveness(heartbeat_s, peer_timeout_s)
+
+        self._ctx = zmq.Context(1)
+        s = self._ctx.socket(zmq.DEALER)
+        s.setsockopt(zmq.LINGER, 1000)
+        s.setsockopt(zmq.MAXMSGSIZE, self.max_frame_bytes + 65536)
+        s.setsockopt(zmq.HEARTBEAT_IVL, int(heartbeat_s * 1000))
+        s.setsockopt(zmq.HEARTBEAT_TIMEOUT, int(peer_timeout_s * 1000))
+        s.setsockopt(zmq.HEARTBEAT_TTL, min(int(peer_timeout_s * 1000), 6553500))
+        if curve_server_key:
+            if not (curve_public_key and curve_secret_key):
+                curve_public_key, curve_secret_key = (k.decode() for k in zmq.curve_keypair())
+            s.curve_serverkey = curve_server_key.encode()
+            s.curve_publickey = curve_public_key.encode()
+            s.curve_secretkey = curve_secret_key.encode()
+        if not (endpoint.startswith("ipc://") or endpoint.startswith("tcp://")):
+            raise BridgeError(ErrorCode.BAD_SETTINGS, "", f"endpoint '{endpoint}': use ipc://<path> or tcp://<host>:<port>")
+        self._monitor = s.get_monitor_socket()
+        s.connect(endpoint)
+        self._sock = s
+        address = f"inproc://kiln-bridge-wake-{next(_wake_ids)}"
+        self._wake_in = self._ctx.socket(zmq.PAIR)
+        self._wake_in.bind(address)
+        self._wake_out = self._ctx.socket(zmq.PAIR)
+        self._wake_out.connect(address)
+
+        self._lock = threading.Condition()
+        self._outgoing = collections.deque()
+        self._unflushed = 0
+        self._events = queue.Queue()
+        self._failure = None
+        self._failure_at = 0.0
+        self._observed = False
+        self._stop = False
+        self._closing = False
+        self._state = (PeerState.HANDSHAKING, 0, -1.0)
+        self._peer_status = None
+        self._note = ""
+        self._adopt = None
+        # I/O thread only
+        self._pending = collections.deque()
+        self._inbound = None
+        self._adopted = False
+        self._seq = 0
+        self._last_sent = self._last_heard = time.monotonic()
+        self._thread = threading.Thread(target=self._run, name="kiln-bridge-io", daemon=True)
+        self._thread.start()
+
+    # ---- context manager -------------------------------------------------------------------------
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, tb):
+        if not self._finished:
+            self.abort(f"the fluid '{self.code_name}' stopped on an error: {value}" if value is not None
+                       else f"the fluid '{self.code_name}' closed the bridge without finishing the run")
+        self.close()
+        return False
+
+    def close(self):
+        if not self._finished:
+            self.abort(f"the fluid '{self.code_name}' closed the bridge without finishing the run")
+        with self._lock:
+            self._stop = True
+        self._wake()
+        self._thread.join(timeout=5)
+        for s in (self._wake_out,):
+            s.close(linger=0)
+        self._ctx.term()
+
+    # ---- solver-facing API -----------------------------------------------------------------------
+    def connect(self, writes, reads, cells):
+        """HELLO, wait for WELCOME (REJECT raises), then send the cells once."""
+        if self._connected or self._finished:
+            raise RuntimeError("bridge: connect() called twice")
+        self._check_offer(writes, reads)
+        caps = ["status"] + [f"scheme:{s.name.lower()}" for s in self.schemes]
+        body = wire.encode_hello(self.version_min, self.version_max, self.code_name, self.code_version,
+                                 socket.gethostname(), os.getpid(), self.max_frame_bytes, caps, list(writes),
+                                 list(reads), cells)
+        self._send(Header(MessageType.HELLO, version=self.version_max), body)
+        event = self._next_event(time.monotonic() + self.connect_timeout_s)
+        if event is None:
+            self._finished = True
+            note = f" ({self._note})" if self._note else ""
+            raise BridgeError(ErrorCode.CONNECT_TIMEOUT, self.peer,
+                              f"no answer to HELLO within {self.connect_timeout_s} s{note}; is the controller "
+                              "(kiln-particles) running with this endpoint?")
+        frames = event[1]
+        try:
+            if not 1 <= len(frames) <= 2:
+                wire.malformed(f"answer to HELLO of {len(frames)} frames")
+            h = wire.decode_header(frames[0].bytes, len(frames[1].bytes) if len(frames) == 2 else None,
+                                   self.max_frame_bytes, self.version_min, self.version_max)
+            body = frames[1].bytes if len(frames) == 2 else b""
+            if h.type == MessageType.REJECT:
+                code, reason, _, _ = wire.decode_reject(body)
+                self._finished = True
+                raise BridgeError(code, self.peer, f"rejected this fluid: {reason}")
+            if h.type != MessageType.WELCOME or h.sequence != 1:
+                raise BridgeError(ErrorCode.UNEXPECTED_MESSAGE, "", f"{h.type.name} (sequence {h.sequence}) in answer to HELLO")
+            welcome = wire.decode_welcome(body)
+        except BridgeError as e:
+            if self._finished:
+                raise
+            self._fail(e.code, f"answered HELLO with a bad message: {e.cause}")
+        self._check_welcome(welcome, writes, reads)
+        self.peer = f"controller '{welcome.code_name}'{' ' + welcome.code_version if welcome.code_version else ''} " \
+                    f"(pid {welcome.pid} on {welcome.host or '?'})"
+        self.schema = Schema(welcome.version, welcome.scheme, welcome.controller_writes, welcome.fluid_writes,
+                             welcome.liveness)
+        self._cells = cells.cells
+        self._writes = list(writes)
+        self._chunk_bytes = min(self.max_frame_bytes, welcome.max_frame_bytes) // 8 * 8
+        with self._lock:
+            self._adopt = (_Inbound(self.schema, self._cells), welcome.liveness)
+        self._wake()
+        for array, element, data in cells.arrays():
+            self._send_array(Header(MessageType.CELLS, array=array), data, element)
+        self._set_state(PeerState.WAITING, 0)
+        self._connected = True
+
+    def next_window(self):
+        """The next Window, or None after the controller's GOODBYE (answered here)."""
+        self._require("next_window")
+        if not (self._sent and self._received):
+            raise RuntimeError(f"bridge: next_window() before send() and receive() of window {self._window.index}")
+        self._set_state(PeerState.WAITING, self._window.index if self._window else 0)
+        kind, value = self._await("next window")
+        if kind == "window":
+            self._window = value
+            self._sent = self._received = False
+            self._set_state(PeerState.COMPUTING, value.index)
+            return value
+        with self._lock:
+            self._closing = True
+        self._send(Header(MessageType.GOODBYE),
+                   wire.encode_goodbye(self._window.index + 1 if self._window else 0, "fluid done"))
+        self._flush(1.0)
+        self._finished = True
+        return None
+
+    def send(self, fields, copy=True):
+        """Sends this window's fields: name -> array of n or (n, components) values. Offered fields
+        that nobody reads are skipped. copy=False sends the caller's arrays without copying: then
+        they must not change until the next receive()."""
+        self._require("send")
+        if self._window is None or self._sent:
+            raise RuntimeError("bridge: send() needs an open window and goes once per window")
+        self.check()
+        offered = {f.name for f in self._writes}
+        unknown = set(fields) - offered
+        if unknown:
+            raise ValueError(f"bridge: send() with fields this fluid did not offer: {', '.join(sorted(unknown))}")
+        for fid, spec in enumerate(self.schema.fluid_writes):
+            if spec.name not in fields:
+                raise ValueError(f"bridge: send() without the negotiated field '{spec.name}'")
+            values = np.array(fields[spec.name], dtype="<f8", copy=copy, order="C").reshape(-1)
+            if values.size != self._cells * spec.components:
+                raise ValueError(f"bridge: field '{spec.name}' needs {self._cells * spec.components} values "
+                                 f"({self._cells} cells x {spec.components}), got {values.size}")
+            w = self._window
+            self._send_array(Header(MessageType.FIELD, window=w.index, t=w.t, dT=w.dT, iteration=w.iteration,
+                                    array=fid), memoryview(values).cast("B"), 8)
+        self._sent = True
+
+    def receive(self):
+        """Waits (stall_timeout_s) for the controller's fields of this window."""
+        self._require("receive")
+        if self._window is None or self._received:
+            raise RuntimeError("bridge: receive() needs an open window and goes once per window")
+        self._received = True
+        if not self.schema.controller_writes:
+            self.check()
+            return Fields(self._window, {})
+        self._set_state(PeerState.WAITING, self._window.index)
+        kind, value = self._await(f"fields for window {self._window.index}")
+        self._set_state(PeerState.COMPUTING, self._window.index)
+        if kind != "fields":
+            self._fail(ErrorCode.INTERNAL, f"expected fields, got {kind}")
+        return value
+
+    def progress(self, fraction):
+        with self._lock:
+            self._state = (self._state[0], self._state[1], min(max(float(fraction), 0.0), 1.0))
+
+    def check(self):
+        with self._lock:
+            if self._failure is not None:
+                self._observed = True
+                raise self._failure
+
+    def abort(self, reason, code=ErrorCode.LOCAL_FAILURE):
+        """Tells the controller this side gives up (ABORT); the peer is unusable afterwards."""
+        if self._finished:
+            return
+        self._finished = True
+        with self._lock:
+            if self._failure is None:
+                self._failure = BridgeError(code, self.peer, reason)
+                self._failure_at = time.monotonic()
+                self._observed = True
+                self._outgoing.append((Header(MessageType.ABORT),
+                                       wire.encode_abort(Role.FLUID, self.code_name, code, reason)))
+                self._unflushed += 1
+        self._wake()
+        self._flush(1.0)
+
+    # ---- helpers on the solver thread ------------------------------------------------------------
+    def _require(self, call):
+        if not self._connected:
+            raise RuntimeError(f"bridge: {call}() before connect()")
+        if self._finished:
+            raise RuntimeError(f"bridge: {call}() after the session ended")
+
+    def _check_offer(self, writes, reads):
+        for group, names in (("writes", [f.name for f in writes]), ("reads", [r.field.name for r in reads])):
+            if len(set(names)) != len(names):
+                raise BridgeError(ErrorCode.BAD_SETTINGS, "", f"the fluid {group} a field twice: {names}")
+
+    def _check_welcome(self, w, writes, reads):
+        if not self.version_min <= w.version <= self.version_max:
+            self._fail(ErrorCode.VERSION_MISMATCH, f"WELCOME chose protocol version {w.version}")
+        if w.scheme not in self.schemes:
+            self._fail(ErrorCode.UNSUPPORTED, f"WELCOME chose the {w.scheme.name.lower()} scheme, not offered")
+        for f in w.fluid_writes:
+            if f not in writes:
+                self._fail(ErrorCode.SCHEMA_MISMATCH, f"the controller asks for {f.describe()}, not written here")
+        read_specs = [r.field for r in reads]
+        for f in w.controller_writes:
+            if f not in read_specs:
+                self._fail(ErrorCode.SCHEMA_MISMATCH, f"the controller would send {f.describe()}, not read here")
+        for r in reads:
+            if r.required and r.field not in w.controller_writes:
+                self._fail(ErrorCode.MISSING_FIELD, f"the controller does not send the required {r.field.describe()}")
+
+    def _send(self, header, payload=b""):
+        with self._lock:
+            self._outgoing.append((header, payload))
+            self._unflushed += 1
+        self._wake()
+
+    def _send_array(self, header, data, element_bytes):
+        total = len(data) // element_bytes
+        per_chunk = max(1, self._chunk_bytes // element_bytes)
+        count = max(1, -(-total // per_chunk))
+        for i in range(count):
+            first = i * per_chunk
+            n = min(per_chunk, total - min(total, first))
+            h = Header(header.type, window=header.window, t=header.t, dT=header.dT, iteration=header.iteration,
+                       array=header.array, total=total, offset=first, chunk_index=i, chunk_count=count)
+            self._send(h, data[first * element_bytes:(first + n) * element_bytes])
+
+    def _wake(self):
+        try:
+            self._wake_out.send(b"", zmq.NOBLOCK)
+        except zmq.Again:
+            pass
+
+    def _set_state(self, state, window):
+        with self._lock:
+            self._state = (state, window, -1.0)
+
+    def _flush(self, timeout_s):
+        deadline = time.monotonic() + timeout_s
+        with self._lock:
+            while self._unflushed and time.monotonic() < deadline:
+                self._lock.wait(timeout=max(0.0, deadline - time.monotonic()))
+
+    def _next_event(self, deadline):
+        while True:
+            self.check()
+            try:
+                event = self._events.get(timeout=max(0.0, deadline - time.monotonic()))
+            except queue.Empty:
+                self.check()
+                return None
+            if event[0] != "wake":
+                self.check()
+                return event
+
+    def _await(self, what):
+        timeout = self.schema.liveness.stall_timeout_s
+        event = self._next_event(time.monotonic() + timeout)
+        if event is None:
+            st = self._peer_status
+            note = "(no STATUS received from it)" if st is None else \
+                f"(it last reported: {st[0][0].name.lower()} window {st[0][1]}, {time.monotonic() - st[1]:.1f} s ago)"
+            self._fail(ErrorCode.STALL_TIMEOUT, f"no {what} within {timeout} s {note}; raise stall_timeout_s if "
+                                                "its windows take longer")
+        return event
+
+    def _fail(self, code, cause):
+        e = BridgeError(code, self.peer, cause)
+        with self._lock:
+            if self._failure is None:
+                self._failure = e
+                self._failure_at = time.monotonic()
+                self._observed = True
+                self._outgoing.append((Header(MessageType.ABORT), wire.encode_abort(Role.FLUID, self.code_name, code, cause)))
+                self._unflushed += 1
+        self._wake()
+        self._flush(1.0)
+        self._finished = True
+        raise e
+
+    # ---- the I/O thread --------------------------------------------------------------------------
+    def _run(self):
+        try:
+            self._loop()
+        except Exception as e:  # a bug here must still end the session cleanly
+            self._io_fail(ErrorCode.INTERNAL, f"I/O thread: {e!r}", False)
+        finally:
+            for s in (self._sock, self._monitor, self._wake_in):
+                s.close(linger=1000 if s is self._sock else 0)
+
+    def _loop(self):
+        poller = zmq.Poller()
+        poller.register(self._sock, zmq.POLLIN)
+        poller.register(self._monitor, zmq.POLLIN)
+        poller.register(self._wake_in, zmq.POLLIN)
+        retry_at = 0.0
+        while True:
+            with self._lock:
+                if self._stop:
+                    return
+                fresh = list(self._outgoing)
+                self._outgoing.clear()
+                adopt, self._adopt = self._adopt, None
+            if adopt is not None:
+                self._inbound, self._live = adopt
+                self._adopted = True
+                self._last_heard = time.monotonic()
+            self._pending.extend(fresh)
+            if not self._send_pending():
+                retry_at = time.monotonic() + 0.002
+            timeout = min(self._live.heartbeat_s, 1.0)
+            if self._pending:
+                timeout = max(0.0, retry_at - time.monotonic())
+            events = dict(poller.poll(int(timeout * 1000) + 1))
+            if self._wake_in in events:
+                while True:
+                    try:
+                        self._wake_in.recv(zmq.NOBLOCK)
+                    except zmq.Again:
+                        break
+            if self._sock in events:
+                self._receive()
+            if self._monitor in events:
+                self._monitor_events()
+            self._timers()
+
+    def _send_pending(self):
+        while self._pending:
+            header, payload = self._pending[0]
+            numbered = header.type != MessageType.STATUS
+            header.sequence = self._seq + 1 if numbered else self._seq
+            header.payload_bytes = len(payload)
+            try:
+                if len(payload):
+                    self._sock.send(header.encode(), zmq.SNDMORE | zmq.NOBLOCK)
+                    self._sock.send(payload, copy=False)
+                else:
+                    self._sock.send(header.encode(), zmq.NOBLOCK)
+            except zmq.Again:
+                return False
+            if numbered:
+                self._seq += 1
+            self._last_sent = time.monotonic()
+            self._pending.popleft()
+            if header.type != MessageType.STATUS:
+                with self._lock:
+                    self._unflushed -= 1
+                    self._lock.notify_all()
+        return True
+
+    def _receive(self):
+        for _ in range(64):
+            try:
+                frames = self._sock.recv_multipart(zmq.NOBLOCK, copy=False)
+            except zmq.Again:
+                return
+            if not self._adopted:
+                self._events.put(("raw", frames))
+                continue
+            self._last_heard = time.monotonic()
+            with self._lock:
+                if self._failure is not None:
+                    continue
+            try:
+                if not 1 <= len(frames) <= 2:
+                    wire.malformed(f"message of {len(frames)} frames (a header and at most one payload)")
+                payload = frames[1] if len(frames) == 2 else None
+                h = wire.decode_header(frames[0].bytes, len(payload.buffer) if payload is not None else None,
+                                       self.max_frame_bytes, self.version_min, self.version_max)
+                event = self._inbound.accept(h, payload)
+            except BridgeError as e:
+                self._io_fail(e.code, f"sent a message that breaks the protocol: {e.cause}", True)
+                continue
+            if event is None:
+                continue
+            if event[0] == "status":
+                self._peer_status = (event[1], time.monotonic())
+            elif event[0] == "abort":
+                _, _, code, reason = event[1]
+                self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code.text()}]", False)
+            else:
+                if event[0] == "goodbye":
+                    with self._lock:
+                        self._closing = True
+                self._events.put(event)
+
+    def _monitor_events(self):
+        while True:
+            try:
+                ev = recv_monitor_message(self._monitor, zmq.NOBLOCK)
+            except zmq.Again:
+                return
+            kind = ev["event"]
+            where = ev.get("endpoint", b"")
+            where = where.decode(errors="replace") if isinstance(where, bytes) else str(where)
+            if kind == zmq.EVENT_CONNECT_RETRIED and not self._adopted:
+                self._note = f"nothing listens at {where} (connection refused; retrying)"
+            elif kind == zmq.EVENT_CONNECTED:
+                self._note = f"connected to {where}, but no answer to HELLO"
+            elif kind == zmq.EVENT_HANDSHAKE_FAILED_AUTH:
+                self._io_fail(ErrorCode.AUTH_FAILED, "CURVE authentication refused by the controller "
+                                                     "(is this client's public key allowed?)", False)
+            elif kind in (zmq.EVENT_HANDSHAKE_FAILED_PROTOCOL, zmq.EVENT_HANDSHAKE_FAILED_NO_DETAIL):
+                self._note = f"the ZMTP handshake with {where} failed (CURVE settings differ?)"
+            elif kind == zmq.EVENT_DISCONNECTED and self._adopted:
+                self._receive()  # an ABORT or GOODBYE that came just before the close explains it
+                with self._lock:
+                    closing = self._closing
+                if not closing:
+                    self._io_fail(ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed, "
+                                                       "or heartbeats stopped", False)
+
+    def _timers(self):
+        now = time.monotonic()
+        with self._lock:
+            failure, observed, failed_at, closing = self._failure, self._observed, self._failure_at, self._closing
+            state = self._state
+        if failure is not None:
+            if not observed and self.exit_grace_s >= 0 and now - failed_at > self.exit_grace_s:
+                print(f"{failure} (the solver did not stop within {self.exit_grace_s} s; exiting)", file=sys.stderr,
+                      flush=True)
+                os._exit(failure.exit_status)
+            return
+        if not self._adopted or closing:
+            return
+        if now - self._last_heard > self._live.peer_timeout_s:
+            self._io_fail(ErrorCode.PEER_LOST, f"nothing heard for {self._live.peer_timeout_s:.1f} s (no data, no "
+                                               "STATUS): the process is frozen or its host or network is down", True)
+            return
+        if now - self._last_sent > self._live.heartbeat_s and not self._pending:
+            self._pending.append((Header(MessageType.STATUS), wire.encode_status(*state)))
+            self._send_pending()
+
+    def _io_fail(self, code, cause, tell_peer):
+        with self._lock:
+            if self._failure is not None:
+                return
+            self._failure = BridgeError(code, self.peer, cause)
+            self._failure_at = time.monotonic()
+        if tell_peer and self._adopted:
+            self._pending.append((Header(MessageType.ABORT), wire.encode_abort(Role.FLUID, self.code_name, code, cause)))
+            with self._lock:
+                self._unflushed += 1
+        self._events.put(("wake",))
