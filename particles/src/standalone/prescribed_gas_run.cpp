@@ -1,9 +1,94 @@
+// The prescribed_gas run mode: particles without motion in a uniform gas (the drying core alone).
+#include <cmath>
+#include <filesystem>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+#include <stdexcept>
+#include <vector>
+
+#include "kiln/log/progress.hpp"
+#include "standalone/drying_output.hpp"
+#include "standalone/particle_batch.hpp"
+#include "standalone/prescribed_gas.hpp"
 #include "standalone/run_modes.hpp"
+#include "standalone/run_settings.hpp"
+#include "standalone/run_output.hpp"
+#include "standalone/thermal_ledger.hpp"
 
 namespace kiln::particles {
 
-int run_prescribed_gas(const SceneFile& scene, const RunOptions&) {
-  scene.table("run").fail("mode", "the 'prescribed_gas' run mode is not built yet");
+namespace {
+
+constexpr double ledger_tolerance = 1e-9;  // relative; issue 2: "closes to 1e-9 relative"
+
+void fill_particles(const SceneFile& scene, ThermalCore& core) {
+  for (const auto& spec : particle_specs_from_scene(scene, core.has_drying())) {
+    try {
+      core.append(spec);
+    } catch (const std::invalid_argument& e) {
+      scene.table("particles").fail(core.has_drying() ? "moisture_dry_basis" : "diameter_m", e.what());
+    }
+  }
+}
+
+double evaporated_in_window(const ThermalCore& core) {
+  double sum = 0;
+  for (double m : core.exchange().vapour_released_kg) sum += m;
+  return sum;
+}
+
+}  // namespace
+
+int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
+  const auto settings = RunSettings::from_scene(scene);
+  const auto gas = PrescribedGas::from_scene(scene);
+  ThermalCore core(scene);
+  fill_particles(scene, core);
+  const auto output_settings = DryingOutputSettings::from_scene(scene);
+  scene.check_unread(SceneTables::fluid_only());
+  spdlog::info("{} particles, {} windows of {:.4g} s", core.size(), settings.windows(), settings.window_s);
+  if (options.check_only) {
+    spdlog::info("scene is valid: {}", options.scene_file.string());
+    return 0;
+  }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  prepare_output_dir(options);
+  DryingOutput output(options.output_dir, core, output_settings);
+  ThermalLedger ledger(core);
+  output.write(0.0, core, gas.at(0.0), 0.0, 0.0, ledger);
+
+  std::vector<GasSample> samples(core.size());
+  log::Progress progress(settings.end_time_s, "prescribed gas");
+  double evaporated = 0, last_output = 0;
+  const long windows = settings.windows();
+  for (long w = 0; w < windows; ++w) {
+    const double t = static_cast<double>(w) * settings.window_s;
+    const double dt = std::min(settings.window_s, settings.end_time_s - t);
+    std::fill(samples.begin(), samples.end(), gas.at(t));
+    core.advance(t, dt, samples, {});
+    ledger.add_window(core);
+    evaporated += evaporated_in_window(core);
+    const bool last = w + 1 == windows;
+    if ((w + 1) % settings.windows_per_output() == 0 || last) {
+      output.write(t + dt, core, gas.at(t + dt), evaporated, t + dt - last_output, ledger);
+      evaporated = 0;
+      last_output = t + dt;
+    }
+    progress.update(t + dt, w + 1);
+  }
+  progress.finish(settings.end_time_s, windows);
+  const auto stats = core.integration_stats();
+  spdlog::info("integrator work: {} steps, {} right-hand sides, {} Jacobians, {} restarts, {} root stops",
+               stats.steps, stats.rhs_evaluations, stats.jacobian_evaluations, stats.restarts, stats.root_stops);
+  const auto closure = ledger.close(core);
+  spdlog::info("ledger: energy closes to {:.2e} relative, water to {:.2e} relative",
+               closure.energy_relative_residual(), closure.water_relative_residual());
+  if (const auto verdict = closure.verdict(ledger_tolerance); !verdict.empty()) {
+    spdlog::error("{}", verdict);
+    return 3;
+  }
+  spdlog::info("results in {}", options.output_dir.string());
+  return 0;
 }
 
 }  // namespace kiln::particles

@@ -1,6 +1,12 @@
-# Standalone run modes of kiln-particles and the model catalogue.
+# Standalone run modes of kiln-particles, their inputs and outputs, and the model catalogue.
 target_sources(kiln_particles PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/run_modes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_output.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_catalogue.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/prescribed_gas.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/particle_batch.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/thermal_ledger.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/drying_output.cpp
   ${CMAKE_CURRENT_LIST_DIR}/prescribed_gas_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dem_run.cpp)

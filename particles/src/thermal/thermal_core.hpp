@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "kiln/scene/scene_file.hpp"
+#include "ode/batch_integrator.hpp"
 #include "thermal/gas_sample.hpp"
 #include "thermal/material.hpp"
 
@@ -75,6 +76,8 @@ class ThermalCore {
   [[nodiscard]] bool has_gas_heat_transfer() const;
   /// Enthalpy of particle i [J] relative to 298.15 K (liquid water and solid); for ledgers.
   [[nodiscard]] double enthalpy_J(std::size_t i) const;
+  /// Work counters of every integrator so far (steps, right-hand sides, restarts...).
+  [[nodiscard]] IntegrationStats integration_stats() const;
 
  private:
   struct Impl;

@@ -1,0 +1,201 @@
+#include "thermal/thermal_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "kiln/properties/water.hpp"
+#include "kiln/units/constants.hpp"
+#include "thermal/thermal_batch.hpp"
+#include "thermal/window_constants.hpp"
+
+namespace kiln::particles {
+
+struct ThermalCore::Impl {
+  ThermalModels models;
+  StateLayout layout;
+  ParticleConstants constants;
+  WindowConstants window;
+  std::vector<double> state;  // particles x layout.states()
+  std::vector<std::uint8_t> dry;  // per particle: dried out (see DryingPoint::dry)
+  std::vector<std::unique_ptr<BatchIntegrator>> integrators;
+  std::vector<char> batch_changed;
+  WindowExchange exchange;
+  std::vector<double> temperature, moisture;
+  IntegrationStats retired_stats;  // of integrators that were dropped
+
+  explicit Impl(const SceneFile& scene) : models(ThermalModels::from_scene(scene)), layout{models.drying != nullptr} {}
+
+  [[nodiscard]] std::size_t size() const { return constants.dry_mass_kg.size(); }
+  [[nodiscard]] std::size_t states() const { return layout.states(); }
+  [[nodiscard]] double* block(std::size_t i) { return state.data() + i * states(); }
+  [[nodiscard]] const double* block(std::size_t i) const { return state.data() + i * states(); }
+  [[nodiscard]] double moisture_of(std::size_t i) const {
+    return layout.drying ? block(i)[StateLayout::moisture] : 0.0;
+  }
+  [[nodiscard]] double temperature_of(std::size_t i) const {
+    return temperature_from_enthalpy(block(i)[0], constants.dry_mass_kg[i], moisture_of(i),
+                                     models.material.solid_heat_capacity_J_per_kgK);
+  }
+  void mark_changed(std::size_t particle) {
+    const std::size_t b = particle / models.batch_size;
+    if (b < batch_changed.size()) batch_changed[b] = 1;
+  }
+  void refresh_views() {
+    const std::size_t n = size();
+    temperature.resize(n);
+    if (layout.drying) moisture.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      temperature[i] = temperature_of(i);
+      if (layout.drying) moisture[i] = moisture_of(i);
+      if (models.material.is_droplet()) constants.diameter_m[i] = droplet_diameter(moisture_of(i));
+    }
+  }
+  void integrate_batches(double t, double dt);
+  void record_exchange(std::span<const double> start_state, double dt);
+};
+
+void ThermalCore::Impl::integrate_batches(double t, double dt) {
+  const std::size_t n = size(), B = models.batch_size;
+  const std::size_t batches = (n + B - 1) / B;
+  while (integrators.size() > batches) {
+    retired_stats += integrators.back()->stats();
+    integrators.pop_back();
+  }
+  while (integrators.size() < batches) integrators.push_back(models.integrator->make());
+  batch_changed.resize(batches, 1);
+  const double rtol = models.integrator->relative_tolerance();
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1) if (batches > 1)
+  for (std::size_t b = 0; b < batches; ++b) {
+    try {
+      const std::size_t first = b * B, count = std::min(B, n - first);
+      ThermalBatch batch(models, constants, window, dry, first, count, rtol);
+      if (batch_changed[b]) integrators[b]->reset();
+      integrators[b]->integrate(batch, t, t + dt, {block(first), count * states()});
+      batch_changed[b] = 0;
+    } catch (...) {
+#pragma omp critical
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+void ThermalCore::Impl::record_exchange(std::span<const double> start, double dt) {
+  const std::size_t n = size(), s = states();
+  auto& e = exchange;
+  e.heat_from_gas_J.resize(n);
+  e.external_heat_J.resize(n);
+  e.vapour_released_kg.assign(layout.drying ? n : 0, 0.0);
+  e.vapour_enthalpy_J.assign(layout.drying ? n : 0, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* now = block(i);
+    const double* before = start.data() + i * s;
+    e.heat_from_gas_J[i] = now[layout.heat_from_gas()] - before[layout.heat_from_gas()];
+    e.external_heat_J[i] = window.external_heat_W[i] * dt;
+    if (!layout.drying) continue;
+    e.vapour_released_kg[i] = before[StateLayout::moisture] - now[StateLayout::moisture];
+    e.vapour_enthalpy_J[i] = now[layout.vapour_enthalpy()] - before[layout.vapour_enthalpy()];
+  }
+}
+
+ThermalCore::ThermalCore(const SceneFile& scene) : impl_(std::make_unique<Impl>(scene)) {}
+ThermalCore::~ThermalCore() = default;
+ThermalCore::ThermalCore(ThermalCore&&) noexcept = default;
+ThermalCore& ThermalCore::operator=(ThermalCore&&) noexcept = default;
+
+std::size_t ThermalCore::size() const noexcept { return impl_->size(); }
+
+void ThermalCore::append(const ParticleSpec& spec) {
+  auto& im = *impl_;
+  const Material& mat = im.models.material;
+  const double volume = constants::pi / 6.0 * std::pow(spec.diameter_m, 3);
+  const double dry_mass = mat.dry_density_kg_per_m3 * volume;
+  double moisture = 0.0;
+  if (im.layout.drying)
+    moisture = mat.is_droplet() ? volume * water::saturated_liquid_density(293.15) : spec.moisture_dry_basis * dry_mass;
+  const double pore_water = mat.porosity * volume * water::saturated_liquid_density(293.15);
+  if (!mat.is_droplet() && im.layout.drying && moisture > pore_water * (1 + 1e-12))
+    throw std::invalid_argument(fmt::format(
+        "a particle of {:.4g} m with moisture {:.4g} kg/kg (dry basis) holds {:.4g} kg of water, more than its pores "
+        "take ({:.4g} kg at [material] porosity = {:.3g}); lower the moisture or raise the porosity",
+        spec.diameter_m, spec.moisture_dry_basis, moisture, pore_water, mat.porosity));
+  const double critical = mat.critical_moisture_dry_basis * dry_mass;
+  im.constants.dry_mass_kg.push_back(dry_mass);
+  im.constants.diameter_m.push_back(spec.diameter_m);
+  im.constants.critical_moisture_kg.push_back(critical);
+  im.constants.moisture_scale_kg.push_back(std::max({moisture, critical, 1e-3 * dry_mass}));
+  im.dry.push_back(moisture <= 0.0 ? 1 : 0);
+  const double H = enthalpy_at(spec.temperature_K, dry_mass, moisture, mat.solid_heat_capacity_J_per_kgK);
+  im.state.insert(im.state.end(), im.states(), 0.0);
+  double* b = im.block(im.size() - 1);
+  b[StateLayout::enthalpy] = H;
+  if (im.layout.drying) b[StateLayout::moisture] = moisture;
+  im.mark_changed(im.size() - 1);
+  im.refresh_views();
+}
+
+void ThermalCore::swap_remove(std::size_t i) {
+  auto& im = *impl_;
+  const std::size_t last = im.size() - 1;
+  if (i > last) throw std::out_of_range("ThermalCore::swap_remove: no such particle");
+  std::copy(im.block(last), im.block(last) + im.states(), im.block(i));
+  for (auto* v : {&im.constants.dry_mass_kg, &im.constants.diameter_m, &im.constants.critical_moisture_kg,
+                  &im.constants.moisture_scale_kg}) {
+    (*v)[i] = (*v)[last];
+    v->pop_back();
+  }
+  im.dry[i] = im.dry[last];
+  im.dry.pop_back();
+  im.state.resize(last * im.states());
+  im.mark_changed(i);
+  im.mark_changed(last);
+  im.refresh_views();
+}
+
+void ThermalCore::advance(double t, double dt, std::span<const GasSample> gas, std::span<const double> external_heat_W) {
+  auto& im = *impl_;
+  const std::size_t n = im.size();
+  if (!gas.empty() && gas.size() != n)
+    throw std::invalid_argument(fmt::format("ThermalCore::advance: {} gas samples for {} particles", gas.size(), n));
+  if (!external_heat_W.empty() && external_heat_W.size() != n)
+    throw std::invalid_argument(fmt::format("ThermalCore::advance: {} heat inputs for {} particles",
+                                            external_heat_W.size(), n));
+  if (n == 0 || dt <= 0) return;
+  fill_window_constants(im.models, im.constants, im.temperature, gas, external_heat_W, im.window);
+  const std::vector<double> start = im.state;
+  im.integrate_batches(t, dt);
+  im.record_exchange(start, dt);
+  im.refresh_views();
+}
+
+std::span<const double> ThermalCore::temperature_K() const { return impl_->temperature; }
+std::span<const double> ThermalCore::moisture_kg() const { return impl_->moisture; }
+std::span<const double> ThermalCore::dry_mass_kg() const { return impl_->constants.dry_mass_kg; }
+std::span<const double> ThermalCore::diameter_m() const { return impl_->constants.diameter_m; }
+double ThermalCore::mass_kg(std::size_t i) const { return impl_->constants.dry_mass_kg[i] + impl_->moisture_of(i); }
+const WindowExchange& ThermalCore::exchange() const { return impl_->exchange; }
+const Material& ThermalCore::material() const { return impl_->models.material; }
+bool ThermalCore::has_drying() const { return impl_->layout.drying; }
+bool ThermalCore::has_gas_heat_transfer() const { return impl_->models.heat_transfer != nullptr; }
+
+double ThermalCore::enthalpy_J(std::size_t i) const { return impl_->block(i)[StateLayout::enthalpy]; }
+
+Regime ThermalCore::regime(std::size_t i) const {
+  const auto& im = *impl_;
+  const double m = im.moisture_of(i);
+  if (!im.layout.drying || im.dry[i] || m <= 0.0) return Regime::dry;
+  if (im.models.drying->has_falling_rate() && m < im.constants.critical_moisture_kg[i]) return Regime::receding_core;
+  return Regime::wet_surface;
+}
+
+IntegrationStats ThermalCore::integration_stats() const {
+  IntegrationStats total = impl_->retired_stats;
+  for (const auto& integrator : impl_->integrators) total += integrator->stats();
+  return total;
+}
+
+}  // namespace kiln::particles
