@@ -20,13 +20,21 @@ kiln_add_tests(bridge_tests
     ${BRIDGE_TEST_DIR}/message/bodies_test.cpp
     ${BRIDGE_TEST_DIR}/message/inbound_test.cpp
     ${BRIDGE_TEST_DIR}/message/schema_test.cpp
+  LIBS kiln::bridge)
+target_include_directories(bridge_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
+
+# Real processes over real sockets: conformance, faults, record/replay.
+kiln_add_tests(bridge_process_tests
+  SOURCES
     ${BRIDGE_TEST_DIR}/support/process.cpp
     ${BRIDGE_TEST_DIR}/conformance/conformance_test.cpp
-  LIBS bridge_toy)
-target_include_directories(bridge_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
-target_compile_definitions(bridge_tests PRIVATE
+    ${BRIDGE_TEST_DIR}/faults/faults_test.cpp
+  LIBS bridge_toy
+  LABELS integration)
+target_include_directories(bridge_process_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
+target_compile_definitions(bridge_process_tests PRIVATE
   KILN_BRIDGE_TOY_FLUID="$<TARGET_FILE:bridge_toy_fluid>"
   KILN_BRIDGE_TOY_FLUID_C="$<TARGET_FILE:bridge_toy_fluid_c>"
   KILN_BRIDGE_TOY_CONTROLLER="$<TARGET_FILE:bridge_toy_controller>"
   KILN_BRIDGE_SOURCE_DIR="${BRIDGE_TEST_DIR}/..")
-add_dependencies(bridge_tests bridge_toy_fluid bridge_toy_fluid_c bridge_toy_controller)
+add_dependencies(bridge_process_tests bridge_toy_fluid bridge_toy_fluid_c bridge_toy_controller)

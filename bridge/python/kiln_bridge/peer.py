@@ -615,6 +615,9 @@ class FluidPeer:
             if not observed and self.exit_grace_s >= 0 and now - failed_at > self.exit_grace_s:
                 print(f"{failure} (the solver did not stop within {self.exit_grace_s} s; exiting)", file=sys.stderr,
                       flush=True)
+                self._send_pending()
+                self._sock.close(linger=1000)
+                time.sleep(0.2)  # libzmq's I/O thread puts a queued ABORT on the wire meanwhile
                 os._exit(failure.exit_status)
             return
         if not self._adopted or closing:

@@ -70,6 +70,7 @@ struct Adoption {
   PeerInfo peer;
   std::optional<wire::Inbound::Config> validation;
   Liveness liveness;
+  std::optional<Outgoing> first;
 };
 
 }  // namespace
@@ -131,19 +132,36 @@ struct Link::Impl {
     io = std::thread([this] { run(); });
   }
 
-  ~Impl() {
+  ~Impl() { close(); }
+
+  void close() noexcept {
     {
       std::lock_guard lock(m);
       stop = true;
     }
-    wake();
+    if (wake_fd >= 0) wake();
     if (io.joinable()) io.join();
     if (wake_fd >= 0) ::close(wake_fd);
+    wake_fd = -1;
     if (recorder) {
       try {
         recorder->flush();
       } catch (...) {
       }
+    }
+  }
+
+  /// On the I/O thread: closes every socket and terminates the context, which gives libzmq the
+  /// linger time to deliver what is queued.
+  void close_sockets() noexcept {
+    try {
+      // Stop the monitor while our end of it is open: libzmq sends MONITOR_STOPPED with a blocking send.
+      if (sock) zmq_socket_monitor(sock->handle(), nullptr, 0);
+      monitor.reset();
+      zap.reset();
+      sock.reset();
+      ctx.close();
+    } catch (...) {
     }
   }
 
@@ -251,6 +269,8 @@ struct Link::Impl {
     } catch (const std::exception& e) {
       set_failure(BridgeError(ErrorCode::internal, peer_description(), fmt::format("I/O thread: {}", e.what())));
     }
+    send_pending();
+    close_sockets();
   }
 
   void loop() {
@@ -294,7 +314,10 @@ struct Link::Impl {
       fresh.swap(queue);
       adoption.swap(adoption_request);
     }
-    if (adoption) adopt_now(std::move(*adoption));
+    if (adoption) {
+      if (adoption->first) pending.push_back(std::move(*adoption->first));
+      adopt_now(std::move(*adoption));
+    }
     for (auto& o : fresh) pending.push_back(std::move(o));
   }
 
@@ -305,7 +328,7 @@ struct Link::Impl {
     fd_of.clear();
     live = a.liveness;
     if (a.validation) inbound.emplace(std::move(*a.validation));
-    last_heard = Clock::now();
+    last_heard = last_sent = Clock::now();
     std::deque<LinkEvent> earlier;
     {
       std::lock_guard lock(m);
@@ -360,8 +383,11 @@ struct Link::Impl {
       } catch (const zmq::error_t& e) {
         if (e.num() != EHOSTUNREACH)
           fail_io(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
-        else if (session && !is_closing())
-          fail_io(ErrorCode::peer_lost, "the connection is closed: the process exited or was killed", false);
+        else if (session && !is_closing()) {
+          receive();
+          if (!has_failed())
+            fail_io(ErrorCode::peer_lost, "the connection closed: the process exited or was killed", false);
+        }
         pop_sent();
         continue;
       }
@@ -546,7 +572,8 @@ struct Link::Impl {
                                "check the server key)", where));
         break;
       case ZMQ_EVENT_DISCONNECTED:
-        if (adopted && !is_closing() && (!router || value == peer_fd))
+        receive();  // an ABORT or GOODBYE that arrived just before the close explains it
+        if (adopted && !is_closing() && !has_failed() && (!router || value == peer_fd))
           fail_io(ErrorCode::peer_lost,
                   "the connection closed: the process exited or was killed, or heartbeats stopped", false);
         break;
@@ -596,6 +623,8 @@ struct Link::Impl {
         const BridgeError& e = *failed;
         spdlog::error("{} (the solver did not stop within {} s; exiting)", e.what(), s.exit_grace_s);
         std::fflush(nullptr);
+        send_pending();
+        close_sockets();  // the ABORT still goes out
         std::_Exit(e.exit_status());
       }
       return;
@@ -649,10 +678,23 @@ void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbo
                  Liveness liveness) {
   {
     std::lock_guard lock(impl_->m);
-    impl_->adoption_request = Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness};
+    impl_->adoption_request = Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness, {}};
   }
   impl_->wake();
 }
+
+void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
+                 Liveness liveness, wire::Header first, wire::Payload first_payload) {
+  {
+    std::lock_guard lock(impl_->m);
+    impl_->adoption_request = Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness,
+                                       Outgoing{true, "", first, std::move(first_payload), true}};
+    ++impl_->unflushed;
+  }
+  impl_->wake();
+}
+
+void Link::close() noexcept { impl_->close(); }
 
 std::optional<LinkEvent> Link::next(Clock::time_point deadline) {
   std::unique_lock lock(impl_->m);

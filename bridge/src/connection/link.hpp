@@ -69,6 +69,9 @@ class Link {
   /// the session's `liveness`.
   void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
              Liveness liveness);
+  /// adopt(), and `first` (WELCOME) is the first message the peer gets: no STATUS can come before it.
+  void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
+             Liveness liveness, wire::Header first, wire::Payload first_payload);
 
   /// The next event, or nullopt at the deadline. Throws the pending failure.
   std::optional<LinkEvent> next(Clock::time_point deadline);
@@ -91,6 +94,9 @@ class Link {
   void closing() noexcept;
   /// Waits until every queued message was handed to libzmq; false at the deadline.
   bool flush(Clock::time_point deadline);
+  /// Stops the I/O thread and closes the socket, giving libzmq up to 1 s to put queued messages
+  /// (ABORT, GOODBYE) on the wire. Idempotent; afterwards nothing is sent or received.
+  void close() noexcept;
 
   /// The session peer ("fluid 'x' (pid 1 on h)"), or a placeholder before adoption.
   [[nodiscard]] std::string peer_description() const;

@@ -54,6 +54,7 @@ struct Controller::Impl {
     h.type = wire::MessageType::reject;
     core.link->send_to(rid, h, wire::Payload::own(wire::encode(r)));
     core.link->flush(Clock::now() + std::chrono::seconds(1));
+    core.link->close();
     core.finished = true;
     throw BridgeError(code, who, fmt::format("rejected: {}", reason));
   }
@@ -64,26 +65,25 @@ struct Controller::Impl {
     if (frames.empty() || frames.size() > 2)
       reject(raw.routing_id, who, ErrorCode::malformed_message,
              fmt::format("a message of {} frames (a header and at most one payload)", frames.size()));
-    const auto prefix = wire::peek_prefix(frames[0].bytes);
     const auto payload_size = frames.size() == 2 ? std::optional<std::size_t>(frames[1].size()) : std::nullopt;
-    if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::hello) &&
-        (prefix->version < protocol_version_min || prefix->version > protocol_version_max)) {
-      const auto range = frames.size() == 2 ? wire::peek_hello_versions(frames[1].bytes) : std::nullopt;
-      if (!range || range->max < protocol_version_min || range->min > protocol_version_max)
-        reject(raw.routing_id, who, ErrorCode::version_mismatch,
-               fmt::format("protocol version mismatch: the fluid speaks {}, this controller {}..{}",
-                           range ? fmt::format("{}..{}", range->min, range->max) : fmt::format("{}", prefix->version),
-                           protocol_version_min, protocol_version_max));
-    }
+    const auto body = frames.size() == 2 ? frames[1].bytes : std::span<const std::byte>();
     wire::Header h;
     wire::Hello hello;
     try {
+      // The header and the HELLO body keep their layout in every version, so any HELLO decodes.
       h = wire::decode_header(frames[0].bytes, payload_size, settings.max_frame_bytes, 0, 0xffff);
       if (h.type != wire::MessageType::hello)
         throw BridgeError(ErrorCode::unexpected_message, "", fmt::format("{} before HELLO", wire::to_string(h.type)));
       if (h.sequence != 1) throw BridgeError(ErrorCode::malformed_message, "", fmt::format("HELLO with sequence {} (must be 1)", h.sequence));
-      hello = wire::decode_hello(frames.size() == 2 ? frames[1].bytes : std::span<const std::byte>());
+      hello = wire::decode_hello(body);
     } catch (const BridgeError& e) {
+      const auto range = wire::peek_hello_versions(body);
+      const auto prefix = wire::peek_prefix(frames[0].bytes);
+      if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::hello) && range &&
+          (range->max < protocol_version_min || range->min > protocol_version_max))
+        reject(raw.routing_id, who, ErrorCode::version_mismatch,
+               fmt::format("protocol version mismatch: the fluid speaks {}..{}, this controller {}..{}", range->min,
+                           range->max, protocol_version_min, protocol_version_max));
       reject(raw.routing_id, who, e.code(), e.cause());
     }
     PeerInfo peer{hello.role, hello.code_name, hello.code_version, hello.host, hello.pid};
@@ -112,14 +112,14 @@ struct Controller::Impl {
     core.peer = peer;
     core.cells = hello.cells.cells;
     core.chunk_bytes = std::min<std::size_t>(settings.max_frame_bytes, hello.max_frame_bytes) / 8 * 8;
-    core.link->adopt(raw.routing_id, peer, wire::Inbound::Config{Role::controller, schema, hello.cells, 2}, settings.liveness);
     wire::Welcome w{version, settings.code_name, settings.code_version, detail::host_name(), detail::process_id(),
                     static_cast<std::uint32_t>(settings.max_frame_bytes), settings.scheme, settings.liveness,
                     schema.controller_writes, schema.fluid_writes};
     wire::Header wh;
     wh.type = wire::MessageType::welcome;
     wh.version = version;
-    core.link->send(wh, wire::Payload::own(wire::encode(w)));
+    core.link->adopt(raw.routing_id, peer, wire::Inbound::Config{Role::controller, schema, hello.cells, 2},
+                     settings.liveness, wh, wire::Payload::own(wire::encode(w)));
   }
 };
 
@@ -202,6 +202,7 @@ void Controller::finish() {
   if (!std::holds_alternative<wire::PeerGoodbye>(e)) core.fail(ErrorCode::internal, "expected GOODBYE");
   core.link->closing();
   core.link->flush(Clock::now() + std::chrono::seconds(1));
+  core.link->close();
   core.finished = true;
 }
 

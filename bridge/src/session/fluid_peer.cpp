@@ -194,6 +194,7 @@ std::optional<Window> FluidPeer::next_window() {
   wire::Goodbye g{core.window ? core.window->index + 1 : 0, "fluid done"};
   core.link->send(h, wire::Payload::own(wire::encode(g)));
   core.link->flush(Clock::now() + std::chrono::seconds(1));
+  core.link->close();
   core.finished = true;
   return std::nullopt;
 }

@@ -149,6 +149,7 @@ void SessionCore::fail(ErrorCode code, const std::string& cause) {
   const BridgeError e(code, link->peer_description(), cause);
   link->fail(e, true);
   link->flush(Clock::now() + flush_on_exit);
+  link->close();
   finished = true;
   throw e;
 }
@@ -157,6 +158,7 @@ void SessionCore::abort(std::string_view reason, ErrorCode code) noexcept {
   try {
     link->fail(BridgeError(code, link->peer_description(), std::string(reason)), true);
     link->flush(Clock::now() + flush_on_exit);
+    link->close();
   } catch (...) {
   }
   finished = true;

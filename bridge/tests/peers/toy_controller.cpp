@@ -20,6 +20,7 @@ using namespace kiln::bridge;
 
 int main(int argc, char** argv) {
   CLI::App app("controller side of the kiln bridge toy exchange");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // later flags win
   ControllerSettings s;
   s.code_name = "toy-controller";
   std::string scheme = "serial", endpoint_file, fault;

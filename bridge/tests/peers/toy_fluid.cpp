@@ -19,6 +19,7 @@ using namespace kiln::bridge;
 
 int main(int argc, char** argv) {
   CLI::App app("fluid side of the kiln bridge toy exchange");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // later flags win
   FluidSettings s;
   s.code_name = "toy-fluid";
   std::string result, fault, curve_public, curve_secret;

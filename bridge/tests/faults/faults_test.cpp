@@ -1,0 +1,331 @@
+// Scripted faults (issue 4): every one must end with a clear message naming the peer and the cause
+// and a non-zero exit (64 + error code) within 10 s, with no hang and no core dump. The side under
+// test runs as a real process (toy_controller, toy_fluid, toy_fluid.py); the misbehaving side is
+// faults/fault_peer.py, a toy peer with --fault, or a signal.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <thread>
+
+#include "kiln/bridge/error.hpp"
+#include "support/paths.hpp"
+#include "support/process.hpp"
+
+namespace kiln::bridge {
+namespace {
+
+using testing::Child;
+using testing::ExitInfo;
+using testing::TempDir;
+using namespace std::chrono_literals;
+
+// Short timeouts so that every fault resolves in a few seconds.
+const std::vector<std::string> quick{"--heartbeat", "0.2", "--peer-timeout", "2", "--stall-timeout", "3",
+                                     "--connect-timeout", "4", "--exit-grace", "2"};
+
+Child controller(const TempDir& dir, std::vector<std::string> extra = {}, const std::string& name = "controller") {
+  std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", dir.ipc(), "--max-frame", "65536"};
+  argv.insert(argv.end(), quick.begin(), quick.end());
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return Child(argv, dir.path() / (name + ".log"));
+}
+
+Child cpp_fluid(const TempDir& dir, std::vector<std::string> extra = {}, const std::string& name = "fluid") {
+  std::vector<std::string> argv{testing::toy_fluid_exe(), "--endpoint", dir.ipc(), "--connect-timeout", "4",
+                                "--exit-grace", "2"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return Child(argv, dir.path() / (name + ".log"));
+}
+
+Child python_fluid(const TempDir& dir, std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{testing::python(), testing::python_toy_fluid(), "--endpoint", dir.ipc(),
+                                "--connect-timeout", "4", "--exit-grace", "2"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return Child(argv, dir.path() / "python_fluid.log", {testing::python_path()});
+}
+
+Child fault_peer(const TempDir& dir, const std::string& role, const std::string& mode) {
+  return Child({testing::python(), testing::fault_peer(), role, dir.ipc(), mode}, dir.path() / "fault_peer.log");
+}
+
+/// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
+/// that contains every word.
+void expect_clean_failure(Child& c, ErrorCode code, std::initializer_list<std::string> words) {
+  const auto exit = c.wait_for(10s);
+  ASSERT_TRUE(exit) << "hang: still running after 10 s\n" << c.log();
+  EXPECT_TRUE(exit->exited) << "killed by signal " << exit->signal << (exit->core_dumped ? " (core dumped)" : "") << "\n"
+                            << c.log();
+  EXPECT_EQ(exit->code, exit_status(code)) << "expected " << to_string(code) << "\n" << c.log();
+  EXPECT_LT(exit->seconds, 10.0);
+  const std::string log = c.log();
+  for (const auto& w : words) EXPECT_NE(log.find(w), std::string::npos) << "no '" << w << "' in:\n" << log;
+}
+
+/// A fault peer that saw the expected REJECT or ABORT exits 0.
+void expect_answered(Child& peer) {
+  const auto exit = peer.wait_for(10s);
+  ASSERT_TRUE(exit) << "fault peer hangs\n" << peer.log();
+  EXPECT_TRUE(exit->exited && exit->code == 0) << peer.log();
+}
+
+void expect_success(Child& c) {
+  const auto exit = c.wait_for(10s);
+  ASSERT_TRUE(exit) << c.log();
+  EXPECT_TRUE(exit->exited && exit->code == 0) << c.log();
+}
+
+// ---- handshake faults --------------------------------------------------------------------------
+
+TEST(Faults, WrongProtocolVersionIsRejectedOnBothSides) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = cpp_fluid(dir, {"--fault", "version"});
+  expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid", "speaks 7..9", "1..1"});
+  expect_clean_failure(f, ErrorCode::version_mismatch, {"controller", "rejected this fluid", "7..9"});
+}
+
+TEST(Faults, WrongProtocolVersionFromARawPeer) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "wrong-version");
+  expect_clean_failure(c, ErrorCode::version_mismatch, {"version mismatch"});
+  expect_answered(p);
+}
+
+TEST(Faults, WrongVersionPythonClientIsRejected) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = python_fluid(dir, {"--version", "2", "3"});
+  expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid-py"});
+  expect_clean_failure(f, ErrorCode::version_mismatch, {"rejected this fluid"});
+}
+
+TEST(Faults, MissingRequiredFieldOfTheFluid) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = cpp_fluid(dir, {"--fault", "require-missing"});
+  expect_clean_failure(c, ErrorCode::missing_field, {"toy-fluid", "drag_coefficient", "does not write"});
+  expect_clean_failure(f, ErrorCode::missing_field, {"rejected this fluid", "drag_coefficient"});
+}
+
+TEST(Faults, MissingRequiredFieldOfTheController) {
+  TempDir dir;
+  auto c = controller(dir, {"--fault", "require-missing"});
+  auto f = python_fluid(dir);
+  expect_clean_failure(c, ErrorCode::missing_field, {"gas_viscosity", "the fluid 'toy-fluid-py' does not write"});
+  expect_clean_failure(f, ErrorCode::missing_field, {"gas_viscosity"});
+}
+
+TEST(Faults, MissingRequiredFieldFromARawPeer) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "missing-field");
+  expect_clean_failure(c, ErrorCode::missing_field, {"drag_coefficient"});
+  expect_answered(p);
+}
+
+TEST(Faults, DuplicateRoleIsRejectedAndTheRunGoesOn) {
+  TempDir dir;
+  auto c = controller(dir, {"--fault", "stall", "--fault-window", "0", "--stall-timeout", "8"});
+  auto f = cpp_fluid(dir);
+  std::this_thread::sleep_for(500ms);  // the first fluid attaches; the controller then waits in window 0
+  auto p = fault_peer(dir, "fluid", "duplicate");
+  expect_answered(p);
+  const std::string log = p.log();
+  EXPECT_NE(log.find("toy-fluid"), std::string::npos) << "the REJECT should name the attached fluid:\n" << log;
+}
+
+TEST(Faults, DuplicateRoleDoesNotDisturbACompleteRun) {
+  TempDir dir;
+  auto c = controller(dir, {"--windows", "40"});
+  auto f = cpp_fluid(dir);
+  auto second = cpp_fluid(dir, {}, "second_fluid");
+  expect_success(c);
+  // Whichever fluid came second was rejected; the other finished the run with exact values.
+  const auto a = f.wait_for(10s), b = second.wait_for(10s);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ((a->code == 0) + (b->code == 0), 1) << f.log() << second.log();
+  EXPECT_EQ((a->code == exit_status(ErrorCode::duplicate_role)) + (b->code == exit_status(ErrorCode::duplicate_role)), 1)
+      << f.log() << second.log();
+}
+
+TEST(Faults, GarbageInsteadOfHello) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "garbage-hello");
+  expect_clean_failure(c, ErrorCode::malformed_message, {"bad magic"});
+  expect_answered(p);
+}
+
+TEST(Faults, GarbageInsteadOfWelcome) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "garbage-welcome");
+  std::this_thread::sleep_for(200ms);
+  auto f = cpp_fluid(dir);
+  expect_clean_failure(f, ErrorCode::malformed_message, {"answered HELLO with a bad message", "bad magic"});
+  expect_answered(p);
+}
+
+// ---- faults in the middle of a window ----------------------------------------------------------
+
+struct MidWindow {
+  std::string mode;
+  ErrorCode code;
+  std::string words;
+};
+
+class MalformedMidWindow : public ::testing::TestWithParam<MidWindow> {};
+
+TEST_P(MalformedMidWindow, ControllerAbortsAndExits) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", GetParam().mode);
+  expect_clean_failure(c, GetParam().code, {"fluid 'fault-peer'", GetParam().words});
+  expect_answered(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Bridge, MalformedMidWindow,
+    ::testing::Values(MidWindow{"wrong-length", ErrorCode::bad_array, "wrong array length"},
+                      MidWindow{"truncated-header", ErrorCode::malformed_message, "truncated header"},
+                      MidWindow{"truncated-payload", ErrorCode::malformed_message, "truncated frame"},
+                      MidWindow{"oversized-frame", ErrorCode::frame_too_large, "above the limit"},
+                      MidWindow{"garbage", ErrorCode::malformed_message, "bad magic"},
+                      MidWindow{"sequence-gap", ErrorCode::malformed_message, "sequence number"},
+                      MidWindow{"silent", ErrorCode::peer_lost, "nothing heard"},
+                      MidWindow{"status-only", ErrorCode::stall_timeout, "no fields for window 0"}),
+    [](const auto& param_info) {
+      std::string n = param_info.param.mode;
+      std::erase(n, '-');
+      return n;
+    });
+
+TEST(Faults, WrongArrayLengthFromTheController) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "wrong-length");
+  std::this_thread::sleep_for(200ms);
+  auto f = cpp_fluid(dir);
+  expect_clean_failure(f, ErrorCode::bad_array, {"controller 'fault-controller'", "wrong array length"});
+  expect_answered(p);
+}
+
+TEST(Faults, SilentControllerIsLost) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "silent");
+  std::this_thread::sleep_for(200ms);
+  auto f = python_fluid(dir);
+  expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'fault-controller'", "nothing heard"});
+  expect_answered(p);
+}
+
+// ---- processes that die, stall or never come ---------------------------------------------------
+
+/// Waits until the log of `c` says the session is attached (so a kill lands mid-run).
+void wait_attached(Child& c) {
+  for (int i = 0; i < 500 && c.log().find("attached") == std::string::npos; ++i) std::this_thread::sleep_for(10ms);
+}
+
+TEST(Faults, FluidKilledMidWindow) {
+  TempDir dir;
+  auto c = controller(dir, {"--stall-timeout", "30"});
+  auto f = cpp_fluid(dir, {"--fault", "stall", "--fault-window", "1"});
+  wait_attached(c);
+  std::this_thread::sleep_for(300ms);  // the fluid now sits in window 1, the controller waits for it
+  f.signal(SIGKILL);
+  expect_clean_failure(c, ErrorCode::peer_lost, {"fluid 'toy-fluid'", "connection closed"});
+}
+
+TEST(Faults, ControllerKilledMidWindow) {
+  TempDir dir;
+  auto c = controller(dir, {"--fault", "stall", "--fault-window", "1", "--stall-timeout", "30"});
+  auto f = cpp_fluid(dir);
+  wait_attached(c);
+  std::this_thread::sleep_for(300ms);
+  c.signal(SIGKILL);
+  expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'toy-controller'", "connection closed"});
+}
+
+TEST(Faults, ControllerKilledMidWindowPythonFluid) {
+  TempDir dir;
+  auto c = controller(dir, {"--fault", "stall", "--fault-window", "1", "--stall-timeout", "30"});
+  auto f = python_fluid(dir);
+  wait_attached(c);
+  std::this_thread::sleep_for(500ms);
+  c.signal(SIGKILL);
+  expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'toy-controller'", "connection closed"});
+}
+
+TEST(Faults, PythonFluidKilledMidWindow) {
+  TempDir dir;
+  auto c = controller(dir, {"--stall-timeout", "30"});
+  auto f = python_fluid(dir, {"--stall-in-window", "1"});
+  wait_attached(c);
+  std::this_thread::sleep_for(500ms);
+  f.signal(SIGKILL);
+  expect_clean_failure(c, ErrorCode::peer_lost, {"fluid 'toy-fluid-py'", "connection closed"});
+}
+
+TEST(Faults, StalledFluidTimesOutAndBothExit) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = cpp_fluid(dir, {"--fault", "stall", "--fault-window", "1"});
+  // The controller gives up after stall_timeout_s and ABORTs; the stalled fluid's I/O thread gets
+  // the ABORT and, as its solver never calls in, ends the process after exit_grace_s.
+  expect_clean_failure(c, ErrorCode::stall_timeout, {"fluid 'toy-fluid'", "no fields for window 2", "computing window 1"});
+  expect_clean_failure(f, ErrorCode::peer_aborted, {"controller 'toy-controller'", "aborted the run", "exiting"});
+}
+
+TEST(Faults, StalledControllerTimesOutAndBothExit) {
+  TempDir dir;
+  auto c = controller(dir, {"--fault", "stall", "--fault-window", "1"});
+  auto f = python_fluid(dir);
+  expect_clean_failure(f, ErrorCode::stall_timeout, {"controller 'toy-controller'", "no fields for window 1"});
+  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid-py'", "aborted the run"});
+}
+
+TEST(Faults, FrozenFluidIsLost) {
+  TempDir dir;
+  auto c = controller(dir, {"--stall-timeout", "30"});
+  auto f = cpp_fluid(dir, {"--fault", "stall", "--fault-window", "1"});
+  wait_attached(c);
+  std::this_thread::sleep_for(300ms);
+  f.signal(SIGSTOP);  // the whole process, I/O thread and libzmq included, stops answering
+  expect_clean_failure(c, ErrorCode::peer_lost, {"fluid 'toy-fluid'"});
+  f.signal(SIGKILL);
+}
+
+TEST(Faults, FluidAbortReachesTheController) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = cpp_fluid(dir, {"--fault", "abort", "--fault-window", "2"});
+  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid'", "the gas solver diverged"});
+}
+
+TEST(Faults, ControllerAbortReachesTheFluid) {
+  TempDir dir;
+  auto c = controller(dir, {"--fault", "abort", "--fault-window", "2"});
+  auto f = python_fluid(dir);
+  expect_clean_failure(f, ErrorCode::peer_aborted, {"controller 'toy-controller'", "the particle solver diverged"});
+}
+
+TEST(Faults, FluidThatNeverConnects) {
+  TempDir dir;
+  auto c = controller(dir, {"--connect-timeout", "2"});
+  expect_clean_failure(c, ErrorCode::connect_timeout, {"no fluid connected to ipc://", "within 2 s"});
+}
+
+TEST(Faults, ControllerThatNeverBinds) {
+  TempDir dir;
+  auto f = cpp_fluid(dir, {"--connect-timeout", "2"});
+  expect_clean_failure(f, ErrorCode::connect_timeout, {"no answer to HELLO within 2 s"});
+}
+
+TEST(Faults, PythonFluidWithoutController) {
+  TempDir dir;
+  auto f = python_fluid(dir, {"--connect-timeout", "2"});
+  expect_clean_failure(f, ErrorCode::connect_timeout, {"no answer to HELLO within 2"});
+}
+
+}  // namespace
+}  // namespace kiln::bridge
