@@ -1,1 +1,37 @@
-# placeholder until the component lands
+# kiln_fluid: the gas phase (volume-averaged Navier-Stokes, gas energy and water vapour on a
+# Cartesian finite-volume grid). kiln-fluid is a thin executable on top of it.
+add_library(kiln_fluid STATIC
+  src/grid/grid.cpp
+  src/grid/shapes.cpp
+  src/boundaries/boundaries.cpp
+  src/equations/face_kinds.cpp
+  src/equations/momentum.cpp
+  src/equations/projection.cpp
+  src/equations/limiters.cpp
+  src/equations/scalar_transport.cpp
+  src/linear_solvers/stencil.cpp
+  src/linear_solvers/multigrid.cpp
+  src/gas_properties/gas_models.cpp
+  src/turbulence/registry.cpp
+  src/sources/drag_laws.cpp
+  src/sources/registry.cpp
+  src/sources/prescribed.cpp
+  src/solver/settings.cpp
+  src/solver/fluid_solver.cpp
+  src/output/field_writer.cpp
+  src/output/run.cpp)
+add_library(kiln::fluid ALIAS kiln_fluid)
+target_include_directories(kiln_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kiln_fluid PUBLIC kiln::common Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE kiln_warnings)
+
+add_executable(kiln-fluid app/main.cpp)
+target_link_libraries(kiln-fluid PRIVATE kiln::fluid CLI11::CLI11 kiln_warnings)
+
+if(KILN_BUILD_TESTS)
+  kiln_add_tests(fluid_tests
+    SOURCES
+      tests/linear_solvers/multigrid_test.cpp
+      tests/equations/cavity_test.cpp
+    LIBS kiln::fluid)
+  target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+endif()

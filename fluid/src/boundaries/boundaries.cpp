@@ -1,0 +1,159 @@
+#include "boundaries/boundaries.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "grid/grid.hpp"
+#include "grid/shapes.hpp"
+#include "kiln/properties/humid_air.hpp"
+
+namespace kiln::fluid {
+
+Boundaries::Boundaries(const Layout& layout, std::vector<BoundaryPatch> side_patches)
+    : patches_(std::move(side_patches)) {
+  for (int s = 0; s < 6; ++s) {
+    const int d = s / 2;
+    extent_[s] = {layout.n[(d + 1) % 3], layout.n[(d + 2) % 3]};
+    face_patch_[s].assign(static_cast<std::size_t>(extent_[s][0] * extent_[s][1]), s);
+  }
+  update_uniform();
+}
+
+void Boundaries::update_uniform() {
+  for (int s = 0; s < 6; ++s) {
+    const auto& f = face_patch_[s];
+    const bool same = std::all_of(f.begin(), f.end(), [&](int id) { return id == f.front(); });
+    uniform_[s] = same && !f.empty() ? &patches_[static_cast<std::size_t>(f.front())] : nullptr;
+  }
+}
+
+bool Boundaries::has(BoundaryType t) const {
+  for (int s = 0; s < 6; ++s)
+    for (const int id : face_patch_[s])
+      if (patches_[static_cast<std::size_t>(id)].type == t) return true;
+  return false;
+}
+
+template <class Inside>
+void Boundaries::add_patch(const Grid& grid, int side, BoundaryPatch patch, Inside&& inside) {
+  const int d = side / 2;
+  const int e1 = (d + 1) % 3;
+  const int e2 = (d + 2) % 3;
+  const int id = static_cast<int>(patches_.size());
+  patches_.push_back(std::move(patch));
+  for (int b = 0; b < extent_[side][1]; ++b)
+    for (int a = 0; a < extent_[side][0]; ++a) {
+      std::array<int, 3> c{};
+      c[d] = (side % 2 == 0) ? 0 : grid.n()[d] - 1;
+      c[e1] = a;
+      c[e2] = b;
+      auto x = grid.centre(c[0], c[1], c[2]);
+      x[d] = grid.origin()[d] + (side % 2 == 0 ? 0.0 : grid.n()[d] * grid.h()[d]);
+      if (inside(x)) face_patch_[side][static_cast<std::size_t>(a + extent_[side][0] * b)] = id;
+    }
+  update_uniform();
+}
+
+namespace {
+
+BoundaryPatch read_patch(const Params& t, std::string name, int side, const BoundaryDefaults& def) {
+  BoundaryPatch p;
+  p.name = std::move(name);
+  const std::string type = t.choice("type", {"wall", "inlet", "outlet", "symmetry", "periodic"});
+  const int d = side / 2;
+  if (type == "wall") {
+    p.type = BoundaryType::wall;
+    const auto v = t.numbers_or("velocity_m_s", {0, 0, 0}, Range::any(), 3);
+    for (int c = 0; c < 3; ++c) p.velocity_m_s[c] = v[c];
+    if (p.velocity_m_s[d] != 0.0)
+      t.fail("velocity_m_s", fmt::format("a wall moves only along itself: the component normal to {} must be 0",
+                                         side_names[side]));
+    if (t.has("temperature_K")) p.temperature_K = t.number("temperature_K", Range::positive());
+  } else if (type == "inlet") {
+    p.type = BoundaryType::inlet;
+    if (t.has("normal_velocity_m_s")) {
+      const double un = t.number("normal_velocity_m_s", Range::non_negative());
+      p.velocity_m_s[d] = side % 2 == 0 ? un : -un;
+    } else {
+      const auto v = t.numbers("velocity_m_s", Range::any(), 3);
+      for (int c = 0; c < 3; ++c) p.velocity_m_s[c] = v[c];
+      const double inward = side % 2 == 0 ? p.velocity_m_s[d] : -p.velocity_m_s[d];
+      if (inward < 0.0)
+        t.fail("velocity_m_s", fmt::format("an inlet on {} needs a velocity pointing into the domain", side_names[side]));
+    }
+    p.temperature_K = t.number_or("temperature_K", def.temperature_K, Range::positive());
+    if (t.has("relative_humidity")) {
+      const double rh = t.number("relative_humidity", Range::closed(0, 1));
+      p.vapour_mass_fraction = humid_air::vapour_mass_fraction_at(*p.temperature_K, def.pressure_Pa, rh);
+      if (!(p.vapour_mass_fraction >= 0.0 && p.vapour_mass_fraction < 1.0))
+        t.fail("relative_humidity", "the saturation pressure at this temperature exceeds the gas pressure");
+    } else {
+      p.vapour_mass_fraction = t.number_or("vapour_mass_fraction", def.vapour_mass_fraction, Range::right_open(0, 1));
+    }
+  } else if (type == "outlet") {
+    p.type = BoundaryType::outlet;
+    p.pressure_Pa = t.number_or("pressure_Pa", def.pressure_Pa, Range::positive());
+    p.temperature_K = t.number_or("backflow_temperature_K", def.temperature_K, Range::positive());
+    p.vapour_mass_fraction =
+        t.number_or("backflow_vapour_mass_fraction", def.vapour_mass_fraction, Range::right_open(0, 1));
+  } else if (type == "symmetry") {
+    p.type = BoundaryType::symmetry;
+  } else {
+    p.type = BoundaryType::periodic;
+  }
+  return p;
+}
+
+}  // namespace
+
+Boundaries read_boundaries(const Params& fluid, const Layout& layout, const BoundaryDefaults& defaults) {
+  const auto b = fluid.table("boundaries");
+  std::vector<BoundaryPatch> sides;
+  for (int s = 0; s < 6; ++s) {
+    if (!b.has(side_names[s]))
+      b.fail(fmt::format("missing side {}: give each of x_min, x_max, y_min, y_max, z_min, z_max a type "
+                         "(wall, inlet, outlet, symmetry or periodic)", side_names[s]));
+    sides.push_back(read_patch(b.table(side_names[s]), side_names[s], s, defaults));
+  }
+  for (int d = 0; d < 3; ++d) {
+    const bool lo = sides[static_cast<std::size_t>(2 * d)].type == BoundaryType::periodic;
+    const bool hi = sides[static_cast<std::size_t>(2 * d + 1)].type == BoundaryType::periodic;
+    if (lo != hi)
+      b.fail(side_names[2 * d + (lo ? 1 : 0)],
+             fmt::format("{} is periodic, so {} must be periodic too", side_names[2 * d + (lo ? 0 : 1)],
+                         side_names[2 * d + (lo ? 1 : 0)]));
+  }
+  return Boundaries(layout, std::move(sides));
+}
+
+void read_boundary_patches(const Params& fluid, const Grid& grid, const BoundaryDefaults& defaults,
+                           Boundaries& boundaries) {
+  const auto b = fluid.table("boundaries");
+  for (const auto& t : b.tables("patch")) {
+    const std::string side_name = t.choice("side", {side_names.begin(), side_names.end()});
+    int side = 0;
+    while (side_names[side] != side_name) ++side;
+    if (boundaries.periodic(side / 2)) t.fail("side", fmt::format("{} is periodic; a patch cannot replace it", side_name));
+    const std::string name = t.string_or("name", fmt::format("patch on {}", side_name));
+    BoundaryPatch patch = read_patch(t, name, side, defaults);
+    if (patch.type == BoundaryType::periodic) t.fail("type", "a patch cannot be periodic: make the whole side periodic");
+    Shape region;
+    region.kind = Shape::Kind::box;
+    const auto lo = t.numbers("min_m", Range::any(), 3);
+    const auto hi = t.numbers("max_m", Range::any(), 3);
+    for (int d = 0; d < 3; ++d) {
+      region.min_m[d] = lo[d];
+      region.max_m[d] = hi[d];
+    }
+    boundaries.add_patch(grid, side, std::move(patch), [&](const std::array<double, 3>& x) {
+      // the face centre lies on the side plane; accept it within a rounding margin along the normal
+      auto y = x;
+      const int d = side / 2;
+      y[d] = std::clamp(y[d], region.min_m[d], region.max_m[d]);
+      return std::abs(y[d] - x[d]) <= 1e-9 * (1.0 + std::abs(x[d])) && region.contains(y);
+    });
+  }
+}
+
+}  // namespace kiln::fluid

@@ -1,0 +1,29 @@
+#include "equations/limiters.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace kiln::fluid {
+
+namespace {
+constexpr std::array<Limiter, 5> table{{
+    {"upwind", "first-order upwind (psi = 0)", limiter_upwind},
+    {"van_leer", "van Leer, J. Comput. Phys. 14 (1974) 361", limiter_van_leer},
+    {"minmod", "Roe, Annu. Rev. Fluid Mech. 18 (1986) 337", limiter_minmod},
+    {"mc", "van Leer, J. Comput. Phys. 23 (1977) 276 (monotonised central)", limiter_mc},
+    {"superbee", "Roe, Lect. Appl. Math. 22 (1985) 163", limiter_superbee},
+}};
+}  // namespace
+
+std::span<const Limiter> limiters() { return table; }
+
+const Limiter& limiter_named(std::string_view name) {
+  for (const auto& l : table)
+    if (l.name == name) return l;
+  std::string valid;
+  for (const auto& l : table) valid += std::string(valid.empty() ? "" : ", ") + std::string(l.name);
+  throw std::invalid_argument("unknown limiter '" + std::string(name) + "'; valid: " + valid);
+}
+
+}  // namespace kiln::fluid

@@ -1,0 +1,125 @@
+#include "equations/momentum.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grid/ghosts.hpp"
+
+namespace kiln::fluid {
+
+MomentumPredictor::MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings)
+    : grid_(grid), bc_(boundaries), settings_(settings) {
+  system_.resize(grid.layout());
+  em_.assign(grid.layout().size, 0.0);
+}
+
+void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<double>& u_old, double dt,
+                                 const std::array<double, 3>& g) {
+  const auto& l = grid_.layout();
+  const auto& h = grid_.h();
+  const double V = grid_.cell_volume();
+  const auto sd = static_cast<std::size_t>(l.stride[d]);
+  const bool along = !(grid_.periodic(d) && l.n[d] == 1);
+  const auto& u = s.u[d];
+  const auto& kind = s.face[d];
+  const bool central = settings_.central;
+  for_each_face(l, d, grid_.periodic(d), [&](const std::array<int, 3>& c, std::size_t f) {
+        for (auto& a : system_.a) a[f] = 0.0;
+        system_.ap[f] = 1.0;
+        system_.b[f] = 0.0;
+        system_.active[f] = 0;
+        if (kind[f] == FaceKind::outlet) {
+          system_.active[f] = 1;
+          system_.a[static_cast<std::size_t>(2 * d + (c[d] == 0 ? 1 : 0))][f] = 1.0;
+          return;
+        }
+        if (kind[f] != FaceKind::unknown) return;
+        const std::size_t L = f - sd;
+        const std::size_t R = f;
+        const double epsf = 0.5 * (s.eps[L] + s.eps[R]);
+        const double rhof = 0.5 * (s.rho[L] + s.rho[R]);
+        const double betaf = 0.5 * (s.beta[L] + s.beta[R]);
+        const double inertia = rhof * epsf * V / dt;
+        double ap = inertia + betaf * V;
+        double b = inertia * u_old[f] - epsf * (s.p[R] - s.p[L]) / h[d] * V + epsf * rhof * g[d] * V +
+                   0.5 * (s.drag_explicit[d][L] + s.drag_explicit[d][R]) * V;
+        const double uP = u[f];
+        auto link = [&](int slot, std::size_t nb, double F_out, double D) {
+          const double a = D + std::max(-F_out, 0.0);
+          system_.a[static_cast<std::size_t>(slot)][f] = a;
+          ap += a;
+          if (central) {
+            const double uN = u[nb];
+            const double upwind = F_out > 0.0 ? uP : uN;
+            b -= F_out * (0.5 * (uP + uN) - upwind);
+          }
+        };
+        if (along) {
+          const double A = grid_.face_area(d);
+          link(2 * d + 1, f + sd, 0.5 * (s.flux[d][f] + s.flux[d][f + sd]), em_[R] * A / h[d]);
+          link(2 * d, f - sd, -0.5 * (s.flux[d][f - sd] + s.flux[d][f]), em_[L] * A / h[d]);
+        }
+        for (int e = 0; e < 3; ++e) {
+          if (e == d || (grid_.periodic(e) && l.n[e] == 1)) continue;
+          const auto se = static_cast<std::size_t>(l.stride[e]);
+          const double A = grid_.face_area(e);
+          for (int side = 0; side < 2; ++side) {
+            const double F_out = side == 1 ? 0.5 * (s.flux[e][L + se] + s.flux[e][R + se]) : -0.5 * (s.flux[e][L] + s.flux[e][R]);
+            const std::size_t nb = side == 1 ? f + se : f - se;
+            const int ce = c[e] + (side == 1 ? 1 : -1);
+            const double D_half = 0.5 * (em_[L] + em_[R]) * A / h[e];
+            if (!grid_.periodic(e) && (ce < 0 || ce >= l.n[e])) {
+              const BoundaryPatch* uni = bc_.uniform(2 * e + side);
+              if (uni && (uni->type == BoundaryType::symmetry || uni->type == BoundaryType::outlet)) continue;
+              std::array<int, 3> cell = c;
+              if (c[d] == l.n[d]) cell[d] -= 1;
+              const auto& patch = uni ? *uni : bc_.at(2 * e + side, cell[0], cell[1], cell[2]);
+              double coef = 0.0;
+              if (patch.type == BoundaryType::wall) coef = 2.0 * D_half;
+              else if (patch.type == BoundaryType::inlet) coef = 2.0 * D_half + std::max(-F_out, 0.0);
+              ap += coef;
+              b += coef * patch.velocity_m_s[d];
+            } else if (kind[nb] == FaceKind::blocked) {
+              ap += 2.0 * D_half;  // no-slip on the face of a solid cell, half a cell away
+            } else {
+              const std::size_t Ln = side == 1 ? L + se : L - se;
+              const std::size_t Rn = side == 1 ? R + se : R - se;
+              const double D = 0.25 * (em_[L] + em_[R] + em_[Ln] + em_[Rn]) * A / h[e];
+              link(2 * e + side, nb, F_out, D);
+            }
+          }
+        }
+        system_.ap[f] = ap;
+        system_.b[f] = b;
+        system_.active[f] = 1;
+  });
+}
+
+SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vector<double>, 3>& u_old, double dt,
+                                       const std::array<double, 3>& gravity) {
+  const auto& l = grid_.layout();
+  const std::array<bool, 3> periodic{grid_.periodic(0), grid_.periodic(1), grid_.periodic(2)};
+  for (std::size_t p = 0; p < l.size; ++p) em_[p] = s.eps[p] * s.mu_eff[p];
+  fill_ghosts(l, periodic, em_, GhostRule::copy_nearest);
+  double scale = 1e-30;
+  for (int d = 0; d < 3; ++d)
+    for (const double v : s.u[d]) scale = std::max(scale, std::abs(v));
+  SolveReport worst;
+  worst.converged = true;
+  for (int d = 0; d < 3; ++d) {
+    if (l.n[d] == 1 && !grid_.periodic(d) &&
+        std::find(s.face[d].begin(), s.face[d].end(), FaceKind::outlet) == s.face[d].end())
+      continue;  // both faces are prescribed boundaries: nothing to solve
+    assemble(d, s, u_old[d], dt, gravity);
+    const SolveReport r = settings_.krylov
+                              ? solve_bicgstab(system_, s.u[d], periodic, settings_.tolerance, settings_.max_iterations)
+                              : solve_gauss_seidel(system_, s.u[d], periodic, settings_.tolerance * scale,
+                                                   settings_.max_iterations);
+    worst.iterations = std::max(worst.iterations, r.iterations);
+    worst.residual = std::max(worst.residual, r.residual);
+    worst.converged = worst.converged && r.converged;
+  }
+  return worst;
+}
+
+}  // namespace kiln::fluid

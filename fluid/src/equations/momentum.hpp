@@ -1,0 +1,47 @@
+#pragma once
+// Momentum predictor of the volume-averaged gas equations on the staggered grid (backward Euler):
+//
+//   rho eps (u* - u^n)/dt + div(rho eps u u*) - u* div(rho eps u) = -eps grad p^n + div(eps mu_eff grad u*)
+//                                                                  + eps rho g + f_explicit - beta u*
+//
+// (zhou-2025-coke-silo-cfd-dem.txt eq. 2; vertical-powder-dryer-liquid-bridge.txt eq. 2; Rocky seed
+// eq. 16 and 29, with the drag split into the implicit -beta u and an explicit part). Convection is
+// written in advective form (conservative flux minus u times continuity) with implicit upwind
+// coefficients and a deferred correction to central differences, which is unconditionally stable
+// in the linear (von Neumann) sense and reaches the central scheme at steady state. The drag
+// coefficient beta sits on the diagonal, so a dense bed (beta >> rho eps/dt) stays stable.
+#include <array>
+
+#include "boundaries/boundaries.hpp"
+#include "equations/flow_state.hpp"
+#include "grid/grid.hpp"
+#include "linear_solvers/stencil.hpp"
+
+namespace kiln::fluid {
+
+struct MomentumSettings {
+  bool central = true;          // false: first-order upwind (no deferred correction)
+  bool krylov = false;          // BiCGSTAB instead of red-black Gauss-Seidel
+  double tolerance = 1e-6;      // Gauss-Seidel: max change / velocity scale; BiCGSTAB: relative residual
+  int max_iterations = 200;
+};
+
+class MomentumPredictor {
+ public:
+  MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings);
+  /// Replaces state.u[d] by the predicted velocities u* for every direction; `u_old` holds u^n.
+  /// Returns the worst solver report over the directions.
+  SolveReport predict(FlowState& state, const std::array<std::vector<double>, 3>& u_old, double dt,
+                      const std::array<double, 3>& gravity);
+
+ private:
+  void assemble(int d, const FlowState& s, const std::vector<double>& u_old, double dt, const std::array<double, 3>& g);
+
+  const Grid& grid_;
+  const Boundaries& bc_;
+  MomentumSettings settings_;
+  Stencil7 system_;
+  std::vector<double> em_;  // eps * mu_eff per cell
+};
+
+}  // namespace kiln::fluid

@@ -1,0 +1,69 @@
+#include <array>
+
+#include "gas_properties/constant_gas.hpp"
+#include "gas_properties/humid_air_gas.hpp"
+#include "kiln/properties/air.hpp"
+#include "kiln/properties/humid_air.hpp"
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace kiln::fluid {
+
+ConstantGas::ConstantGas(const Params& p)
+    : rho_(p.number("density_kg_m3", Range::positive())),
+      mu_(p.number("viscosity_Pa_s", Range::positive())),
+      k_(p.number_or("conductivity_W_mK", 0.026, Range::non_negative())),
+      cp_(p.number_or("heat_capacity_J_kgK", 1006.0, Range::positive())),
+      D_(p.number_or("vapour_diffusivity_m2_s", 2.5e-5, Range::non_negative())),
+      pressure_(p.number_or("pressure_Pa", 101325.0, Range::positive())) {}
+
+void ConstantGas::evaluate(std::span<const double>, std::span<double> mu, std::span<double> k,
+                           std::span<double> D) const {
+  std::fill(mu.begin(), mu.end(), mu_);
+  std::fill(k.begin(), k.end(), k_);
+  std::fill(D.begin(), D.end(), D_);
+}
+
+HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa", 101325.0, Range::positive())) {
+  const double T = p.number_or("reference_temperature_K", 293.15, Range::positive());
+  const double Y = p.number_or("reference_vapour_mass_fraction", 0.0, Range::right_open(0, 1));
+  rho_ = humid_air::density(T, pressure_, Y);
+  cp_ = humid_air::heat_capacity(T, Y);
+  std::vector<std::string> names;
+  for (const auto& l : vapour_diffusivity_laws()) names.emplace_back(l.name);
+  law_ = &vapour_diffusivity_law(p.choice_or("vapour_diffusivity", "fuller", names));
+}
+
+void HumidAirGas::evaluate(std::span<const double> T, std::span<double> mu, std::span<double> k,
+                           std::span<double> D) const {
+  for (std::size_t i = 0; i < T.size(); ++i) {
+    mu[i] = air::viscosity(T[i]);
+    k[i] = air::conductivity(T[i]);
+    D[i] = law_->diffusivity(T[i], pressure_);
+  }
+}
+
+namespace {
+
+
+constexpr std::array<ModelEntry<GasModel>, 2> table{{
+    {"constant", "properties given in the scene (constant density, viscosity, conductivity, c_p, D)",
+     "density_kg_m3, viscosity_Pa_s, conductivity_W_mK (0.026), heat_capacity_J_kgK (1006), "
+     "vapour_diffusivity_m2_s (2.5e-5), pressure_Pa (101325)",
+     "model = \"constant\"\ndensity_kg_m3 = 1.0\nviscosity_Pa_s = 0.01", make<ConstantGas, GasModel>},
+    {"humid_air",
+     "ideal-gas humid air (kiln::humid_air) at the reference state; Sutherland viscosity and conductivity "
+     "of air at the local temperature (kiln::air); vapour diffusivity law by name (kiln::vapour_diffusivity)",
+     "pressure_Pa (101325), reference_temperature_K (293.15) and reference_vapour_mass_fraction (0) "
+     "fix density and c_p; vapour_diffusivity (\"fuller\" or \"zhou_2025\", default fuller)",
+     "model = \"humid_air\"\nreference_temperature_K = 413.0",
+     make<HumidAirGas, GasModel>},
+}};
+
+}  // namespace
+
+std::span<const ModelEntry<GasModel>> gas_models() { return table; }
+
+
+}  // namespace kiln::fluid

@@ -1,0 +1,25 @@
+#pragma once
+#include "gas_properties/gas_model.hpp"
+#include "kiln/properties/vapour_diffusivity.hpp"
+
+namespace kiln::fluid {
+
+/// Humid air from kiln's property library: ideal-gas density and mass-weighted heat capacity at the
+/// reference state (kiln::humid_air), Sutherland viscosity and conductivity of air at the local
+/// temperature (kiln::air, fitted to Lemmon & Jacobsen 2004), vapour diffusivity by a named law.
+class HumidAirGas final : public GasModel {
+ public:
+  explicit HumidAirGas(const Params& p);
+  [[nodiscard]] double density() const override { return rho_; }
+  [[nodiscard]] double heat_capacity() const override { return cp_; }
+  [[nodiscard]] double pressure() const override { return pressure_; }
+  [[nodiscard]] bool temperature_dependent() const override { return true; }
+  void evaluate(std::span<const double> T, std::span<double> mu, std::span<double> k,
+                std::span<double> D) const override;
+
+ private:
+  double rho_, cp_, pressure_;
+  const VapourDiffusivityLaw* law_;
+};
+
+}  // namespace kiln::fluid

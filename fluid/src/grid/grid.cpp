@@ -1,0 +1,61 @@
+#include "grid/grid.hpp"
+
+#include "grid/ghosts.hpp"
+#include "grid/shapes.hpp"
+
+namespace kiln::fluid {
+
+Grid::Grid(std::array<double, 3> origin_m, std::array<double, 3> spacing_m, std::array<int, 3> counts,
+           std::array<bool, 3> periodic)
+    : layout_(Layout::make(counts, 2)), origin_(origin_m), spacing_(spacing_m), periodic_(periodic),
+      solid_(layout_.size, 0) {}
+
+void Grid::set_solid(int i, int j, int k, bool s) { solid_[static_cast<std::size_t>(layout_.at(i, j, k))] = s ? 1 : 0; }
+
+void Grid::finish_solids() {
+  // Ghost cells beyond a non-periodic side are not solid (the boundary condition decides there).
+  fill_ghosts(layout_, periodic_, solid_, GhostRule::zero);
+}
+
+CartesianBlock Grid::block() const {
+  CartesianBlock b{origin_, spacing_, layout_.n, std::vector<std::uint8_t>(layout_.cells())};
+  for_each_cell(layout_, [&](int i, int j, int k, std::ptrdiff_t p) {
+    b.solid[layout_.compact(i, j, k)] = solid_[static_cast<std::size_t>(p)];
+  });
+  return b;
+}
+
+std::size_t Grid::fluid_cells() const {
+  std::size_t count = 0;
+  for_each_cell(layout_, [&](int, int, int, std::ptrdiff_t p) { count += solid_[static_cast<std::size_t>(p)] ? 0 : 1; });
+  return count;
+}
+
+Grid read_grid(const Params& fluid, std::array<bool, 3> periodic) {
+  const auto g = fluid.table("grid");
+  const auto origin = g.numbers_or("origin_m", {0.0, 0.0, 0.0}, Range::any(), 3);
+  const auto size = g.numbers("size_m", Range::positive(), 3);
+  const auto cells = g.numbers("cells", Range::closed(1, 1 << 14), 3);
+  std::array<int, 3> n{};
+  std::array<double, 3> h{};
+  std::array<double, 3> o{};
+  for (int d = 0; d < 3; ++d) {
+    n[d] = static_cast<int>(cells[d]);
+    if (static_cast<double>(n[d]) != cells[d]) g.fail("cells", "cells must be whole numbers");
+    h[d] = size[d] / n[d];
+    o[d] = origin[d];
+  }
+  if (static_cast<double>(n[0]) * n[1] * n[2] > 2.0e8) g.fail("cells", "more than 2e8 cells do not fit this solver");
+  Grid grid(o, h, n, periodic);
+  for (const auto& t : fluid.tables("solid")) {
+    const Shape s = read_shape(t);
+    for_each_cell(grid.layout(), [&](int i, int j, int k, std::ptrdiff_t) {
+      if (s.contains(grid.centre(i, j, k))) grid.set_solid(i, j, k, true);
+    });
+  }
+  grid.finish_solids();
+  if (grid.fluid_cells() == 0) fluid.fail("solid", "the [[fluid.solid]] shapes leave no gas cell");
+  return grid;
+}
+
+}  // namespace kiln::fluid

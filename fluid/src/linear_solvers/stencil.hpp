@@ -1,0 +1,42 @@
+#pragma once
+// A seven-point linear system on a padded Cartesian layout, row form
+//   ap[P] x[P] - sum_nb a_nb[P] x[nb] = b[P]
+// with neighbour arrays a[2 d] (the cell below in direction d) and a[2 d + 1] (above). Rows with
+// active[P] == 0 are not unknowns: their x stays as it is. Used for the momentum predictor.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "grid/layout.hpp"
+
+namespace kiln::fluid {
+
+struct Stencil7 {
+  Layout layout;
+  std::vector<double> ap, b;
+  std::array<std::vector<double>, 6> a;
+  std::vector<std::uint8_t> active;
+
+  void resize(const Layout& l);
+  /// Clears every row to "inactive, identity".
+  void clear();
+};
+
+struct SolveReport {
+  int iterations = 0;
+  double residual = 0.0;  // final measure (solver-specific, see each solver)
+  bool converged = false;
+};
+
+/// Red-black Gauss-Seidel sweeps until the largest change of x in a sweep is below `tolerance`
+/// (absolute, in the units of x) or `max_sweeps` is reached. Periodic ghosts are refreshed between
+/// colours so that rows next to a periodic side see current values.
+SolveReport solve_gauss_seidel(const Stencil7& s, std::vector<double>& x, const std::array<bool, 3>& periodic,
+                               double tolerance, int max_sweeps);
+
+/// BiCGSTAB with Jacobi preconditioning on the same system; for stiff rows (large viscous
+/// Courant numbers) where Gauss-Seidel stalls. Stops at ||r||_2 <= tolerance * ||b||_2.
+SolveReport solve_bicgstab(const Stencil7& s, std::vector<double>& x, const std::array<bool, 3>& periodic,
+                           double tolerance, int max_iterations);
+
+}  // namespace kiln::fluid

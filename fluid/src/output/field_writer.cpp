@@ -1,0 +1,111 @@
+#include "output/field_writer.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+
+namespace kiln::fluid {
+
+FieldWriter::FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block)
+    : dir_(dir), block_(block), file_(h5::File::create(dir / "fields.h5")) {
+  const auto g = file_.root().create_group("grid");
+  g.write("origin_m", block.origin_m, {3}, "m");
+  g.write("spacing_m", block.spacing_m, {3}, "m");
+  const std::vector<std::int64_t> counts{block.counts[0], block.counts[1], block.counts[2]};
+  g.write("counts", counts, {3});
+  std::vector<double> solid(block.solid.begin(), block.solid.end());
+  g.write("solid", solid, {static_cast<std::size_t>(block.counts[2]), static_cast<std::size_t>(block.counts[1]),
+                           static_cast<std::size_t>(block.counts[0])});
+}
+
+void FieldWriter::write(const FluidSolver& solver) {
+  const auto name = fmt::format("step_{:06d}", times_.size());
+  const auto g = file_.root().create_group(name);
+  g.set_attribute("time_s", solver.time());
+  const auto& n = block_.counts;
+  const std::vector<std::size_t> shape{static_cast<std::size_t>(n[2]), static_cast<std::size_t>(n[1]),
+                                       static_cast<std::size_t>(n[0])};
+  const GasFields f = solver.gas_fields();
+  for (const auto& info : gas_field_infos) {
+    auto s = shape;
+    if (info.components == 3) s.push_back(3);
+    g.write(std::string(info.name), f.field(info.name), s, info.unit);
+  }
+  const auto& st = solver.state();
+  const auto& l = solver.grid().layout();
+  std::vector<double> eps(l.cells());
+  for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t p) { eps[l.compact(i, j, k)] = st.eps[static_cast<std::size_t>(p)]; });
+  g.write("gas_volume_fraction", eps, shape, "1");
+  file_.flush();
+  times_.push_back(solver.time());
+  write_xdmf();
+}
+
+void FieldWriter::write_xdmf() const {
+  const auto& n = block_.counts;
+  std::ofstream x(dir_ / "fields.xmf");
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t s = 0; s < times_.size(); ++s) {
+    const auto group = fmt::format("step_{:06d}", s);
+    x << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", group, times_[s]);
+    x << fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", n[2] + 1, n[1] + 1, n[0] + 1);
+    x << "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
+    x << fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.origin_m[2],
+                     block_.origin_m[1], block_.origin_m[0]);
+    x << fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.spacing_m[2],
+                     block_.spacing_m[1], block_.spacing_m[0]);
+    x << "    </Geometry>\n";
+    auto attr = [&](std::string_view field, int comps, const std::string& path) {
+      x << fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", field,
+                       comps == 3 ? "Vector" : "Scalar");
+      x << fmt::format("     <DataItem Dimensions=\"{} {} {}{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                       "fields.h5:{}</DataItem>\n    </Attribute>\n",
+                       n[2], n[1], n[0], comps == 3 ? " 3" : "", path);
+    };
+    for (const auto& info : gas_field_infos) attr(info.name, info.components, fmt::format("/{}/{}", group, info.name));
+    attr("gas_volume_fraction", 1, fmt::format("/{}/gas_volume_fraction", group));
+    attr("solid", 1, "/grid/solid");
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+}
+
+ProbeWriter::ProbeWriter(const std::filesystem::path& file, std::vector<std::array<double, 3>> points,
+                         const FluidSolver& solver) {
+  std::vector<std::string> cols{"time_s"};
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    cells_.push_back(solver.cell_at(points[i]));
+    for (const char* q : {"ux_m_s", "uy_m_s", "uz_m_s", "p_Pa", "T_K", "Y"}) cols.push_back(fmt::format("p{}_{}", i, q));
+  }
+  csv_ = std::make_unique<CsvWriter>(file, cols);
+}
+
+void ProbeWriter::write(const FluidSolver& solver) {
+  const GasFields f = solver.gas_fields();
+  std::vector<double> row{solver.time()};
+  for (const std::size_t c : cells_) {
+    for (std::size_t d = 0; d < 3; ++d) row.push_back(f.gas_velocity[3 * c + d]);
+    row.push_back(f.gas_pressure[c]);
+    row.push_back(f.gas_temperature[c]);
+    row.push_back(f.vapour_mass_fraction[c]);
+  }
+  csv_->write_row(row);
+}
+
+std::vector<double> balance_row(const StepRecord& r, const StepRecord& before) {
+  std::vector<double> row{r.time_s, r.dt_s, r.courant, static_cast<double>(r.momentum_iterations),
+                          static_cast<double>(r.pressure_iterations), static_cast<double>(r.scalar_substeps),
+                          r.continuity_error};
+  for (auto [q, b] : {std::pair{&r.mass, &before.mass}, std::pair{&r.energy, &before.energy},
+                      std::pair{&r.vapour, &before.vapour}}) {
+    row.push_back(q->in);
+    row.push_back(q->out);
+    if (q == &r.energy) row.push_back(q->wall);
+    row.push_back(q->source);
+    row.push_back(q->stored);
+    row.push_back(q->imbalance(b->stored));
+  }
+  return row;
+}
+
+}  // namespace kiln::fluid

@@ -1,0 +1,45 @@
+#pragma once
+// Results of a standalone fluid run: field snapshots in HDF5 with an XDMF index ParaView opens,
+// point probes and the per-step balance ledger as CSV.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kiln/io/csv_writer.hpp"
+#include "kiln/io/hdf5.hpp"
+#include "solver/fluid_solver.hpp"
+
+namespace kiln::fluid {
+
+class FieldWriter {
+ public:
+  /// Creates DIR/fields.h5 and DIR/fields.xmf.
+  FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block);
+  /// Appends one snapshot of every gas field plus the gas volume fraction.
+  void write(const FluidSolver& solver);
+  [[nodiscard]] int snapshots() const { return static_cast<int>(times_.size()); }
+
+ private:
+  void write_xdmf() const;
+  std::filesystem::path dir_;
+  CartesianBlock block_;
+  h5::File file_;
+  std::vector<double> times_;
+};
+
+/// One CSV row per call: time, then u_x u_y u_z p T Y at each probe's nearest cell.
+class ProbeWriter {
+ public:
+  ProbeWriter(const std::filesystem::path& file, std::vector<std::array<double, 3>> points, const FluidSolver& solver);
+  void write(const FluidSolver& solver);
+
+ private:
+  std::vector<std::size_t> cells_;
+  std::unique_ptr<CsvWriter> csv_;
+};
+
+/// The balance ledger row of one step, in the order of balance_columns.
+std::vector<double> balance_row(const StepRecord& r, const StepRecord& before);
+
+}  // namespace kiln::fluid

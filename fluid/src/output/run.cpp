@@ -1,0 +1,73 @@
+#include "output/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "output/field_writer.hpp"
+#include "solver/fluid_solver.hpp"
+
+namespace kiln::fluid {
+
+int run_prescribed(const SceneFile& scene, const RunOptions& options) {
+  const auto run = scene.table("run");
+  if (run.has("mode") && run.string("mode") == "coupled")
+    run.fail("mode", "kiln-fluid runs standalone with prescribed sources; coupled runs are started by the runner "
+                     "through the bridge");
+  const double end_time = run.number("end_time_s", Range::positive());
+  FluidSolver solver(scene);
+  const auto fluid = scene.table("fluid");
+  double interval = end_time / 10.0;
+  std::vector<std::array<double, 3>> probes;
+  if (const auto out = fluid.optional_table("output")) {
+    interval = out->number_or("interval_s", interval, Range::positive());
+    for (const auto& p : out->tables("probe")) {
+      const auto x = p.numbers("position_m", Range::any(), 3);
+      probes.push_back({x[0], x[1], x[2]});
+    }
+  }
+  const double window = run.number_or("window_s", interval, Range::positive());
+  scene.check_unread(SceneTables::particles_only());
+  if (options.check_only) {
+    spdlog::info("scene {} is valid: {} cells, end time {} s", options.scene_file.string(), solver.cells().cell_count(),
+                 end_time);
+    return 0;
+  }
+  std::filesystem::create_directories(options.output_dir);
+  FieldWriter fields(options.output_dir, solver.cells());
+  std::unique_ptr<ProbeWriter> probe_writer;
+  if (!probes.empty()) probe_writer = std::make_unique<ProbeWriter>(options.output_dir / "probes.csv", probes, solver);
+  CsvWriter balance(options.output_dir / "balance.csv", {balance_columns.begin(), balance_columns.end()});
+  StepRecord before = solver.initial();
+  solver.on_step([&](const StepRecord& r) {
+    balance.write_row(balance_row(r, before));
+    before = r;
+    if (probe_writer) probe_writer->write(solver);
+  });
+  fields.write(solver);
+  double next_output = interval;
+  const auto wall0 = std::chrono::steady_clock::now();
+  long steps = 0;
+  while (solver.time() < end_time * (1.0 - 1e-12)) {
+    const double dT = std::min({window, end_time - solver.time(), next_output - solver.time()});
+    const auto rep = solver.advance(solver.time(), dT);
+    steps += rep.steps;
+    if (solver.time() >= next_output * (1.0 - 1e-12) || solver.time() >= end_time * (1.0 - 1e-12)) {
+      fields.write(solver);
+      next_output += interval;
+      const auto& tot = solver.totals();
+      spdlog::info("t = {:.6g} s: {} steps, Courant {:.3g}, dt {:.3g} s, mass in/out {:.6g}/{:.6g} kg, "
+                   "energy imbalance {:.3e} J",
+                   solver.time(), steps, rep.max_courant, rep.max_dt_s, tot.mass.in, tot.mass.out,
+                   tot.energy.imbalance(solver.initial().energy.stored));
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  spdlog::info("done: {} steps in {:.3g} s ({:.3g} cell-steps/s); results in {}", steps, wall,
+               static_cast<double>(steps) * static_cast<double>(solver.cells().cell_count()) / wall,
+               options.output_dir.string());
+  return 0;
+}
+
+}  // namespace kiln::fluid

@@ -1,0 +1,40 @@
+#pragma once
+// The conservation ledger of the gas: per step, what came in and went out through the boundaries,
+// what the sources added, and what is stored at the end. Energy is sensible enthalpy
+// c_p (T - T_ref) with T_ref = 298.15 K (kiln::constants::enthalpy_reference_temperature).
+#include <array>
+#include <string_view>
+
+namespace kiln::fluid {
+
+struct QuantityBalance {
+  double in = 0.0;      // through inlets and outlet backflow, including diffusion at inlets
+  double out = 0.0;     // through outlets
+  double wall = 0.0;    // conduction through fixed-temperature walls (energy only)
+  double source = 0.0;  // integrated volume sources
+  double stored = 0.0;  // held by the gas at the end of the step
+  /// Stored change that the fluxes and sources do not explain (0 up to rounding and solver tolerance).
+  [[nodiscard]] double imbalance(double stored_before) const { return stored - stored_before - (in - out + wall + source); }
+};
+
+struct StepRecord {
+  double time_s = 0.0;  // at the end of the step
+  double dt_s = 0.0;
+  double courant = 0.0;
+  int momentum_iterations = 0;
+  int pressure_iterations = 0;
+  int scalar_substeps = 0;
+  double continuity_error = 0.0;  // max |div residual| dt / cell mass
+  QuantityBalance mass;    // kg
+  QuantityBalance energy;  // J
+  QuantityBalance vapour;  // kg
+};
+
+/// Column names of the balance CSV, in the order of balance_row().
+inline constexpr std::array<std::string_view, 23> balance_columns{
+    "time_s", "dt_s", "courant", "momentum_iterations", "pressure_iterations", "scalar_substeps",
+    "continuity_error", "mass_in_kg", "mass_out_kg", "mass_source_kg", "mass_stored_kg", "mass_imbalance_kg",
+    "energy_in_J", "energy_out_J", "energy_wall_J", "energy_source_J", "energy_stored_J", "energy_imbalance_J",
+    "vapour_in_kg", "vapour_out_kg", "vapour_source_kg", "vapour_stored_kg", "vapour_imbalance_kg"};
+
+}  // namespace kiln::fluid

@@ -1,0 +1,420 @@
+#include "solver/fluid_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "equations/face_kinds.hpp"
+#include "equations/momentum.hpp"
+#include "equations/projection.hpp"
+#include "equations/scalar_transport.hpp"
+#include "grid/ghosts.hpp"
+#include "kiln/units/constants.hpp"
+
+namespace kiln::fluid {
+
+namespace {
+constexpr double T_ref = constants::enthalpy_reference_temperature;
+}
+
+std::span<const double> GasFields::field(std::string_view name) const {
+  const std::span<const double> all[] = {gas_velocity, gas_pressure_gradient, gas_temperature, vapour_mass_fraction,
+                                         gas_density, gas_viscosity, gas_pressure};
+  for (std::size_t i = 0; i < gas_field_infos.size(); ++i)
+    if (gas_field_infos[i].name == name) return all[i];
+  return {};
+}
+
+FluidSolver::FluidSolver(const SceneFile& scene) {
+  const auto fluid = scene.table("fluid");
+  gas_ = select<GasModel>(gas_models(), "gas properties", fluid.table("gas"));
+  settings_ = read_settings(fluid, gas_->pressure());
+  const BoundaryDefaults defaults{settings_.initial_temperature_K, settings_.initial_vapour_mass_fraction, gas_->pressure()};
+  const auto cells = fluid.table("grid").numbers("cells", Range::closed(1, 1 << 14), 3);
+  const Layout pre = Layout::make({static_cast<int>(cells[0]), static_cast<int>(cells[1]), static_cast<int>(cells[2])}, 2);
+  bc_ = read_boundaries(fluid, pre, defaults);
+  grid_ = read_grid(fluid, bc_.periodic_directions());
+  read_boundary_patches(fluid, grid_, defaults, bc_);
+  block_ = grid_.block();
+  const auto& l = grid_.layout();
+  state_.resize(l);
+  std::fill(state_.rho.begin(), state_.rho.end(), gas_->density());
+  std::fill(state_.T.begin(), state_.T.end(), settings_.initial_temperature_K);
+  std::fill(state_.Y.begin(), state_.Y.end(), settings_.initial_vapour_mass_fraction);
+  for (int d = 0; d < 3; ++d) {
+    std::fill(state_.u[d].begin(), state_.u[d].end(), settings_.initial_velocity_m_s[d]);
+    u_old_[d].assign(l.size, 0.0);
+  }
+  classify_faces(grid_, bc_, state_);
+  for (int d = 0; d < 3; ++d)
+    for (std::size_t f = 0; f < l.size; ++f)
+      if (state_.face[d][f] == FaceKind::blocked) state_.u[d][f] = 0.0;
+  prescribed_ = read_prescribed(fluid, grid_, scene.directory());
+  if (const auto t = fluid.optional_table("turbulence"))
+    turbulence_ = select<TurbulenceModel>(turbulence_models(), "turbulence", *t);
+  for (int d = 0; d < 3 && closed_; ++d)
+    closed_ = std::find(state_.face[d].begin(), state_.face[d].end(), FaceKind::outlet) == state_.face[d].end();
+  mass_source_on_ = settings_.vapour && settings_.vapour_mass_source_in_continuity && !closed_;
+  if (settings_.vapour && settings_.vapour_mass_source_in_continuity && closed_)
+    spdlog::info("fluid: closed domain (no pressure outlet): vapour sources change the vapour mass fraction but "
+                 "not the gas volume (constant density)");
+  momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum);
+  projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure());
+  scalars_ = std::make_unique<ScalarTransport>(grid_, bc_, limiter_named(settings_.scalar_limiter));
+  gamma_.assign(l.size, 0.0);
+  scalar_source_.assign(l.size, 0.0);
+  mass_source_.assign(l.size, 0.0);
+  eps_window_start_.assign(l.size, 1.0);
+  eps_window_end_.assign(l.size, 1.0);
+  set_particle_sources(prescribed_.view());
+  eps_window_start_ = eps_window_end_;
+  state_.eps = eps_window_end_;
+  state_.eps_old = eps_window_end_;
+  state_changed();
+  spdlog::info("fluid: {} x {} x {} cells ({} gas), spacing {:.4g} x {:.4g} x {:.4g} m, density {:.4g} kg/m3", l.n[0],
+               l.n[1], l.n[2], grid_.fluid_cells(), grid_.h()[0], grid_.h()[1], grid_.h()[2], gas_->density());
+}
+
+FluidSolver::~FluidSolver() = default;
+
+void FluidSolver::set_particle_source(std::string_view name, std::span<const double> values) {
+  const auto& l = grid_.layout();
+  const std::size_t n = l.cells();
+  const auto it = std::ranges::find(particle_source_fields, name, &FieldInfo::name);
+  if (it == particle_source_fields.end())
+    throw FluidError(fmt::format("unknown particle source field '{}'", name));
+  const auto comps = static_cast<std::size_t>(it->components);
+  if (!values.empty() && values.size() != n * comps)
+    throw FluidError(fmt::format("particle source '{}' has {} values; the fluid has {} cells x {} components", name,
+                                 values.size(), n, comps));
+  auto scatter = [&](std::vector<double>& dst, std::size_t comp) {
+    for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t p) {
+      dst[static_cast<std::size_t>(p)] = values.empty() ? 0.0 : values[comps * l.compact(i, j, k) + comp];
+    });
+  };
+  if (name == "solid_volume_fraction") {
+    if (values.empty()) return;  // unchanged
+    for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t p) {
+      const double phi = values[l.compact(i, j, k)];
+      if (!(phi >= 0.0 && phi < 1.0))
+        throw FluidError(fmt::format("solid_volume_fraction {} at cell ({}, {}, {}) is outside [0, 1): the gas needs a "
+                                     "volume fraction above 0",
+                                     phi, i, j, k));
+      eps_window_end_[static_cast<std::size_t>(p)] = 1.0 - phi;
+    });
+    fill_ghosts(l, bc_.periodic_directions(), eps_window_end_, GhostRule::copy_nearest);
+  } else if (name == "drag_coefficient") {
+    scatter(state_.beta, 0);
+  } else if (name == "drag_momentum_explicit") {
+    for (std::size_t c = 0; c < 3; ++c) scatter(state_.drag_explicit[c], c);
+  } else if (name == "heat_source") {
+    scatter(state_.heat_source, 0);
+  } else if (name == "vapour_source") {
+    scatter(state_.vapour_source, 0);
+  } else {
+    scatter(state_.vapour_enthalpy_source, 0);
+  }
+}
+
+void FluidSolver::set_particle_sources(const ParticleSources& s) {
+  set_particle_source("solid_volume_fraction", s.solid_volume_fraction);
+  set_particle_source("drag_coefficient", s.drag_coefficient);
+  set_particle_source("drag_momentum_explicit", s.drag_momentum_explicit);
+  set_particle_source("heat_source", s.heat_source);
+  set_particle_source("vapour_source", s.vapour_source);
+  set_particle_source("vapour_enthalpy_source", s.vapour_enthalpy_source);
+  const auto periodic = bc_.periodic_directions();
+  for (auto* v : {&state_.beta, &state_.heat_source, &state_.vapour_source, &state_.vapour_enthalpy_source})
+    fill_ghosts(grid_.layout(), periodic, *v, GhostRule::copy_nearest);
+  for (auto& v : state_.drag_explicit) fill_ghosts(grid_.layout(), periodic, v, GhostRule::copy_nearest);
+}
+
+void FluidSolver::state_changed() {
+  const auto& l = grid_.layout();
+  const auto periodic = bc_.periodic_directions();
+  for (auto* v : {&state_.T, &state_.Y, &state_.p, &state_.eps, &state_.eps_old, &state_.rho})
+    fill_ghosts(l, periodic, *v, GhostRule::copy_nearest);
+  for (auto& u : state_.u) fill_periodic(l, periodic, u);
+  update_properties();
+  update_mass_fluxes(grid_, state_);
+  initial_ = storage();
+  totals_ = initial_;
+  totals_.mass.stored = initial_.mass.stored;
+}
+
+std::size_t FluidSolver::cell_at(const std::array<double, 3>& x) const {
+  std::array<int, 3> c{};
+  for (int d = 0; d < 3; ++d)
+    c[d] = std::clamp(static_cast<int>(std::floor((x[d] - grid_.origin()[d]) / grid_.h()[d])), 0, grid_.n()[d] - 1);
+  return grid_.layout().compact(c[0], c[1], c[2]);
+}
+
+void FluidSolver::update_properties() {
+  const auto& l = grid_.layout();
+  gas_->evaluate(state_.T, state_.mu, state_.conductivity, state_.diffusivity);
+  state_.mu_eff = state_.mu;
+  if (turbulence_) turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
+  if (prescribed_.bed_drag) {
+    for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
+      const auto p = static_cast<std::size_t>(pp);
+      double s2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const double uc = 0.5 * (state_.u[d][p] + state_.u[d][p + static_cast<std::size_t>(l.stride[d])]);
+        s2 += uc * uc;
+      }
+      state_.beta[p] = prescribed_.bed_drag->beta(state_.eps[p], state_.mu[p], state_.rho[p], std::sqrt(s2));
+    });
+    fill_ghosts(l, bc_.periodic_directions(), state_.beta, GhostRule::copy_nearest);
+  }
+}
+
+StepRecord FluidSolver::storage() const {
+  StepRecord r;
+  const double V = grid_.cell_volume();
+  const double cp = gas_->heat_capacity();
+  double m = 0.0, e = 0.0, v = 0.0;
+  for_each_cell(grid_.layout(), [&](int, int, int, std::ptrdiff_t pp) {
+    if (grid_.is_solid(pp)) return;
+    const auto p = static_cast<std::size_t>(pp);
+    const double mass = state_.rho[p] * state_.eps[p] * V;
+    m += mass;
+    e += mass * cp * (state_.T[p] - T_ref);
+    v += mass * state_.Y[p];
+  });
+  r.mass.stored = m;
+  r.energy.stored = e;
+  r.vapour.stored = v;
+  r.time_s = time_;
+  return r;
+}
+
+double FluidSolver::courant(double dt) const {
+  const auto& l = grid_.layout();
+  double worst = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double inv_h = 1.0 / grid_.h()[d];
+    for_each_cell(l, [&](int, int, int, std::ptrdiff_t p) {
+      worst = std::max(worst, std::abs(state_.u[d][static_cast<std::size_t>(p)]) * inv_h);
+    });
+    // the faces at the upper end of direction d
+    std::array<int, 3> c{};
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    c[d] = l.n[d];
+    for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
+      for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1])
+        worst = std::max(worst, std::abs(state_.u[d][static_cast<std::size_t>(l.at(c[0], c[1], c[2]))]) * inv_h);
+  }
+  // moving walls and inlets drive the flow before the interior velocity has grown
+  for (const auto& patch : bc_.patches())
+    for (int d = 0; d < 3; ++d) worst = std::max(worst, std::abs(patch.velocity_m_s[d]) / grid_.h()[d]);
+  return worst * dt;
+}
+
+double FluidSolver::choose_dt(double remaining) const {
+  const auto& ts = settings_.time;
+  if (ts.fixed_step_s > 0.0) {
+    const double dt = std::min(ts.fixed_step_s, remaining);
+    const double co = courant(ts.fixed_step_s);
+    if (co > ts.max_courant)
+      throw FluidError(fmt::format(
+          "{}: [fluid.time] time_step_s = {:g} s gives a Courant number of {:.3g} (largest |u| dt / h over the "
+          "faces, inlets included), above max_courant = {:g}: the lagged convection would not stay stable. Use "
+          "time_step_s <= {:.3g} s, or remove time_step_s to let the solver choose the step",
+          ts.where.empty() ? "[fluid.time]" : ts.where, ts.fixed_step_s, co, ts.max_courant,
+          ts.fixed_step_s * ts.max_courant / co));
+    return dt;
+  }
+  const double rate = courant(1.0);
+  double dt = rate > 0.0 ? ts.courant / rate : ts.max_step_s;
+  dt = std::min(dt, ts.max_step_s);
+  if (last_dt_ > 0.0) dt = std::min(dt, 1.5 * last_dt_);
+  if (!std::isfinite(dt)) dt = remaining;
+  // land on the window end without a sliver step
+  if (dt >= remaining) return remaining;
+  if (dt > 0.5 * remaining) return 0.5 * remaining;
+  return dt;
+}
+
+AdvanceReport FluidSolver::advance(double t, double dT) {
+  if (std::abs(t - time_) > 1e-9 * std::max(1.0, std::abs(t)))
+    throw FluidError(fmt::format("advance({}, {}) called at fluid time {}", t, dT, time_));
+  AdvanceReport rep;
+  rep.min_dt_s = dT;
+  const double t_end = t + dT;
+  double elapsed = 0.0;
+  while (elapsed < dT * (1.0 - 1e-12)) {
+    const double dt = choose_dt(dT - elapsed);
+    elapsed += dt;
+    step(dt, std::min(1.0, elapsed / dT));
+    ++rep.steps;
+    rep.max_courant = std::max(rep.max_courant, last_.courant);
+    rep.min_dt_s = std::min(rep.min_dt_s, dt);
+    rep.max_dt_s = std::max(rep.max_dt_s, dt);
+  }
+  time_ = t_end;
+  eps_window_start_ = eps_window_end_;
+  return rep;
+}
+
+void FluidSolver::step(double dt, double fraction_end) {
+  const auto& l = grid_.layout();
+  const auto periodic = bc_.periodic_directions();
+  const double V = grid_.cell_volume();
+  state_.eps_old = state_.eps;
+  for (std::size_t p = 0; p < l.size; ++p)
+    state_.eps[p] = eps_window_start_[p] + fraction_end * (eps_window_end_[p] - eps_window_start_[p]);
+  if (gas_->temperature_dependent() || prescribed_.bed_drag || turbulence_) update_properties();
+  StepRecord r;
+  r.dt_s = dt;
+  r.courant = courant(dt);
+  for (int d = 0; d < 3; ++d) u_old_[d] = state_.u[d];
+  const SolveReport mom = momentum_->predict(state_, u_old_, dt, settings_.gravity_m_s2);
+  r.momentum_iterations = mom.iterations;
+  if (mass_source_on_) mass_source_ = state_.vapour_source;
+  const SolveReport pr = projection_->project(state_, dt, mass_source_on_ ? &mass_source_ : nullptr);
+  r.pressure_iterations = pr.iterations;
+  r.continuity_error = projection_->continuity_error();
+  if (!pr.converged)
+    spdlog::warn("fluid: pressure solver stopped after {} iterations at relative residual {:.2e}", pr.iterations, pr.residual);
+
+  // boundary mass flows of this step
+  for (int d = 0; d < 3; ++d) {
+    if (grid_.periodic(d)) continue;
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      std::array<int, 3> c{};
+      c[d] = side == 0 ? 0 : l.n[d];
+      for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
+        for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
+          const double F = state_.flux[d][static_cast<std::size_t>(l.at(c[0], c[1], c[2]))] * (side == 0 ? 1.0 : -1.0);
+          if (F > 0.0) r.mass.in += F * dt;
+          else r.mass.out -= F * dt;
+        }
+    }
+  }
+  if (mass_source_on_)
+    for_each_cell(l, [&](int, int, int, std::ptrdiff_t p) {
+      if (!grid_.is_solid(p)) r.mass.source += mass_source_[static_cast<std::size_t>(p)] * V * dt;
+    });
+
+  const double cp = gas_->heat_capacity();
+  if (settings_.energy) {
+    for (std::size_t p = 0; p < l.size; ++p) {
+      gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp;
+      scalar_source_[p] = (state_.heat_source[p] + state_.vapour_enthalpy_source[p]) / cp;
+      state_.T[p] -= T_ref;
+    }
+    const ScalarLedger e =
+        scalars_->advance(state_, {ScalarEquation::Quantity::temperature, &state_.T, &gamma_, &scalar_source_, T_ref}, dt);
+    for (auto& T : state_.T) T += T_ref;
+    r.energy = {cp * e.in, cp * e.out, cp * e.wall, cp * e.source, 0.0};
+    r.scalar_substeps = e.substeps;
+  }
+  if (settings_.vapour) {
+    for (std::size_t p = 0; p < l.size; ++p) gamma_[p] = state_.eps[p] * state_.rho[p] * state_.diffusivity[p];
+    const ScalarLedger v =
+        scalars_->advance(state_, {ScalarEquation::Quantity::vapour, &state_.Y, &gamma_, &state_.vapour_source, 0.0}, dt);
+    r.vapour = {v.in, v.out, v.wall, v.source, 0.0};
+    r.scalar_substeps = std::max(r.scalar_substeps, v.substeps);
+  }
+  (void)periodic;
+  time_ += dt;
+  last_dt_ = dt;
+  const StepRecord stored = storage();
+  r.time_s = time_;
+  r.mass.stored = stored.mass.stored;
+  r.energy.stored = stored.energy.stored;
+  r.vapour.stored = stored.vapour.stored;
+  check_state(r);
+  for (auto [tot, add] : {std::pair{&totals_.mass, &r.mass}, std::pair{&totals_.energy, &r.energy},
+                          std::pair{&totals_.vapour, &r.vapour}}) {
+    tot->in += add->in;
+    tot->out += add->out;
+    tot->wall += add->wall;
+    tot->source += add->source;
+    tot->stored = add->stored;
+  }
+  totals_.time_s = time_;
+  totals_.dt_s += dt;
+  totals_.courant = std::max(totals_.courant, r.courant);
+  last_ = r;
+  if (observer_) observer_(r);
+}
+
+void FluidSolver::check_state(const StepRecord& r) const {
+  const auto& l = grid_.layout();
+  auto where = [&](std::ptrdiff_t p) {
+    const auto q = p;
+    const int k = static_cast<int>(q / l.stride[2]) - l.ghost;
+    const int j = static_cast<int>((q % l.stride[2]) / l.stride[1]) - l.ghost;
+    const int i = static_cast<int>(q % l.stride[1]) - l.ghost;
+    const auto x = grid_.centre(i, j, k);
+    return fmt::format("cell ({}, {}, {}) at ({:.4g}, {:.4g}, {:.4g}) m", i, j, k, x[0], x[1], x[2]);
+  };
+  std::string problem;
+  for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
+    if (!problem.empty() || grid_.is_solid(pp)) return;
+    const auto p = static_cast<std::size_t>(pp);
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(state_.u[d][p])) problem = fmt::format("the gas velocity is not finite at {}", where(pp));
+    if (!std::isfinite(state_.p[p])) problem = fmt::format("the pressure is not finite at {}", where(pp));
+    if (settings_.energy && !(state_.T[p] > 0.0))
+      problem = fmt::format("the gas temperature reached {:.4g} K at {}: the heat_source there removes more heat than "
+                            "the gas holds in one step",
+                            state_.T[p], where(pp));
+    if (settings_.vapour && !(state_.Y[p] >= -1e-9 && state_.Y[p] <= 1.0 + 1e-9))
+      problem = fmt::format("the vapour mass fraction reached {:.6g} at {}: the vapour_source there is larger than the "
+                            "gas can hold (a negative source removes more vapour than is present)",
+                            state_.Y[p], where(pp));
+  });
+  if (!problem.empty())
+    throw FluidError(fmt::format("fluid step to t = {:.6g} s (dt = {:.3g} s, Courant number {:.3g}): {}. If the "
+                                 "Courant number is large, lower [fluid.time] courant or time_step_s",
+                                 r.time_s, r.dt_s, r.courant, problem));
+}
+
+GasFields FluidSolver::gas_fields() const {
+  const auto& l = grid_.layout();
+  const std::size_t n = l.cells();
+  const double p0 = gas_->pressure();
+  out_[0].resize(3 * n);
+  out_[1].resize(3 * n);
+  for (std::size_t f = 2; f < out_.size(); ++f) out_[f].resize(n);
+  for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t pp) {
+    const auto p = static_cast<std::size_t>(pp);
+    const std::size_t c = l.compact(i, j, k);
+    const std::array<int, 3> ci{i, j, k};
+    for (int d = 0; d < 3; ++d) {
+      const auto sd = static_cast<std::size_t>(l.stride[d]);
+      out_[0][3 * c + static_cast<std::size_t>(d)] = 0.5 * (state_.u[d][p] + state_.u[d][p + sd]);
+      // pressure gradient from the faces that carry a pressure difference
+      const double h = grid_.h()[d];
+      double sum = 0.0;
+      int count = 0;
+      for (int side = 0; side < 2; ++side) {
+        const std::size_t f = side == 0 ? p : p + sd;
+        const auto kind = state_.face[d][f];
+        if (kind == FaceKind::unknown) {
+          sum += side == 0 ? (state_.p[p] - state_.p[p - sd]) / h : (state_.p[p + sd] - state_.p[p]) / h;
+          ++count;
+        } else if (kind == FaceKind::outlet) {
+          std::array<int, 3> cc = ci;
+          const auto& patch = bc_.at(2 * d + side, cc[0], cc[1], cc[2]);
+          const double pb = patch.pressure_Pa - p0;
+          sum += side == 0 ? (state_.p[p] - pb) / (0.5 * h) : (pb - state_.p[p]) / (0.5 * h);
+          ++count;
+        }
+      }
+      out_[1][3 * c + static_cast<std::size_t>(d)] = count > 0 ? sum / count : 0.0;
+    }
+    out_[2][c] = state_.T[p];
+    out_[3][c] = state_.Y[p];
+    out_[4][c] = state_.rho[p];
+    out_[5][c] = state_.mu[p];
+    out_[6][c] = p0 + state_.p[p];
+  });
+  return {out_[0], out_[1], out_[2], out_[3], out_[4], out_[5], out_[6]};
+}
+
+}  // namespace kiln::fluid

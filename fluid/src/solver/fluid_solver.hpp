@@ -1,0 +1,129 @@
+#pragma once
+// kiln's gas-phase solver: the API the coupling (and prescribed mode) drives.
+//
+//   FluidSolver fluid(scene);                       // reads [fluid]
+//   const CartesianBlock& b = fluid.cells();        // announce once: origin, spacing, counts, solid mask
+//   loop over windows [t, t + dT]:
+//     GasFields g = fluid.gas_fields();             // per-cell gas state at t (compact, x fastest)
+//     ... particles advance, accumulate window-averaged sources ...
+//     fluid.set_particle_sources({.solid_volume_fraction = phi_s, .drag_coefficient = beta, ...});
+//     fluid.advance(t, dT);                         // sub-cycles its own steps inside the window
+//
+// See docs/fluid.md for the equations, the scene keys and the field names.
+#include <functional>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "boundaries/boundaries.hpp"
+#include "equations/flow_state.hpp"
+#include "gas_properties/gas_model.hpp"
+#include "grid/grid.hpp"
+#include "kiln/scene/scene_file.hpp"
+#include "solver/balance.hpp"
+#include "solver/settings.hpp"
+#include "sources/particle_sources.hpp"
+#include "sources/prescribed.hpp"
+#include "turbulence/turbulence_model.hpp"
+
+namespace kiln::fluid {
+
+class MomentumPredictor;
+class Projection;
+class ScalarTransport;
+
+/// A setting or a state the solver cannot run with (unstable time step, NaN, out-of-range scalar).
+class FluidError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Cell-centred gas fields, compact cell order; vectors interleaved (x, y, z per cell).
+struct GasFields {
+  std::span<const double> gas_velocity;           // m/s, interstitial (3 per cell)
+  std::span<const double> gas_pressure_gradient;  // Pa/m (3 per cell)
+  std::span<const double> gas_temperature;        // K
+  std::span<const double> vapour_mass_fraction;   // kg/kg
+  std::span<const double> gas_density;            // kg/m^3
+  std::span<const double> gas_viscosity;          // Pa s (molecular)
+  std::span<const double> gas_pressure;           // Pa (absolute)
+  /// The field of that canonical name (empty span for an unknown name).
+  [[nodiscard]] std::span<const double> field(std::string_view name) const;
+};
+
+struct AdvanceReport {
+  int steps = 0;
+  double max_courant = 0.0;
+  double min_dt_s = 0.0;
+  double max_dt_s = 0.0;
+};
+
+class FluidSolver {
+ public:
+  /// Builds grid, boundaries, gas model, prescribed sources and settings from the scene's [fluid].
+  explicit FluidSolver(const SceneFile& scene);
+  ~FluidSolver();
+  FluidSolver(const FluidSolver&) = delete;
+  FluidSolver& operator=(const FluidSolver&) = delete;
+
+  [[nodiscard]] const CartesianBlock& cells() const { return block_; }
+  /// Window-averaged sources for the next advance(); see sources/particle_sources.hpp.
+  void set_particle_sources(const ParticleSources& sources);
+  /// One field by canonical name (the bridge's per-field path); throws for an unknown name or size.
+  void set_particle_source(std::string_view name, std::span<const double> values);
+  /// Advances from t to t + dT (t must equal time()); the solid volume fraction moves linearly
+  /// from its previous value to the one last set over the window.
+  AdvanceReport advance(double t, double dT);
+  [[nodiscard]] GasFields gas_fields() const;
+
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] const StepRecord& last_step() const { return last_; }
+  /// Sum over all steps so far (stored = current); imbalance relative to the initial storage.
+  [[nodiscard]] const StepRecord& totals() const { return totals_; }
+  [[nodiscard]] const StepRecord& initial() const { return initial_; }
+  void on_step(std::function<void(const StepRecord&)> observer) { observer_ = std::move(observer); }
+
+  // Standalone and test access.
+  [[nodiscard]] const Grid& grid() const { return grid_; }
+  [[nodiscard]] const Boundaries& boundaries() const { return bc_; }
+  [[nodiscard]] const FluidSettings& settings() const { return settings_; }
+  [[nodiscard]] const GasModel& gas() const { return *gas_; }
+  [[nodiscard]] FlowState& state() { return state_; }
+  [[nodiscard]] const FlowState& state() const { return state_; }
+  /// Call after editing state() by hand (initial fields in tests): refreshes ghosts, fluxes, storage.
+  void state_changed();
+  /// Absolute pressure at a point's cell, and other point probes (nearest cell).
+  [[nodiscard]] std::size_t cell_at(const std::array<double, 3>& x_m) const;
+
+ private:
+  void step(double dt, double window_fraction_end);
+  double choose_dt(double remaining) const;
+  double courant(double dt) const;
+  void update_properties();
+  StepRecord storage() const;
+  void check_state(const StepRecord& r) const;
+
+  FluidSettings settings_;
+  std::unique_ptr<GasModel> gas_;
+  Grid grid_;
+  Boundaries bc_;
+  CartesianBlock block_;
+  FlowState state_;
+  PrescribedSources prescribed_;
+  std::unique_ptr<TurbulenceModel> turbulence_;
+  std::unique_ptr<MomentumPredictor> momentum_;
+  std::unique_ptr<Projection> projection_;
+  std::unique_ptr<ScalarTransport> scalars_;
+  std::array<std::vector<double>, 3> u_old_;
+  std::vector<double> eps_window_start_, eps_window_end_, gamma_, scalar_source_, mass_source_;
+  bool closed_ = true;
+  bool mass_source_on_ = false;
+  double time_ = 0.0;
+  double last_dt_ = 0.0;
+  StepRecord last_, totals_, initial_;
+  std::function<void(const StepRecord&)> observer_;
+  mutable std::array<std::vector<double>, 7> out_;
+};
+
+}  // namespace kiln::fluid
