@@ -87,18 +87,20 @@ void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c) {
         if (keep_fn) L.normal_force[kk] = 0.0;
         continue;
       }
-      const double inv_r = 1.0 / std::sqrt(r2);
+      const double inv_r = 1.0 / std::sqrt(r2), d = r2 * inv_r;
       const Vec3 n{dx * inv_r, dy * inv_r, dz * inv_r};
+      // Lever arms to the contact point, split in proportion to the radii so that they add up to the
+      // centre distance: the pair then conserves angular momentum exactly.
+      const double arm_i = ri * d / rsum, arm_j = rj * d / rsum;
       const Vec3 vj = p.velocity(static_cast<std::size_t>(j)), wj = p.omega(static_cast<std::size_t>(j));
-      const Vec3 vc = vi - vj - dem::cross(ri * wi + rj * wj, n);
+      const Vec3 vc = vi - vj - dem::cross(arm_i * wi + arm_j * wj, n);
       const double mj = p.mass[j], msum = mi + mj;
       const double inv = 1.0 / (rsum * msum);  // one division for R* and m*
       const double r_eff = ri * rj * msum * inv, m_eff = mi * mj * rsum * inv;
       double fn_el = 0;
-      const Vec3 f = resolve(law, fr.sliding, n, rsum - r2 * inv_r, vc, r_eff, m_eff, c.dt, hist, fn_el);
-      // Torques of the tangential force about each centre: arm -ri n for i, +rj n for j.
+      const Vec3 f = resolve(law, fr.sliding, n, rsum - d, vc, r_eff, m_eff, c.dt, hist, fn_el);
       const Vec3 nxf = dem::cross(n, f);
-      Vec3 tqi = (-ri) * nxf, tqj = (-rj) * nxf;
+      Vec3 tqi = (-arm_i) * nxf, tqj = (-arm_j) * nxf;
       if (fr.rolling > 0) {  // rotary-drum seed eq. 17/19: mu_r Fn R* along the relative spin
         const Vec3 wr = wi - wj;
         const double wm2 = dem::dot(wr, wr);
@@ -164,10 +166,11 @@ void wall_loop(const Law& law, const Friction& fr, dem::WallContext& c) {
       }
       const auto s = static_cast<std::size_t>(i);
       const Vec3 wi = p.omega(s);
-      const Vec3 vc = p.velocity(s) - dem::cross(ri * wi, g.normal) - g.wall_velocity;
+      const double arm = g.distance;  // centre to the contact point on the wall surface
+      const Vec3 vc = p.velocity(s) - dem::cross(arm * wi, g.normal) - g.wall_velocity;
       double fn_el = 0;
       const Vec3 f = resolve(law, fr.sliding, g.normal, ri - g.distance, vc, ri, p.mass[s], c.dt, hist, fn_el);
-      Vec3 tq = (-ri) * dem::cross(g.normal, f);
+      Vec3 tq = (-arm) * dem::cross(g.normal, f);
       if (fr.rolling > 0) {
         const Vec3 wr = wi - g.wall_omega;
         const double wm2 = dem::dot(wr, wr);

@@ -5,3 +5,7 @@ target_sources(kiln_particles PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/force_context.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dem_settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dem_system.cpp)
+target_sources(kiln_particles PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/snapshot_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/restart.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dem_scene.cpp)

@@ -1,12 +1,182 @@
-// Placeholder until the DEM engine lands (issue 3): the mode is listed but refuses to run.
-#include <stdexcept>
+// The dem run mode: DEM motion without a fluid (packing, settling, drums, hoppers, outlets), with
+// contact and wall heat integrated by ThermalCore when the scene has [contact_heat].
+//
+// Each coupling window ([run] window_s) runs whole DEM steps ([dem] time_step_s); the window-average
+// contact heat per particle goes to ThermalCore::advance (no gas: no convection, no drying), and the
+// new masses, diameters and temperatures come back to the DEM.
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <spdlog/spdlog.h>
+#include <optional>
 
+#include "dem/dem_scene.hpp"
+#include "dem/restart.hpp"
+#include "dem/snapshot_writer.hpp"
 #include "standalone/run_modes.hpp"
+#include "standalone/run_output.hpp"
+#include "standalone/run_settings.hpp"
+#include "thermal/thermal_core.hpp"
 
 namespace kiln::particles {
 
-int run_dem(const SceneFile& scene, const RunOptions&) {
-  scene.table("run").fail("mode", "the 'dem' run mode is not built yet");
+namespace {
+
+using dem::DemScene;
+
+// ThermalCore in step with the DEM's particle order (built only with [contact_heat]).
+struct DemThermal {
+  std::optional<ThermalCore> core;
+
+  void append(DemScene& d, const std::vector<std::size_t>& added, double moisture) {
+    if (!core) return;
+    auto& sys = *d.system;
+    for (std::size_t i : added) {
+      core->append({2 * sys.radius(i), sys.temperature(i), moisture});
+      sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
+    }
+  }
+  void end_window(DemScene& d, double t, double window_s) {
+    auto& sys = *d.system;
+    if (!core) return;
+    const auto heat = sys.take_heat_W(window_s);
+    core->advance(t, window_s, {}, heat);
+    const auto temperature = core->temperature_K();
+    for (std::size_t i = 0; i < sys.size(); ++i) {
+      sys.set_temperature(i, temperature[i]);
+      sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
+    }
+  }
+};
+
+void insert(DemScene& d, DemThermal& thermal, double t, double dt) {
+  for (auto& ins : d.inserters) {
+    const auto added = ins->insert(*d.system, t, dt);
+    thermal.append(d, added, ins->start().moisture_dry_basis);
+  }
+}
+
+dem::RestartExtras restart_extras(const DemScene& d) {
+  dem::RestartExtras x;
+  for (std::size_t k = 0; k < d.inserters.size(); ++k)
+    x.text[fmt::format("insertion_{}", k + 1)] = d.inserters[k]->random_state();
+  for (std::size_t k = 0; k < d.outlets.size(); ++k) {
+    const auto& o = d.outlets[k];
+    x.numbers[fmt::format("outlet_{}", k + 1)] = {static_cast<double>(o.count), o.mass_kg, o.water_kg, o.enthalpy_J,
+                                                  o.temperature_mass_sum};
+  }
+  return x;
+}
+
+void apply_restart(DemScene& d, const dem::RestartExtras& x) {
+  for (std::size_t k = 0; k < d.inserters.size(); ++k) {
+    const auto it = x.text.find(fmt::format("insertion_{}", k + 1));
+    if (it != x.text.end()) d.inserters[k]->set_random_state(it->second);
+  }
+  for (std::size_t k = 0; k < d.outlets.size(); ++k) {
+    const auto it = x.numbers.find(fmt::format("outlet_{}", k + 1));
+    if (it == x.numbers.end() || it->second.size() != 5) continue;
+    auto& o = d.outlets[k];
+    o.count = static_cast<std::int64_t>(it->second[0]);
+    o.mass_kg = it->second[1];
+    o.water_kg = it->second[2];
+    o.enthalpy_J = it->second[3];
+    o.temperature_mass_sum = it->second[4];
+  }
+}
+
+}  // namespace
+
+int run_dem(const SceneFile& scene, const RunOptions& options) {
+  const auto run = RunSettings::from_scene(scene);
+  DemScene d = dem::build_dem_scene(scene);
+  DemThermal thermal;
+  if (scene.has("contact_heat")) thermal.core.emplace(scene);
+  scene.check_unread(SceneTables::fluid_only());
+  auto& sys = *d.system;
+  if (options.threads > 0) sys.set_threads(options.threads);
+  const double dt = sys.settings().time_step_s;
+  const long steps_per_window = std::max(1L, std::lround(run.window_s / dt));
+  if (std::abs(steps_per_window * dt - run.window_s) > 1e-9 * run.window_s)
+    scene.table("run").fail("window_s", fmt::format("must be a whole number of DEM steps of {} s", dt));
+
+  if (!d.restart_from.empty()) {
+    dem::RestartExtras extras;
+    sys.restore(dem::read_restart(d.restart_from, extras));
+    apply_restart(d, extras);
+    if (thermal.core) scene.table("dem").fail("restart_from", "restarts with contact heat need ThermalCore state, "
+                                                             "which the restart file does not hold yet");
+    spdlog::info("restarted from {} at t = {:.6g} s ({} particles)", d.restart_from, sys.time(), sys.size());
+  } else {
+    insert(d, thermal, 0.0, 0.0);
+  }
+  if (sys.size() > 0) {
+    const auto report = sys.time_step_report();
+    spdlog::info("{}", report.describe(dt));
+    if (report.too_large && !sys.settings().allow_large_time_step)
+      scene.table("dem").fail("time_step_s",
+                              fmt::format("{} exceeds {:.0f}% of the critical step ({:.3e} s); reduce it or set "
+                                          "allow_large_time_step = true",
+                                          dt, 100 * sys.settings().max_step_fraction, report.limit_s));
+  }
+  if (options.check_only) {
+    spdlog::info("scene is valid: {}", options.scene_file.string());
+    return 0;
+  }
+  prepare_output_dir(options);
+  dem::SnapshotWriter snapshots(options.output_dir);
+  std::ofstream summary(options.output_dir / "dem_summary.csv");
+  summary << "time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n";
+  auto write_outputs = [&] {
+    std::vector<dem::SnapshotField> extra;
+    if (thermal.core && thermal.core->has_drying()) {
+      extra.push_back({"moisture_kg", std::vector<double>(thermal.core->moisture_kg().begin(), thermal.core->moisture_kg().end())});
+    }
+    snapshots.write(sys, extra);
+    double inserted = 0, left = 0;
+    for (const auto& ins : d.inserters) inserted += ins->inserted_mass_kg();
+    for (const auto& o : d.outlets) left += o.mass_kg;
+    summary << fmt::format("{:.9g},{},{:.6e},{},{:.9g},{:.9g},{}\n", sys.time(), sys.size(), sys.kinetic_energy_J(),
+                           sys.contacts(), inserted, left, sys.rebuilds());
+    summary.flush();
+  };
+  outlets::ThermalView view;
+  if (thermal.core) {
+    view.temperature_K = [&](std::size_t i) { return thermal.core->temperature_K()[i]; };
+    view.enthalpy_J = [&](std::size_t i) { return thermal.core->enthalpy_J(i); };
+    if (thermal.core->has_drying()) view.water_kg = [&](std::size_t i) { return thermal.core->moisture_kg()[i]; };
+  }
+  auto remove = [&](std::size_t i) {
+    sys.swap_remove(i);
+    if (thermal.core) thermal.core->swap_remove(i);
+  };
+
+  const long windows_per_output = run.windows_per_output();
+  const long windows_per_restart =
+      d.restart_interval_s > 0 ? std::max(1L, std::lround(d.restart_interval_s / run.window_s)) : 0;
+  const long first = std::lround(sys.time() / run.window_s);
+  if (first == 0) write_outputs();
+  for (long w = first; w < run.windows(); ++w) {
+    const double t_window = w * run.window_s;
+    for (long k = 0; k < steps_per_window; ++k) {
+      insert(d, thermal, sys.time(), dt);
+      sys.step();
+      outlets::remove_departed(sys, d.outlets, view, remove);
+    }
+    thermal.end_window(d, t_window, run.window_s);
+    if ((w + 1) % windows_per_output == 0 || w + 1 == run.windows()) write_outputs();
+    if (windows_per_restart > 0 && (w + 1) % windows_per_restart == 0) {
+      dem::write_restart(options.output_dir / "restart.h5", sys.state(), restart_extras(d));
+      sys.request_rebuild();  // so that a run restarted here continues identically
+    }
+  }
+  for (const auto& o : d.outlets)
+    spdlog::info("{}: {} particles, {:.6g} kg left (water {:.6g} kg, mean temperature {:.5g} K)", o.label, o.count,
+                 o.mass_kg, o.water_kg, o.mass_kg > 0 ? o.temperature_mass_sum / o.mass_kg : 0.0);
+  spdlog::info("dem: {} particles at t = {:.6g} s after {} steps ({} neighbour rebuilds)", sys.size(), sys.time(),
+               sys.steps(), sys.rebuilds());
+  return 0;
 }
 
 }  // namespace kiln::particles

@@ -1,0 +1,30 @@
+#pragma once
+// Builds a DEM run from a scene: [dem], [contact], [[walls]], optional [contact_heat], the
+// [material] keys the DEM needs (dry_density_kg_per_m3; for contact heat also
+// solid_conductivity_W_per_mK and solid_heat_capacity_J_per_kgK), [[insertion]] and [[outlets]].
+#include <memory>
+#include <vector>
+
+#include "dem/dem_system.hpp"
+#include "insertion/insertion.hpp"
+#include "kiln/scene/scene_file.hpp"
+#include "outlets/outlet.hpp"
+
+namespace kiln::particles::dem {
+
+struct DemScene {
+  std::unique_ptr<DemSystem> system;
+  std::vector<std::unique_ptr<insertion::Inserter>> inserters;
+  std::vector<outlets::Outlet> outlets;
+  double density_kg_per_m3 = 0;        // dry particle density from [material]
+  double heat_capacity_J_per_kgK = 0;  // for the standalone temperature update (contact heat)
+  double restart_interval_s = 0;       // [dem] restart_interval_s (0: no restart files)
+  std::string restart_from;            // [dem] restart_from (path, relative to the scene)
+
+  /// Runs the inserters for [t, t + dt]; returns the external indices added.
+  std::vector<std::size_t> insert(double t, double dt);
+};
+
+DemScene build_dem_scene(const SceneFile& scene);
+
+}  // namespace kiln::particles::dem

@@ -1,0 +1,146 @@
+#include "dem/restart.hpp"
+
+#include <algorithm>
+
+#include "kiln/io/hdf5.hpp"
+
+namespace kiln::particles::dem {
+
+namespace {
+
+// Every double array of ParticleArrays with its dataset name (one list for writing and reading).
+template <class A>
+auto double_arrays(A& a) {
+  return std::vector<std::pair<const char*, decltype(&a.x)>>{
+      {"x", &a.x}, {"y", &a.y}, {"z", &a.z}, {"vx", &a.vx}, {"vy", &a.vy}, {"vz", &a.vz},
+      {"wx", &a.wx}, {"wy", &a.wy}, {"wz", &a.wz}, {"fx", &a.fx}, {"fy", &a.fy}, {"fz", &a.fz},
+      {"tx", &a.tx}, {"ty", &a.ty}, {"tz", &a.tz}, {"ex", &a.ex}, {"ey", &a.ey}, {"ez", &a.ez},
+      {"radius", &a.radius}, {"mass", &a.mass}, {"inv_mass", &a.inv_mass}, {"inv_inertia", &a.inv_inertia},
+      {"temperature", &a.temperature}, {"heat_J", &a.heat_J}};
+}
+
+template <class T>
+std::vector<std::int64_t> widen(const std::vector<T>& v) {
+  return {v.begin(), v.end()};
+}
+template <class T>
+std::vector<T> narrow(const std::vector<std::int64_t>& v) {
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = static_cast<T>(v[k]);
+  return out;
+}
+
+// Empty arrays are left out (and read back as empty).
+void put(const h5::Group& g, const std::string& name, const std::vector<double>& v) {
+  if (!v.empty()) g.write(name, v, {v.size()});
+}
+void put(const h5::Group& g, const std::string& name, const std::vector<std::int64_t>& v) {
+  if (!v.empty()) g.write(name, v, {v.size()});
+}
+std::vector<double> get_doubles(const h5::Group& g, const std::string& name) {
+  return g.has(name) ? g.read_doubles(name) : std::vector<double>{};
+}
+std::vector<std::int64_t> get_ints(const h5::Group& g, const std::string& name) {
+  return g.has(name) ? g.read_ints(name) : std::vector<std::int64_t>{};
+}
+
+std::string join_keys(const auto& map) {
+  std::string keys;
+  for (const auto& [k, v] : map) keys += (keys.empty() ? "" : "\n") + k;
+  return keys;
+}
+std::vector<std::string> split_keys(const std::string& keys) {
+  std::vector<std::string> out;
+  std::size_t a = 0;
+  while (a < keys.size()) {
+    const auto b = std::min(keys.find('\n', a), keys.size());
+    out.push_back(keys.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_restart(const std::filesystem::path& file, const DemSystem::State& s, const RestartExtras& extras) {
+  const auto tmp = std::filesystem::path(file.string() + ".tmp");
+  {
+    auto f = h5::File::create(tmp);
+    const auto& root = f.root();
+    root.set_attribute("format", std::string_view{"kiln dem restart 1"});
+    root.set_attribute("time_s", s.time);
+    root.set_attribute("steps", s.steps);
+    root.set_attribute("next_id", s.next_id);
+    root.set_attribute("skin_m", s.skin_m);
+    const auto p = root.create_group("particles");
+    auto& a = const_cast<ParticleArrays&>(s.particles);
+    for (const auto& [name, v] : double_arrays(a)) put(p, name, *v);
+    put(p, "id", s.particles.id);
+    put(p, "ext", widen(s.particles.ext));
+    put(p, "build_slot", widen(s.build_slot));
+    const auto pl = root.create_group("pairs");
+    pl.set_attribute("stride", static_cast<std::int64_t>(s.pairs.stride));
+    pl.set_attribute("keep_normal_force", static_cast<std::int64_t>(s.pairs.keep_normal_force));
+    put(pl, "offset", widen(s.pairs.offset));
+    put(pl, "partner", widen(s.pairs.partner));
+    put(pl, "image", widen(s.pairs.image));
+    put(pl, "history", s.pairs.history);
+    put(pl, "normal_force", s.pairs.normal_force);
+    const auto wl = root.create_group("walls");
+    wl.set_attribute("stride", static_cast<std::int64_t>(s.wall_list.stride));
+    wl.set_attribute("keep_normal_force", static_cast<std::int64_t>(s.wall_list.keep_normal_force));
+    put(wl, "offset", widen(s.wall_list.offset));
+    put(wl, "wall", widen(s.wall_list.wall));
+    put(wl, "element", widen(s.wall_list.element));
+    put(wl, "history", s.wall_list.history);
+    put(wl, "normal_force", s.wall_list.normal_force);
+    put(wl, "heat_out_J", s.wall_heat_out_J);
+    const auto t = root.create_group("text");
+    t.set_attribute("keys", std::string_view{join_keys(extras.text)});
+    for (const auto& [k, v] : extras.text) t.set_attribute(k, std::string_view{v});
+    const auto nums = root.create_group("numbers");
+    nums.set_attribute("keys", std::string_view{join_keys(extras.numbers)});
+    for (const auto& [k, v] : extras.numbers) put(nums, k, v);
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& extras) {
+  auto f = h5::File::open_read(file);
+  const auto& root = f.root();
+  DemSystem::State s;
+  s.time = root.double_attribute("time_s");
+  s.steps = root.int_attribute("steps");
+  s.next_id = root.int_attribute("next_id");
+  s.skin_m = root.double_attribute("skin_m");
+  const auto p = root.open_group("particles");
+  for (const auto& [name, v] : double_arrays(s.particles)) *v = get_doubles(p, name);
+  s.particles.id = get_ints(p, "id");
+  s.particles.ext = narrow<std::int32_t>(get_ints(p, "ext"));
+  s.build_slot = narrow<std::int32_t>(get_ints(p, "build_slot"));
+  const auto pl = root.open_group("pairs");
+  s.pairs.stride = static_cast<int>(pl.int_attribute("stride"));
+  s.pairs.keep_normal_force = pl.int_attribute("keep_normal_force") != 0;
+  s.pairs.offset = narrow<std::int32_t>(get_ints(pl, "offset"));
+  s.pairs.partner = narrow<std::int32_t>(get_ints(pl, "partner"));
+  s.pairs.image = narrow<std::uint8_t>(get_ints(pl, "image"));
+  s.pairs.history = get_doubles(pl, "history");
+  s.pairs.normal_force = get_doubles(pl, "normal_force");
+  const auto wl = root.open_group("walls");
+  s.wall_list.stride = static_cast<int>(wl.int_attribute("stride"));
+  s.wall_list.keep_normal_force = wl.int_attribute("keep_normal_force") != 0;
+  s.wall_list.offset = narrow<std::int32_t>(get_ints(wl, "offset"));
+  s.wall_list.wall = narrow<std::int16_t>(get_ints(wl, "wall"));
+  s.wall_list.element = narrow<std::int32_t>(get_ints(wl, "element"));
+  s.wall_list.history = get_doubles(wl, "history");
+  s.wall_list.normal_force = get_doubles(wl, "normal_force");
+  s.wall_heat_out_J = get_doubles(wl, "heat_out_J");
+  extras = {};
+  const auto t = root.open_group("text");
+  for (const auto& k : split_keys(t.string_attribute("keys"))) extras.text[k] = t.string_attribute(k);
+  const auto nums = root.open_group("numbers");
+  for (const auto& k : split_keys(nums.string_attribute("keys"))) extras.numbers[k] = get_doubles(nums, k);
+  return s;
+}
+
+}  // namespace kiln::particles::dem

@@ -1,0 +1,25 @@
+#pragma once
+// Restart files: the complete DEM state (particle arrays in slot order, neighbour and wall lists
+// with their contact history, time, ids) plus named text records for the insertion random states
+// and numeric records for the outlet books. A run restarted from such a file continues bit for bit
+// as the original did, because the original rebuilds its lists right after writing it (see
+// DemSystem::request_rebuild) and the restarted run rebuilds at the same step from the same state.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dem/dem_system.hpp"
+
+namespace kiln::particles::dem {
+
+struct RestartExtras {
+  std::map<std::string, std::string> text;                 // e.g. "insertion_1" -> random state
+  std::map<std::string, std::vector<double>> numbers;      // e.g. "outlet_1" -> totals
+};
+
+/// Writes to `file` through a temporary file, so a crash never leaves half a restart.
+void write_restart(const std::filesystem::path& file, const DemSystem::State& state, const RestartExtras& extras);
+DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& extras);
+
+}  // namespace kiln::particles::dem

@@ -1,0 +1,80 @@
+#include "dem/snapshot_writer.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+
+namespace kiln::particles::dem {
+
+SnapshotWriter::SnapshotWriter(const std::filesystem::path& dir, const std::string& stem)
+    : h5_path_(dir / (stem + ".h5")),
+      xmf_path_(dir / (stem + ".xmf")),
+      file_(h5::File::create(h5_path_)),
+      snapshots_(file_.root().create_group("snapshots")) {}
+
+void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField>& extra) {
+  Frame f;
+  f.group = fmt::format("{:06d}", frames_.size());
+  f.time = dem.time();
+  f.count = dem.size();
+  const auto g = snapshots_.create_group(f.group);
+  g.set_attribute("time_s", dem.time());
+  const std::size_t n = dem.size();
+  std::vector<double> pos(3 * n), vel(3 * n), omega(3 * n), radius(n), temperature(n);
+  std::vector<std::int64_t> id(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = dem.position(i), v = dem.velocity(i), w = dem.omega(i);
+    pos[3 * i] = x.x; pos[3 * i + 1] = x.y; pos[3 * i + 2] = x.z;
+    vel[3 * i] = v.x; vel[3 * i + 1] = v.y; vel[3 * i + 2] = v.z;
+    omega[3 * i] = w.x; omega[3 * i + 1] = w.y; omega[3 * i + 2] = w.z;
+    radius[i] = dem.radius(i);
+    temperature[i] = dem.temperature(i);
+    id[i] = dem.id(i);
+  }
+  g.write("position_m", pos, {n, 3}, "m");
+  g.write("velocity_m_per_s", vel, {n, 3}, "m/s");
+  g.write("angular_velocity_rad_per_s", omega, {n, 3}, "rad/s");
+  g.write("radius_m", radius, {n}, "m");
+  g.write("id", id, {n});
+  f.vectors = {"velocity_m_per_s", "angular_velocity_rad_per_s"};
+  f.scalars = {"radius_m", "id"};
+  if (dem.has_contact_heat() || !extra.empty()) {
+    g.write("temperature_K", temperature, {n}, "K");
+    f.scalars.push_back("temperature_K");
+  }
+  for (const auto& e : extra) {
+    g.write(e.name, e.values, {n});
+    f.scalars.push_back(e.name);
+  }
+  frames_.push_back(f);
+  file_.flush();
+  write_xdmf();
+}
+
+void SnapshotWriter::write_xdmf() const {
+  const std::string h5 = h5_path_.filename().string();
+  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+                  "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& f : frames_) {
+    const std::string base = fmt::format("{}:/snapshots/{}/", h5, f.group);
+    auto item = [&](const std::string& name, bool vector, bool integer) {
+      return fmt::format("<DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"8\" Format=\"HDF\">{}{}</DataItem>",
+                         f.count, vector ? " 3" : "", integer ? "Int" : "Float", base, name);
+    };
+    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", f.group, f.time);
+    x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", f.count);
+    x += "    <Geometry GeometryType=\"XYZ\">" + item("position_m", true, false) + "</Geometry>\n";
+    for (const auto& v : f.vectors)
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">{}</Attribute>\n", v,
+                       item(v, true, false));
+    for (const auto& s : f.scalars)
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}</Attribute>\n", s,
+                       item(s, false, s == "id"));
+    x += "   </Grid>\n";
+  }
+  x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const auto tmp = xmf_path_.string() + ".tmp";
+  std::ofstream(tmp) << x;
+  std::filesystem::rename(tmp, xmf_path_);
+}
+
+}  // namespace kiln::particles::dem

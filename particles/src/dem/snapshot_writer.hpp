@@ -1,0 +1,42 @@
+#pragma once
+// Particle snapshots: one HDF5 file with a group per snapshot (/snapshots/000000, ...) and an XDMF
+// file beside it that ParaView opens directly (a temporal collection of Polyvertex grids). The XDMF
+// file is rewritten after every snapshot, so a run that stops early leaves a readable pair.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem/dem_system.hpp"
+#include "kiln/io/hdf5.hpp"
+
+namespace kiln::particles::dem {
+
+/// An extra per-particle field (external order), e.g. moisture from ThermalCore.
+struct SnapshotField {
+  std::string name;  // dataset name with its unit, e.g. "moisture_dry_basis"
+  std::vector<double> values;
+};
+
+class SnapshotWriter {
+ public:
+  /// Creates <dir>/<stem>.h5 and <dir>/<stem>.xmf.
+  SnapshotWriter(const std::filesystem::path& dir, const std::string& stem = "particles");
+  void write(const DemSystem& dem, const std::vector<SnapshotField>& extra = {});
+  [[nodiscard]] std::size_t snapshots() const noexcept { return frames_.size(); }
+
+ private:
+  void write_xdmf() const;
+
+  struct Frame {
+    std::string group;
+    double time = 0;
+    std::size_t count = 0;
+    std::vector<std::string> scalars, vectors;
+  };
+  std::filesystem::path h5_path_, xmf_path_;
+  h5::File file_;
+  h5::Group snapshots_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace kiln::particles::dem
