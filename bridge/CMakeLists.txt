@@ -18,11 +18,16 @@ add_library(kiln_bridge STATIC
   src/session/controller.cpp
   src/session/fluid_peer.cpp
   src/trace/recorder.cpp
+  src/trace/reader.cpp
+  src/trace/replay.cpp
   src/c_api/bridge_c.cpp)
 add_library(kiln::bridge ALIAS kiln_bridge)
 target_include_directories(kiln_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kiln_bridge PUBLIC kiln::common PRIVATE cppzmq Threads::Threads kiln_warnings)
 set_target_properties(kiln_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(kiln-bridge-replay tools/replay_main.cpp)
+target_link_libraries(kiln-bridge-replay PRIVATE kiln::bridge CLI11::CLI11 kiln_warnings)
 
 if(KILN_BUILD_TESTS)
   include(tests/tests.cmake)

@@ -29,6 +29,7 @@ kiln_add_tests(bridge_process_tests
     ${BRIDGE_TEST_DIR}/support/process.cpp
     ${BRIDGE_TEST_DIR}/conformance/conformance_test.cpp
     ${BRIDGE_TEST_DIR}/faults/faults_test.cpp
+    ${BRIDGE_TEST_DIR}/trace/replay_test.cpp
   LIBS bridge_toy
   LABELS integration)
 target_include_directories(bridge_process_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
@@ -36,5 +37,6 @@ target_compile_definitions(bridge_process_tests PRIVATE
   KILN_BRIDGE_TOY_FLUID="$<TARGET_FILE:bridge_toy_fluid>"
   KILN_BRIDGE_TOY_FLUID_C="$<TARGET_FILE:bridge_toy_fluid_c>"
   KILN_BRIDGE_TOY_CONTROLLER="$<TARGET_FILE:bridge_toy_controller>"
+  KILN_BRIDGE_REPLAY="$<TARGET_FILE:kiln-bridge-replay>"
   KILN_BRIDGE_SOURCE_DIR="${BRIDGE_TEST_DIR}/..")
-add_dependencies(bridge_process_tests bridge_toy_fluid bridge_toy_fluid_c bridge_toy_controller)
+add_dependencies(bridge_process_tests bridge_toy_fluid bridge_toy_fluid_c bridge_toy_controller kiln-bridge-replay)

@@ -7,6 +7,7 @@ namespace kiln::bridge::testing {
 inline std::string toy_fluid_exe() { return KILN_BRIDGE_TOY_FLUID; }
 inline std::string toy_fluid_c_exe() { return KILN_BRIDGE_TOY_FLUID_C; }
 inline std::string toy_controller_exe() { return KILN_BRIDGE_TOY_CONTROLLER; }
+inline std::string replay_exe() { return KILN_BRIDGE_REPLAY; }
 inline std::string python() { return "/usr/bin/python3"; }
 inline std::string bridge_source() { return KILN_BRIDGE_SOURCE_DIR; }
 inline std::string python_toy_fluid() { return bridge_source() + "/tests/peers/toy_fluid.py"; }

@@ -78,8 +78,10 @@ void Child::signal(int sig) const {
   if (pid_ > 0 && !done_) ::kill(pid_, sig);
 }
 
-std::string Child::log() const {
-  std::ifstream in(log_);
+std::string Child::log() const { return read_file(log_); }
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();

@@ -58,6 +58,9 @@ class TempDir {
 /// Waits until `file` exists and returns its first line (for peers that report their endpoint).
 std::string wait_for_line(const std::filesystem::path& file, std::chrono::duration<double> limit);
 
+/// The whole content of a file ("" when it does not exist).
+std::string read_file(const std::filesystem::path& file);
+
 /// A free-looking loopback TCP port (the OS picks it; it is closed again before use).
 int free_tcp_port();
 
