@@ -210,7 +210,7 @@ void DemSystem::force_pass(bool kick_after) {
       }
       contact_->wall_forces(wc);
     }
-    if (heat_) {
+    if (heat_ && kick_after) {  // heat belongs to the step; the start-up evaluation books none
 #pragma omp single
       heat_pass();
     }
