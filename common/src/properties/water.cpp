@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace kiln::water {
 
@@ -69,6 +70,37 @@ double latent_heat(double T) {
   if (T >= critical_temperature) return 0.0;
   return T * (1.0 / saturated_vapour_density(T) - 1.0 / saturated_liquid_density(T)) *
          saturation_pressure_slope(T);
+}
+
+namespace {
+
+// Values and slopes at equally spaced nodes; cubic Hermite between them.
+struct LatentHeatTable {
+  static constexpr double T_min = 200.0, T_max = 620.0, spacing = 0.25;
+  std::vector<double> value, slope;
+  LatentHeatTable() {
+    const auto n = static_cast<std::size_t>((T_max - T_min) / spacing) + 1;
+    value.resize(n);
+    slope.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double T = T_min + spacing * static_cast<double>(i), h = 1e-3;
+      value[i] = latent_heat(T);
+      slope[i] = (latent_heat(T + h) - latent_heat(T - h)) / (2 * h);
+    }
+  }
+};
+
+}  // namespace
+
+double latent_heat_tabulated(double T) {
+  static const LatentHeatTable table;
+  if (!(T >= LatentHeatTable::T_min && T < LatentHeatTable::T_max - LatentHeatTable::spacing)) return latent_heat(T);
+  const double x = (T - LatentHeatTable::T_min) / LatentHeatTable::spacing;
+  const auto i = static_cast<std::size_t>(x);
+  const double u = x - static_cast<double>(i), h = LatentHeatTable::spacing;
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * table.value[i] + (u3 - 2 * u2 + u) * h * table.slope[i] +
+         (-2 * u3 + 3 * u2) * table.value[i + 1] + (u3 - u2) * h * table.slope[i + 1];
 }
 
 double saturation_temperature(double p) {

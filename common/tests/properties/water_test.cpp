@@ -35,6 +35,12 @@ TEST(Water, SlopeIsTheDerivativeOfPressure) {
   }
 }
 
+TEST(Water, TabulatedLatentHeatMatchesTheFormula) {
+  for (double T = 200.0; T < 660.0; T += 0.0731)  // the table ends at 620 K, the formula goes on
+    EXPECT_NEAR(kiln::water::latent_heat_tabulated(T), kiln::water::latent_heat(T), 1e-9 * kiln::water::latent_heat(T))
+        << T;
+}
+
 TEST(Water, SaturationTemperatureInvertsPressure) {
   EXPECT_NEAR(kiln::water::saturation_temperature(101417.9967), 373.15, 1e-6);  // IAPWS-95 normal boiling
   for (double T : {275.0, 320.0, 400.0, 500.0})

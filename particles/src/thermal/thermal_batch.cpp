@@ -95,7 +95,7 @@ void ThermalBatch::rates(std::size_t begin, std::size_t n, std::span<const doubl
   models_.drying->evaporation_rates(std::span(points_).first(n), std::span(evaporation_).first(n));
   for (std::size_t k = 0; k < n; ++k) {
     out[k].evaporation_kg_per_s = evaporation_[k];
-    out[k].vapour_enthalpy_J_per_kg = c_liquid * (temperature_[k] - T_ref) + water::latent_heat(temperature_[k]);
+    out[k].vapour_enthalpy_J_per_kg = c_liquid * (temperature_[k] - T_ref) + water::latent_heat_tabulated(temperature_[k]);
   }
 }
 
@@ -179,7 +179,7 @@ void ThermalBatch::snap_dry(std::size_t p, std::span<double> y) const {
   const double T = temperature_from_enthalpy(y[0], constants_.dry_mass_kg[g], m, heat_capacity_of_solids(g));
   // The last drop leaves with its vapour enthalpy; a droplet without solids leaves nothing behind.
   const double carried = constants_.dry_mass_kg[g] > 0
-                             ? m * (c_liquid * (T - T_ref) + water::latent_heat(T))
+                             ? m * (c_liquid * (T - T_ref) + water::latent_heat_tabulated(T))
                              : y[StateLayout::enthalpy];
   y[StateLayout::enthalpy] -= carried;
   y[layout_.vapour_enthalpy()] += carried;

@@ -43,15 +43,16 @@ struct ThermalCore::Impl {
     const std::size_t b = particle / models.batch_size;
     if (b < batch_changed.size()) batch_changed[b] = 1;
   }
+  void refresh_view(std::size_t i) {
+    temperature[i] = temperature_of(i);
+    if (layout.drying) moisture[i] = moisture_of(i);
+    if (models.material.is_droplet()) constants.diameter_m[i] = droplet_diameter(moisture_of(i));
+  }
   void refresh_views() {
     const std::size_t n = size();
     temperature.resize(n);
     if (layout.drying) moisture.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      temperature[i] = temperature_of(i);
-      if (layout.drying) moisture[i] = moisture_of(i);
-      if (models.material.is_droplet()) constants.diameter_m[i] = droplet_diameter(moisture_of(i));
-    }
+    for (std::size_t i = 0; i < n; ++i) refresh_view(i);
   }
   void integrate_batches(double t, double dt);
   void record_exchange(std::span<const double> start_state, double dt);
@@ -135,7 +136,9 @@ void ThermalCore::append(const ParticleSpec& spec) {
   b[StateLayout::enthalpy] = H;
   if (im.layout.drying) b[StateLayout::moisture] = moisture;
   im.mark_changed(im.size() - 1);
-  im.refresh_views();
+  im.temperature.push_back(0.0);
+  if (im.layout.drying) im.moisture.push_back(0.0);
+  im.refresh_view(im.size() - 1);
 }
 
 void ThermalCore::swap_remove(std::size_t i) {
@@ -153,7 +156,9 @@ void ThermalCore::swap_remove(std::size_t i) {
   im.state.resize(last * im.states());
   im.mark_changed(i);
   im.mark_changed(last);
-  im.refresh_views();
+  im.temperature.pop_back();
+  if (im.layout.drying) im.moisture.pop_back();
+  if (i < last) im.refresh_view(i);
 }
 
 void ThermalCore::advance(double t, double dt, std::span<const GasSample> gas, std::span<const double> external_heat_W) {

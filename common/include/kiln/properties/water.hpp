@@ -27,6 +27,10 @@ double saturated_vapour_density(double temperature_K);
 /// Latent heat of vaporisation h'' - h' [J/kg], from the Clausius-Clapeyron equation
 /// L = T (1/rho'' - 1/rho') dp_sat/dT, which the release uses to derive eqs. 2.11 and 2.12.
 double latent_heat(double temperature_K);
+/// latent_heat(T) from a table with cubic interpolation (0.25 K spacing, 200 K to 620 K; exact
+/// formula outside): within 1e-9 relative of latent_heat, and without its twelve pow() calls, for
+/// right-hand sides evaluated millions of times.
+double latent_heat_tabulated(double temperature_K);
 /// Temperature [K] at which p_sat equals the given pressure (inverse of saturation_pressure).
 double saturation_temperature(double pressure_Pa);
 
