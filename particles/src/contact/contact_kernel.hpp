@@ -8,7 +8,6 @@
 // which the compiler inlines into these loops (one virtual call per list and step, none per pair).
 #include <algorithm>
 #include <cmath>
-#include <omp.h>
 
 #include "contact/contact_model.hpp"
 
@@ -33,28 +32,18 @@ inline Vec3 resolve(const Law& law, double mu, const Vec3& n, double delta, cons
   return nf.total * n + ft;
 }
 
-/// Particle-particle loop over the half list. Called by every thread of an OpenMP team (or outside
-/// any parallel region): each thread takes a contiguous owner range balanced by pair count, thread
-/// 0 adds into the particle arrays and thread t > 0 into buffer t-1, then the buffers are added in
-/// thread order, slot by slot. The sums therefore have a fixed order for a fixed team size.
+/// Particle-particle loop over owner range `q` of the half list (ranges are balanced by pair count
+/// at each rebuild; ForceBuffers::split). Range 0 adds into the particle arrays, range q > 0 into
+/// buffer q-1; DemSystem adds the buffers slot by slot in range order, so every sum has a fixed
+/// order for a fixed number of ranges, whichever thread runs which range.
 template <class Law>
-void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c) {
+void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c, int q) {
   auto& p = c.p;
   auto& L = c.pairs;
   const auto stride = static_cast<std::size_t>(Law::stride);
   const auto owners = static_cast<std::int64_t>(L.owners());
-  const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-  auto& split = c.buffers.split;
-#pragma omp single
-  {
-    split.assign(static_cast<std::size_t>(nt) + 1, owners);
-    split[0] = 0;
-    for (int q = 1; q < nt; ++q) {  // balance threads by pair count
-      const auto target = static_cast<std::int32_t>(static_cast<double>(L.size()) * q / nt);
-      split[static_cast<std::size_t>(q)] =
-          std::lower_bound(L.offset.begin(), L.offset.end() - 1, target) - L.offset.begin();
-    }
-  }
+  const auto& split = c.buffers.split;
+  const int t = q;
   const bool keep_fn = L.keep_normal_force;
   double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
   double *tx = p.tx.data(), *ty = p.ty.data(), *tz = p.tz.data();
@@ -127,33 +116,17 @@ void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c) {
     }
   }
   if (buf) { buf->lo = lo; buf->hi = hi; }
-#pragma omp barrier
-  // Add the buffers in thread order, slot by slot, and clear them for the next step.
-  const auto nb = static_cast<std::size_t>(nt - 1);
-#pragma omp for schedule(static)
-  for (std::int64_t s = 0; s < owners; ++s) {
-    const auto k = static_cast<std::size_t>(s);
-    for (std::size_t q = 0; q < nb; ++q) {
-      auto& bq = c.buffers.extra[q];
-      if (s < bq.lo || s > bq.hi) continue;
-      p.fx[k] += bq.fx[k]; p.fy[k] += bq.fy[k]; p.fz[k] += bq.fz[k];
-      p.tx[k] += bq.tx[k]; p.ty[k] += bq.ty[k]; p.tz[k] += bq.tz[k];
-      bq.fx[k] = bq.fy[k] = bq.fz[k] = bq.tx[k] = bq.ty[k] = bq.tz[k] = 0.0;
-    }
-  }
 }
 
-/// Particle-wall loop: each slot owns its wall candidates, so the loop is race free. Work-shared
-/// over the calling OpenMP team.
+/// Particle-wall loop over slots [s0, s1): each slot owns its wall candidates, so disjoint slot
+/// ranges may run at once.
 template <class Law>
-void wall_loop(const Law& law, const Friction& fr, dem::WallContext& c) {
+void wall_loop(const Law& law, const Friction& fr, dem::WallContext& c, std::int64_t s0, std::int64_t s1) {
   auto& p = c.p;
   auto& W = c.walls;
   const auto stride = static_cast<std::size_t>(Law::stride);
-  const auto slots = static_cast<std::int64_t>(W.offset.size()) - 1;
   const bool keep_fn = W.keep_normal_force;
-#pragma omp for schedule(static)
-  for (std::int64_t i = 0; i < slots; ++i) {
+  for (std::int64_t i = s0; i < s1; ++i) {
     for (std::int32_t k = W.offset[i]; k < W.offset[i + 1]; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       const dem::WallContactPoint& g = c.geometry[kk];

@@ -48,10 +48,10 @@ class ContactModel {
   virtual ~ContactModel() = default;
   /// Doubles of history per contact; the first three are always the tangential spring.
   [[nodiscard]] virtual int history_stride() const { return 3; }
-  /// Adds the forces and torques of all listed pairs.
-  virtual void pair_forces(dem::PairContext& c) const = 0;
-  /// Adds the forces and torques of all touching wall candidates.
-  virtual void wall_forces(dem::WallContext& c) const = 0;
+  /// Adds the forces and torques of the pairs of owner range `range` (see pair_loop).
+  virtual void pair_forces(dem::PairContext& c, int range) const = 0;
+  /// Adds the forces and torques of the touching wall candidates of slots [s0, s1).
+  virtual void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const = 0;
   /// Rayleigh step and contact duration for two spheres of this radius and mass hitting at `speed`.
   [[nodiscard]] virtual TimeScales time_scales(double radius_m, double mass_kg, double speed_m_per_s) const = 0;
   /// Effective Young's modulus E* of a particle pair and of a particle-wall contact [Pa], or 0 when

@@ -58,8 +58,8 @@ struct HertzLaw {
 class HertzMindlin final : public ContactModel {
  public:
   explicit HertzMindlin(const Params& p);
-  void pair_forces(dem::PairContext& c) const override;
-  void wall_forces(dem::WallContext& c) const override;
+  void pair_forces(dem::PairContext& c, int range) const override;
+  void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const override;
   [[nodiscard]] TimeScales time_scales(double radius_m, double mass_kg, double speed) const override;
   [[nodiscard]] double pair_modulus_Pa() const override { return pair_.e_star; }
   [[nodiscard]] double wall_modulus_Pa() const override { return wall_.e_star; }

@@ -15,8 +15,10 @@ LinearSpringDashpot::LinearSpringDashpot(const Params& p) {
   wall_ = {kw, ratio * kw, damping_ratio_from_restitution(e_wall)};
 }
 
-void LinearSpringDashpot::pair_forces(dem::PairContext& c) const { pair_loop(pair_, friction_.particles, c); }
-void LinearSpringDashpot::wall_forces(dem::WallContext& c) const { wall_loop(wall_, friction_.walls, c); }
+void LinearSpringDashpot::pair_forces(dem::PairContext& c, int range) const { pair_loop(pair_, friction_.particles, c, range); }
+void LinearSpringDashpot::wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const {
+  wall_loop(wall_, friction_.walls, c, s0, s1);
+}
 
 TimeScales LinearSpringDashpot::time_scales(double, double mass_kg, double) const {
   TimeScales t;  // no elastic moduli: no Rayleigh step

@@ -40,8 +40,8 @@ struct LinearLaw {
 class LinearSpringDashpot final : public ContactModel {
  public:
   explicit LinearSpringDashpot(const Params& p);
-  void pair_forces(dem::PairContext& c) const override;
-  void wall_forces(dem::WallContext& c) const override;
+  void pair_forces(dem::PairContext& c, int range) const override;
+  void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const override;
   [[nodiscard]] TimeScales time_scales(double radius_m, double mass_kg, double speed) const override;
 
  private:

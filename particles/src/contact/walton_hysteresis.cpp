@@ -17,8 +17,10 @@ WaltonHysteresis::WaltonHysteresis(const Params& p) {
   wall_ = {ep * eb / (ep + eb), 1.0 / (e_wall * e_wall), mu_dw};
 }
 
-void WaltonHysteresis::pair_forces(dem::PairContext& c) const { pair_loop(pair_, friction_.particles, c); }
-void WaltonHysteresis::wall_forces(dem::WallContext& c) const { wall_loop(wall_, friction_.walls, c); }
+void WaltonHysteresis::pair_forces(dem::PairContext& c, int range) const { pair_loop(pair_, friction_.particles, c, range); }
+void WaltonHysteresis::wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const {
+  wall_loop(wall_, friction_.walls, c, s0, s1);
+}
 
 TimeScales WaltonHysteresis::time_scales(double radius_m, double mass_kg, double) const {
   TimeScales t;  // loading quarter period plus unloading quarter period (velocity independent)

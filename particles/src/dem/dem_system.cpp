@@ -177,6 +177,9 @@ void DemSystem::rebuild() {
   x0_ = p_.x; y0_ = p_.y; z0_ = p_.z;
   build_slot_.resize(n);
   std::iota(build_slot_.begin(), build_slot_.end(), 0);
+  if (buffers_.threads != threads_ || (!buffers_.extra.empty() && buffers_.extra[0].fx.size() != n))
+    buffers_.resize(threads_, n);
+  buffers_.balance(pairs_);
   needs_rebuild_ = false;
   ++rebuilds_;
 }
@@ -184,43 +187,50 @@ void DemSystem::rebuild() {
 void DemSystem::force_pass(bool kick_after) {
   const auto n = static_cast<std::int64_t>(p_.size());
   const double dt = settings_.time_step_s, h = 0.5 * dt;
-  if (buffers_.threads != threads_ || (!buffers_.extra.empty() && buffers_.extra[0].fx.size() != p_.size()))
+  if (buffers_.threads != threads_ || (!buffers_.extra.empty() && buffers_.extra[0].fx.size() != p_.size()) ||
+      buffers_.split.size() != static_cast<std::size_t>(threads_) + 1) {
     buffers_.resize(threads_, p_.size());
+    buffers_.balance(pairs_);
+  }
   PairContext pc{p_, pairs_, settings_.domain, buffers_, dt};
   WallContext wc{p_, wall_list_, wall_geometry_, dt};
-  auto& wl = wall_list_;
-  // One parallel region for all force work of a step (few barriers: the machine may be shared).
+  const int ranges = threads_;
+  // One parallel region and one barrier per force evaluation (the machine may be shared): wall
+  // geometry and the pair ranges, then per slot chunk the buffers, the wall forces and the kick.
 #pragma omp parallel num_threads(threads_)
   {
-    contact_->pair_forces(pc);
-    if (!walls_.empty()) {
-#pragma omp for schedule(static)
-      for (std::int64_t s = 0; s < n; ++s) {
-        std::int32_t k = wl.offset[s];
-        while (k < wl.offset[s + 1]) {  // one call per wall with that wall's elements
-          std::int32_t e = k;
-          while (e < wl.offset[s + 1] && wl.wall[static_cast<std::size_t>(e)] == wl.wall[static_cast<std::size_t>(k)]) ++e;
-          const auto len = static_cast<std::size_t>(e - k);
-          walls_[static_cast<std::size_t>(wl.wall[static_cast<std::size_t>(k)])]->contacts(
-              p_.position(static_cast<std::size_t>(s)), p_.radius[s],
-              std::span<const std::int32_t>(&wl.element[static_cast<std::size_t>(k)], len),
-              std::span<WallContactPoint>(&wall_geometry_[static_cast<std::size_t>(k)], len));
-          k = e;
-        }
-      }
-      contact_->wall_forces(wc);
-    }
-    if (heat_ && kick_after) {  // heat belongs to the step; the start-up evaluation books none
-#pragma omp single
-      heat_pass();
-    }
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const std::int64_t s0 = n * t / nt, s1 = n * (t + 1) / nt;
+    if (!walls_.empty()) wall_geometry(s0, s1);
+    for (int q = t; q < ranges; q += nt) contact_->pair_forces(pc, q);
+#pragma omp barrier
+    buffers_.reduce(p_, s0, s1);
+    if (!walls_.empty()) contact_->wall_forces(wc, s0, s1);
     if (kick_after) {
-#pragma omp for schedule(static)
-      for (std::int64_t s = 0; s < n; ++s) {
+      for (std::int64_t s = s0; s < s1; ++s) {
         const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
         p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
         p_.wx[s] += h * p_.tx[s] * ii; p_.wy[s] += h * p_.ty[s] * ii; p_.wz[s] += h * p_.tz[s] * ii;
       }
+    }
+  }
+  for (auto& b : buffers_.extra) { b.lo = 0; b.hi = -1; }
+  if (heat_ && kick_after) heat_pass();  // heat belongs to the step; the start-up evaluation books none
+}
+
+void DemSystem::wall_geometry(std::int64_t s0, std::int64_t s1) {
+  auto& wl = wall_list_;
+  for (std::int64_t s = s0; s < s1; ++s) {
+    std::int32_t k = wl.offset[s];
+    while (k < wl.offset[s + 1]) {  // one call per wall with that wall's elements
+      std::int32_t e = k;
+      while (e < wl.offset[s + 1] && wl.wall[static_cast<std::size_t>(e)] == wl.wall[static_cast<std::size_t>(k)]) ++e;
+      const auto len = static_cast<std::size_t>(e - k);
+      walls_[static_cast<std::size_t>(wl.wall[static_cast<std::size_t>(k)])]->contacts(
+          p_.position(static_cast<std::size_t>(s)), p_.radius[s],
+          std::span<const std::int32_t>(&wl.element[static_cast<std::size_t>(k)], len),
+          std::span<WallContactPoint>(&wall_geometry_[static_cast<std::size_t>(k)], len));
+      k = e;
     }
   }
 }

@@ -122,6 +122,7 @@ class DemSystem {
   void rebuild();
   void reset_force(std::size_t slot, const Vec3& gravity);
   void force_pass(bool kick_after);  // contact, wall and heat forces (+ the closing half kick)
+  void wall_geometry(std::int64_t s0, std::int64_t s1);
   void heat_pass();
 
   DemSettings settings_;

@@ -9,9 +9,9 @@
 
 namespace kiln::particles::dem {
 
-/// Per-thread force and torque accumulators. Thread 0 adds straight into the particle arrays; thread
-/// t > 0 into its own buffer, which is then added in thread order over the slots it touched. No
-/// atomics, so each sum has a fixed order for a fixed thread count.
+/// Force and torque accumulators of the owner ranges of the pair loop. Range 0 adds straight into the
+/// particle arrays, range q > 0 into buffer q-1, which is then added in range order over the slots
+/// it touched. No atomics, so each sum has a fixed order for a fixed thread count.
 struct ForceBuffers {
   struct Buffer {
     std::vector<double> fx, fy, fz, tx, ty, tz;
@@ -19,10 +19,14 @@ struct ForceBuffers {
   };
   int threads = 1;
   std::vector<Buffer> extra;  // threads - 1 buffers
-  /// Owner ranges of each thread, balanced by pair count, set by the last pair loop.
+  /// Owner ranges [split[q], split[q+1]), balanced by pair count at each rebuild.
   std::vector<std::int64_t> split;
 
   void resize(int thread_count, std::size_t slots);
+  /// Splits the owners of `pairs` into `threads` ranges of about equal pair count.
+  void balance(const PairList& pairs);
+  /// Adds the buffers into the arrays for slots [s0, s1) and clears them there.
+  void reduce(ParticleArrays& p, std::int64_t s0, std::int64_t s1);
 };
 
 /// Where a sphere touches one wall element, as the wall computes it.
