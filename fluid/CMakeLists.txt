@@ -28,10 +28,19 @@ add_executable(kiln-fluid app/main.cpp)
 target_link_libraries(kiln-fluid PRIVATE kiln::fluid CLI11::CLI11 kiln_warnings)
 
 if(KILN_BUILD_TESTS)
-  kiln_add_tests(fluid_tests
-    SOURCES
-      tests/linear_solvers/multigrid_test.cpp
-      tests/equations/cavity_test.cpp
-    LIBS kiln::fluid)
+  set(fluid_test_sources
+    tests/linear_solvers/multigrid_test.cpp
+    tests/equations/cavity_test.cpp
+    tests/equations/channel_flow_test.cpp
+    tests/equations/scalar_transport_test.cpp
+    tests/sources/packed_bed_test.cpp
+    tests/solver/balance_test.cpp
+    tests/solver/extremes_test.cpp
+    tests/solver/scene_errors_test.cpp)
+  kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # the 128 x 128 Ghia comparisons take minutes on a shared machine: label them slow
+  kiln_add_tests(fluid_slow_tests SOURCES tests/equations/cavity_slow_test.cpp tests/equations/cavity_test.cpp
+                 LIBS kiln::fluid LABELS slow)
+  target_include_directories(fluid_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 endif()

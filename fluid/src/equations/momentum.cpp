@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "equations/limiters.hpp"
 #include "grid/ghosts.hpp"
 
 namespace kiln::fluid {
@@ -14,7 +15,7 @@ MomentumPredictor::MomentumPredictor(const Grid& grid, const Boundaries& boundar
 }
 
 void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<double>& u_old, double dt,
-                                 const std::array<double, 3>& g) {
+                                 const std::array<double, 3>& g, double rho_ref) {
   const auto& l = grid_.layout();
   const auto& h = grid_.h();
   const double V = grid_.cell_volume();
@@ -22,15 +23,20 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
   const bool along = !(grid_.periodic(d) && l.n[d] == 1);
   const auto& u = s.u[d];
   const auto& kind = s.face[d];
-  const bool central = settings_.central;
+  const MomentumScheme scheme = settings_.scheme;
   for_each_face(l, d, grid_.periodic(d), [&](const std::array<int, 3>& c, std::size_t f) {
         for (auto& a : system_.a) a[f] = 0.0;
         system_.ap[f] = 1.0;
         system_.b[f] = 0.0;
         system_.active[f] = 0;
         if (kind[f] == FaceKind::outlet) {
+          // zero gradient for outflow; backflow gets u* = 0 and only the pressure correction,
+          // which keeps inflow through an outlet from feeding on itself (OpenFOAM's inletOutlet idea)
+          const bool lo = c[d] == 0;
+          const double inner = u[lo ? f + sd : f - sd];
+          const bool outflow = lo ? inner < 0.0 : inner > 0.0;
           system_.active[f] = 1;
-          system_.a[static_cast<std::size_t>(2 * d + (c[d] == 0 ? 1 : 0))][f] = 1.0;
+          if (outflow) system_.a[static_cast<std::size_t>(2 * d + (lo ? 1 : 0))][f] = 1.0;
           return;
         }
         if (kind[f] != FaceKind::unknown) return;
@@ -41,18 +47,28 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
         const double betaf = 0.5 * (s.beta[L] + s.beta[R]);
         const double inertia = rhof * epsf * V / dt;
         double ap = inertia + betaf * V;
-        double b = inertia * u_old[f] - epsf * (s.p[R] - s.p[L]) / h[d] * V + epsf * rhof * g[d] * V +
+        double b = inertia * u_old[f] - epsf * (s.p[R] - s.p[L]) / h[d] * V + epsf * (rhof * g[d] - rho_ref * (grid_.periodic(d) ? 0.0 : g[d])) * V +
                    0.5 * (s.drag_explicit[d][L] + s.drag_explicit[d][R]) * V;
         const double uP = u[f];
         auto link = [&](int slot, std::size_t nb, double F_out, double D) {
           const double a = D + std::max(-F_out, 0.0);
           system_.a[static_cast<std::size_t>(slot)][f] = a;
           ap += a;
-          if (central) {
-            const double uN = u[nb];
-            const double upwind = F_out > 0.0 ? uP : uN;
-            b -= F_out * (0.5 * (uP + uN) - upwind);
+          if (scheme == MomentumScheme::upwind || kind[nb] == FaceKind::outlet) return;  // upwind next to outlets
+          const double uN = u[nb];
+          const double upwind = F_out > 0.0 ? uP : uN;
+          double high = 0.5 * (uP + uN);
+          if (scheme == MomentumScheme::limited) {
+            // van Leer-limited face value from the upwind side; far-upwind node one further out
+            const auto step = static_cast<std::ptrdiff_t>(nb) - static_cast<std::ptrdiff_t>(f);
+            const auto far = static_cast<std::size_t>(F_out > 0.0 ? static_cast<std::ptrdiff_t>(f) - step
+                                                                  : static_cast<std::ptrdiff_t>(nb) + step);
+            const double uD = F_out > 0.0 ? uN : uP;
+            const double jump = uD - upwind;
+            high = upwind;
+            if (jump != 0.0 && kind[far] != FaceKind::blocked) high += 0.5 * limiter_van_leer((upwind - u[far]) / jump) * jump;
           }
+          b -= F_out * (high - upwind);
         };
         if (along) {
           const double A = grid_.face_area(d);
@@ -96,7 +112,7 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
 }
 
 SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vector<double>, 3>& u_old, double dt,
-                                       const std::array<double, 3>& gravity) {
+                                       const std::array<double, 3>& gravity, double rho_ref) {
   const auto& l = grid_.layout();
   const std::array<bool, 3> periodic{grid_.periodic(0), grid_.periodic(1), grid_.periodic(2)};
   for (std::size_t p = 0; p < l.size; ++p) em_[p] = s.eps[p] * s.mu_eff[p];
@@ -110,7 +126,7 @@ SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vecto
     if (l.n[d] == 1 && !grid_.periodic(d) &&
         std::find(s.face[d].begin(), s.face[d].end(), FaceKind::outlet) == s.face[d].end())
       continue;  // both faces are prescribed boundaries: nothing to solve
-    assemble(d, s, u_old[d], dt, gravity);
+    assemble(d, s, u_old[d], dt, gravity, rho_ref);
     const SolveReport r = settings_.krylov
                               ? solve_bicgstab(system_, s.u[d], periodic, settings_.tolerance, settings_.max_iterations)
                               : solve_gauss_seidel(system_, s.u[d], periodic, settings_.tolerance * scale,

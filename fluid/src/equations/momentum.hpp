@@ -2,13 +2,14 @@
 // Momentum predictor of the volume-averaged gas equations on the staggered grid (backward Euler):
 //
 //   rho eps (u* - u^n)/dt + div(rho eps u u*) - u* div(rho eps u) = -eps grad p^n + div(eps mu_eff grad u*)
-//                                                                  + eps rho g + f_explicit - beta u*
+//                                                                  + eps (rho - rho_ref) g + f_explicit - beta u*
 //
 // (zhou-2025-coke-silo-cfd-dem.txt eq. 2; vertical-powder-dryer-liquid-bridge.txt eq. 2; Rocky seed
 // eq. 16 and 29, with the drag split into the implicit -beta u and an explicit part). Convection is
 // written in advective form (conservative flux minus u times continuity) with implicit upwind
-// coefficients and a deferred correction to central differences, which is unconditionally stable
-// in the linear (von Neumann) sense and reaches the central scheme at steady state. The drag
+// coefficients and a deferred correction to the chosen scheme (for central differences this is
+// unconditionally stable in the linear, von Neumann, sense); at steady state the correction is
+// converged, so the result is that of the chosen scheme. The drag
 // coefficient beta sits on the diagonal, so a dense bed (beta >> rho eps/dt) stays stable.
 #include <array>
 
@@ -19,8 +20,13 @@
 
 namespace kiln::fluid {
 
+/// Convection of momentum: implicit upwind plus a deferred correction to central differences
+/// (second order, unbounded at high cell Reynolds number), to a van Leer-limited face value
+/// (second order where smooth, bounded: the default) or none (first-order upwind).
+enum class MomentumScheme { central, limited, upwind };
+
 struct MomentumSettings {
-  bool central = true;          // false: first-order upwind (no deferred correction)
+  MomentumScheme scheme = MomentumScheme::limited;
   bool krylov = false;          // BiCGSTAB instead of red-black Gauss-Seidel
   double tolerance = 1e-6;      // Gauss-Seidel: max change / velocity scale; BiCGSTAB: relative residual
   int max_iterations = 200;
@@ -31,11 +37,16 @@ class MomentumPredictor {
   MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings);
   /// Replaces state.u[d] by the predicted velocities u* for every direction; `u_old` holds u^n.
   /// Returns the worst solver report over the directions.
+  /// Gravity acts through (rho - rho_ref) g: the pressure solved for is p - rho_ref g.(x - origin)
+  /// (the hydrostatic part of a gas of density rho_ref is taken out, so pressure outlets on vertical
+  /// sides do not drive a flow). Along a periodic direction no hydrostatic pressure can build up, so
+  /// there the whole of rho g acts (this drives periodic channel flow).
   SolveReport predict(FlowState& state, const std::array<std::vector<double>, 3>& u_old, double dt,
-                      const std::array<double, 3>& gravity);
+                      const std::array<double, 3>& gravity, double rho_ref);
 
  private:
-  void assemble(int d, const FlowState& s, const std::vector<double>& u_old, double dt, const std::array<double, 3>& g);
+  void assemble(int d, const FlowState& s, const std::vector<double>& u_old, double dt, const std::array<double, 3>& g,
+                double rho_ref);
 
   const Grid& grid_;
   const Boundaries& bc_;

@@ -37,9 +37,9 @@ void net_outflow(const Grid& grid, const FlowState& s, std::vector<double>& out)
 }
 
 Projection::Projection(const Grid& grid, const Boundaries& boundaries, MultigridSettings settings,
-                       double reference_pressure_Pa)
+                       double reference_pressure_Pa, std::array<double, 3> gravity, double rho_ref)
     : grid_(grid), bc_(boundaries), solver_(grid.layout(), boundaries.periodic_directions(), settings),
-      p_ref_(reference_pressure_Pa) {
+      p_ref_(reference_pressure_Pa), g_(gravity), rho_ref_(rho_ref) {
   const auto& l = grid.layout();
   for (auto& t : tau_) t.assign(l.size, 0.0);
   rhs_.assign(l.size, 0.0);
@@ -86,6 +86,8 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
       const auto P = static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2]));
       const double Kb = rho * eps * tau * A / (0.5 * h[d]);
       K[d][f] = Kb;
+      // the outlet pressure holds at the height of the origin and varies hydrostatically (rho_ref g)
+      // along the outlet, as the solved pressure does: a vertical outlet then drives no flow
       const double phib = bc_.at(side, cell[0], cell[1], cell[2]).pressure_Pa - p_ref_ - s.p[P];
       outlet_phi_[f] = phib;
 #pragma omp atomic

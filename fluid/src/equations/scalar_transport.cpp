@@ -59,7 +59,10 @@ void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const
             face += 0.5 * psi((phi[U] - phi[UU]) / jump) * jump;
           G[f] = Ff * face - harmonic(gamma[L], gamma[R]) * A / h[d] * (phi[R] - phi[L]);
     });
-    if (periodic) continue;
+    if (periodic) {
+      fill_periodic(l, bc_.periodic_directions(), G);  // face n[d] is face 0
+      continue;
+    }
     // boundary faces: serial, they also feed the ledger
     const int e1 = (d + 1) % 3;
     const int e2 = (d + 2) % 3;

@@ -60,7 +60,8 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
     spdlog::info("fluid: closed domain (no pressure outlet): vapour sources change the vapour mass fraction but "
                  "not the gas volume (constant density)");
   momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum);
-  projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure());
+  projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure(), settings_.gravity_m_s2,
+                                             gas_->density());
   scalars_ = std::make_unique<ScalarTransport>(grid_, bc_, limiter_named(settings_.scalar_limiter));
   gamma_.assign(l.size, 0.0);
   scalar_source_.assign(l.size, 0.0);
@@ -211,7 +212,7 @@ double FluidSolver::courant(double dt) const {
   return worst * dt;
 }
 
-double FluidSolver::choose_dt(double remaining) const {
+double FluidSolver::choose_dt(double remaining) {
   const auto& ts = settings_.time;
   if (ts.fixed_step_s > 0.0) {
     const double dt = std::min(ts.fixed_step_s, remaining);
@@ -230,6 +231,7 @@ double FluidSolver::choose_dt(double remaining) const {
   dt = std::min(dt, ts.max_step_s);
   if (last_dt_ > 0.0) dt = std::min(dt, 1.5 * last_dt_);
   if (!std::isfinite(dt)) dt = remaining;
+  last_dt_ = dt;  // the step the flow asks for (a shorter landing step does not shrink the next)
   // land on the window end without a sliver step
   if (dt >= remaining) return remaining;
   if (dt > 0.5 * remaining) return 0.5 * remaining;
@@ -269,7 +271,7 @@ void FluidSolver::step(double dt, double fraction_end) {
   r.dt_s = dt;
   r.courant = courant(dt);
   for (int d = 0; d < 3; ++d) u_old_[d] = state_.u[d];
-  const SolveReport mom = momentum_->predict(state_, u_old_, dt, settings_.gravity_m_s2);
+  const SolveReport mom = momentum_->predict(state_, u_old_, dt, settings_.gravity_m_s2, gas_->density());
   r.momentum_iterations = mom.iterations;
   if (mass_source_on_) mass_source_ = state_.vapour_source;
   const SolveReport pr = projection_->project(state_, dt, mass_source_on_ ? &mass_source_ : nullptr);
@@ -320,7 +322,6 @@ void FluidSolver::step(double dt, double fraction_end) {
   }
   (void)periodic;
   time_ += dt;
-  last_dt_ = dt;
   const StepRecord stored = storage();
   r.time_s = time_;
   r.mass.stored = stored.mass.stored;
@@ -378,6 +379,10 @@ GasFields FluidSolver::gas_fields() const {
   const auto& l = grid_.layout();
   const std::size_t n = l.cells();
   const double p0 = gas_->pressure();
+  const double rho_ref = gas_->density();
+  std::array<double, 3> g = settings_.gravity_m_s2;  // the hydrostatic part taken out of state_.p
+  for (int d = 0; d < 3; ++d)
+    if (grid_.periodic(d)) g[d] = 0.0;
   out_[0].resize(3 * n);
   out_[1].resize(3 * n);
   for (std::size_t f = 2; f < out_.size(); ++f) out_[f].resize(n);
@@ -401,18 +406,21 @@ GasFields FluidSolver::gas_fields() const {
         } else if (kind == FaceKind::outlet) {
           std::array<int, 3> cc = ci;
           const auto& patch = bc_.at(2 * d + side, cc[0], cc[1], cc[2]);
-          const double pb = patch.pressure_Pa - p0;
+          const double pb = patch.pressure_Pa - p0;  // on the same hydrostatic basis as state_.p
           sum += side == 0 ? (state_.p[p] - pb) / (0.5 * h) : (pb - state_.p[p]) / (0.5 * h);
           ++count;
         }
       }
-      out_[1][3 * c + static_cast<std::size_t>(d)] = count > 0 ? sum / count : 0.0;
+      out_[1][3 * c + static_cast<std::size_t>(d)] = (count > 0 ? sum / count : 0.0) + rho_ref * g[d];
     }
+    const auto x = grid_.centre(i, j, k);
+    double hydro = 0.0;
+    for (int e = 0; e < 3; ++e) hydro += rho_ref * g[e] * (x[e] - grid_.origin()[e]);
     out_[2][c] = state_.T[p];
     out_[3][c] = state_.Y[p];
     out_[4][c] = state_.rho[p];
     out_[5][c] = state_.mu[p];
-    out_[6][c] = p0 + state_.p[p];
+    out_[6][c] = p0 + state_.p[p] + hydro;
   });
   return {out_[0], out_[1], out_[2], out_[3], out_[4], out_[5], out_[6]};
 }

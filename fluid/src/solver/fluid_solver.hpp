@@ -98,7 +98,7 @@ class FluidSolver {
 
  private:
   void step(double dt, double window_fraction_end);
-  double choose_dt(double remaining) const;
+  double choose_dt(double remaining);
   double courant(double dt) const;
   void update_properties();
   StepRecord storage() const;

@@ -34,7 +34,10 @@ FluidSettings read_settings(const Params& fluid, double gas_pressure_Pa) {
     s.time.max_step_s = t->number_or("max_time_step_s", s.time.max_step_s, Range::positive());
   }
   if (const auto t = fluid.optional_table("numerics")) {
-    s.momentum.central = t->choice_or("momentum_scheme", "central", {"central", "upwind"}) == "central";
+    const std::string scheme = t->choice_or("momentum_scheme", "limited", {"central", "limited", "upwind"});
+    s.momentum.scheme = scheme == "central" ? MomentumScheme::central
+                        : scheme == "upwind" ? MomentumScheme::upwind
+                                             : MomentumScheme::limited;
     s.momentum.krylov = t->choice_or("momentum_solver", "gauss_seidel", {"gauss_seidel", "bicgstab"}) == "bicgstab";
     s.momentum.tolerance = t->number_or("momentum_tolerance", s.momentum.tolerance, Range::open(0, 1));
     s.momentum.max_iterations =

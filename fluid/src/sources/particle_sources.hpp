@@ -24,12 +24,12 @@ inline constexpr std::array<FieldInfo, 6> particle_source_fields{{
 
 /// One span per field; an empty span means "zero" (for solid_volume_fraction: "unchanged").
 struct ParticleSources {
-  std::span<const double> solid_volume_fraction;
-  std::span<const double> drag_coefficient;
-  std::span<const double> drag_momentum_explicit;
-  std::span<const double> heat_source;
-  std::span<const double> vapour_source;
-  std::span<const double> vapour_enthalpy_source;
+  std::span<const double> solid_volume_fraction{};
+  std::span<const double> drag_coefficient{};
+  std::span<const double> drag_momentum_explicit{};
+  std::span<const double> heat_source{};
+  std::span<const double> vapour_source{};
+  std::span<const double> vapour_enthalpy_source{};
 };
 
 inline constexpr std::array<FieldInfo, 7> gas_field_infos{{

@@ -26,6 +26,12 @@ double max_error_vs_ghia(int n, int re, double courant) {
   return worst;
 }
 
+}  // namespace
+
+double cavity_error(int n, int re) { return max_error_vs_ghia(n, re, 2.0); }
+
+namespace {
+
 // Coarse variants, always run: 64 x 64 within 3 % of the lid speed.
 TEST(LidDrivenCavity, Re100On64x64MatchesGhiaWithin3Percent) { EXPECT_LT(max_error_vs_ghia(64, 100, 2.0), 0.03); }
 TEST(LidDrivenCavity, Re400On64x64MatchesGhiaWithin3Percent) { EXPECT_LT(max_error_vs_ghia(64, 400, 2.0), 0.03); }

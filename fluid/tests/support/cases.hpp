@@ -31,6 +31,7 @@ max_courant = 5.0
 [fluid.numerics]
 pressure_tolerance = 1e-8
 momentum_tolerance = 1e-6
+momentum_scheme = "central"
 [fluid.boundaries]
 x_min = {{ type = "wall" }}
 x_max = {{ type = "wall" }}

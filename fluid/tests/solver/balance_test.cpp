@@ -1,0 +1,122 @@
+// The conservation ledger: sources in a closed box and a through-flow channel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/cases.hpp"
+
+namespace kiln::fluid {
+namespace {
+
+// A closed lid-driven box of air (the lid stirs the gas) with a heat source, a vapour source and
+// the enthalpy that vapour brings, in a box-shaped region.
+std::string closed_box(double heat, double vapour, double vapour_enthalpy) {
+  return fmt::format(R"(
+[fluid]
+[fluid.initial]
+temperature_K = 320.0
+vapour_mass_fraction = 0.005
+[fluid.grid]
+size_m = [0.1, 0.1, 0.003125]
+cells = [32, 32, 1]
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = 320.0
+[fluid.time]
+courant = 1.0
+[fluid.prescribed]
+[[fluid.prescribed.region]]
+shape = "box"
+min_m = [0.02, 0.02, -1.0]
+max_m = [0.05, 0.06, 1.0]
+heat_source_W_m3 = {q}
+vapour_source_kg_m3_s = {sv}
+vapour_enthalpy_source_W_m3 = {qv}
+[fluid.boundaries]
+x_min = {{ type = "wall" }}
+x_max = {{ type = "wall" }}
+y_min = {{ type = "wall" }}
+y_max = {{ type = "wall", velocity_m_s = [0.2, 0.0, 0.0] }}
+z_min = {{ type = "symmetry" }}
+z_max = {{ type = "symmetry" }}
+)",
+                     fmt::arg("q", heat), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy));
+}
+
+TEST(Balance, SourcesInAClosedBoxRaiseStorageByExactlyTheIntegratedSource) {
+  const double q = 2.0e4, sv = 1.0e-2, qv = 5.0e3;
+  FluidSolver s(SceneFile::parse(closed_box(q, sv, qv)));
+  s.advance(0.0, 1.0);
+  // oracle: the integral of the prescribed sources over the region (the 6 x 8 cells whose centres
+  // lie in [0.02, 0.05] x [0.02, 0.06] m: 0.01875 <= x <= 0.04844, so 0.028125 x 0.0375 m ... counted
+  // from the cell centres) times the elapsed time
+  const double h = 0.1 / 32;
+  int cells = 0;
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i) {
+      const double x = (i + 0.5) * h, y = (j + 0.5) * h;
+      cells += (x >= 0.02 && x <= 0.05 && y >= 0.02 && y <= 0.06) ? 1 : 0;
+    }
+  const double volume = cells * h * h * 0.003125;
+  const auto& init = s.initial();
+  const auto& tot = s.totals();
+  const double energy_gain = tot.energy.stored - init.energy.stored;
+  const double vapour_gain = tot.vapour.stored - init.vapour.stored;
+  EXPECT_NEAR(energy_gain / ((q + qv) * volume * 1.0), 1.0, 1e-10);
+  EXPECT_NEAR(vapour_gain / (sv * volume * 1.0), 1.0, 1e-10);
+  EXPECT_EQ(tot.energy.in, 0.0);
+  EXPECT_EQ(tot.energy.out, 0.0);
+  // the lid really stirs the box: the gas is not at rest
+  const auto f = s.gas_fields();
+  double umax = 0.0;
+  for (const double u : f.gas_velocity) umax = std::max(umax, std::abs(u));
+  EXPECT_GT(umax, 0.02);
+}
+
+TEST(Balance, ThroughFlowLedgerClosesForEnergyVapourAndMass) {
+  // hot humid inlet on the left, outlet on the right, heat and vapour sources inside, fixed-
+  // temperature walls: stored change = in - out + wall + source for every quantity.
+  const std::string text = R"(
+[fluid]
+gravity_m_s2 = [0.0, -9.81, 0.0]
+[fluid.initial]
+temperature_K = 300.0
+[fluid.grid]
+size_m = [0.4, 0.1, 0.00625]
+cells = [64, 16, 1]
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = 350.0
+[fluid.prescribed]
+[[fluid.prescribed.region]]
+shape = "cylinder"
+axis = "z"
+centre_m = [0.2, 0.05, 0.0]
+radius_m = 0.03
+heat_source_W_m3 = -3.0e4
+vapour_source_kg_m3_s = 0.02
+vapour_enthalpy_source_W_m3 = 5.0e4
+[fluid.boundaries]
+x_min = { type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 400.0, relative_humidity = 0.05 }
+x_max = { type = "outlet" }
+y_min = { type = "wall", temperature_K = 330.0 }
+y_max = { type = "wall" }
+z_min = { type = "symmetry" }
+z_max = { type = "symmetry" }
+)";
+  FluidSolver s(SceneFile::parse(text));
+  s.advance(0.0, 0.5);
+  const auto& init = s.initial();
+  const auto& t = s.totals();
+  const double energy_scale = std::abs(t.energy.in) + std::abs(t.energy.out) + std::abs(t.energy.source) + std::abs(t.energy.wall);
+  EXPECT_NEAR(t.energy.imbalance(init.energy.stored) / energy_scale, 0.0, 1e-10);
+  const double vapour_scale = t.vapour.in + t.vapour.out + std::abs(t.vapour.source);
+  EXPECT_NEAR(t.vapour.imbalance(init.vapour.stored) / vapour_scale, 0.0, 1e-10);
+  EXPECT_NE(t.energy.wall, 0.0);
+  // mass: the vapour source also enters continuity (there is an outlet), to the solver tolerance
+  EXPECT_NEAR(t.mass.source, t.vapour.source, 1e-12 * t.mass.in);
+  EXPECT_NEAR(t.mass.imbalance(init.mass.stored) / t.mass.in, 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace kiln::fluid

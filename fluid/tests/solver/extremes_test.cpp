@@ -1,0 +1,108 @@
+// Extreme but legal settings: 120 m/s into a packed bed (the coke-silo seed's inlet speed,
+// zhou-2025-coke-silo-cfd-dem.txt section 3), porosity 0.35 next to free gas, gas from 300 K to
+// 800 K. Expected: no NaN and bounded scalars, or a clear error naming the setting.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/cases.hpp"
+
+namespace kiln::fluid {
+namespace {
+
+std::string silo_slot(const std::string& time_table) {
+  return fmt::format(R"(
+[fluid]
+vapour = true
+[fluid.initial]
+temperature_K = 300.0
+[fluid.grid]
+size_m = [2.0, 1.0, 0.24]
+cells = [40, 20, 1]
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = 500.0
+[fluid.turbulence]
+model = "constant_eddy_viscosity"
+eddy_viscosity_Pa_s = 0.01
+[fluid.time]
+{time}
+[fluid.prescribed]
+porosity = 1.0
+[[fluid.prescribed.region]]
+shape = "box"
+min_m = [0.5, -1.0, -1.0]
+max_m = [1.5, 2.0, 1.0]
+porosity = 0.35
+[fluid.prescribed.drag]
+model = "gidaspow"
+particle_diameter_m = 0.06
+[fluid.boundaries]
+x_min = {{ type = "wall" }}
+x_max = {{ type = "wall" }}
+y_min = {{ type = "wall" }}
+y_max = {{ type = "outlet" }}
+z_min = {{ type = "symmetry" }}
+z_max = {{ type = "symmetry" }}
+[[fluid.boundaries.patch]]
+side = "x_min"
+min_m = [0.0, 0.35, -1.0]
+max_m = [0.0, 0.6, 1.0]
+type = "inlet"
+normal_velocity_m_s = 120.0
+temperature_K = 800.0
+vapour_mass_fraction = 0.05
+)",
+                     fmt::arg("time", time_table));
+}
+
+TEST(Extremes, JetAt120MetresPerSecondIntoAPackedBedStaysFiniteAndBounded) {
+  FluidSolver s(SceneFile::parse(silo_slot("courant = 1.0")));
+  s.advance(0.0, 0.3);
+  const auto f = s.gas_fields();
+  double umax = 0.0;
+  for (std::size_t c = 0; c < s.cells().cell_count(); ++c) {
+    ASSERT_TRUE(std::isfinite(f.gas_pressure[c]));
+    for (int d = 0; d < 3; ++d) ASSERT_TRUE(std::isfinite(f.gas_velocity[3 * c + static_cast<std::size_t>(d)]));
+    EXPECT_GE(f.gas_temperature[c], 300.0 - 1e-9);
+    EXPECT_LE(f.gas_temperature[c], 800.0 + 1e-9);
+    EXPECT_GE(f.vapour_mass_fraction[c], -1e-12);
+    EXPECT_LE(f.vapour_mass_fraction[c], 0.05 + 1e-12);
+    umax = std::max(umax, std::abs(f.gas_velocity[3 * c]));
+  }
+  EXPECT_GT(umax, 50.0);  // the jet is there
+  const auto& t = s.totals();
+  EXPECT_NEAR(t.mass.imbalance(s.initial().mass.stored) / t.mass.in, 0.0, 1e-6);
+  EXPECT_NEAR(t.energy.imbalance(s.initial().energy.stored) / (std::abs(t.energy.in) + std::abs(t.energy.out)), 0.0, 1e-10);
+  // the hot gas has entered the bed region (x > 0.5 m)
+  const auto c = s.cell_at({0.6, 0.475, 0.1});
+  EXPECT_GT(f.gas_temperature[c], 310.0);
+}
+
+TEST(Extremes, FixedStepTooLargeForTheInletSpeedIsAClearError) {
+  FluidSolver s(SceneFile::parse(silo_slot("time_step_s = 0.01")));
+  try {
+    s.advance(0.0, 0.1);
+    FAIL() << "expected a FluidError";
+  } catch (const FluidError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("time_step_s = 0.01"), std::string::npos) << m;
+    EXPECT_NE(m.find("Courant number of 24"), std::string::npos) << m;  // 120 m/s * 0.01 s / 0.05 m
+    EXPECT_NE(m.find("max_courant"), std::string::npos) << m;
+  }
+}
+
+TEST(Extremes, HeatSinkThatWouldFreezeTheGasIsAClearError) {
+  std::string text = silo_slot("courant = 1.0");
+  text.replace(text.find("porosity = 0.35"), 15, "porosity = 0.35\nheat_source_W_m3 = -1.0e9");
+  FluidSolver s(SceneFile::parse(text));
+  try {
+    s.advance(0.0, 0.1);
+    FAIL() << "expected a FluidError";
+  } catch (const FluidError& e) {
+    EXPECT_NE(std::string(e.what()).find("heat_source"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kiln::fluid
