@@ -1,8 +1,12 @@
 #include "standalone/model_catalogue.hpp"
 
+#include "contact/registry.hpp"
+#include "contact_heat/registry.hpp"
 #include "drying/drying_model.hpp"
 #include "heat/transfer_correlation.hpp"
+#include "insertion/insertion.hpp"
 #include "ode/batch_integrator.hpp"
+#include "walls/registry.hpp"
 
 namespace kiln::particles {
 
@@ -12,6 +16,10 @@ std::string model_catalogue_markdown() {
   out += describe_family(transfer_correlations(), "Gas-particle mass transfer (Sherwood, by analogy)", "mass_transfer");
   out += describe_family(drying_models(), "Drying", "drying");
   out += describe_family(integrators(), "Particle ODE integrator", "integrator");
+  out += describe_family(contact::contact_models(), "DEM contact", "contact");
+  out += describe_family(walls::wall_types(), "DEM walls (`type = ...`)", "[walls]");
+  out += describe_family(insertion::insertion_types(), "DEM insertion (`type = ...`)", "[insertion]");
+  out += describe_family(contact_heat::contact_heat_models(), "Contact heat", "contact_heat");
   return out;
 }
 
