@@ -1,0 +1,7 @@
+# Fluid benchmarks (they print figures; none is a test):
+#   bench_fluid_scaling      time per cell-step of the lid-driven cavity from 1.6e4 to 1e6 cells
+#   cavity_vs_icofoam.py     side-by-side with OpenFOAM icoFoam (same mesh, time step, steps)
+if(TARGET kiln::fluid)
+  add_executable(bench_fluid_scaling scaling.cpp)
+  target_link_libraries(bench_fluid_scaling PRIVATE kiln::fluid kiln_warnings)
+endif()
