@@ -25,7 +25,7 @@ echo "load before: $(cat /proc/loadavg)" > "$runs/load.txt"
 cd "$stage"
 liggghts_run() {  # np rep: the shared bench.in, invoked as the shared run_dem.sh invokes it
   local np=$1 r=$2 tag=hertz_cdt_np$1_r$2 pre=""
-  [ "$np" = 2 ] && pre="mpirun --allow-run-as-root -np 2"
+  if [ "$np" = 2 ]; then pre="mpirun --allow-run-as-root -np 2"; else pre="/usr/bin/time -f %M -o $runs/rss.$tag"; fi
   local t0=$(date +%s.%N)
   $pre liggghts -in bench.in -var model hertz -var rollopt "rolling_friction cdt" -var nrun "$NRUN" \
     -log "$runs/log.$tag" > "$runs/screen.$tag" 2>&1
@@ -33,7 +33,10 @@ liggghts_run() {  # np rep: the shared bench.in, invoked as the shared run_dem.s
   echo -e "$tag\thertz\tcdt\t$np\t$r\t$(echo "$t1 - $t0" | bc)" >> "$runs/index.tsv"
 }
 kiln_run() {  # threads policy
-  OMP_WAIT_POLICY=$2 "$bench" --bed bed.dump --threads "$1" --steps "$NRUN" --warmup 100 | sed "s/^/policy=$2 /" >> "$runs/kiln.txt"
+  local out
+  out=$(/usr/bin/time -f %M -o "$runs/rss.kiln" env OMP_WAIT_POLICY=$2 "$bench" --bed bed.dump --threads "$1" \
+    --steps "$NRUN" --warmup 100)
+  echo "policy=$2 rss_kB=$(tail -1 "$runs/rss.kiln") $out" >> "$runs/kiln.txt"
 }
 for r in $(seq 1 "$REPS"); do
   liggghts_run 1 "$r"; kiln_run 1 passive

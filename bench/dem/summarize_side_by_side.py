@@ -14,12 +14,14 @@ for line in open(os.path.join(d, "index.tsv")):
     m = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", txt)
     mem = re.findall(r"Memory usage per processor = ([0-9.]+) Mbytes", txt)
     loop, procs, steps, atoms = float(m[-1][0]), int(m[-1][1]), int(m[-1][2]), int(m[-1][3])
-    lig.setdefault(int(np_), []).append((loop, steps, atoms, float(mem[-1]) * procs if mem else float("nan")))
+    rss = os.path.join(d, "rss." + tag)
+    rss_kb = float(open(rss).read().split()[-1]) if os.path.exists(rss) else float("nan")
+    lig.setdefault(int(np_), []).append((loop, steps, atoms, float(mem[-1]) * procs if mem else float("nan"), rss_kb))
 kiln = {}
 for line in open(os.path.join(d, "kiln.txt")):
     f = dict(kv.split("=", 1) for kv in line.split())
     kiln.setdefault((int(f["threads"]), f["policy"]), []).append(
-        (float(f["loop_s"]), int(f["steps"]), int(f["particles"]), float(f["bytes_per_particle"])))
+        (float(f["loop_s"]), int(f["steps"]), int(f["particles"]), float(f["bytes_per_particle"]), float(f["rss_kB"])))
 
 
 def rate(v):
@@ -27,17 +29,22 @@ def rate(v):
     return loop / v[0][1] * 1e3, v[0][2] * v[0][1] / loop
 
 
+def rss_text(v):
+    kb = st.median(x[4] for x in v)
+    return "-" if kb != kb else f"{kb / 1024:.0f} MiB"
+
+
 print(open(os.path.join(d, "load.txt")).read().strip())
-print("| code | threads/ranks | runs (loop s) | ms per step | particle-steps/s | kiln / LIGGGHTS | memory per particle |")
-print("|---|---|---|---|---|---|---|")
+print("| code | threads/ranks | runs (loop s) | ms per step | particle-steps/s | kiln / LIGGGHTS | memory per particle | peak RSS |")
+print("|---|---|---|---|---|---|---|---|")
 for n in sorted(lig):
     ms, ps = rate(lig[n])
     mem = st.median(x[3] for x in lig[n]) * 1e6 / lig[n][0][2]
     print(f"| LIGGGHTS 3.8.0 | {n} MPI | {', '.join(f'{x[0]:.2f}' for x in lig[n])} | {ms:.3f} | {ps:.3e} | 1 | "
-          f"{mem:.0f} B (reported per-process memory x ranks / N) |")
+          f"{mem:.0f} B (its 'Memory usage per processor' x ranks / N) | {rss_text(lig[n])} |")
     for (t, pol), v in sorted(kiln.items()):
         if t != n:
             continue
         kms, kps = rate(v)
         print(f"| kiln | {t} OpenMP ({pol}) | {', '.join(f'{x[0]:.2f}' for x in v)} | {kms:.3f} | {kps:.3e} | "
-              f"{kps / ps:.2f} | {v[0][3]:.0f} B (engine arrays, lists, history, buffers) |")
+              f"{kps / ps:.2f} | {v[0][3]:.0f} B (engine arrays, lists, history, buffers) | {rss_text(v)} |")

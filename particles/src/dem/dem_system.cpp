@@ -285,12 +285,15 @@ Vec3 DemSystem::angular_momentum() const {
 
 std::size_t DemSystem::contacts() const {
   std::size_t c = 0;
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    const double* h = &pairs_.history[k * static_cast<std::size_t>(pairs_.stride)];
-    bool any = false;
-    for (int q = 0; q < pairs_.stride; ++q) any |= h[q] != 0.0;
-    c += any ? 1 : 0;
-  }
+  for (std::size_t i = 0; i < pairs_.owners(); ++i)
+    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto j = static_cast<std::size_t>(pairs_.partner[kk]);
+      Vec3 d = p_.position(i) - p_.position(j);
+      if (pairs_.image[kk] != Domain::no_image) d -= settings_.domain.image_shift(pairs_.image[kk]);
+      const double rs = p_.radius[i] + p_.radius[j];
+      c += dot(d, d) < rs * rs ? 1 : 0;
+    }
   return c;
 }
 

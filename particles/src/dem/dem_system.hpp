@@ -94,7 +94,7 @@ class DemSystem {
   [[nodiscard]] double kinetic_energy_J() const;
   [[nodiscard]] Vec3 linear_momentum() const;
   [[nodiscard]] Vec3 angular_momentum() const;  // about the origin, spin included
-  [[nodiscard]] std::size_t contacts() const;   // touching pairs of the last step
+  [[nodiscard]] std::size_t contacts() const;   // overlapping listed pairs now
   [[nodiscard]] std::size_t listed_pairs() const noexcept { return pairs_.size(); }
   /// Bytes held per particle by the engine (arrays, lists, history, buffers).
   [[nodiscard]] double bytes_per_particle() const;
