@@ -65,6 +65,15 @@ bool Params::has(std::string_view key) const {
   return value_of(key) != nullptr;
 }
 
+std::string Params::misspelling_hint(std::string_view key) const {
+  std::vector<std::string> unknown;
+  for (const auto& k : keys())
+    if (!node_->known.contains(k)) unknown.push_back(k);
+  const std::string near = detail::closest(key, unknown);
+  if (near.empty()) return "";
+  return fmt::format(" (is '{}' at {} a misspelling of it?)", near, where(near));
+}
+
 void Params::fail(std::string_view key, const std::string& message) const {
   const std::string prefix = node_->path.empty() ? std::string(key) : fmt::format("[{}] {}", node_->path, key);
   throw SceneError(location(key), fmt::format("{}: {}", prefix, message));
@@ -85,7 +94,7 @@ bool Params::is_table(std::string_view key) const {
 }
 
 double Params::number(std::string_view key, Range range) const {
-  if (!has(key)) fail(key, fmt::format("missing; expected {}", range.describe()));
+  if (!has(key)) fail(key, fmt::format("missing; expected {}{}", range.describe(), misspelling_hint(key)));
   const toml::value& v = as_value(value_of(key));
   double x = 0;
   if (v.is_floating()) {
@@ -104,7 +113,7 @@ double Params::number_or(std::string_view key, double fallback, Range range) con
 }
 
 std::int64_t Params::integer(std::string_view key, Range range) const {
-  if (!has(key)) fail(key, fmt::format("missing; expected an integer, {}", range.describe()));
+  if (!has(key)) fail(key, fmt::format("missing; expected an integer, {}{}", range.describe(), misspelling_hint(key)));
   const toml::value& v = as_value(value_of(key));
   if (!v.is_integer()) wrong_type(key, "an integer");
   const std::int64_t n = v.as_integer();
@@ -127,7 +136,7 @@ bool Params::boolean(std::string_view key) const {
 bool Params::boolean_or(std::string_view key, bool fallback) const { return has(key) ? boolean(key) : fallback; }
 
 std::string Params::string(std::string_view key) const {
-  if (!has(key)) fail(key, "missing; expected a string");
+  if (!has(key)) fail(key, "missing; expected a string" + misspelling_hint(key));
   const toml::value& v = as_value(value_of(key));
   if (!v.is_string()) wrong_type(key, "a string");
   return v.as_string().str;
@@ -138,7 +147,7 @@ std::string Params::string_or(std::string_view key, std::string_view fallback) c
 }
 
 std::string Params::choice(std::string_view key, const std::vector<std::string>& allowed) const {
-  if (!has(key)) fail(key, fmt::format("missing; expected one of: {}", fmt::join(allowed, ", ")));
+  if (!has(key)) fail(key, fmt::format("missing; expected one of: {}{}", fmt::join(allowed, ", "), misspelling_hint(key)));
   const std::string s = string(key);
   if (std::ranges::find(allowed, s) == allowed.end()) {
     const std::string hint = detail::closest(s, allowed);

@@ -21,6 +21,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string closest(std::string_view word, const std::vector<std::string>& candidates) {
+  // A word that starts a candidate ("receding" for "receding_core") is the likeliest meaning.
+  if (word.size() >= 3)
+    for (const auto& c : candidates)
+      if (c.starts_with(word) && c != word) return c;
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {

@@ -7,6 +7,7 @@ namespace kiln::particles {
 
 RunSettings RunSettings::from_scene(const SceneFile& scene) {
   const auto run = scene.table("run");
+  (void)run.has("mode");  // read by the executable to pick the run mode
   RunSettings s;
   s.end_time_s = run.number("end_time_s", Range::positive());
   s.window_s = run.number("window_s", Range::left_open(0.0, s.end_time_s));

@@ -74,6 +74,7 @@ class Params {
   const void* value_of(std::string_view key) const;  // toml::value* or nullptr
   [[noreturn]] void wrong_type(std::string_view key, std::string_view expected) const;
   void declare(std::string_view key) const;
+  [[nodiscard]] std::string misspelling_hint(std::string_view key) const;
 
   std::shared_ptr<detail::SceneDocument> doc_;
   detail::TableNode* node_;

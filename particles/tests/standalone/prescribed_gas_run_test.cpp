@@ -1,0 +1,147 @@
+// The prescribed_gas run mode end to end: files, columns, units, books; and the errors a user sees
+// for bad scenes (file, line, key and what was expected).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "kiln/io/hdf5.hpp"
+#include "kiln/scene/scene_error.hpp"
+#include "standalone/run_modes.hpp"
+
+namespace kiln::particles {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kScene = R"([run]
+mode = "prescribed_gas"
+end_time_s = 60.0
+window_s = 1.0
+output_interval_s = 10.0
+
+[prescribed_gas]
+temperature_K = 373.15
+slip_speed_m_per_s = 1.0
+
+[[prescribed_gas.schedule]]
+time_s = 30.0
+temperature_K = 393.15
+
+[particles]
+count = 20
+diameter_m = { distribution = "uniform", min = 2e-3, max = 4e-3 }
+temperature_K = 293.15
+moisture_dry_basis = 0.3
+
+[material]
+dry_density_kg_per_m3 = 1200.0
+solid_heat_capacity_J_per_kgK = 900.0
+porosity = 0.5
+critical_moisture_dry_basis = 0.15
+
+[heat_transfer]
+model = "ranz_marshall"
+
+[drying]
+model = "receding_core"
+crust_porosity = 0.4
+)";
+
+struct RunFolder {
+  fs::path dir;
+  explicit RunFolder(const std::string& scene_text) {
+    // One folder per test and process, so parallel ctest runs never share one.
+    dir = fs::temp_directory_path() / (std::string("kiln_run_") +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                                       std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "input.toml") << scene_text;
+  }
+  ~RunFolder() { fs::remove_all(dir); }
+  int run() const {
+    RunOptions o;
+    o.scene_file = dir / "input.toml";
+    o.output_dir = dir / "out";
+    return run_prescribed_gas(SceneFile::load(o.scene_file), o);
+  }
+  std::string error_of_run() const {
+    try {
+      (void)run();
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+std::string first_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+TEST(PrescribedGasRun, WritesTheDocumentedFilesWithUnits) {
+  RunFolder folder(kScene);
+  ASSERT_EQ(folder.run(), 0);
+  const auto out = folder.dir / "out";
+  EXPECT_TRUE(fs::exists(out / "scene.toml"));
+  EXPECT_EQ(first_line(out / "summary.csv"),
+            "time_s,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s,n_wet_surface,"
+            "n_receding_core,n_dry,gas_temperature_K,gas_vapour_mass_fraction");
+  auto file = h5::File::open_read(out / "particles.h5");
+  std::vector<std::size_t> shape;
+  const auto T = file.root().open_group("series").read_doubles("temperature_K", &shape);
+  EXPECT_EQ(shape, (std::vector<std::size_t>{7, 20}));  // t = 0, 10, ..., 60 s
+  EXPECT_EQ(file.root().read_doubles("time_s").back(), 60.0);
+  EXPECT_GT(T.back(), 293.15);
+}
+
+TEST(PrescribedGasRun, ScheduleReachesTheParticles) {
+  RunFolder folder(kScene);
+  ASSERT_EQ(folder.run(), 0);
+  std::ifstream in(folder.dir / "out" / "summary.csv");
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  // gas_temperature_K of the last row: the schedule's 393.15 K after t = 30 s.
+  EXPECT_NE(last.find(",393.15,"), std::string::npos) << last;
+}
+
+TEST(PrescribedGasRun, TooMuchWaterForThePoresIsRejectedAtItsLine) {
+  std::string scene = kScene;
+  scene.replace(scene.find("moisture_dry_basis = 0.3"), 24, "moisture_dry_basis = 0.9");
+  const std::string m = RunFolder(scene).error_of_run();
+  EXPECT_NE(m.find("input.toml:19"), std::string::npos) << m;
+  EXPECT_NE(m.find("more than its pores"), std::string::npos) << m;
+}
+
+TEST(PrescribedGasRun, MisspeltKeyIsRejectedWithASuggestion) {
+  std::string scene = kScene;
+  scene.replace(scene.find("crust_porosity"), 14, "crust_porosoty");
+  const std::string m = RunFolder(scene).error_of_run();
+  EXPECT_NE(m.find("input.toml:"), std::string::npos) << m;
+  EXPECT_NE(m.find("is 'crust_porosoty' at"), std::string::npos) << m;
+}
+
+TEST(PrescribedGasRun, UnknownModelListsTheValidOnes) {
+  std::string scene = kScene;
+  scene.replace(scene.find("\"receding_core\""), 15, "\"receding\"");
+  const std::string m = RunFolder(scene).error_of_run();
+  EXPECT_NE(m.find("did you mean 'receding_core'"), std::string::npos) << m;
+  EXPECT_NE(m.find("constant_rate"), std::string::npos) << m;
+}
+
+TEST(PrescribedGasRun, ScheduleOutOfOrderIsRejected) {
+  std::string scene = kScene;
+  scene.replace(scene.find("time_s = 30.0"), 13, "time_s = -1.0");
+  const std::string m = RunFolder(scene).error_of_run();
+  EXPECT_NE(m.find("time_s"), std::string::npos) << m;
+  EXPECT_NE(m.find(">= 0"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace kiln::particles
