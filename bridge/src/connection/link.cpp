@@ -665,6 +665,15 @@ void Link::send(wire::Header h, wire::Payload payload) {
   impl_->wake();
 }
 
+void Link::send(std::vector<std::pair<wire::Header, wire::Payload>> batch) {
+  {
+    std::lock_guard lock(impl_->m);
+    for (auto& [h, p] : batch) impl_->queue.push_back({true, "", h, std::move(p), true});
+    impl_->unflushed += batch.size();
+  }
+  impl_->wake();
+}
+
 void Link::send_to(std::string routing_id, wire::Header h, wire::Payload payload) {
   {
     std::lock_guard lock(impl_->m);

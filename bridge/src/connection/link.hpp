@@ -61,6 +61,8 @@ class Link {
 
   /// Queues a message to the session peer (the only peer of a DEALER). The I/O thread numbers it.
   void send(wire::Header h, wire::Payload payload = {});
+  /// Queues several messages to the session peer at once (one wake of the I/O thread).
+  void send(std::vector<std::pair<wire::Header, wire::Payload>> batch);
   /// Queues a message to a peer that is not the session peer (REJECT before or after adoption).
   void send_to(std::string routing_id, wire::Header h, wire::Payload payload = {});
 

@@ -31,6 +31,7 @@ detail::LinkSettings link_settings(const FluidSettings& s) {
   l.code_name = s.code_name;
   l.max_frame_bytes = s.max_frame_bytes;
   l.exit_grace_s = s.exit_grace_s;
+  l.liveness = s.liveness;
   l.curve = s.curve;
   l.curve_server_key = s.curve_server_key;
   l.trace = s.trace;
@@ -157,16 +158,18 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
   // The cells, once: a block sends its solid mask, a cloud its centroids and volumes.
   wire::Header ch;
   ch.type = wire::MessageType::cells;
+  detail::SessionCore::Batch batch;
   if (const auto* b = std::get_if<CartesianBlock>(&cells)) {
     ch.array = static_cast<std::uint32_t>(wire::CellArray::solid);
-    core.send_array(ch, payload_copy(b->solid), 1);
+    core.chunk_array(batch, ch, payload_copy(b->solid), 1);
   } else {
     const auto& c = std::get<CellCloud>(cells);
     ch.array = static_cast<std::uint32_t>(wire::CellArray::centroids);
-    core.send_array(ch, payload_copy(c.centroids), sizeof(double));
+    core.chunk_array(batch, ch, payload_copy(c.centroids), sizeof(double));
     ch.array = static_cast<std::uint32_t>(wire::CellArray::volumes);
-    core.send_array(ch, payload_copy(c.volumes), sizeof(double));
+    core.chunk_array(batch, ch, payload_copy(c.volumes), sizeof(double));
   }
+  core.link->send(std::move(batch));
   core.link->set_state(wire::PeerState::waiting, 0);
   core.connected = true;
   spdlog::info("bridge: attached to {}: {} scheme, {} field(s) to it, {} from it", core.peer.describe(),

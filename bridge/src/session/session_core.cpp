@@ -71,7 +71,7 @@ void SessionCore::open_window(const Window& w) {
   link->set_state(wire::PeerState::computing, w.index);
 }
 
-void SessionCore::send_array(wire::Header h, const wire::Payload& whole, std::size_t element_bytes) {
+void SessionCore::chunk_array(Batch& batch, wire::Header h, const wire::Payload& whole, std::size_t element_bytes) const {
   const std::size_t total = whole.size() / element_bytes;
   const std::size_t per_chunk = std::max<std::size_t>(1, chunk_bytes / element_bytes);
   const std::size_t count = std::max<std::size_t>(1, (total + per_chunk - 1) / per_chunk);
@@ -83,7 +83,7 @@ void SessionCore::send_array(wire::Header h, const wire::Payload& whole, std::si
     h.offset = first;
     h.chunk_index = static_cast<std::uint32_t>(i);
     h.payload_bytes = static_cast<std::uint32_t>(n * element_bytes);
-    link->send(h, wire::Payload{whole.bytes.subspan(first * element_bytes, n * element_bytes), whole.owner});
+    batch.emplace_back(h, wire::Payload{whole.bytes.subspan(first * element_bytes, n * element_bytes), whole.owner});
   }
 }
 
@@ -94,13 +94,15 @@ void SessionCore::send(Outbox&& out) {
   if (out.specs_ != writes() || out.items_ != cells)
     throw std::logic_error("bridge: send() with an outbox that was not made by this session's outbox()");
   link->check();
+  Batch batch;
   for (std::size_t f = 0; f < out.specs_.size(); ++f) {
     wire::Header h = window_header(wire::MessageType::field, *window);
     h.array = static_cast<std::uint32_t>(f);
     const auto& buffer = out.buffers_[f];
     const std::span<const std::byte> bytes(reinterpret_cast<const std::byte*>(buffer.get()), out.sizes_[f] * sizeof(double));
-    send_array(h, wire::Payload{bytes, std::shared_ptr<const void>(buffer, buffer.get())}, sizeof(double));
+    chunk_array(batch, h, wire::Payload{bytes, std::shared_ptr<const void>(buffer, buffer.get())}, sizeof(double));
   }
+  link->send(std::move(batch));
   out = Outbox();
   sent = true;
 }

@@ -41,8 +41,9 @@ struct SessionCore {
   [[nodiscard]] Fields receive();
   void open_window(const Window& w);
 
-  /// Sends `whole` as chunks of at most chunk_bytes (FIELD or CELLS).
-  void send_array(wire::Header h, const wire::Payload& whole, std::size_t element_bytes);
+  using Batch = std::vector<std::pair<wire::Header, wire::Payload>>;
+  /// Appends `whole` as chunks of at most chunk_bytes (FIELD or CELLS) to `batch`.
+  void chunk_array(Batch& batch, wire::Header h, const wire::Payload& whole, std::size_t element_bytes) const;
 
   /// Waits for the next session event. At the deadline: tells the peer (ABORT) and throws `code`.
   wire::InboundEvent await(std::string_view what, double timeout_s, ErrorCode code);

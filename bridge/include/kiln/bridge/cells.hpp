@@ -14,14 +14,14 @@ struct CartesianBlock {
   std::array<double, 3> origin{};         // m, lower corner
   std::array<double, 3> spacing{};        // m, > 0
   std::array<std::uint64_t, 3> counts{};  // >= 1 each
-  std::vector<std::uint8_t> solid;        // one byte per cell: 1 = solid (no gas), 0 = fluid
+  std::vector<std::uint8_t> solid{};      // one byte per cell: 1 = solid (no gas), 0 = fluid
   friend bool operator==(const CartesianBlock&, const CartesianBlock&) = default;
 };
 
 /// Any other mesh: one centroid (x,y,z interleaved, m) and one volume (m3) per cell.
 struct CellCloud {
-  std::vector<double> centroids;  // 3 n
-  std::vector<double> volumes;    // n, > 0
+  std::vector<double> centroids{};  // 3 n
+  std::vector<double> volumes{};    // n, > 0
   friend bool operator==(const CellCloud&, const CellCloud&) = default;
 };
 

@@ -12,10 +12,10 @@ enum class Location : std::uint8_t { cell = 1, particle = 2 };
 
 /// One exchanged array: `components` values per cell (vectors interleaved x,y,z), SI `unit` text.
 struct FieldSpec {
-  std::string name;
+  std::string name{};
   Location location = Location::cell;
   std::uint16_t components = 1;
-  std::string unit;
+  std::string unit{};
   friend bool operator==(const FieldSpec&, const FieldSpec&) = default;
 };
 
@@ -23,7 +23,7 @@ enum class Need : std::uint8_t { optional = 0, required = 1 };
 
 /// A field a side reads: required ones that nobody writes stop the handshake.
 struct FieldRead {
-  FieldSpec field;
+  FieldSpec field{};
   Need need = Need::required;
   friend bool operator==(const FieldRead&, const FieldRead&) = default;
 };
@@ -32,11 +32,11 @@ struct FieldRead {
 enum class Direction : std::uint8_t { fluid_to_particles, particles_to_fluid };
 
 struct CatalogueEntry {
-  std::string_view name;
-  std::uint16_t components;
-  std::string_view unit;
+  std::string_view name{};
+  std::uint16_t components{};
+  std::string_view unit{};
   Direction direction;
-  std::string_view meaning;
+  std::string_view meaning{};
 };
 
 /// The canonical fields (all located on cells). Foreign codes use exactly these names and units.

@@ -39,14 +39,14 @@ struct Liveness {
 
 /// CURVE keys in Z85 text (40 characters each), as made by zmq_curve_keypair or kiln-bridge-keygen.
 struct CurveKeyPair {
-  std::string public_key;
-  std::string secret_key;
+  std::string public_key{};
+  std::string secret_key{};
 };
 
 /// What one side writes and reads; the exchanged schema is derived from both sides' offers.
 struct FieldOffer {
-  std::vector<FieldSpec> writes;
-  std::vector<FieldRead> reads;
+  std::vector<FieldSpec> writes{};
+  std::vector<FieldRead> reads{};
 };
 
 /// The negotiated exchange, identical on both sides after WELCOME. Field ids on the wire are the
@@ -54,18 +54,18 @@ struct FieldOffer {
 struct Schema {
   std::uint16_t version = 0;
   Scheme scheme = Scheme::serial;
-  std::vector<FieldSpec> controller_writes;  // particles -> fluid
-  std::vector<FieldSpec> fluid_writes;       // fluid -> particles
-  Liveness liveness;
+  std::vector<FieldSpec> controller_writes{};  // particles -> fluid
+  std::vector<FieldSpec> fluid_writes{};       // fluid -> particles
+  Liveness liveness{};
   friend bool operator==(const Schema&, const Schema&) = default;
 };
 
 /// The other side as it introduced itself.
 struct PeerInfo {
   Role role = Role::fluid;
-  std::string code_name;
-  std::string code_version;
-  std::string host;
+  std::string code_name{};
+  std::string code_version{};
+  std::string host{};
   std::uint32_t pid = 0;
   /// "fluid 'kiln-fluid' 0.1.0 (pid 4242 on box)".
   [[nodiscard]] std::string describe() const;
@@ -76,36 +76,38 @@ inline constexpr std::size_t default_max_frame_bytes = std::size_t{4} << 20;
 struct ControllerSettings {
   /// Where to bind: "ipc://<run folder>/kiln-bridge.sock" (default transport) or
   /// "tcp://127.0.0.1:<port>" ("tcp://127.0.0.1:*" picks a free port; see Controller::endpoint()).
-  std::string endpoint;
+  std::string endpoint{};
   std::string code_name = "kiln-particles";
-  std::string code_version;
+  std::string code_version{};
   Scheme scheme = Scheme::serial;
   double connect_timeout_s = 60.0;  // wait this long for the fluid's HELLO and its cells
-  Liveness liveness;
+  Liveness liveness{};
   /// If the solver thread has not picked up a failure (by calling into the bridge) this long after
   /// it happened, the I/O thread prints it and ends the process with exit_status(code). < 0: never.
   double exit_grace_s = 5.0;
   std::size_t max_frame_bytes = default_max_frame_bytes;  // largest payload frame accepted and sent
   std::uint64_t max_cells = std::uint64_t{1} << 31;       // refuse larger layouts before allocating
   bool allow_remote = false;  // tcp: bind beyond loopback only when the scene asks for it
-  std::optional<CurveKeyPair> curve;                // CURVE server keys (tcp only)
-  std::vector<std::string> curve_allowed_clients;   // Z85 public keys; empty: any key
-  std::filesystem::path trace;                      // record every message to this HDF5 file
+  std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
+  std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
+  std::filesystem::path trace{};                      // record every message to this HDF5 file
 };
 
 struct FluidSettings {
-  std::string endpoint;  // the controller's endpoint
+  std::string endpoint{};  // the controller's endpoint
   std::string code_name = "kiln-fluid";
-  std::string code_version;
+  std::string code_version{};
   double connect_timeout_s = 60.0;  // wait this long for WELCOME
+  /// ZMTP heartbeats of this side; the app-level timeouts come from the controller's WELCOME.
+  Liveness liveness{};
   double exit_grace_s = 5.0;        // as in ControllerSettings
   std::size_t max_frame_bytes = default_max_frame_bytes;
   std::vector<Scheme> schemes{Scheme::serial, Scheme::parallel};
   std::uint16_t version_min = protocol_version_min;  // tests only: offer another range
   std::uint16_t version_max = protocol_version_max;
-  std::optional<CurveKeyPair> curve;  // own keys, with curve_server_key
-  std::string curve_server_key;       // the controller's public key (Z85)
-  std::filesystem::path trace;
+  std::optional<CurveKeyPair> curve{};  // own keys, with curve_server_key
+  std::string curve_server_key{};       // the controller's public key (Z85)
+  std::filesystem::path trace{};
 };
 
 }  // namespace kiln::bridge
