@@ -36,7 +36,9 @@ if(KILN_BUILD_TESTS)
     tests/sources/packed_bed_test.cpp
     tests/solver/balance_test.cpp
     tests/solver/extremes_test.cpp
-    tests/solver/scene_errors_test.cpp)
+    tests/solver/scene_errors_test.cpp
+    tests/solver/coupling_api_test.cpp
+    tests/output/run_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # the 128 x 128 Ghia comparisons take minutes on a shared machine: label them slow

@@ -4,6 +4,9 @@
   bench/fluid/cavity_vs_icofoam.py --kiln BUILD/fluid/kiln-fluid [--reps 3] [--steady]
         [--sizes 128 256] [--steps 500 200] [--re 100] [--work DIR]
 
+Wall-clock medians are the headline; CPU-second medians are printed beside them because on a busy
+shared machine they are the steadier measure of work (for 2 cores they add both processes/threads).
+
 Both codes run the unit cavity (lid speed 1, nu = 1/Re) on the same N x N x 1 mesh with the same
 time step dt = 1/N (lid Courant number 1) and the same number of steps from rest, on 1 and 2 cores
 (icoFoam: 1 process or mpirun -np 2; kiln-fluid: OMP_NUM_THREADS). Timings are of the whole solver
@@ -163,9 +166,9 @@ def main():
     ensure_openfoam()
     os.makedirs(a.work, exist_ok=True)
     print(f"# {time.strftime('%Y-%m-%d %H:%M')}, load average before: {open('/proc/loadavg').read().split()[:3]}")
-    print("| mesh | Re | cores | steps | icoFoam wall s (median) | kiln wall s (median) | icoFoam cell-steps/s "
-          "| kiln cell-steps/s | ratio | other load (cores) foam / kiln |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| mesh | Re | cores | steps | icoFoam wall s | kiln wall s | icoFoam cell-steps/s | kiln cell-steps/s "
+          "| ratio (wall) | icoFoam CPU s | kiln CPU s | ratio (CPU) | other load (cores) foam / kiln |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n, steps in zip(a.sizes, a.steps):
         for np_ in a.procs:
             name = f"n{n}_re{a.re}_np{np_}"
@@ -174,9 +177,12 @@ def main():
             ki = [run_kiln(kiln, a.work, name, n, a.re, steps, np_) for _ in range(a.reps)]
             fw = statistics.median(r["wall_s"] for r in fo)
             kw = statistics.median(r["wall_s"] for r in ki)
+            fc = statistics.median(r["cpu_s"] for r in fo)
+            kc = statistics.median(r["cpu_s"] for r in ki)
             cells = n * n * steps
             print(f"| {n}x{n} | {a.re} | {np_} | {steps} | {fw:.2f} | {kw:.2f} | {cells / fw:.3g} | {cells / kw:.3g} "
-                  f"| {fw / kw:.1f} | {statistics.mean(r['others_cores'] for r in fo):.2f} / "
+                  f"| {fw / kw:.1f} | {fc:.2f} | {kc:.2f} | {fc / kc:.1f} "
+                  f"| {statistics.mean(r['others_cores'] for r in fo):.2f} / "
                   f"{statistics.mean(r['others_cores'] for r in ki):.2f} |", flush=True)
     if not a.steady:
         return

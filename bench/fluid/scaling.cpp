@@ -1,7 +1,7 @@
 // Time per cell-step of the fluid solver on the lid-driven cavity (Re 100, lid Courant number 1)
 // from 1.6e4 to 1.05e6 cells, 2-D (N x N x 1) and 3-D (N x N x N) blocks.
 //
-//   bench_fluid_scaling [--steps 20] [--warmup 10] [--3d]
+//   bench_fluid_scaling [--steps 20] [--warmup 10] [--3d] [--bicgstab]
 //
 // Each grid starts from rest, runs `warmup` steps (the first steps of an impulsive start need many
 // more momentum sweeps), then times `steps` steps inside the process (no start-up, no output).
@@ -20,7 +20,7 @@
 
 namespace {
 
-std::string scene(int n, int nz) {
+std::string scene(int n, int nz, const char* solver) {
   const double h = 1.0 / n;
   return fmt::format(R"(
 [fluid]
@@ -39,6 +39,7 @@ time_step_s = {dt}
 momentum_scheme = "central"
 pressure_tolerance = 1e-6
 momentum_tolerance = 1e-5
+momentum_solver = "{solver}"
 [fluid.boundaries]
 x_min = {{ type = "wall" }}
 x_max = {{ type = "wall" }}
@@ -48,7 +49,7 @@ z_min = {{ type = "{zt}" }}
 z_max = {{ type = "{zt}" }}
 )",
                      fmt::arg("n", n), fmt::arg("nz", nz), fmt::arg("lz", nz == 1 ? h : 1.0), fmt::arg("dt", h),
-                     fmt::arg("zt", nz == 1 ? "symmetry" : "wall"));
+                     fmt::arg("zt", nz == 1 ? "symmetry" : "wall"), fmt::arg("solver", solver));
 }
 
 }  // namespace
@@ -56,10 +57,12 @@ z_max = {{ type = "{zt}" }}
 int main(int argc, char** argv) {
   int steps = 20, warmup = 10;
   bool three_d = false;
+  const char* solver = "gauss_seidel";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--warmup") && i + 1 < argc) warmup = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--3d")) three_d = true;
+    else if (!std::strcmp(argv[i], "--bicgstab")) solver = "bicgstab";
   }
   spdlog::set_level(spdlog::level::warn);
   const std::vector<int> sizes = three_d ? std::vector<int>{24, 48, 64, 100} : std::vector<int>{128, 256, 512, 1024};
@@ -70,7 +73,7 @@ int main(int argc, char** argv) {
   double first = 0.0;
   for (const int n : sizes) {
     const int nz = three_d ? n : 1;
-    kiln::fluid::FluidSolver s(kiln::SceneFile::parse(scene(n, nz)));
+    kiln::fluid::FluidSolver s(kiln::SceneFile::parse(scene(n, nz, solver)));
     const double dt = 1.0 / n;
     s.advance(0.0, warmup * dt);
     long p_iters = 0, u_sweeps = 0;

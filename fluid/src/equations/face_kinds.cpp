@@ -46,9 +46,7 @@ void classify_faces(const Grid& grid, const Boundaries& bc, FlowState& s) {
               break;
           }
         }
-    fill_periodic(l, grid.layout().n[d] > 0 ? std::array<bool, 3>{grid.periodic(0), grid.periodic(1), grid.periodic(2)}
-                                            : std::array<bool, 3>{},
-                  kind);
+    fill_periodic(l, {grid.periodic(0), grid.periodic(1), grid.periodic(2)}, kind);
   }
 }
 

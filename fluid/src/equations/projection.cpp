@@ -37,9 +37,9 @@ void net_outflow(const Grid& grid, const FlowState& s, std::vector<double>& out)
 }
 
 Projection::Projection(const Grid& grid, const Boundaries& boundaries, MultigridSettings settings,
-                       double reference_pressure_Pa, std::array<double, 3> gravity, double rho_ref)
+                       double reference_pressure_Pa)
     : grid_(grid), bc_(boundaries), solver_(grid.layout(), boundaries.periodic_directions(), settings),
-      p_ref_(reference_pressure_Pa), g_(gravity), rho_ref_(rho_ref) {
+      p_ref_(reference_pressure_Pa) {
   const auto& l = grid.layout();
   for (auto& t : tau_) t.assign(l.size, 0.0);
   rhs_.assign(l.size, 0.0);

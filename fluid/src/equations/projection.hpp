@@ -21,8 +21,7 @@ class Projection {
   /// The solved pressure is relative to reference_pressure_Pa and to the hydrostatic column
   /// rho_ref g.(x - origin) (see MomentumPredictor::predict); outlet pressures (absolute) are taken
   /// as the value at the origin's height, hydrostatic along the outlet.
-  Projection(const Grid& grid, const Boundaries& boundaries, MultigridSettings settings, double reference_pressure_Pa,
-             std::array<double, 3> gravity, double rho_ref);
+  Projection(const Grid& grid, const Boundaries& boundaries, MultigridSettings settings, double reference_pressure_Pa);
   /// `mass_source` is S_m per cell [kg/(m^3 s)] or empty. Returns the pressure solver report.
   SolveReport project(FlowState& state, double dt, const std::vector<double>* mass_source);
   [[nodiscard]] bool closed() const { return closed_; }
@@ -34,8 +33,6 @@ class Projection {
   const Boundaries& bc_;
   PressureSolver solver_;
   double p_ref_;
-  std::array<double, 3> g_;
-  double rho_ref_;
   bool closed_ = true;
   double continuity_error_ = 0.0;
   std::array<std::vector<double>, 3> tau_;

@@ -60,8 +60,7 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
     spdlog::info("fluid: closed domain (no pressure outlet): vapour sources change the vapour mass fraction but "
                  "not the gas volume (constant density)");
   momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum);
-  projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure(), settings_.gravity_m_s2,
-                                             gas_->density());
+  projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure());
   scalars_ = std::make_unique<ScalarTransport>(grid_, bc_, limiter_named(settings_.scalar_limiter));
   gamma_.assign(l.size, 0.0);
   scalar_source_.assign(l.size, 0.0);
@@ -261,7 +260,6 @@ AdvanceReport FluidSolver::advance(double t, double dT) {
 
 void FluidSolver::step(double dt, double fraction_end) {
   const auto& l = grid_.layout();
-  const auto periodic = bc_.periodic_directions();
   const double V = grid_.cell_volume();
   state_.eps_old = state_.eps;
   for (std::size_t p = 0; p < l.size; ++p)
@@ -320,7 +318,6 @@ void FluidSolver::step(double dt, double fraction_end) {
     r.vapour = {v.in, v.out, v.wall, v.source, 0.0};
     r.scalar_substeps = std::max(r.scalar_substeps, v.substeps);
   }
-  (void)periodic;
   time_ += dt;
   const StepRecord stored = storage();
   r.time_s = time_;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,13 @@
 #include "solver/fluid_solver.hpp"
 
 namespace kiln::fluid::testing {
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 /// Lid-driven cavity: unit square, lid speed 1, density 1, viscosity 1/Re; pseudo-2-D (one z layer).
 inline std::string cavity_scene(int n, double re, double courant, double time_step = 0.0) {
