@@ -28,6 +28,8 @@ set_target_properties(kiln_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(kiln-bridge-replay tools/replay_main.cpp)
 target_link_libraries(kiln-bridge-replay PRIVATE kiln::bridge CLI11::CLI11 kiln_warnings)
+add_executable(kiln-bridge-keygen tools/keygen_main.cpp)
+target_link_libraries(kiln-bridge-keygen PRIVATE cppzmq kiln_warnings)
 
 if(KILN_BUILD_TESTS)
   include(tests/tests.cmake)

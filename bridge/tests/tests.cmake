@@ -31,9 +31,10 @@ kiln_add_tests(bridge_process_tests
   SOURCES
     ${BRIDGE_TEST_DIR}/support/process.cpp
     ${BRIDGE_TEST_DIR}/conformance/conformance_test.cpp
+    ${BRIDGE_TEST_DIR}/conformance/curve_test.cpp
     ${BRIDGE_TEST_DIR}/faults/faults_test.cpp
     ${BRIDGE_TEST_DIR}/trace/replay_test.cpp
-  LIBS bridge_toy
+  LIBS bridge_toy cppzmq
   LABELS integration)
 target_include_directories(bridge_process_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
 target_compile_definitions(bridge_process_tests PRIVATE

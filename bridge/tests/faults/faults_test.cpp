@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "kiln/bridge/error.hpp"
+#include "support/expect_exit.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -16,7 +17,6 @@ namespace kiln::bridge {
 namespace {
 
 using testing::Child;
-using testing::ExitInfo;
 using testing::TempDir;
 using namespace std::chrono_literals;
 
@@ -52,28 +52,12 @@ Child fault_peer(const TempDir& dir, const std::string& role, const std::string&
 /// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
 /// that contains every word.
 void expect_clean_failure(Child& c, ErrorCode code, std::initializer_list<std::string> words) {
-  const auto exit = c.wait_for(10s);
-  ASSERT_TRUE(exit) << "hang: still running after 10 s\n" << c.log();
-  EXPECT_TRUE(exit->exited) << "killed by signal " << exit->signal << (exit->core_dumped ? " (core dumped)" : "") << "\n"
-                            << c.log();
-  EXPECT_EQ(exit->code, exit_status(code)) << "expected " << to_string(code) << "\n" << c.log();
-  EXPECT_LT(exit->seconds, 10.0);
-  const std::string log = c.log();
-  for (const auto& w : words) EXPECT_NE(log.find(w), std::string::npos) << "no '" << w << "' in:\n" << log;
+  testing::expect_exit(c, exit_status(code), words);
 }
 
 /// A fault peer that saw the expected REJECT or ABORT exits 0.
-void expect_answered(Child& peer) {
-  const auto exit = peer.wait_for(10s);
-  ASSERT_TRUE(exit) << "fault peer hangs\n" << peer.log();
-  EXPECT_TRUE(exit->exited && exit->code == 0) << peer.log();
-}
-
-void expect_success(Child& c) {
-  const auto exit = c.wait_for(10s);
-  ASSERT_TRUE(exit) << c.log();
-  EXPECT_TRUE(exit->exited && exit->code == 0) << c.log();
-}
+void expect_answered(Child& peer) { testing::expect_exit(peer, 0); }
+void expect_success(Child& c) { testing::expect_exit(c, 0); }
 
 // ---- handshake faults --------------------------------------------------------------------------
 
@@ -138,16 +122,13 @@ TEST(Faults, DuplicateRoleIsRejectedAndTheRunGoesOn) {
 
 TEST(Faults, DuplicateRoleDoesNotDisturbACompleteRun) {
   TempDir dir;
-  auto c = controller(dir, {"--windows", "40"});
+  auto c = controller(dir, {"--windows", "20", "--window-delay-ms", "50"});
   auto f = cpp_fluid(dir);
-  auto second = cpp_fluid(dir, {}, "second_fluid");
+  for (int i = 0; i < 500 && c.log().find("attached") == std::string::npos; ++i) std::this_thread::sleep_for(10ms);
+  auto second = cpp_fluid(dir, {}, "second_fluid");  // arrives while the run goes on (20 x 50 ms)
+  expect_clean_failure(second, ErrorCode::duplicate_role, {"rejected this fluid", "the fluid role is taken by fluid 'toy-fluid'"});
+  expect_success(f);  // the first fluid finished with exact values
   expect_success(c);
-  // Whichever fluid came second was rejected; the other finished the run with exact values.
-  const auto a = f.wait_for(10s), b = second.wait_for(10s);
-  ASSERT_TRUE(a && b);
-  EXPECT_EQ((a->code == 0) + (b->code == 0), 1) << f.log() << second.log();
-  EXPECT_EQ((a->code == exit_status(ErrorCode::duplicate_role)) + (b->code == exit_status(ErrorCode::duplicate_role)), 1)
-      << f.log() << second.log();
 }
 
 TEST(Faults, GarbageInsteadOfHello) {

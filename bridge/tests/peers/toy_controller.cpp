@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   ControllerSettings s;
   s.code_name = "toy-controller";
   std::string scheme = "serial", endpoint_file, fault;
-  int windows = 6, fault_window = 2;
+  int windows = 6, fault_window = 2, window_delay_ms = 0;
   app.add_option("--endpoint", s.endpoint)->required();
   app.add_option("--endpoint-file", endpoint_file, "write the bound endpoint here");
   app.add_option("--scheme", scheme)->check(CLI::IsMember({"serial", "parallel"}));
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--fault", fault, "abort | stall | require-missing")
       ->check(CLI::IsMember({"", "abort", "stall", "require-missing"}));
   app.add_option("--fault-window", fault_window);
+  app.add_option("--window-delay-ms", window_delay_ms, "sleep this long in every window (a slow particle solver)");
   std::string curve_public, curve_secret;
   app.add_option("--curve-public", curve_public);
   app.add_option("--curve-secret", curve_secret);
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     if (fault == "require-missing") offer.reads.push_back({catalogue_field("gas_viscosity"), Need::required});
     bridge.accept(offer);
     const auto hook = [&](std::int64_t k) {
+      if (window_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(window_delay_ms));
       if (k != fault_window) return;
       if (fault == "abort") {
         bridge.abort("toy controller: the particle solver diverged (on purpose)");

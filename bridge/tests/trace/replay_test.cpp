@@ -6,6 +6,7 @@
 
 #include "kiln/bridge/error.hpp"
 #include "kiln/bridge/trace.hpp"
+#include "support/expect_exit.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -13,17 +14,11 @@ namespace kiln::bridge {
 namespace {
 
 using testing::Child;
+using testing::expect_exit;
 using testing::TempDir;
 using namespace std::chrono_literals;
 
 std::string bytes_of(const std::filesystem::path& f) { return testing::read_file(f); }
-
-void expect_exit(Child& c, int code) {
-  const auto e = c.wait_for(10s);
-  ASSERT_TRUE(e) << "hang\n" << c.log();
-  EXPECT_TRUE(e->exited) << c.log();
-  EXPECT_EQ(e->code, code) << c.log();
-}
 
 Child toy_controller(const TempDir& d, const std::string& scheme, std::vector<std::string> extra, const std::string& log) {
   std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", d.ipc(), "--scheme", scheme,
