@@ -6,7 +6,9 @@
 //   dem_bed_bench --bed bed.dump [--threads 1] [--steps 5000] [--warmup 200] [--scale 1.0] [--rolling cdt|none]
 //
 // --scale f cuts (f < 1) or tiles (f > 1) the bed along x, keeping its depth and density, so the
-// particle count grows with f at constant environment per particle (scaling runs).
+// particle count grows with f at constant environment per particle (scaling runs). Tiles are exact
+// copies, each between its own pair of walls (as in the original box); a cut keeps the particles
+// that lie wholly inside the narrower box (its new side face relaxes a little during --warmup).
 // Prints one line of key=value figures; it asserts nothing.
 #include <chrono>
 #include <cmath>
@@ -86,13 +88,18 @@ int main(int argc, char** argv) {
     walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{0, 0, 0}, dem::Vec3{1, 0, 0}));
     walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{width, 0, 0}, dem::Vec3{-1, 0, 0}));
     walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{0, 0, 0}, dem::Vec3{0, 0, 1}));
+    for (int seam = 1; seam < static_cast<int>(std::ceil(scale)); ++seam) {  // tile sides, facing both ways
+      walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{0.6 * seam, 0, 0}, dem::Vec3{-1, 0, 0}));
+      walls.push_back(std::make_unique<kiln::particles::walls::PlaneWall>(dem::Vec3{0.6 * seam, 0, 0}, dem::Vec3{1, 0, 0}));
+    }
     dem::DemSystem system(s, std::move(contact), std::move(walls));
     system.set_threads(threads);
     const int tiles = static_cast<int>(std::ceil(scale));
     for (int t = 0; t < tiles; ++t)
       for (const auto& p : bed) {
         const double x = p.x.x + 0.6 * t;
-        if (x >= width) continue;  // cut beds keep every particle whose centre is inside
+        if (scale < 1 && x + p.r > width) continue;  // a cut keeps the particles wholly inside
+        if (x >= width) continue;
         system.add({{x, p.x.y, p.x.z}, p.v, p.w, p.r, p.m});
       }
     for (int k = 0; k < warmup; ++k) system.step();

@@ -306,10 +306,11 @@ double DemSystem::bytes_per_particle() const {
                         &a.temperature, &a.heat_J, &x0_, &y0_, &z0_})
     b += bytes(*v);
   b += bytes(a.id) + bytes(a.ext) + bytes(slot_of_ext_) + bytes(build_slot_);
-  for (const auto* l : {&pairs_, &old_pairs_})
-    b += bytes(l->offset) + bytes(l->partner) + bytes(l->image) + bytes(l->history) + bytes(l->normal_force);
-  for (const auto* l : {&wall_list_, &old_wall_list_})
-    b += bytes(l->offset) + bytes(l->wall) + bytes(l->element) + bytes(l->history) + bytes(l->normal_force);
+  // Lists count twice: a rebuild holds the old list (for the history) beside the new one.
+  const auto& l = pairs_;
+  b += 2 * (bytes(l.offset) + bytes(l.partner) + bytes(l.image) + bytes(l.history) + bytes(l.normal_force));
+  const auto& w = wall_list_;
+  b += 2 * (bytes(w.offset) + bytes(w.wall) + bytes(w.element) + bytes(w.history) + bytes(w.normal_force));
   b += bytes(wall_geometry_) + bytes(heat_W_);
   for (const auto& buf : buffers_.extra) b += 6 * bytes(buf.fx);
   return p_.size() ? b / static_cast<double>(p_.size()) : 0.0;

@@ -45,13 +45,15 @@ class Wall {
 WallThermal read_wall_thermal(const Params& p);
 
 /// Contact point of a sphere with an infinite one-sided plane through `point` with unit `normal`;
-/// touching while the centre lies within (-r, r) of the plane.
+/// touching while the centre lies less than r in front of the plane and less than r/2 behind it (a
+/// centre further behind has passed the wall, so back-to-back planes do not push each other's
+/// particles).
 inline WallContactPoint plane_contact(const Vec3& point, const Vec3& normal, const Vec3& x, double r) {
   WallContactPoint c;
   const double d = dem::dot(x - point, normal);
   c.normal = normal;
   c.distance = d;
-  c.touching = d < r && d > -r;
+  c.touching = d < r && d > -0.5 * r;
   return c;
 }
 
