@@ -83,6 +83,7 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
     }
     const double* out = N_VGetArrayPointer(y_.get());
     std::copy(out, out + size_, y.begin());
+    if (batch.end_of_window(y)) needs_restart_ = true;  // CVODE's history no longer matches y
     current_t_ = t1;
     collect_stats();
   }

@@ -36,6 +36,7 @@ class FixedStepIntegrator final : public BatchIntegrator {
         explicit_step(batch, y, h);
       }
     }
+    batch.end_of_window(y);
   }
 
   void reset() override {}

@@ -34,6 +34,9 @@ class OdeBatch {
   virtual bool on_root(std::size_t particle, std::size_t which, int direction, std::span<double> y_particle) = 0;
   /// After a step of any integrator: returns true when it changed the particle's state.
   virtual bool after_step(std::size_t particle, std::span<double> y_particle) = 0;
+  /// At the end of a window: applies what on_root() deferred (so that one restart per window and
+  /// batch serves all particles that crossed an event in it); true when some state changed.
+  virtual bool end_of_window(std::span<double> y) = 0;
 
   /// True when the particle sits so close to a constraint (nearly dried out) that a Newton iterate
   /// need not converge further: the step's end clips it and after_step() takes it over the edge.

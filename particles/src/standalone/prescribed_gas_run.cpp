@@ -1,4 +1,5 @@
 // The prescribed_gas run mode: particles without motion in a uniform gas (the drying core alone).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <omp.h>
@@ -21,8 +22,13 @@ namespace {
 
 constexpr double ledger_tolerance = 1e-9;  // relative; issue 2: "closes to 1e-9 relative"
 
+// Particles are stored in order of a drying-time proxy (d^2 X: film-limited drying removes ~d^3 X
+// of water at a rate ~d), so that each integrator batch holds particles that dry out together and
+// one restart per window serves several of them (bench/drying/README.md).
 void fill_particles(const SceneFile& scene, ThermalCore& core) {
-  for (const auto& spec : particle_specs_from_scene(scene, core.has_drying())) {
+  auto specs = particle_specs_from_scene(scene, core.has_drying());
+  std::ranges::stable_sort(specs, {}, [](const ParticleSpec& s) { return s.diameter_m * s.diameter_m * s.moisture_dry_basis; });
+  for (const auto& spec : specs) {
     try {
       core.append(spec);
     } catch (const std::invalid_argument& e) {

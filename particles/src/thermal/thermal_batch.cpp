@@ -17,6 +17,8 @@ constexpr double c_liquid = water::liquid_heat_capacity;
 constexpr double dry_fraction = 1e-9;
 // Accumulators feed no derivative: they take no part in error control.
 constexpr double accumulator_atol = 1e300;
+// Dry flags: 0 wet, 1 dry (no water left), 2 dried out inside this window, last drop still to go.
+constexpr std::uint8_t wet = 0, dry = 1, drying_out = 2;
 }  // namespace
 
 double temperature_from_enthalpy(double H, double dry_mass, double moisture, double solid_cp) {
@@ -173,7 +175,7 @@ void ThermalBatch::snap_dry(std::size_t p, std::span<double> y) const {
   const std::size_t g = first_ + p;
   if (m <= 0.0) {
     y[StateLayout::moisture] = 0.0;
-    dry_[g] = 1;
+    dry_[g] = dry;
     return;
   }
   const double T = temperature_from_enthalpy(y[0], constants_.dry_mass_kg[g], m, heat_capacity_of_solids(g));
@@ -184,34 +186,43 @@ void ThermalBatch::snap_dry(std::size_t p, std::span<double> y) const {
   y[StateLayout::enthalpy] -= carried;
   y[layout_.vapour_enthalpy()] += carried;
   y[StateLayout::moisture] = 0.0;
-  dry_[g] = 1;
+  dry_[g] = dry;
 }
 
-bool ThermalBatch::on_root(std::size_t p, std::size_t which, int direction, std::span<double> y) {
+bool ThermalBatch::on_root(std::size_t p, std::size_t which, int direction, std::span<double>) {
+  const std::size_t g = first_ + p;
   if (which != 0) {  // the critical moisture: the crust starts (or the core refills); nothing jumps
     ++regime_switches_;
-    return false;
+  } else if (direction < 0 && dry_[g] == wet) {
+    // The particle stops evaporating now; its last 1e-9 of water (below every tolerance) leaves at
+    // the end of the window, so the batch's integrator restarts once per window, not per particle.
+    dry_[g] = drying_out;
+  } else if (direction > 0 && dry_[g] != wet) {
+    dry_[g] = wet;  // condensation wetted a dry particle; the rate is continuous there
   }
-  if (direction < 0 && !dry_[first_ + p]) {
-    snap_dry(p, y);
-  } else if (direction > 0) {
-    dry_[first_ + p] = 0;  // condensation wetted a dry particle
+  return false;
+}
+
+bool ThermalBatch::end_of_window(std::span<double> y) {
+  const std::size_t s = layout_.states();
+  bool changed = false;
+  for (std::size_t p = 0; p < count_; ++p) {
+    if (dry_[first_ + p] != drying_out) continue;
+    snap_dry(p, y.subspan(p * s, s));
+    changed = true;
   }
-  return true;
+  return changed;
 }
 
 bool ThermalBatch::after_step(std::size_t p, std::span<double> y) {
   if (!layout_.drying) return false;
   const double m = y[StateLayout::moisture];
   const std::size_t g = first_ + p;
-  if (!dry_[g] && m < dry_threshold_kg(p)) {
+  if (dry_[g] != dry && m < dry_threshold_kg(p)) {
     snap_dry(p, y);
     return true;
   }
-  if (dry_[g] && m > dry_threshold_kg(p)) {
-    dry_[g] = 0;
-    return true;
-  }
+  if (dry_[g] == dry && m > dry_threshold_kg(p)) dry_[g] = wet;
   return false;
 }
 

@@ -56,6 +56,7 @@ class ThermalBatch final : public OdeBatch {
   void roots(std::span<const double> y, std::span<double> g) override;
   bool on_root(std::size_t particle, std::size_t which, int direction, std::span<double> y) override;
   bool after_step(std::size_t particle, std::span<double> y) override;
+  bool end_of_window(std::span<double> y) override;
   [[nodiscard]] bool near_constraint(std::size_t particle, std::span<const double> y) const override;
   void absolute_tolerances(std::span<double> atol) const override;
   void constraints(std::span<double> c) const override;
