@@ -12,7 +12,8 @@ import tomllib
 root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 documented = set()
 for page in (root / "docs").glob("*.md"):
-    documented |= set(re.findall(r"`([A-Za-z_][A-Za-z0-9_]*)", page.read_text()))
+    for span in re.findall(r"`([^`]+)`", page.read_text()):  # `key`, `[table]`, `[[a.b]]`, `x = 1`
+        documented |= set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", span))
 
 
 def keys(table, prefix=""):
