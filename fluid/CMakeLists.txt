@@ -29,6 +29,7 @@ target_link_libraries(kiln-fluid PRIVATE kiln::fluid CLI11::CLI11 kiln_warnings)
 
 if(KILN_BUILD_TESTS)
   set(fluid_test_sources
+    tests/support/cavity.cpp
     tests/linear_solvers/multigrid_test.cpp
     tests/equations/cavity_test.cpp
     tests/equations/channel_flow_test.cpp
@@ -42,7 +43,7 @@ if(KILN_BUILD_TESTS)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # the 128 x 128 Ghia comparisons take minutes on a shared machine: label them slow
-  kiln_add_tests(fluid_slow_tests SOURCES tests/equations/cavity_slow_test.cpp tests/equations/cavity_test.cpp
+  kiln_add_tests(fluid_slow_tests SOURCES tests/equations/cavity_slow_test.cpp tests/support/cavity.cpp
                  LIBS kiln::fluid LABELS slow)
   target_include_directories(fluid_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 endif()

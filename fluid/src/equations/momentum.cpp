@@ -25,18 +25,16 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
   const auto& kind = s.face[d];
   const MomentumScheme scheme = settings_.scheme;
   for_each_face(l, d, grid_.periodic(d), [&](const std::array<int, 3>& c, std::size_t f) {
-        for (auto& a : system_.a) a[f] = 0.0;
-        system_.ap[f] = 1.0;
-        system_.b[f] = 0.0;
-        system_.active[f] = 0;
+        StencilRow& row = system_.rows[f];
+        row = StencilRow{};
         if (kind[f] == FaceKind::outlet) {
           // zero gradient for outflow; backflow gets u* = 0 and only the pressure correction,
           // which keeps inflow through an outlet from feeding on itself (OpenFOAM's inletOutlet idea)
           const bool lo = c[d] == 0;
           const double inner = u[lo ? f + sd : f - sd];
           const bool outflow = lo ? inner < 0.0 : inner > 0.0;
-          system_.active[f] = 1;
-          if (outflow) system_.a[static_cast<std::size_t>(2 * d + (lo ? 1 : 0))][f] = 1.0;
+          row.ap = 1.0;
+          if (outflow) row.a[static_cast<std::size_t>(2 * d + (lo ? 1 : 0))] = 1.0;
           return;
         }
         if (kind[f] != FaceKind::unknown) return;
@@ -52,7 +50,7 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
         const double uP = u[f];
         auto link = [&](int slot, std::size_t nb, double F_out, double D) {
           const double a = D + std::max(-F_out, 0.0);
-          system_.a[static_cast<std::size_t>(slot)][f] = a;
+          row.a[static_cast<std::size_t>(slot)] = a;
           ap += a;
           if (scheme == MomentumScheme::upwind || kind[nb] == FaceKind::outlet) return;  // upwind next to outlets
           const double uN = u[nb];
@@ -105,9 +103,8 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
             }
           }
         }
-        system_.ap[f] = ap;
-        system_.b[f] = b;
-        system_.active[f] = 1;
+        row.ap = ap;
+        row.b = b;
   });
 }
 

@@ -9,17 +9,7 @@ namespace kiln::fluid {
 
 void Stencil7::resize(const Layout& l) {
   layout = l;
-  ap.assign(l.size, 1.0);
-  b.assign(l.size, 0.0);
-  for (auto& v : a) v.assign(l.size, 0.0);
-  active.assign(l.size, 0);
-}
-
-void Stencil7::clear() {
-  std::fill(ap.begin(), ap.end(), 1.0);
-  std::fill(b.begin(), b.end(), 0.0);
-  for (auto& v : a) std::fill(v.begin(), v.end(), 0.0);
-  std::fill(active.begin(), active.end(), 0);
+  rows.assign(l.size, StencilRow{});
 }
 
 namespace {
@@ -29,8 +19,9 @@ inline double row_sum(const Stencil7& s, const double* x, std::size_t p) {
   const auto sx = static_cast<std::size_t>(l.stride[0]);
   const auto sy = static_cast<std::size_t>(l.stride[1]);
   const auto sz = static_cast<std::size_t>(l.stride[2]);
-  return s.a[0][p] * x[p - sx] + s.a[1][p] * x[p + sx] + s.a[2][p] * x[p - sy] + s.a[3][p] * x[p + sy] +
-         s.a[4][p] * x[p - sz] + s.a[5][p] * x[p + sz];
+  const auto& a = s.rows[p].a;
+  return a[0] * x[p - sx] + a[1] * x[p + sx] + a[2] * x[p - sy] + a[3] * x[p + sy] + a[4] * x[p - sz] +
+         a[5] * x[p + sz];
 }
 
 // y = A x on active rows (0 elsewhere); x must have its periodic ghosts filled.
@@ -39,7 +30,7 @@ void apply(const Stencil7& s, const std::vector<double>& x, std::vector<double>&
   for_each_row(l, [&](int, int, std::size_t p0) {
     for (int i = 0; i < l.n[0]; ++i) {
       const std::size_t p = p0 + static_cast<std::size_t>(i);
-      y[p] = s.active[p] ? s.ap[p] * x[p] - row_sum(s, x.data(), p) : 0.0;
+      y[p] = s.rows[p].ap != 0.0 ? s.rows[p].ap * x[p] - row_sum(s, x.data(), p) : 0.0;
     }
   });
 }
@@ -53,7 +44,7 @@ double dot_active(const Stencil7& s, const std::vector<double>& x, const std::ve
       const auto p0 = static_cast<std::size_t>(l.at(0, j, k));
       for (int i = 0; i < l.n[0]; ++i) {
         const std::size_t p = p0 + static_cast<std::size_t>(i);
-        if (s.active[p]) sum += x[p] * y[p];
+        if (s.rows[p].ap != 0.0) sum += x[p] * y[p];
       }
     }
   return sum;
@@ -76,8 +67,9 @@ SolveReport solve_gauss_seidel(const Stencil7& s, std::vector<double>& x, const 
           const auto p0 = static_cast<std::size_t>(l.at(0, j, k));
           for (int i = i0; i < l.n[0]; i += 2) {
             const std::size_t p = p0 + static_cast<std::size_t>(i);
-            if (!s.active[p]) continue;
-            const double xn = (s.b[p] + row_sum(s, x.data(), p)) / s.ap[p];
+            const StencilRow& r = s.rows[p];
+            if (r.ap == 0.0) continue;
+            const double xn = (r.b + row_sum(s, x.data(), p)) / r.ap;
             change = std::max(change, std::abs(xn - x[p]));
             x[p] = xn;
           }
@@ -101,9 +93,11 @@ SolveReport solve_bicgstab(const Stencil7& s, std::vector<double>& x, const std:
   std::vector<double> r(n, 0.0), r0(n), pv(n, 0.0), v(n, 0.0), sv(n, 0.0), t(n, 0.0), ph(n, 0.0), sh(n, 0.0);
   fill_periodic(l, periodic, x);
   apply(s, x, t);
-  for (std::size_t p = 0; p < n; ++p) r[p] = s.active[p] ? s.b[p] - t[p] : 0.0;
+  std::vector<double> b(n, 0.0);
+  for (std::size_t p = 0; p < n; ++p) b[p] = s.rows[p].b;
+  for (std::size_t p = 0; p < n; ++p) r[p] = s.rows[p].ap != 0.0 ? b[p] - t[p] : 0.0;
   r0 = r;
-  const double bnorm = std::sqrt(dot_active(s, s.b, s.b));
+  const double bnorm = std::sqrt(dot_active(s, b, b));
   SolveReport rep;
   if (bnorm == 0.0) {
     rep.converged = true;
@@ -111,7 +105,7 @@ SolveReport solve_bicgstab(const Stencil7& s, std::vector<double>& x, const std:
   }
   double rho = 1.0, alpha = 1.0, omega = 1.0;
   auto precondition = [&](const std::vector<double>& in, std::vector<double>& out) {
-    for (std::size_t p = 0; p < n; ++p) out[p] = s.active[p] ? in[p] / s.ap[p] : 0.0;
+    for (std::size_t p = 0; p < n; ++p) out[p] = s.rows[p].ap != 0.0 ? in[p] / s.rows[p].ap : 0.0;
     fill_periodic(l, periodic, out);
   };
   for (int it = 0; it < max_iterations; ++it) {
@@ -129,7 +123,7 @@ SolveReport solve_bicgstab(const Stencil7& s, std::vector<double>& x, const std:
     const double tt = dot_active(s, t, t);
     omega = tt > 0.0 ? dot_active(s, t, sv) / tt : 0.0;
     for (std::size_t p = 0; p < n; ++p) {
-      if (!s.active[p]) continue;
+      if (s.rows[p].ap == 0.0) continue;
       x[p] += alpha * ph[p] + omega * sh[p];
       r[p] = sv[p] - omega * t[p];
     }

@@ -1,8 +1,9 @@
 #pragma once
 // A seven-point linear system on a padded Cartesian layout, row form
-//   ap[P] x[P] - sum_nb a_nb[P] x[nb] = b[P]
-// with neighbour arrays a[2 d] (the cell below in direction d) and a[2 d + 1] (above). Rows with
-// active[P] == 0 are not unknowns: their x stays as it is. Used for the momentum predictor.
+//   ap x[P] - sum_nb a_nb x[nb] = b
+// with neighbour coefficients a[2 d] (the cell below in direction d) and a[2 d + 1] (above). Rows
+// with ap == 0 are not unknowns: their x stays as it is. One 64-byte record per row keeps the
+// sweeps on one cache line per row. Used for the momentum predictor.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -11,15 +12,17 @@
 
 namespace kiln::fluid {
 
+struct StencilRow {
+  double ap = 0.0;
+  double b = 0.0;
+  std::array<double, 6> a{};
+};
+
 struct Stencil7 {
   Layout layout;
-  std::vector<double> ap, b;
-  std::array<std::vector<double>, 6> a;
-  std::vector<std::uint8_t> active;
+  std::vector<StencilRow> rows;
 
   void resize(const Layout& l);
-  /// Clears every row to "inactive, identity".
-  void clear();
 };
 
 struct SolveReport {
