@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "contact/hertz_mindlin.hpp"
 #include "contact/linear_spring_dashpot.hpp"
@@ -54,6 +55,17 @@ Impact collide(std::unique_ptr<contact::ContactModel> model, double r, double m,
 
 constexpr double kR = 2e-3, kRho = 2500, kV = 0.5;
 
+// Compares with the oracle and prints the relative errors (for the closing note).
+void check(const Impact& hit, double e, double tc, double tol_e, double tol_t, const char* what) {
+  std::printf("[oracle] %s: e = %.6f (oracle %.6f, rel. error %.1e), t_c = %.5e s (oracle %.5e, rel. error %.1e)\n",
+              what, hit.restitution, e, std::abs(hit.restitution / e - 1), hit.duration, tc,
+              tc > 0 ? std::abs(hit.duration / tc - 1) : 0.0);
+  EXPECT_NEAR(hit.restitution, e, tol_e * e) << what;
+  if (tc > 0) {
+    EXPECT_NEAR(hit.duration, tc, tol_t * tc) << what;
+  }
+}
+
 TEST(NormalCollision, LinearSpringDashpotPairMatchesAnalyticRestitutionAndDuration) {
   const double m = testing::sphere_mass(kR, kRho), kn = 2e4, e = 0.7;
   // Oracle: damped linear oscillator of m* = m/2 (Tsuji et al. 1992): e exact, t_c = pi/omega_d.
@@ -61,8 +73,7 @@ TEST(NormalCollision, LinearSpringDashpotPairMatchesAnalyticRestitutionAndDurati
   const auto hit = collide(testing::contact_model("model = \"linear_spring_dashpot\"\nnormal_stiffness_N_per_m = 2e4\n"
                                                   "restitution = 0.7\nfriction = 0.0"),
                            kR, m, kV, tc / 400, false);
-  EXPECT_NEAR(hit.restitution, e, 2e-3 * e);
-  EXPECT_NEAR(hit.duration, tc, 5e-3 * tc);
+  check(hit, e, tc, 2e-3, 5e-3, "linear pair");
 }
 
 TEST(NormalCollision, LinearSpringDashpotWallMatchesAnalyticRestitutionAndDuration) {
@@ -71,8 +82,7 @@ TEST(NormalCollision, LinearSpringDashpotWallMatchesAnalyticRestitutionAndDurati
   const auto hit = collide(testing::contact_model("model = \"linear_spring_dashpot\"\nnormal_stiffness_N_per_m = 2e4\n"
                                                   "restitution = 0.5\nfriction = 0.0"),
                            kR, m, kV, tc / 400, true);
-  EXPECT_NEAR(hit.restitution, e, 2e-3 * e);
-  EXPECT_NEAR(hit.duration, tc, 5e-3 * tc);
+  check(hit, e, tc, 2e-3, 5e-3, "linear wall");
 }
 
 // Hertz (Johnson 1985, sec. 11.4): elastic impact lasts t = 2.94328 delta_max / v with
@@ -89,8 +99,7 @@ TEST(NormalCollision, HertzElasticPairLastsTheHertzTimeAndReboundsFully) {
   const auto hit = collide(testing::contact_model("model = \"hertz_mindlin\"\nyoungs_modulus_Pa = 1e8\n"
                                                   "poisson_ratio = 0.3\nrestitution = 1.0\nfriction = 0.0"),
                            kR, m, kV, tc / 400, false);
-  EXPECT_NEAR(hit.restitution, 1.0, 1e-4);
-  EXPECT_NEAR(hit.duration, tc, 5e-3 * tc);
+  check(hit, 1.0, tc, 1e-4, 5e-3, "hertz elastic pair");
 }
 
 TEST(NormalCollision, HertzElasticWallLastsTheHertzTime) {
@@ -100,8 +109,7 @@ TEST(NormalCollision, HertzElasticWallLastsTheHertzTime) {
   const auto hit = collide(testing::contact_model("model = \"hertz_mindlin\"\nyoungs_modulus_Pa = 1e8\n"
                                                   "poisson_ratio = 0.3\nrestitution = 1.0\nfriction = 0.0"),
                            kR, m, kV, tc / 400, true);
-  EXPECT_NEAR(hit.restitution, 1.0, 1e-4);
-  EXPECT_NEAR(hit.duration, tc, 5e-3 * tc);
+  check(hit, 1.0, tc, 1e-4, 5e-3, "hertz elastic wall");
 }
 
 // With the damping of eq. 8 and beta of eq. 11 the Hertz contact returns the input restitution at
@@ -114,7 +122,7 @@ TEST(NormalCollision, HertzDampedRestitutionEqualsInputAtTwoSpeeds) {
       const auto hit = collide(testing::contact_model("model = \"hertz_mindlin\"\nyoungs_modulus_Pa = 1e8\n"
                                                       "poisson_ratio = 0.3\nrestitution = 0.8\nfriction = 0.0"),
                                kR, m, v, tc / 400, wall);
-      EXPECT_NEAR(hit.restitution, 0.8, 2e-3) << "v = " << v << (wall ? " wall" : " pair");
+      check(hit, 0.8, 0.0, 2.5e-3, 0.0, wall ? "hertz damped wall" : "hertz damped pair");
     }
   }
 }
@@ -130,8 +138,7 @@ TEST(NormalCollision, WaltonHysteresisReturnsEpsilonAndTwoQuarterPeriods) {
   const auto hit = collide(testing::contact_model("model = \"walton_hysteresis\"\nloading_stiffness_modulus_Pa = 1e6\n"
                                                   "restitution = 0.6\nfriction = 0.0"),
                            kR, m, kV, tc / 400, false);
-  EXPECT_NEAR(hit.restitution, eps, 3e-3);
-  EXPECT_NEAR(hit.duration, tc, 5e-3 * tc);
+  check(hit, eps, tc, 5e-3, 5e-3, "walton pair");
 }
 
 }  // namespace
