@@ -157,18 +157,23 @@ int run_peer(const std::string& mode, const std::string& raw_endpoint, const std
     if (bridge.next_window()) throw std::runtime_error("expected GOODBYE");
     return 0;
   }
-  // small-message round trips
+  // small-message round trips, alternating trials as above
   Raw raw(false, raw_endpoint, 64);
-  for (std::size_t i = 0; i < windows * trials; ++i) {
-    raw.receive();
-    raw.send(64);
-  }
   FluidPeer bridge({.endpoint = bridge_endpoint, .code_name = "bench-fluid", .schemes = {Scheme::parallel}});
   bridge.connect({catalogue_fields({"gas_temperature"}), catalogue_reads({"heat_source"})}, cells_of(1));
-  while (bridge.next_window()) {
+  auto bridge_window = [&] {
+    if (!bridge.next_window()) throw std::runtime_error("GOODBYE too early");
     bridge.send(bridge.outbox(Outbox::Init::none));
     (void)bridge.receive();
+  };
+  for (std::size_t t = 0; t < trials; ++t) {
+    for (std::size_t i = 0; i < windows; ++i) {
+      raw.receive();
+      raw.send(64);
+    }
+    for (std::size_t i = 0; i < windows; ++i) bridge_window();
   }
+  if (bridge.next_window()) throw std::runtime_error("expected GOODBYE");
   return 0;
 }
 
@@ -227,23 +232,21 @@ void round_trip(const std::string& transport, int trials, const std::filesystem:
   const std::size_t n = 2000;
   const std::string raw_ep = endpoint(transport, dir, "raw_rt.sock", port), bridge_ep = endpoint(transport, dir, "bridge_rt.sock", port + 1);
   Raw raw(true, raw_ep, 64);
+  Controller bridge({.endpoint = bridge_ep, .code_name = "bench-controller", .scheme = Scheme::parallel});
   const pid_t pid = spawn({"kiln-bench-bridge", "--peer", "small", "--raw-endpoint", raw_ep, "--bridge-endpoint",
                            bridge_ep, "--cells", "1", "--windows", std::to_string(n), "--trials", std::to_string(trials)});
   raw.wait_for_peer();
+  bridge.accept({catalogue_fields({"heat_source"}), catalogue_reads({"gas_temperature"})});
   std::vector<double> raw_s, bridge_s;
+  std::uint64_t k = 0;
   for (int t = 0; t < trials; ++t) {
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     for (std::size_t i = 0; i < n; ++i) {
       raw.send(64);
       raw.receive();
     }
     raw_s.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / static_cast<double>(n));
-  }
-  Controller bridge({.endpoint = bridge_ep, .code_name = "bench-controller", .scheme = Scheme::parallel});
-  bridge.accept({catalogue_fields({"heat_source"}), catalogue_reads({"gas_temperature"})});
-  std::uint64_t k = 0;
-  for (int t = 0; t < trials; ++t) {
-    const auto t0 = Clock::now();
+    t0 = Clock::now();
     for (std::size_t i = 0; i < n; ++i, ++k) {
       bridge.begin_window({k, static_cast<double>(k), 1.0, 0});
       bridge.send(bridge.outbox(Outbox::Init::none));
@@ -287,7 +290,7 @@ int main(int argc, char** argv) {
     std::printf("|------|-----------|----------|------------|----------|---------------|------|------------|\n");
     for (const auto& t : transports)
       for (auto n : cells) exchange(t, n, trials, dir, port += 2);
-    std::printf("\nsmall-message round trip, %d trials x 2000, medians\n\n", trials);
+    std::printf("\nsmall-message round trip, %d alternating trials x 2000, medians\n\n", trials);
     for (const auto& t : transports) round_trip(t, trials, dir, port += 2);
     std::filesystem::remove_all(dir);
     return 0;

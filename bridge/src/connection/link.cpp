@@ -1,10 +1,13 @@
 #include "connection/link.hpp"
 
+#include <malloc.h>
+#include <poll.h>
 #include <sys/eventfd.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -57,6 +60,18 @@ std::string routing_text(const std::string& rid) {
   return s;
 }
 
+/// Every window frees the fields it received (tens of MiB) at once; glibc would hand that memory back
+/// to the kernel (trim, munmap) and fault it in again for the next window, which costs as much as
+/// the transfer. Raise the thresholds once per process so freed receive buffers are reused.
+void keep_freed_memory(std::size_t max_frame_bytes) {
+  static std::once_flag once;
+  std::call_once(once, [&] {
+    const auto frame = static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(2 * max_frame_bytes, 64u << 20), 1u << 30));
+    mallopt(M_MMAP_THRESHOLD, frame);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  });
+}
+
 struct Outgoing {
   bool to_peer = true;
   std::string routing_id;
@@ -78,17 +93,39 @@ struct Adoption {
 struct Link::Impl {
   LinkSettings s;
   zmq::context_t ctx{1};
-  std::optional<zmq::socket_t> sock, monitor, zap;
   std::string endpoint;
-  int wake_fd = -1;
+  int wake_fd = -1;  // wakes the I/O thread
+  int app_fd = -1;   // wakes the solver thread waiting in next()
   std::thread io;
 
-  // Shared between the solver thread and the I/O thread.
+  // ---- Guarded by sock_m: the socket and the protocol state around it. Whoever holds sock_m may
+  // use the socket (the I/O thread, or the solver thread inside send() and next()); a full memory
+  // barrier comes with the mutex, as libzmq asks for sockets that move between threads. ZMQ_FD only
+  // signals changes, so a zmq call can leave a message unread that wakes nobody: the I/O thread
+  // therefore drains the socket on every turn (at least every min(heartbeat_s, 1 s)) and next()
+  // drains before it sleeps.
+  std::mutex sock_m;
+  std::optional<zmq::socket_t> sock, monitor, zap;
+  int sock_fd = -1, monitor_fd = -1, zap_fd = -1;
+  bool sockets_closed = false;
+  std::deque<Outgoing> pending;
+  bool adopted = false;
+  std::string peer_rid;
+  int peer_fd = -1;
+  std::map<std::string, int> fd_of;  // connection of each peer seen before adoption
+  std::optional<wire::Inbound> inbound;
+  Liveness live;
+  std::uint64_t out_seq = 0;
+  Clock::time_point last_sent = Clock::now();
+  Clock::time_point last_heard = Clock::now();
+  Clock::time_point next_retry = Clock::now();
+  std::unique_ptr<trace::Recorder> recorder;
+  std::vector<std::array<std::uint8_t, 32>> allowed_keys;
+
+  // ---- Guarded by m (taken after sock_m, never before): what the solver thread reads.
   mutable std::mutex m;
-  std::condition_variable cv;
-  std::deque<Outgoing> queue;
+  std::condition_variable cv;  // flush()
   std::deque<LinkEvent> inbox;
-  std::optional<Adoption> adoption_request;
   std::optional<BridgeError> failure;
   Clock::time_point failure_at;
   bool failure_observed = false;
@@ -102,26 +139,15 @@ struct Link::Impl {
   Clock::time_point peer_status_at;
   std::string peer_desc;
   std::string note;
-
-  // I/O thread only.
-  std::deque<Outgoing> pending;
-  bool adopted = false;
-  std::string peer_rid;
-  int peer_fd = -1;
-  std::optional<wire::Inbound> inbound;
-  Liveness live;
-  std::uint64_t out_seq = 0;
-  Clock::time_point last_sent = Clock::now();
-  Clock::time_point last_heard = Clock::now();
-  Clock::time_point next_retry = Clock::now();
-  std::unique_ptr<trace::Recorder> recorder;
-  std::vector<std::array<std::uint8_t, 32>> allowed_keys;
+  std::atomic<bool> app_waiting{false};  // the solver thread polls the socket itself
 
   explicit Impl(LinkSettings settings) : s(std::move(settings)), live(s.liveness) {
+    if (s.tune_malloc) keep_freed_memory(s.max_frame_bytes);
     peer_desc = s.role == Role::controller ? "the fluid" : "the controller";
     open_socket();
     wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
-    if (wake_fd < 0) throw BridgeError(ErrorCode::internal, "", "eventfd failed");
+    app_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    if (wake_fd < 0 || app_fd < 0) throw BridgeError(ErrorCode::internal, "", "eventfd failed");
     if (!s.trace.empty()) {
       try {
         recorder = std::make_unique<trace::Recorder>(s.trace, s.role, s.code_name, endpoint);
@@ -139,10 +165,14 @@ struct Link::Impl {
       std::lock_guard lock(m);
       stop = true;
     }
-    if (wake_fd >= 0) wake();
+    if (wake_fd >= 0) signal(wake_fd);
     if (io.joinable()) io.join();
-    if (wake_fd >= 0) ::close(wake_fd);
-    wake_fd = -1;
+    for (int* fd : {&wake_fd, &app_fd})
+      if (*fd >= 0) {
+        ::close(*fd);
+        *fd = -1;
+      }
+    std::lock_guard sl(sock_m);
     if (recorder) {
       try {
         recorder->flush();
@@ -151,24 +181,18 @@ struct Link::Impl {
     }
   }
 
-  /// On the I/O thread: closes every socket and terminates the context, which gives libzmq the
-  /// linger time to deliver what is queued.
-  void close_sockets() noexcept {
-    try {
-      // Stop the monitor while our end of it is open: libzmq sends MONITOR_STOPPED with a blocking send.
-      if (sock) zmq_socket_monitor(sock->handle(), nullptr, 0);
-      monitor.reset();
-      zap.reset();
-      sock.reset();
-      ctx.close();
-    } catch (...) {
-    }
-  }
-
-  void wake() const noexcept {
+  static void signal(int fd) noexcept {
     const std::uint64_t one = 1;
-    [[maybe_unused]] const auto n = ::write(wake_fd, &one, sizeof one);
+    [[maybe_unused]] const auto n = ::write(fd, &one, sizeof one);
   }
+  static void reset(int fd) noexcept {
+    std::uint64_t v;
+    [[maybe_unused]] const auto n = ::read(fd, &v, sizeof v);
+  }
+  void wake() const noexcept { signal(wake_fd); }
+
+  std::atomic<std::thread::id> io_id{};
+  bool on_io_thread() const noexcept { return std::this_thread::get_id() == io_id.load(); }
 
   void open_socket() {
     const Endpoint ep = parse_endpoint(s.endpoint);
@@ -194,6 +218,9 @@ struct Link::Impl {
         sock->connect(s.endpoint);
         endpoint = s.endpoint;
       }
+      sock_fd = sock->get(zmq::sockopt::fd);
+      monitor_fd = monitor->get(zmq::sockopt::fd);
+      if (zap) zap_fd = zap->get(zmq::sockopt::fd);
     } catch (const zmq::error_t& e) {
       throw BridgeError(ErrorCode::bad_settings, "",
                         fmt::format("cannot {} '{}': {}", router ? "bind" : "connect to", s.endpoint, e.what()));
@@ -224,24 +251,47 @@ struct Link::Impl {
     }
   }
 
+  /// Closes every socket and terminates the context, which gives libzmq the linger time to deliver
+  /// what is queued. Caller holds sock_m.
+  void close_sockets() noexcept {
+    if (sockets_closed) return;
+    sockets_closed = true;
+    try {
+      // Stop the monitor while our end of it is open: libzmq sends MONITOR_STOPPED with a blocking send.
+      if (sock) zmq_socket_monitor(sock->handle(), nullptr, 0);
+      monitor.reset();
+      zap.reset();
+      sock.reset();
+      ctx.close();
+    } catch (...) {
+    }
+  }
+
   // ---- failure ---------------------------------------------------------------------------------
 
   /// Sets the failure once; returns false when there was one already.
-  bool set_failure(const BridgeError& e) {
-    std::lock_guard lock(m);
-    if (failure) return false;
-    failure = e;
-    failure_at = Clock::now();
-    cv.notify_all();
+  bool set_failure(const BridgeError& e, bool observed) {
+    {
+      std::lock_guard lock(m);
+      if (failure) return false;
+      failure = e;
+      failure_at = Clock::now();
+      failure_observed = observed;
+      cv.notify_all();
+    }
+    signal(app_fd);
     return true;
   }
 
-  /// On the I/O thread: fail, and tell the peer with ABORT.
-  void fail_io(ErrorCode code, const std::string& cause, bool tell_peer) {
+  /// Caller holds sock_m: fail, and tell the peer with ABORT.
+  void fail_locked(ErrorCode code, const std::string& cause, bool tell_peer, bool observed = false) {
     const BridgeError e(code, peer_description(), cause);
-    if (!set_failure(e)) return;
+    if (!set_failure(e, observed)) return;
     spdlog::debug("bridge: {}", e.what());
-    if (tell_peer && adopted) queue_abort(code, cause);
+    if (tell_peer && (adopted || s.role == Role::fluid)) {
+      queue_abort(code, cause);
+      send_pending();
+    }
   }
 
   void queue_abort(ErrorCode code, const std::string& reason) {
@@ -261,66 +311,65 @@ struct Link::Impl {
     note = std::move(text);
   }
 
-  // ---- the loop --------------------------------------------------------------------------------
+  bool has_failed() const {
+    std::lock_guard lock(m);
+    return failure.has_value();
+  }
+
+  bool is_closing() const {
+    std::lock_guard lock(m);
+    return closing;
+  }
+
+  // ---- the I/O thread --------------------------------------------------------------------------
 
   void run() {
+    io_id = std::this_thread::get_id();
     try {
       loop();
     } catch (const std::exception& e) {
-      set_failure(BridgeError(ErrorCode::internal, peer_description(), fmt::format("I/O thread: {}", e.what())));
+      set_failure(BridgeError(ErrorCode::internal, peer_description(), fmt::format("I/O thread: {}", e.what())), false);
     }
-    send_pending();
+    std::lock_guard sl(sock_m);
+    if (!sockets_closed) send_pending();
     close_sockets();
   }
 
   void loop() {
     for (;;) {
-      take_commands();
+      Clock::time_point due;
       {
-        std::lock_guard lock(m);
-        if (stop) break;
+        std::lock_guard sl(sock_m);
+        {
+          std::lock_guard lock(m);
+          if (stop) return;
+        }
+        send_pending();
+        drain();
+        monitor_events();
+        if (zap) answer_zap();
+        timers();
+        due = next_due();
       }
-      send_pending();
-      std::array<zmq::pollitem_t, 4> items{};
-      items[0] = {sock->handle(), 0, ZMQ_POLLIN, 0};
-      items[1] = {nullptr, wake_fd, ZMQ_POLLIN, 0};
-      items[2] = {monitor->handle(), 0, ZMQ_POLLIN, 0};
-      std::size_t n = 3;
-      if (zap) items[n++] = {zap->handle(), 0, ZMQ_POLLIN, 0};
-      zmq::poll(items.data(), n, std::chrono::milliseconds(poll_timeout_ms()));
-      if (items[1].revents & ZMQ_POLLIN) {
-        std::uint64_t v;
-        [[maybe_unused]] const auto r = ::read(wake_fd, &v, sizeof v);
-      }
-      if (items[0].revents & ZMQ_POLLIN) receive();
-      if (items[2].revents & ZMQ_POLLIN) monitor_events();
-      if (zap && (items[3].revents & ZMQ_POLLIN)) answer_zap();
-      timers();
+      std::array<pollfd, 4> fds{};
+      nfds_t n = 0;
+      fds[n++] = {wake_fd, POLLIN, 0};
+      fds[n++] = {monitor_fd, POLLIN, 0};
+      if (zap_fd >= 0) fds[n++] = {zap_fd, POLLIN, 0};
+      if (!app_waiting.load()) fds[n++] = {sock_fd, POLLIN, 0};  // else the solver thread polls it
+      const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(due - Clock::now()).count() + 1;
+      ::poll(fds.data(), n, static_cast<int>(std::max<long long>(0, wait)));
+      if (fds[0].revents & POLLIN) reset(wake_fd);
     }
   }
 
-  long poll_timeout_ms() const {
-    const auto now = Clock::now();
-    auto due = now + std::chrono::milliseconds(ms(std::min(live.heartbeat_s, 1.0)));
+  Clock::time_point next_due() const {
+    auto due = Clock::now() + std::chrono::milliseconds(ms(std::min(live.heartbeat_s, 1.0)));
     if (!pending.empty()) due = std::min(due, next_retry);
-    return std::max<long>(0, std::chrono::duration_cast<std::chrono::milliseconds>(due - now).count() + 1);
+    return due;
   }
 
-  void take_commands() {
-    std::deque<Outgoing> fresh;
-    std::optional<Adoption> adoption;
-    {
-      std::lock_guard lock(m);
-      fresh.swap(queue);
-      adoption.swap(adoption_request);
-    }
-    if (adoption) {
-      if (adoption->first) pending.push_back(std::move(*adoption->first));
-      adopt_now(std::move(*adoption));
-    }
-    for (auto& o : fresh) pending.push_back(std::move(o));
-  }
-
+  /// Caller holds sock_m.
   void adopt_now(Adoption a) {
     adopted = true;
     peer_rid = a.routing_id;
@@ -329,6 +378,7 @@ struct Link::Impl {
     live = a.liveness;
     if (a.validation) inbound.emplace(std::move(*a.validation));
     last_heard = last_sent = Clock::now();
+    if (a.first) pending.push_back(std::move(*a.first));
     std::deque<LinkEvent> earlier;
     {
       std::lock_guard lock(m);
@@ -339,22 +389,27 @@ struct Link::Impl {
     for (auto& e : earlier) {
       if (auto* raw = std::get_if<RawFrames>(&e); raw && raw->routing_id == peer_rid)
         from_peer(raw->frames);
-      else if (auto* raw2 = std::get_if<RawFrames>(&e))
-        from_stranger(raw2->routing_id, raw2->frames);
+      else if (auto* other = std::get_if<RawFrames>(&e))
+        from_stranger(other->routing_id, other->frames);
       else
         deliver(std::move(e));
     }
+    send_pending();
   }
 
   void deliver(LinkEvent e) {
-    std::lock_guard lock(m);
-    inbox.push_back(std::move(e));
-    cv.notify_all();
+    {
+      std::lock_guard lock(m);
+      inbox.push_back(std::move(e));
+    }
+    if (!on_io_thread()) return;  // the solver thread delivered it to itself
+    signal(app_fd);
   }
 
-  // ---- sending ---------------------------------------------------------------------------------
+  // ---- sending (caller holds sock_m) -------------------------------------------------------------
 
   void send_pending() {
+    if (sockets_closed) return;
     while (!pending.empty()) {
       Outgoing& o = pending.front();
       const bool session = o.to_peer && (s.role == Role::fluid || adopted);
@@ -368,12 +423,14 @@ struct Link::Impl {
         // ROUTER: EAGAIN (peer's queue full) can only come at the routing id; DEALER: at the header.
         if (s.role == Role::controller && !sock->send(zmq::buffer(rid), flags | zmq::send_flags::sndmore)) {
           next_retry = Clock::now() + std::chrono::milliseconds(2);
+          if (!on_io_thread()) wake();
           return;
         }
         zmq::message_t hm(header.data(), header.size());
         const bool more = !o.payload.empty();
         if (!sock->send(hm, more ? flags | zmq::send_flags::sndmore : flags)) {
           next_retry = Clock::now() + std::chrono::milliseconds(2);
+          if (!on_io_thread()) wake();
           return;
         }
         if (more) {
@@ -381,12 +438,12 @@ struct Link::Impl {
           (void)sock->send(pm, flags);
         }
       } catch (const zmq::error_t& e) {
-        if (e.num() != EHOSTUNREACH)
-          fail_io(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
-        else if (session && !is_closing()) {
-          receive();
+        if (e.num() != EHOSTUNREACH) {
+          fail_locked(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
+        } else if (session && !is_closing()) {
+          drain();
           if (!has_failed())
-            fail_io(ErrorCode::peer_lost, "the connection closed: the process exited or was killed", false);
+            fail_locked(ErrorCode::peer_lost, "the connection closed: the process exited or was killed", false);
         }
         pop_sent();
         continue;
@@ -415,18 +472,22 @@ struct Link::Impl {
     if (h.type == wire::MessageType::goodbye) inbound->sent_goodbye();
   }
 
-  bool is_closing() const {
-    std::lock_guard lock(m);
-    return closing;
+  // ---- receiving (caller holds sock_m) -----------------------------------------------------------
+
+  /// Reads everything the socket has: a receive that returns EAGAIN has processed libzmq's pending
+  /// commands, so the socket's ZMQ_FD signals again when anything new arrives.
+  void drain() {
+    if (sockets_closed) return;
+    while (!receive()) {
+    }
   }
 
-  // ---- receiving -------------------------------------------------------------------------------
-
-  void receive() {
+  /// Up to max_receives_per_turn messages; true when the socket had no more (EAGAIN).
+  bool receive() {
     for (int turn = 0; turn < max_receives_per_turn; ++turn) {
       std::vector<zmq::message_t> parts;
       zmq::message_t first;
-      if (!sock->recv(first, zmq::recv_flags::dontwait)) return;
+      if (!sock->recv(first, zmq::recv_flags::dontwait)) return true;
       bool more = first.more();
       parts.push_back(std::move(first));
       while (more) {
@@ -457,9 +518,8 @@ struct Link::Impl {
         deliver(RawFrames{rid, std::move(frames)});
       }
     }
+    return false;
   }
-
-  std::map<std::string, int> fd_of;  // connection of each peer seen before adoption
 
   void from_stranger(const std::string& rid, const std::vector<wire::Payload>& frames) {
     // A second peer after the session started: answer a HELLO with REJECT, ignore the rest.
@@ -472,6 +532,7 @@ struct Link::Impl {
       wire::Header h;
       h.type = wire::MessageType::reject;
       pending.push_back({false, rid, h, wire::Payload::own(wire::encode(r)), false});
+      send_pending();
     } else {
       spdlog::warn("bridge: ignored a message from {}, which is not the session peer", routing_text(rid));
     }
@@ -486,7 +547,7 @@ struct Link::Impl {
       if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::abort) && frames.size() == 2) {
         try {
           const auto a = wire::decode_abort(frames[1].bytes);
-          fail_io(ErrorCode::peer_aborted, fmt::format("aborted the run: {} [{}]", a.reason, to_string(a.code)), false);
+          fail_locked(ErrorCode::peer_aborted, fmt::format("aborted the run: {} [{}]", a.reason, to_string(a.code)), false);
         } catch (const BridgeError&) {
         }
         return;
@@ -511,8 +572,8 @@ struct Link::Impl {
         return;
       }
       if (auto* a = std::get_if<wire::PeerAbort>(&*event)) {
-        fail_io(ErrorCode::peer_aborted,
-                fmt::format("aborted the run: {} [{}]", a->abort.reason, to_string(a->abort.code)), false);
+        fail_locked(ErrorCode::peer_aborted,
+                    fmt::format("aborted the run: {} [{}]", a->abort.reason, to_string(a->abort.code)), false);
         return;
       }
       if (std::holds_alternative<wire::PeerGoodbye>(*event)) {
@@ -521,16 +582,11 @@ struct Link::Impl {
       }
       deliver(std::move(*event));
     } catch (const BridgeError& e) {
-      fail_io(e.code(), fmt::format("sent a message that breaks the protocol: {}", e.cause()), true);
+      fail_locked(e.code(), fmt::format("sent a message that breaks the protocol: {}", e.cause()), true);
     }
   }
 
-  bool has_failed() const {
-    std::lock_guard lock(m);
-    return failure.has_value();
-  }
-
-  // ---- monitor and ZAP -------------------------------------------------------------------------
+  // ---- monitor and ZAP (I/O thread, holding sock_m) ------------------------------------------------
 
   void monitor_events() {
     for (;;) {
@@ -560,8 +616,8 @@ struct Link::Impl {
         if (router)
           set_note("a peer failed CURVE authentication (its public key is not allowed)");
         else
-          fail_io(ErrorCode::auth_failed,
-                  "CURVE authentication refused by the controller (is this client's public key allowed?)", false);
+          fail_locked(ErrorCode::auth_failed,
+                      "CURVE authentication refused by the controller (is this client's public key allowed?)", false);
         break;
       case ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL:
       case ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL:
@@ -572,37 +628,40 @@ struct Link::Impl {
                                "check the server key)", where));
         break;
       case ZMQ_EVENT_DISCONNECTED:
-        receive();  // an ABORT or GOODBYE that arrived just before the close explains it
+        drain();  // an ABORT or GOODBYE that arrived just before the close explains it
         if (adopted && !is_closing() && !has_failed() && (!router || value == peer_fd))
-          fail_io(ErrorCode::peer_lost,
-                  "the connection closed: the process exited or was killed, or heartbeats stopped", false);
+          fail_locked(ErrorCode::peer_lost,
+                      "the connection closed: the process exited or was killed, or heartbeats stopped", false);
         break;
       default: break;
     }
   }
 
   void answer_zap() {
-    std::vector<zmq::message_t> req;
     for (;;) {
-      zmq::message_t part;
-      if (!zap->recv(part, zmq::recv_flags::dontwait)) break;
-      const bool more = part.more();
-      req.push_back(std::move(part));
-      if (!more) break;
+      std::vector<zmq::message_t> req;
+      for (;;) {
+        zmq::message_t part;
+        if (!zap->recv(part, zmq::recv_flags::dontwait)) break;
+        const bool more = part.more();
+        req.push_back(std::move(part));
+        if (!more) break;
+      }
+      if (req.empty()) return;
+      if (req.size() < 6) continue;
+      bool ok = true;
+      if (!allowed_keys.empty()) {
+        ok = req.size() >= 7 && req[6].size() == 32 &&
+             std::ranges::any_of(allowed_keys, [&](const auto& k) { return std::memcmp(k.data(), req[6].data(), 32) == 0; });
+      }
+      const std::array<std::string, 6> reply{"1.0", req[1].to_string(), ok ? "200" : "400",
+                                             ok ? "OK" : "client key not allowed", "", ""};
+      for (std::size_t i = 0; i < reply.size(); ++i)
+        (void)zap->send(zmq::buffer(reply[i]), i + 1 < reply.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
     }
-    if (req.size() < 6) return;
-    bool ok = true;
-    if (!allowed_keys.empty()) {
-      ok = req.size() >= 7 && req[6].size() == 32 &&
-           std::ranges::any_of(allowed_keys, [&](const auto& k) { return std::memcmp(k.data(), req[6].data(), 32) == 0; });
-    }
-    const std::array<std::string, 6> reply{"1.0", req[1].to_string(), ok ? "200" : "400",
-                                           ok ? "OK" : "client key not allowed", "", ""};
-    for (std::size_t i = 0; i < reply.size(); ++i)
-      (void)zap->send(zmq::buffer(reply[i]), i + 1 < reply.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
   }
 
-  // ---- timers ----------------------------------------------------------------------------------
+  // ---- timers (I/O thread, holding sock_m) ----------------------------------------------------------
 
   void timers() {
     const auto now = Clock::now();
@@ -618,8 +677,7 @@ struct Link::Impl {
       is_close = closing;
     }
     if (failed) {
-      if (!observed && s.exit_grace_s >= 0 &&
-          now - failed_at > std::chrono::duration<double>(s.exit_grace_s)) {
+      if (!observed && s.exit_grace_s >= 0 && now - failed_at > std::chrono::duration<double>(s.exit_grace_s)) {
         const BridgeError& e = *failed;
         spdlog::error("{} (the solver did not stop within {} s; exiting)", e.what(), s.exit_grace_s);
         std::fflush(nullptr);
@@ -631,10 +689,10 @@ struct Link::Impl {
     }
     if (!adopted || is_close) return;
     if (now - last_heard > std::chrono::duration<double>(live.peer_timeout_s)) {
-      fail_io(ErrorCode::peer_lost,
-              fmt::format("nothing heard for {:.1f} s (no data, no STATUS): the process is frozen or its host or "
-                          "network is down", live.peer_timeout_s),
-              true);
+      fail_locked(ErrorCode::peer_lost,
+                  fmt::format("nothing heard for {:.1f} s (no data, no STATUS): the process is frozen or its host or "
+                              "network is down", live.peer_timeout_s),
+                  true);
       return;
     }
     if (now - last_sent > std::chrono::duration<double>(live.heartbeat_s) && pending.empty()) {
@@ -649,6 +707,69 @@ struct Link::Impl {
       send_pending();
     }
   }
+
+  // ---- solver-thread entry points --------------------------------------------------------------------
+
+  /// Queues `batch` and hands it to libzmq right away (zero-copy), from the calling thread.
+  void submit(std::deque<Outgoing> batch) {
+    {
+      std::lock_guard lock(m);
+      for (const auto& o : batch)
+        if (o.counted) ++unflushed;
+    }
+    std::lock_guard sl(sock_m);
+    for (auto& o : batch) pending.push_back(std::move(o));
+    if (sockets_closed) {
+      std::lock_guard lock(m);
+      unflushed = 0;  // nothing will ever be sent; do not let flush() wait for it
+      pending.clear();
+      cv.notify_all();
+      return;
+    }
+    // No drain here: the solver thread drains in next(), and while it computes the I/O thread does
+    // at its next timer (a send may have consumed the socket's ZMQ_FD signal).
+    send_pending();
+  }
+
+  std::optional<LinkEvent> next(Clock::time_point deadline) {
+    struct Waiting {  // while the solver thread waits it polls the socket; the I/O thread leaves it alone
+      Impl& impl;
+      explicit Waiting(Impl& i) : impl(i) { impl.app_waiting = true; }
+      // No wake-up on the way out (it would cost a context switch per call): the I/O thread takes
+      // the socket back into its poll set at its next timer, at most min(heartbeat_s, 1 s) later.
+      ~Waiting() { impl.app_waiting = false; }
+    };
+    std::optional<Waiting> waiting;
+    for (;;) {
+      {
+        std::lock_guard lock(m);
+        if (failure) {
+          failure_observed = true;
+          throw *failure;
+        }
+        if (!inbox.empty()) {
+          LinkEvent e = std::move(inbox.front());
+          inbox.pop_front();
+          return e;
+        }
+      }
+      if (!waiting) waiting.emplace(*this);
+      {
+        std::lock_guard sl(sock_m);
+        drain();
+      }
+      {
+        std::lock_guard lock(m);
+        if (!inbox.empty() || failure) continue;
+      }
+      const auto now = Clock::now();
+      if (now >= deadline) return std::nullopt;
+      std::array<pollfd, 2> fds{{{app_fd, POLLIN, 0}, {sock_fd, POLLIN, 0}}};
+      const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count() + 1;
+      ::poll(fds.data(), 2, static_cast<int>(std::min<long long>(wait, 1000)));
+      if (fds[0].revents & POLLIN) reset(app_fd);
+    }
+  }
 };
 
 Link::Link(LinkSettings settings) : impl_(std::make_unique<Impl>(std::move(settings))) {}
@@ -657,70 +778,45 @@ Link::~Link() = default;
 const std::string& Link::endpoint() const noexcept { return impl_->endpoint; }
 
 void Link::send(wire::Header h, wire::Payload payload) {
-  {
-    std::lock_guard lock(impl_->m);
-    impl_->queue.push_back({true, "", h, std::move(payload), true});
-    ++impl_->unflushed;
-  }
-  impl_->wake();
+  std::deque<Outgoing> batch;
+  batch.push_back({true, "", h, std::move(payload), true});
+  impl_->submit(std::move(batch));
 }
 
-void Link::send(std::vector<std::pair<wire::Header, wire::Payload>> batch) {
-  {
-    std::lock_guard lock(impl_->m);
-    for (auto& [h, p] : batch) impl_->queue.push_back({true, "", h, std::move(p), true});
-    impl_->unflushed += batch.size();
-  }
-  impl_->wake();
+void Link::send(std::vector<std::pair<wire::Header, wire::Payload>> messages) {
+  std::deque<Outgoing> batch;
+  for (auto& [h, p] : messages) batch.push_back({true, "", h, std::move(p), true});
+  impl_->submit(std::move(batch));
 }
 
 void Link::send_to(std::string routing_id, wire::Header h, wire::Payload payload) {
-  {
-    std::lock_guard lock(impl_->m);
-    impl_->queue.push_back({false, std::move(routing_id), h, std::move(payload), true});
-    ++impl_->unflushed;
-  }
-  impl_->wake();
+  std::deque<Outgoing> batch;
+  batch.push_back({false, std::move(routing_id), h, std::move(payload), true});
+  impl_->submit(std::move(batch));
 }
 
 void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
                  Liveness liveness) {
-  {
-    std::lock_guard lock(impl_->m);
-    impl_->adoption_request = Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness, {}};
-  }
-  impl_->wake();
+  std::lock_guard sl(impl_->sock_m);
+  impl_->adopt_now(Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness, {}});
+  impl_->drain();
 }
 
 void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
                  Liveness liveness, wire::Header first, wire::Payload first_payload) {
   {
     std::lock_guard lock(impl_->m);
-    impl_->adoption_request = Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness,
-                                       Outgoing{true, "", first, std::move(first_payload), true}};
     ++impl_->unflushed;
   }
-  impl_->wake();
+  std::lock_guard sl(impl_->sock_m);
+  impl_->adopt_now(Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness,
+                            Outgoing{true, "", first, std::move(first_payload), true}});
+  impl_->drain();
 }
 
 void Link::close() noexcept { impl_->close(); }
 
-std::optional<LinkEvent> Link::next(Clock::time_point deadline) {
-  std::unique_lock lock(impl_->m);
-  for (;;) {
-    if (!impl_->inbox.empty() && !impl_->failure) {
-      LinkEvent e = std::move(impl_->inbox.front());
-      impl_->inbox.pop_front();
-      return e;
-    }
-    if (impl_->failure) {
-      impl_->failure_observed = true;
-      throw *impl_->failure;
-    }
-    if (impl_->cv.wait_until(lock, deadline) == std::cv_status::timeout && impl_->inbox.empty() && !impl_->failure)
-      return std::nullopt;
-  }
-}
+std::optional<LinkEvent> Link::next(Clock::time_point deadline) { return impl_->next(deadline); }
 
 void Link::set_state(wire::PeerState state, std::uint64_t window) noexcept {
   std::lock_guard lock(impl_->m);
@@ -742,22 +838,21 @@ std::optional<Link::PeerStatusAge> Link::peer_status() const {
 }
 
 void Link::fail(const BridgeError& error, bool tell_peer) noexcept {
-  {
-    std::lock_guard lock(impl_->m);
-    if (impl_->failure) return;
-    impl_->failure = error;
-    impl_->failure_at = Clock::now();
-    impl_->failure_observed = true;  // the solver thread knows: it is the one failing
-    if (tell_peer) {
-      wire::Abort a{impl_->s.role, impl_->s.code_name, error.code(), error.cause()};
-      wire::Header h;
-      h.type = wire::MessageType::abort;
-      impl_->queue.push_back({true, "", h, wire::Payload::own(wire::encode(a)), true});
+  try {
+    std::lock_guard sl(impl_->sock_m);
+    if (!impl_->set_failure(error, true)) return;  // the solver thread knows: it is the one failing
+    if (!tell_peer || impl_->sockets_closed) return;
+    wire::Abort a{impl_->s.role, impl_->s.code_name, error.code(), error.cause()};
+    wire::Header h;
+    h.type = wire::MessageType::abort;
+    {
+      std::lock_guard lock(impl_->m);
       ++impl_->unflushed;
     }
-    impl_->cv.notify_all();
+    impl_->pending.push_back({true, impl_->peer_rid, h, wire::Payload::own(wire::encode(a)), true});
+    impl_->send_pending();
+  } catch (...) {
   }
-  impl_->wake();
 }
 
 void Link::check() {

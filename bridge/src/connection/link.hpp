@@ -41,6 +41,7 @@ struct LinkSettings {
   std::filesystem::path trace;
   std::uint16_t version_min = protocol_version_min;
   std::uint16_t version_max = protocol_version_max;
+  bool tune_malloc = true;
 };
 
 /// A message from a peer that is not (yet) the session peer: the session judges it itself.

@@ -35,6 +35,7 @@ detail::LinkSettings link_settings(const ControllerSettings& s) {
   l.curve = s.curve;
   l.curve_allowed_clients = s.curve_allowed_clients;
   l.trace = s.trace;
+  l.tune_malloc = s.tune_malloc;
   return l;
 }
 

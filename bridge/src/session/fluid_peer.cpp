@@ -35,6 +35,7 @@ detail::LinkSettings link_settings(const FluidSettings& s) {
   l.curve = s.curve;
   l.curve_server_key = s.curve_server_key;
   l.trace = s.trace;
+  l.tune_malloc = s.tune_malloc;
   l.version_min = s.version_min;
   l.version_max = s.version_max;
   if (s.curve_server_key.size() && !s.curve) {

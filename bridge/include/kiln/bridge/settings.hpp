@@ -91,6 +91,10 @@ struct ControllerSettings {
   std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
   std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
   std::filesystem::path trace{};                      // record every message to this HDF5 file
+  /// Raise glibc's mmap and trim thresholds once per process (M_MMAP_THRESHOLD >= 64 MiB,
+  /// M_TRIM_THRESHOLD 512 MiB), so the receive buffers freed every window are reused instead of
+  /// being returned to the kernel and faulted in again. Off: leave the process's malloc alone.
+  bool tune_malloc = true;
 };
 
 struct FluidSettings {
@@ -108,6 +112,7 @@ struct FluidSettings {
   std::optional<CurveKeyPair> curve{};  // own keys, with curve_server_key
   std::string curve_server_key{};       // the controller's public key (Z85)
   std::filesystem::path trace{};
+  bool tune_malloc = true;              // as in ControllerSettings
 };
 
 }  // namespace kiln::bridge
