@@ -70,7 +70,7 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
       const int flag = CVode(memory_.get(), t1, y_.get(), &t, CV_NORMAL);
       if (flag == CV_ROOT_RETURN) {
         ++stats_.root_stops;
-        if (handle_roots()) {
+        if (handle_roots(t1 - t)) {
           restart(t, {N_VGetArrayPointer(y_.get()), size_});
           check(CVodeSetStopTime(memory_.get(), t1), "CVodeSetStopTime");  // CVodeReInit clears it
         }
@@ -145,7 +145,7 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
   }
 
   // Lets the batch act on every located crossing; true when some particle's state changed.
-  bool handle_roots() {
+  bool handle_roots(double time_left) {
     check(CVodeGetRootInfo(memory_.get(), root_info_.data()), "CVodeGetRootInfo");
     const std::size_t per = batch_->roots_per_particle();
     const std::size_t states = batch_->states();
@@ -154,7 +154,7 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
     for (std::size_t r = 0; r < root_count_; ++r) {
       if (root_info_[r] == 0) continue;
       const std::size_t particle = r / per;
-      changed |= batch_->on_root(particle, r % per, root_info_[r], {y + particle * states, states});
+      changed |= batch_->on_root(particle, r % per, root_info_[r], time_left, {y + particle * states, states});
     }
     return changed;
   }

@@ -29,9 +29,10 @@ class OdeBatch {
   /// Event functions (zero crossings) per particle, e.g. a regime switch or dry-out.
   [[nodiscard]] virtual std::size_t roots_per_particle() const = 0;
   virtual void roots(std::span<const double> y, std::span<double> g) = 0;
-  /// Called at a located zero crossing; returns true when it changed the particle's state (the
-  /// integrator must then restart from the new state).
-  virtual bool on_root(std::size_t particle, std::size_t which, int direction, std::span<double> y_particle) = 0;
+  /// Called at a located zero crossing, `time_left_s` before the window ends; returns true when it
+  /// changed the particle's state (the integrator must then restart from the new state).
+  virtual bool on_root(std::size_t particle, std::size_t which, int direction, double time_left_s,
+                       std::span<double> y_particle) = 0;
   /// After a step of any integrator: returns true when it changed the particle's state.
   virtual bool after_step(std::size_t particle, std::span<double> y_particle) = 0;
   /// At the end of a window: applies what on_root() deferred (so that one restart per window and

@@ -189,18 +189,31 @@ void ThermalBatch::snap_dry(std::size_t p, std::span<double> y) const {
   dry_[g] = dry;
 }
 
-bool ThermalBatch::on_root(std::size_t p, std::size_t which, int direction, std::span<double>) {
+bool ThermalBatch::on_root(std::size_t p, std::size_t which, int direction, double time_left_s,
+                           std::span<double> y) {
   const std::size_t g = first_ + p;
   if (which != 0) {  // the critical moisture: the crust starts (or the core refills); nothing jumps
     ++regime_switches_;
-  } else if (direction < 0 && dry_[g] == wet) {
-    // The particle stops evaporating now; its last 1e-9 of water (below every tolerance) leaves at
-    // the end of the window, so the batch's integrator restarts once per window, not per particle.
-    dry_[g] = drying_out;
-  } else if (direction > 0 && dry_[g] != wet) {
-    dry_[g] = wet;  // condensation wetted a dry particle; the rate is continuous there
+    return false;
   }
-  return false;
+  if (direction > 0) {
+    if (dry_[g] != wet) dry_[g] = wet;  // condensation wetted a dry particle; the rate is continuous there
+    return false;
+  }
+  if (dry_[g] != wet) return false;
+  // Dry-out: evaporation stops, a jump in the right-hand side. When the water that would still
+  // have evaporated before the window's end is below the moisture tolerance, the jump is invisible
+  // to the integrator: the last drop leaves at the window's end and one restart serves the whole
+  // batch. Otherwise the particle dries now and the integrator restarts.
+  Rates r;
+  rates(p, 1, y, {&r, 1});
+  const double tolerance_kg = rtol_ * constants_.moisture_scale_kg[g];
+  if (std::abs(r.evaporation_kg_per_s) * time_left_s < tolerance_kg) {
+    dry_[g] = drying_out;
+    return false;
+  }
+  snap_dry(p, y);
+  return true;
 }
 
 bool ThermalBatch::end_of_window(std::span<double> y) {

@@ -54,7 +54,8 @@ class ThermalBatch final : public OdeBatch {
   void jacobian_block(std::size_t particle, std::span<const double> y, std::span<double> jac) override;
   [[nodiscard]] std::size_t roots_per_particle() const override;
   void roots(std::span<const double> y, std::span<double> g) override;
-  bool on_root(std::size_t particle, std::size_t which, int direction, std::span<double> y) override;
+  bool on_root(std::size_t particle, std::size_t which, int direction, double time_left_s,
+               std::span<double> y) override;
   bool after_step(std::size_t particle, std::span<double> y) override;
   bool end_of_window(std::span<double> y) override;
   [[nodiscard]] bool near_constraint(std::size_t particle, std::span<const double> y) const override;

@@ -59,7 +59,7 @@ ThermalModels ThermalModels::from_scene(const SceneFile& scene) {
   if (m.material.is_droplet() && !m.drying)
     material.fail("dry_density_kg_per_m3", "0 (a pure droplet) needs a [drying] model");
   if (auto t = scene.optional_table("integrator")) {
-    m.batch_size = static_cast<std::size_t>(t->integer_or("batch_size", 128, Range::closed(1, 1 << 20)));
+    m.batch_size = static_cast<std::size_t>(t->integer_or("batch_size", 32, Range::closed(1, 1 << 20)));
     m.integrator = select<IntegratorFactory>(integrators(), "integrator", *t);
   } else {
     m.integrator = std::make_unique<CvodeFactory>(CvodeSettings{});

@@ -19,7 +19,7 @@ struct ThermalModels {
   std::unique_ptr<DryingModel> drying;                 // [drying]; null: heating only, no moisture
   const VapourDiffusivityLaw* vapour_diffusivity = nullptr;
   std::unique_ptr<IntegratorFactory> integrator;       // [integrator]; default cvode, rtol 1e-6
-  std::size_t batch_size = 128;                        // particles per integrator ([integrator] batch_size)
+  std::size_t batch_size = 32;                         // particles per integrator ([integrator] batch_size)
 
   static ThermalModels from_scene(const SceneFile& scene);
 };
