@@ -27,6 +27,10 @@ namespace kiln::bridge::detail {
 
 using Clock = std::chrono::steady_clock;
 
+inline Clock::time_point deadline_in(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 struct LinkSettings {
   Role role = Role::controller;  // controller: ROUTER that binds; fluid: DEALER that connects
   std::string endpoint;

@@ -136,27 +136,10 @@ void Controller::accept(const FieldOffer& offer) {
   if (core.connected || core.finished) throw std::logic_error("bridge: accept() called twice");
   wire::check_offer(offer, "the controller");
   const double timeout = impl_->settings.connect_timeout_s;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
-  for (;;) {
-    std::optional<detail::LinkEvent> e;
-    try {
-      e = core.link->next(deadline);
-    } catch (...) {
-      core.finished = true;
-      throw;
-    }
-    if (!e) {
-      core.finished = true;
-      const auto note = core.link->connection_note();
-      throw BridgeError(ErrorCode::connect_timeout, "no fluid",
-                        fmt::format("no fluid connected to {} within {} s{}; is the fluid running with this endpoint?",
-                                    endpoint(), timeout, note.empty() ? "" : " (" + note + ")"));
-    }
-    if (auto* raw = std::get_if<detail::RawFrames>(&*e)) {
-      impl_->handshake(*raw, offer);
-      break;
-    }
-  }
+  const auto raw = core.await_handshake(
+      detail::deadline_in(timeout), "no fluid",
+      fmt::format("no fluid connected to {} within {} s; is the fluid running with this endpoint?", endpoint(), timeout));
+  impl_->handshake(raw, offer);
   auto e = core.await("cell layout", timeout, ErrorCode::connect_timeout);
   auto* cells = std::get_if<wire::CellsReceived>(&e);
   if (!cells) core.fail(ErrorCode::internal, "the cell layout did not come after WELCOME");

@@ -112,23 +112,11 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
   core.link->send(h, wire::Payload::own(wire::encode(hello)));
 
   const std::string who = fmt::format("the controller at {}", s.endpoint);
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.connect_timeout_s));
-  std::optional<detail::LinkEvent> e;
-  try {
-    e = core.link->next(deadline);
-  } catch (...) {
-    core.finished = true;
-    throw;
-  }
-  if (!e) {
-    core.finished = true;
-    const auto note = core.link->connection_note();
-    throw BridgeError(ErrorCode::connect_timeout, who,
-                      fmt::format("no answer to HELLO within {} s{}; is the controller (kiln-particles) running with "
-                                  "this endpoint?", s.connect_timeout_s, note.empty() ? "" : " (" + note + ")"));
-  }
-  auto* raw = std::get_if<detail::RawFrames>(&*e);
-  if (!raw) core.fail(ErrorCode::internal, "a checked event before WELCOME");
+  const auto raw_frames = core.await_handshake(
+      detail::deadline_in(s.connect_timeout_s), who,
+      fmt::format("no answer to HELLO within {} s; is the controller (kiln-particles) running with this endpoint?",
+                  s.connect_timeout_s));
+  const auto* raw = &raw_frames;
   wire::Welcome welcome;
   try {
     const auto& frames = raw->frames;

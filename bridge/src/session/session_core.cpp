@@ -125,8 +125,26 @@ Fields SessionCore::receive() {
   return std::move(f->fields);
 }
 
+RawFrames SessionCore::await_handshake(Clock::time_point deadline, const std::string& who, const std::string& missing) {
+  for (;;) {
+    std::optional<LinkEvent> e;
+    try {
+      e = link->next(deadline);
+    } catch (...) {
+      finished = true;
+      throw;
+    }
+    if (!e) {
+      finished = true;
+      const auto note = link->connection_note();
+      throw BridgeError(ErrorCode::connect_timeout, who, fmt::format("{}{}", missing, note.empty() ? "" : " (" + note + ")"));
+    }
+    if (auto* raw = std::get_if<RawFrames>(&*e)) return std::move(*raw);
+  }
+}
+
 wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, ErrorCode code) {
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto deadline = deadline_in(timeout_s);
   for (;;) {
     auto e = link->next(deadline);
     if (!e) {

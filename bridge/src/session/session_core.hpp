@@ -45,6 +45,9 @@ struct SessionCore {
   /// Appends `whole` as chunks of at most chunk_bytes (FIELD or CELLS) to `batch`.
   void chunk_array(Batch& batch, wire::Header h, const wire::Payload& whole, std::size_t element_bytes) const;
 
+  /// Waits for the first message from a peer before the handshake. At the deadline throws
+  /// connect_timeout naming `who`, with `missing` and the last connection note.
+  RawFrames await_handshake(Clock::time_point deadline, const std::string& who, const std::string& missing);
   /// Waits for the next session event. At the deadline: tells the peer (ABORT) and throws `code`.
   wire::InboundEvent await(std::string_view what, double timeout_s, ErrorCode code);
   /// Throws a failure of this side (and ABORTs the peer).

@@ -162,7 +162,7 @@ ReplayReport replay(const ReplaySettings& s) {
     throw e;
   };
   auto expect = [&](const Step& want) -> std::string {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.timeout_s));
+    const auto deadline = detail::deadline_in(s.timeout_s);
     std::optional<detail::LinkEvent> e;
     try {
       e = link.next(deadline);

@@ -207,45 +207,38 @@ void wait_attached(Child& c) {
   for (int i = 0; i < 500 && c.log().find("attached") == std::string::npos; ++i) std::this_thread::sleep_for(10ms);
 }
 
-TEST(Faults, FluidKilledMidWindow) {
+struct Kill {
+  bool kill_controller;  // else the fluid is killed
+  bool python_fluid;
+};
+
+class KilledMidWindow : public ::testing::TestWithParam<Kill> {};
+
+TEST_P(KilledMidWindow, SurvivorNamesThePeerAndExits) {
   TempDir dir;
-  auto c = controller(dir, {"--stall-timeout", "30"});
-  auto f = cpp_fluid(dir, {"--fault", "stall", "--fault-window", "1"});
+  const Kill k = GetParam();
+  // The victim stops calling the bridge in window 1, so the kill lands while the survivor waits.
+  auto c = k.kill_controller ? controller(dir, {"--fault", "stall", "--fault-window", "1", "--stall-timeout", "30"})
+                             : controller(dir, {"--stall-timeout", "30"});
+  std::vector<std::string> stall{"--fault", "stall", "--fault-window", "1"};
+  if (k.python_fluid) stall = {"--stall-in-window", "1"};
+  auto f = k.python_fluid ? python_fluid(dir, k.kill_controller ? std::vector<std::string>{} : stall)
+                          : cpp_fluid(dir, k.kill_controller ? std::vector<std::string>{} : stall);
   wait_attached(c);
-  std::this_thread::sleep_for(300ms);  // the fluid now sits in window 1, the controller waits for it
-  f.signal(SIGKILL);
-  expect_clean_failure(c, ErrorCode::peer_lost, {"fluid 'toy-fluid'", "connection closed"});
+  std::this_thread::sleep_for(k.python_fluid ? 500ms : 300ms);
+  (k.kill_controller ? c : f).signal(SIGKILL);
+  if (k.kill_controller)
+    expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'toy-controller'", "connection closed"});
+  else
+    expect_clean_failure(c, ErrorCode::peer_lost, {k.python_fluid ? "fluid 'toy-fluid-py'" : "fluid 'toy-fluid'", "connection closed"});
 }
 
-TEST(Faults, ControllerKilledMidWindow) {
-  TempDir dir;
-  auto c = controller(dir, {"--fault", "stall", "--fault-window", "1", "--stall-timeout", "30"});
-  auto f = cpp_fluid(dir);
-  wait_attached(c);
-  std::this_thread::sleep_for(300ms);
-  c.signal(SIGKILL);
-  expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'toy-controller'", "connection closed"});
-}
-
-TEST(Faults, ControllerKilledMidWindowPythonFluid) {
-  TempDir dir;
-  auto c = controller(dir, {"--fault", "stall", "--fault-window", "1", "--stall-timeout", "30"});
-  auto f = python_fluid(dir);
-  wait_attached(c);
-  std::this_thread::sleep_for(500ms);
-  c.signal(SIGKILL);
-  expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'toy-controller'", "connection closed"});
-}
-
-TEST(Faults, PythonFluidKilledMidWindow) {
-  TempDir dir;
-  auto c = controller(dir, {"--stall-timeout", "30"});
-  auto f = python_fluid(dir, {"--stall-in-window", "1"});
-  wait_attached(c);
-  std::this_thread::sleep_for(500ms);
-  f.signal(SIGKILL);
-  expect_clean_failure(c, ErrorCode::peer_lost, {"fluid 'toy-fluid-py'", "connection closed"});
-}
+INSTANTIATE_TEST_SUITE_P(Bridge, KilledMidWindow,
+                         ::testing::Values(Kill{false, false}, Kill{true, false}, Kill{false, true}, Kill{true, true}),
+                         [](const auto& param_info) {
+                           return std::string(param_info.param.kill_controller ? "Controller" : "Fluid") +
+                                  (param_info.param.python_fluid ? "_PythonFluid" : "_CppFluid");
+                         });
 
 TEST(Faults, StalledFluidTimesOutAndBothExit) {
   TempDir dir;
