@@ -20,11 +20,13 @@ kiln_add_tests(bridge_tests
     ${BRIDGE_TEST_DIR}/message/bodies_test.cpp
     ${BRIDGE_TEST_DIR}/message/inbound_test.cpp
     ${BRIDGE_TEST_DIR}/message/schema_test.cpp
+    ${BRIDGE_TEST_DIR}/message/catalogue_test.cpp
     ${BRIDGE_TEST_DIR}/fuzz/fuzz_decoder.cpp
     ${BRIDGE_TEST_DIR}/fuzz/fuzz_corpus_test.cpp
   LIBS kiln::bridge)
 target_include_directories(bridge_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRIDGE_TEST_DIR})
-target_compile_definitions(bridge_tests PRIVATE KILN_BRIDGE_FUZZ_CORPUS="${BRIDGE_TEST_DIR}/fuzz/corpus")
+target_compile_definitions(bridge_tests PRIVATE KILN_BRIDGE_FUZZ_CORPUS="${BRIDGE_TEST_DIR}/fuzz/corpus"
+  KILN_BRIDGE_SOURCE_DIR="${BRIDGE_TEST_DIR}/..")
 
 # Real processes over real sockets: conformance, faults, record/replay.
 kiln_add_tests(bridge_process_tests

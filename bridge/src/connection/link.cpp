@@ -756,6 +756,7 @@ struct Link::Impl {
       if (!waiting) waiting.emplace(*this);
       {
         std::lock_guard sl(sock_m);
+        if (sockets_closed) return std::nullopt;  // closed: nothing will come any more
         drain();
       }
       {

@@ -12,7 +12,8 @@ namespace kiln::bridge {
 namespace {
 
 using D = Direction;
-// PROTOCOL.md section 5 lists the same table; bridge/tests/message/catalogue_test.cpp keeps them equal.
+// PROTOCOL.md section 5 and python/kiln_bridge/catalogue.py list the same table;
+// bridge/tests/message/catalogue_test.cpp keeps the three equal.
 constexpr std::array<CatalogueEntry, 13> entries{{
     {"gas_velocity", 3, "m/s", D::fluid_to_particles, "interstitial gas velocity u_g"},
     {"gas_pressure_gradient", 3, "Pa/m", D::fluid_to_particles, "grad p of the gas"},
