@@ -6,6 +6,7 @@
 #include <cvode/cvode_ls.h>
 #include <fmt/format.h>
 #include <nvector/nvector_serial.h>
+#include <spdlog/spdlog.h>
 #include <stdexcept>
 #include <sundials/sundials_context.hpp>
 #include <sundials/sundials_linearsolver.h>
@@ -65,6 +66,7 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
     check(CVodeSetStopTime(memory_.get(), t1), "CVodeSetStopTime");
     check(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
     double t = t0;
+    int recoveries = 0;
     std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_.get()));
     while (t < t1) {
       const int flag = CVode(memory_.get(), t1, y_.get(), &t, CV_NORMAL);
@@ -74,6 +76,15 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
           restart(t, {N_VGetArrayPointer(y_.get()), size_});
           check(CVodeSetStopTime(memory_.get(), t1), "CVodeSetStopTime");  // CVodeReInit clears it
         }
+        continue;
+      }
+      // A jump of the gas between windows (a schedule, the coupled fluid) or a dry-out leaves
+      // CVODE's history inconsistent; at tight tolerances its step then collapses. A fresh start
+      // from the last accepted state heals that; a second failure in the same window is real.
+      if ((flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE) && recoveries < 2) {
+        ++recoveries;
+        restart(t, {N_VGetArrayPointer(y_.get()), size_});
+        check(CVodeSetStopTime(memory_.get(), t1), "CVodeSetStopTime");
         continue;
       }
       if (flag < 0)
@@ -116,6 +127,14 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
     if (!memory_) throw std::runtime_error("CVODE: CVodeCreate failed");
     check(CVodeInit(memory_.get(), rhs, t0, y_.get()), "CVodeInit");
     check(CVodeSVtolerances(memory_.get(), settings_.relative_tolerance, atol_.get()), "CVodeSVtolerances");
+    // CVODE's messages go to the log; failures it cannot recover from are thrown with context.
+    check(CVodeSetErrHandlerFn(
+              memory_.get(),
+              [](int code, const char* module, const char* function, char* message, void*) {
+                spdlog::debug("{} {} (flag {}): {}", module, function, code, message);
+              },
+              nullptr),
+          "CVodeSetErrHandlerFn");
     check(CVodeSetMaxOrd(memory_.get(), settings_.max_order), "CVodeSetMaxOrd");
     check(CVodeSetMaxNumSteps(memory_.get(), settings_.max_steps_per_window), "CVodeSetMaxNumSteps");
     if (settings_.max_step_s > 0) check(CVodeSetMaxStep(memory_.get(), settings_.max_step_s), "CVodeSetMaxStep");
