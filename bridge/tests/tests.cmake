@@ -34,6 +34,7 @@ kiln_add_tests(bridge_process_tests
     ${BRIDGE_TEST_DIR}/support/process.cpp
     ${BRIDGE_TEST_DIR}/conformance/conformance_test.cpp
     ${BRIDGE_TEST_DIR}/conformance/curve_test.cpp
+    ${BRIDGE_TEST_DIR}/conformance/in_process_test.cpp
     ${BRIDGE_TEST_DIR}/faults/faults_test.cpp
     ${BRIDGE_TEST_DIR}/trace/replay_test.cpp
   LIBS bridge_toy cppzmq

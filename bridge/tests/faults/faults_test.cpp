@@ -139,6 +139,21 @@ TEST(Faults, GarbageInsteadOfHello) {
   expect_answered(p);
 }
 
+TEST(Faults, JunkOnTheTcpPortIsIgnored) {
+  // Bytes that are not ZMTP (a port scanner, a browser) end in libzmq's handshake; the run goes on.
+  TempDir dir;
+  const int port = testing::free_tcp_port();
+  const std::string ep = "tcp://127.0.0.1:" + std::to_string(port);
+  std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", ep};
+  argv.insert(argv.end(), quick.begin(), quick.end());
+  Child c(argv, dir.path() / "controller.log");
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(testing::send_tcp_junk(port, "GET / HTTP/1.0\r\n\r\n\x00\xff garbage"));
+  Child f({testing::toy_fluid_exe(), "--endpoint", ep, "--connect-timeout", "4"}, dir.path() / "fluid.log");
+  expect_success(f);
+  expect_success(c);
+}
+
 TEST(Faults, GarbageInsteadOfWelcome) {
   TempDir dir;
   auto p = fault_peer(dir, "controller", "garbage-welcome");

@@ -61,6 +61,9 @@ std::string wait_for_line(const std::filesystem::path& file, std::chrono::durati
 /// The whole content of a file ("" when it does not exist).
 std::string read_file(const std::filesystem::path& file);
 
+/// Connects to 127.0.0.1:port, writes `bytes` and closes; false if nothing listens.
+bool send_tcp_junk(int port, const std::string& bytes);
+
 /// A free-looking loopback TCP port (the OS picks it; it is closed again before use).
 int free_tcp_port();
 
