@@ -11,6 +11,7 @@
 // that lie wholly inside the narrower box (its new side face relaxes a little during --warmup).
 // Prints one line of key=value figures; it asserts nothing.
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -105,16 +106,19 @@ int main(int argc, char** argv) {
     for (int k = 0; k < warmup; ++k) system.step();
     const auto rebuilds0 = system.rebuilds();
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();  // process CPU time: less sensitive to a shared machine
     for (int k = 0; k < steps; ++k) system.step();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double n = static_cast<double>(system.size());
     double zmax = 0;
     for (std::size_t i = 0; i < system.size(); ++i) zmax = std::max(zmax, system.position(i).z);
     std::printf("code=kiln threads=%d particles=%zu steps=%d loop_s=%.4f ms_per_step=%.4f "
-                "particle_steps_per_s=%.4e ns_per_particle_step=%.2f bytes_per_particle=%.0f contacts=%zu "
+                "particle_steps_per_s=%.4e ns_per_particle_step=%.2f cpu_s=%.4f cpu_ns_per_particle_step=%.2f "
+                "bytes_per_particle=%.0f contacts=%zu "
                 "listed_pairs=%zu rebuilds=%lld ke_J=%.4e zmax_m=%.5f\n",
                 threads, system.size(), steps, wall_s, 1e3 * wall_s / steps, n * steps / wall_s,
-                1e9 * wall_s / (n * steps), system.bytes_per_particle(), system.contacts(), system.listed_pairs(),
+                1e9 * wall_s / (n * steps), cpu_s, 1e9 * cpu_s / (n * steps), system.bytes_per_particle(), system.contacts(), system.listed_pairs(),
                 static_cast<long long>(system.rebuilds() - rebuilds0), system.kinetic_energy_J(), zmax);
     return 0;
   } catch (const std::exception& e) {

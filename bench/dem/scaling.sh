@@ -14,6 +14,6 @@ for scale in 0.1111 0.3333 1 3 11; do
   n=$(/usr/bin/python3 -c "print(max(100, int(2e7 / (18000 * $scale))))")
   warm=$(/usr/bin/python3 -c "print(2000 if $scale < 1 else 50)")  # only cut beds need to relax
   OMP_WAIT_POLICY=passive "$bench" --bed "$stage/bed.dump" --threads "${THREADS:-1}" --steps "$n" --warmup "$warm" --scale "$scale" \
-    | sed 's/ ke_J.*//'
+    | sed "s/ ke_J.*//"
 done
 echo "load after: $(cat /proc/loadavg)"

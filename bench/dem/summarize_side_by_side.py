@@ -15,13 +15,17 @@ for line in open(os.path.join(d, "index.tsv")):
     mem = re.findall(r"Memory usage per processor = ([0-9.]+) Mbytes", txt)
     loop, procs, steps, atoms = float(m[-1][0]), int(m[-1][1]), int(m[-1][2]), int(m[-1][3])
     rss = os.path.join(d, "rss." + tag)
-    rss_kb = float(open(rss).read().split()[-1]) if os.path.exists(rss) else float("nan")
-    lig.setdefault(int(np_), []).append((loop, steps, atoms, float(mem[-1]) * procs if mem else float("nan"), rss_kb))
+    rss_kb, cpu = float("nan"), float("nan")
+    if os.path.exists(rss):
+        f = open(rss).read().split()[-1].split("_")
+        rss_kb, cpu = float(f[0]), float(f[1]) + float(f[2])
+    lig.setdefault(int(np_), []).append((loop, steps, atoms, float(mem[-1]) * procs if mem else float("nan"), rss_kb, cpu))
 kiln = {}
 for line in open(os.path.join(d, "kiln.txt")):
     f = dict(kv.split("=", 1) for kv in line.split())
     kiln.setdefault((int(f["threads"]), f["policy"]), []).append(
-        (float(f["loop_s"]), int(f["steps"]), int(f["particles"]), float(f["bytes_per_particle"]), float(f["rss_kB"])))
+        (float(f["loop_s"]), int(f["steps"]), int(f["particles"]), float(f["bytes_per_particle"]), float(f["rss_kB"]),
+         float(f.get("process_cpu_s", "nan"))))
 
 
 def rate(v):
@@ -35,16 +39,21 @@ def rss_text(v):
 
 
 print(open(os.path.join(d, "load.txt")).read().strip())
-print("| code | threads/ranks | runs (loop s) | ms per step | particle-steps/s | kiln / LIGGGHTS | memory per particle | peak RSS |")
-print("|---|---|---|---|---|---|---|---|")
+def cpu_text(v):
+    c = st.median(x[5] for x in v)
+    return "-" if c != c else f"{c:.1f}"
+
+
+print("| code | threads/ranks | runs (loop s) | ms per step | particle-steps/s | kiln / LIGGGHTS | process CPU s (median) | memory per particle | peak RSS |")
+print("|---|---|---|---|---|---|---|---|---|")
 for n in sorted(lig):
     ms, ps = rate(lig[n])
     mem = st.median(x[3] for x in lig[n]) * 1e6 / lig[n][0][2]
-    print(f"| LIGGGHTS 3.8.0 | {n} MPI | {', '.join(f'{x[0]:.2f}' for x in lig[n])} | {ms:.3f} | {ps:.3e} | 1 | "
+    print(f"| LIGGGHTS 3.8.0 | {n} MPI | {', '.join(f'{x[0]:.2f}' for x in lig[n])} | {ms:.3f} | {ps:.3e} | 1 | {cpu_text(lig[n])} | "
           f"{mem:.0f} B (its 'Memory usage per processor' x ranks / N) | {rss_text(lig[n])} |")
     for (t, pol), v in sorted(kiln.items()):
         if t != n:
             continue
         kms, kps = rate(v)
         print(f"| kiln | {t} OpenMP ({pol}) | {', '.join(f'{x[0]:.2f}' for x in v)} | {kms:.3f} | {kps:.3e} | "
-              f"{kps / ps:.2f} | {v[0][3]:.0f} B (engine arrays, lists, history, buffers) | {rss_text(v)} |")
+              f"{kps / ps:.2f} | {cpu_text(v) if t == 1 else '-'} | {v[0][3]:.0f} B (engine arrays, lists, history, buffers) | {rss_text(v)} |")
