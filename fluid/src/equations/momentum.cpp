@@ -112,7 +112,8 @@ SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vecto
                                        const std::array<double, 3>& gravity, double rho_ref) {
   const auto& l = grid_.layout();
   const std::array<bool, 3> periodic{grid_.periodic(0), grid_.periodic(1), grid_.periodic(2)};
-  for (std::size_t p = 0; p < l.size; ++p) em_[p] = s.eps[p] * s.mu_eff[p];
+  const auto planes = active_planes(l);
+  for (std::size_t p = planes.begin; p < planes.end; ++p) em_[p] = s.eps[p] * s.mu_eff[p];
   fill_ghosts(l, periodic, em_, GhostRule::copy_nearest);
   double scale = 1e-30;
   for (int d = 0; d < 3; ++d)

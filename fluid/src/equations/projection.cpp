@@ -14,10 +14,17 @@ void update_mass_fluxes(const Grid& grid, FlowState& s) {
   for (int d = 0; d < 3; ++d) {
     const auto sd = static_cast<std::size_t>(l.stride[d]);
     const double A = grid.face_area(d);
-    for_each_face(grid.layout(), d, grid.periodic(d), [&](const std::array<int, 3>&, std::size_t f) {
-      s.flux[d][f] = s.face[d][f] == FaceKind::blocked
-                         ? 0.0
-                         : 0.25 * (s.rho[f] + s.rho[f - sd]) * (s.eps[f] + s.eps[f - sd]) * s.u[d][f] * A;
+    const bool periodic = grid.periodic(d);
+    const int n = l.n[d];
+    for_each_face(grid.layout(), d, periodic, [&](const std::array<int, 3>& c, std::size_t f) {
+      if (s.face[d][f] == FaceKind::blocked) {
+        s.flux[d][f] = 0.0;
+        return;
+      }
+      // boundary faces take the density and porosity of their one cell
+      const std::size_t L = (!periodic && c[d] == 0) ? f : f - sd;
+      const std::size_t R = (!periodic && c[d] == n) ? f - sd : f;
+      s.flux[d][f] = 0.25 * (s.rho[L] + s.rho[R]) * (s.eps[L] + s.eps[R]) * s.u[d][f] * A;
     });
     fill_periodic(l, {grid.periodic(0), grid.periodic(1), grid.periodic(2)}, s.flux[d]);
   }
@@ -64,7 +71,8 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
   for (int d = 0; d < 3; ++d) {
     const auto sd = static_cast<std::size_t>(l.stride[d]);
     const double A = grid_.face_area(d);
-    std::fill(K[d].begin(), K[d].end(), 0.0);
+    const auto planes = active_planes(l);
+    std::fill(K[d].begin() + static_cast<std::ptrdiff_t>(planes.begin), K[d].begin() + static_cast<std::ptrdiff_t>(planes.end), 0.0);
     for_each_face(grid_.layout(), d, grid_.periodic(d), [&](const std::array<int, 3>& c, std::size_t f) {
       const auto kind = s.face[d][f];
       if (kind != FaceKind::unknown && kind != FaceKind::outlet) {
@@ -94,12 +102,13 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
       rhs_[P] += Kb * phib;
     });
   }
-  for (int d = 0; d < 3; ++d)
-    if (!grid_.periodic(d))
-      for (std::size_t f = 0; f < l.size; ++f)
-        if (s.face[d][f] == FaceKind::outlet) closed_ = false;
+  for (int d = 0; d < 3 && closed_; ++d)
+    closed_ = std::find(s.face[d].begin(), s.face[d].end(), FaceKind::outlet) == s.face[d].end();
   solver_.commit();
-  std::fill(phi_.begin(), phi_.end(), 0.0);
+  {
+    const auto planes = active_planes(l);
+    std::fill(phi_.begin() + static_cast<std::ptrdiff_t>(planes.begin), phi_.begin() + static_cast<std::ptrdiff_t>(planes.end), 0.0);
+  }
   const SolveReport rep = solver_.solve(rhs_, phi_);
   // correct velocities and pressure
   for (int d = 0; d < 3; ++d) {

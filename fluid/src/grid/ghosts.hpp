@@ -16,6 +16,8 @@ void fill_ghosts(const Layout& l, const std::array<bool, 3>& periodic, std::vect
   const int g = l.ghost;
   for (int d = 0; d < 3; ++d) {
     if (!periodic[d] && rule == GhostRule::keep) continue;
+    // a single non-periodic layer (pseudo-2-D): nothing reads across it, its ghosts keep their values
+    if (!periodic[d] && l.n[d] == 1) continue;
     const int e1 = (d + 1) % 3;
     const int e2 = (d + 2) % 3;
     const int nd = l.n[d];

@@ -39,6 +39,16 @@ struct Layout {
   }
 };
 
+/// Index range [begin, end) of the planes k = 0 .. n[2] (the interior planes plus the plane of the
+/// upper z faces), ghost rows in x and y included. Per-step whole-array work uses it instead of the
+/// full padded array: for a one-layer (pseudo-2-D) block that is 2 planes instead of 5.
+struct IndexRange {
+  std::size_t begin, end;
+};
+inline IndexRange active_planes(const Layout& l) {
+  return {static_cast<std::size_t>(l.ghost * l.stride[2]), static_cast<std::size_t>((l.n[2] + l.ghost + 1) * l.stride[2])};
+}
+
 /// Threads pay only on blocks of some size: below it the loops run serially (a parallel region
 /// on a busy two-core machine can cost more than the whole loop).
 inline bool worth_threads(const Layout& l) { return l.cells() >= 8192; }

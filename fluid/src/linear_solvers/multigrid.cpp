@@ -243,7 +243,10 @@ struct PressureSolver::Impl {
       solve_coarsest(L);
       return;
     }
-    std::fill(L.x.begin(), L.x.end(), 0.0);
+    {
+      const auto planes = active_planes(L.lay);
+      std::fill(L.x.begin() + static_cast<std::ptrdiff_t>(planes.begin), L.x.begin() + static_cast<std::ptrdiff_t>(planes.end), 0.0);
+    }
     smooth(L, settings.pre_smooth, false);
     residual(L);
     restrict_residual(L, levels[lv + 1]);
@@ -355,10 +358,11 @@ SolveReport PressureSolver::solve(const std::vector<double>& b_in, std::vector<d
   auto& p = I.pcg_p;
   auto& q = I.pcg_q;
   std::vector<double>& b = I.pcg_b;
-  b = b_in;
+  b.assign(b_in.begin(), b_in.end());
   if (I.singular) I.remove_mean(F, b);
   I.apply_fine(x, q);
-  for (std::size_t i = 0; i < r.size(); ++i) r[i] = F.diag[i] > 0.0 ? b[i] - q[i] : 0.0;
+  const auto planes = active_planes(F.lay);
+  for (std::size_t i = planes.begin; i < planes.end; ++i) r[i] = F.diag[i] > 0.0 ? b[i] - q[i] : 0.0;
   const double bnorm = std::sqrt(I.dot(F, b, b));
   SolveReport rep;
   auto done = [&](double rr) {
@@ -375,22 +379,26 @@ SolveReport PressureSolver::solve(const std::vector<double>& b_in, std::vector<d
     return rep;
   }
   auto precondition = [&]() {
-    F.b = r;
+    std::copy(r.begin() + static_cast<std::ptrdiff_t>(planes.begin), r.begin() + static_cast<std::ptrdiff_t>(planes.end),
+              F.b.begin() + static_cast<std::ptrdiff_t>(planes.begin));
     I.vcycle(0);
-    z = F.x;
+    std::copy(F.x.begin() + static_cast<std::ptrdiff_t>(planes.begin), F.x.begin() + static_cast<std::ptrdiff_t>(planes.end),
+              z.begin() + static_cast<std::ptrdiff_t>(planes.begin));
     if (I.singular) I.remove_mean(F, z);
   };
   precondition();
-  p = z;
+  std::copy(z.begin() + static_cast<std::ptrdiff_t>(planes.begin), z.begin() + static_cast<std::ptrdiff_t>(planes.end),
+            p.begin() + static_cast<std::ptrdiff_t>(planes.begin));
   double rz = I.dot(F, r, z);
   for (int it = 0; it < I.settings.max_iterations; ++it) {
     I.apply_fine(p, q);
     const double pq = I.dot(F, p, q);
     if (pq <= 0.0) break;
     const double alpha = rz / pq;
-    const auto n = static_cast<std::ptrdiff_t>(r.size());
-#pragma omp parallel for schedule(static) if (n >= 8192)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto i0 = static_cast<std::ptrdiff_t>(planes.begin);
+    const auto n = static_cast<std::ptrdiff_t>(planes.end);
+#pragma omp parallel for schedule(static) if (n - i0 >= 8192)
+    for (std::ptrdiff_t i = i0; i < n; ++i) {
       x[static_cast<std::size_t>(i)] += alpha * p[static_cast<std::size_t>(i)];
       r[static_cast<std::size_t>(i)] -= alpha * q[static_cast<std::size_t>(i)];
     }
@@ -404,8 +412,8 @@ SolveReport PressureSolver::solve(const std::vector<double>& b_in, std::vector<d
     const double rz_new = I.dot(F, r, z);
     const double beta = rz_new / rz;
     rz = rz_new;
-#pragma omp parallel for schedule(static) if (n >= 8192)
-    for (std::ptrdiff_t i = 0; i < n; ++i) p[static_cast<std::size_t>(i)] = z[static_cast<std::size_t>(i)] + beta * p[static_cast<std::size_t>(i)];
+#pragma omp parallel for schedule(static) if (n - i0 >= 8192)
+    for (std::ptrdiff_t i = i0; i < n; ++i) p[static_cast<std::size_t>(i)] = z[static_cast<std::size_t>(i)] + beta * p[static_cast<std::size_t>(i)];
   }
   if (I.singular) I.remove_mean(F, x);
   fill_periodic(F.lay, I.periodic, x);

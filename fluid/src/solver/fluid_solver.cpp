@@ -152,8 +152,16 @@ std::size_t FluidSolver::cell_at(const std::array<double, 3>& x) const {
 
 void FluidSolver::update_properties() {
   const auto& l = grid_.layout();
-  gas_->evaluate(state_.T, state_.mu, state_.conductivity, state_.diffusivity);
-  state_.mu_eff = state_.mu;
+  {
+    const auto r = active_planes(l);
+    const std::size_t n = r.end - r.begin;
+    gas_->evaluate(std::span<const double>(state_.T).subspan(r.begin, n), std::span<double>(state_.mu).subspan(r.begin, n),
+                   std::span<double>(state_.conductivity).subspan(r.begin, n),
+                   std::span<double>(state_.diffusivity).subspan(r.begin, n));
+  }
+  const auto r = active_planes(l);
+  std::copy(state_.mu.begin() + static_cast<std::ptrdiff_t>(r.begin), state_.mu.begin() + static_cast<std::ptrdiff_t>(r.end),
+            state_.mu_eff.begin() + static_cast<std::ptrdiff_t>(r.begin));
   if (turbulence_) turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
   if (prescribed_.bed_drag) {
     for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
@@ -261,14 +269,19 @@ AdvanceReport FluidSolver::advance(double t, double dT) {
 void FluidSolver::step(double dt, double fraction_end) {
   const auto& l = grid_.layout();
   const double V = grid_.cell_volume();
-  state_.eps_old = state_.eps;
-  for (std::size_t p = 0; p < l.size; ++p)
+  const auto planes = active_planes(l);
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    state_.eps_old[p] = state_.eps[p];
     state_.eps[p] = eps_window_start_[p] + fraction_end * (eps_window_end_[p] - eps_window_start_[p]);
+  }
   if (gas_->temperature_dependent() || prescribed_.bed_drag || turbulence_) update_properties();
   StepRecord r;
   r.dt_s = dt;
   r.courant = courant(dt);
-  for (int d = 0; d < 3; ++d) u_old_[d] = state_.u[d];
+  for (int d = 0; d < 3; ++d)
+    std::copy(state_.u[d].begin() + static_cast<std::ptrdiff_t>(planes.begin),
+              state_.u[d].begin() + static_cast<std::ptrdiff_t>(planes.end),
+              u_old_[d].begin() + static_cast<std::ptrdiff_t>(planes.begin));
   const SolveReport mom = momentum_->predict(state_, u_old_, dt, settings_.gravity_m_s2, gas_->density());
   r.momentum_iterations = mom.iterations;
   if (mass_source_on_) mass_source_ = state_.vapour_source;
@@ -300,19 +313,19 @@ void FluidSolver::step(double dt, double fraction_end) {
 
   const double cp = gas_->heat_capacity();
   if (settings_.energy) {
-    for (std::size_t p = 0; p < l.size; ++p) {
+    for (std::size_t p = planes.begin; p < planes.end; ++p) {
       gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp;
       scalar_source_[p] = (state_.heat_source[p] + state_.vapour_enthalpy_source[p]) / cp;
       state_.T[p] -= T_ref;
     }
     const ScalarLedger e =
         scalars_->advance(state_, {ScalarEquation::Quantity::temperature, &state_.T, &gamma_, &scalar_source_, T_ref}, dt);
-    for (auto& T : state_.T) T += T_ref;
+    for (std::size_t p = planes.begin; p < planes.end; ++p) state_.T[p] += T_ref;
     r.energy = {cp * e.in, cp * e.out, cp * e.wall, cp * e.source, 0.0};
     r.scalar_substeps = e.substeps;
   }
   if (settings_.vapour) {
-    for (std::size_t p = 0; p < l.size; ++p) gamma_[p] = state_.eps[p] * state_.rho[p] * state_.diffusivity[p];
+    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.rho[p] * state_.diffusivity[p];
     const ScalarLedger v =
         scalars_->advance(state_, {ScalarEquation::Quantity::vapour, &state_.Y, &gamma_, &state_.vapour_source, 0.0}, dt);
     r.vapour = {v.in, v.out, v.wall, v.source, 0.0};
