@@ -79,7 +79,7 @@ model = "constant"
 density_kg_m3 = 1.0
 viscosity_Pa_s = {nu}
 [fluid.time]
-time_step_s = {h}
+{time}
 [fluid.numerics]
 momentum_scheme = "central"   # icoFoam's Gauss linear
 pressure_tolerance = 1e-6
@@ -96,13 +96,15 @@ z_max = {{ type = "symmetry" }}
 """
 
 
-def run_kiln(kiln, work, name, n, re_, steps, threads, interval=None):
+def run_kiln(kiln, work, name, n, re_, steps, threads, interval=None, courant=None):
+    """steps at dt = 1/n, or (courant given) the same simulated time with an adaptive step"""
     case = os.path.join(work, "kiln", name)
     os.makedirs(case, exist_ok=True)
     end = steps / n
+    time_table = f"time_step_s = {1.0 / n!r}" if courant is None else f"courant = {courant!r}\nmax_courant = 10.0"
     with open(os.path.join(case, "scene.toml"), "w") as f:
         f.write(SCENE.format(end=repr(end), h=repr(1.0 / n), n=n, nu=repr(1.0 / re_),
-                             interval=repr(interval or end)))
+                             interval=repr(interval or end), time=time_table))
     env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
     with open(os.path.join(case, "log"), "w") as log:
         busy0 = run_case.proc_stat_busy()
@@ -161,6 +163,9 @@ def main():
     ap.add_argument("--re", type=int, default=100)
     ap.add_argument("--procs", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--steady", action="store_true")
+    ap.add_argument("--steady-size", type=int, default=128)
+    ap.add_argument("--steady-units", type=int, default=30, help="time units (L/U) to run from rest")
+    ap.add_argument("--skip-timing", action="store_true")
     a = ap.parse_args()
     kiln = os.path.abspath(a.kiln)
     ensure_openfoam()
@@ -170,6 +175,8 @@ def main():
           "| ratio (wall) | icoFoam CPU s | kiln CPU s | ratio (CPU) | other load (cores) foam / kiln |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n, steps in zip(a.sizes, a.steps):
+        if a.skip_timing:
+            break
         for np_ in a.procs:
             name = f"n{n}_re{a.re}_np{np_}"
             fo = foam([f"run_case.py bench_{name} --n {n} --re {a.re} --steps {steps} --np {np_} --reps {a.reps} "
@@ -186,20 +193,27 @@ def main():
                   f"{statistics.mean(r['others_cores'] for r in ki):.2f} |", flush=True)
     if not a.steady:
         return
-    print("\n| code | mesh | Re | t_ss (change < 1e-4 per unit t) | wall s to t_ss | max abs err vs Ghia |")
-    print("|---|---|---|---|---|---|")
-    n = a.sizes[0]
-    units = 40
+    print("\n| code | mesh | Re | time step | t_ss (change < 1e-4 per unit t) | wall s to t_ss | CPU s whole run "
+          "| max abs err vs Ghia (end of run) |")
+    print("|---|---|---|---|---|---|---|---|")
+    n = a.steady_size
+    units = a.steady_units
     name = f"steady_n{n}_re{a.re}"
-    foam([f"run_case.py {name} --n {n} --re {a.re} --steps {units * n} --reps 1 --probe-every {n} --tag kiln-steady"], a.work)
+    fo = foam([f"run_case.py {name} --n {n} --re {a.re} --steps {units * n} --reps 1 --probe-every {n} "
+               "--tag kiln-steady"], a.work)[0]
     cl = foam([f"centreline.py work/{name} --n {n} --re {a.re}"], a.work)[0]
-    print(f"| icoFoam | {n}x{n} | {a.re} | {cl.get('t_ss')} | {cl.get('foam_clock_s_to_ss')} | {cl['max_abs_err_ghia']:.4f} |")
-    r = run_kiln(kiln, a.work, name, n, a.re, units * n, 1, interval=1.0)
-    rows = kiln_centreline(r["case"], n)
-    t_ss = next((t1 for (t0, u0), (t1, u1) in zip(rows, rows[1:]) if max(abs(p - q) for p, q in zip(u0, u1)) < 1e-4), None)
-    clock = dict(log_clock(r["case"]))
-    wall_ss = min(clock.items(), key=lambda kv: abs(kv[0] - t_ss))[1] if t_ss else None
-    print(f"| kiln-fluid | {n}x{n} | {a.re} | {t_ss} | {wall_ss:.1f} | {ghia_error(rows[-1][1], n, a.re):.4f} |")
+    print(f"| icoFoam | {n}x{n} | {a.re} | 1/{n} | {cl.get('t_ss')} | {cl.get('foam_clock_s_to_ss')} "
+          f"| {fo['cpu_s']:.1f} | {cl['max_abs_err_ghia']:.4f} |", flush=True)
+    for label, courant in ((f"1/{n}", None), ("adaptive, Courant 4", 4.0)):
+        r = run_kiln(kiln, a.work, f"{name}_{'fixed' if courant is None else 'co4'}", n, a.re, units * n, 1,
+                     interval=1.0, courant=courant)
+        rows = kiln_centreline(r["case"], n)
+        t_ss = next((t1 for (t0, u0), (t1, u1) in zip(rows, rows[1:])
+                     if max(abs(p - q) for p, q in zip(u0, u1)) < 1e-4), None)
+        clock = dict(log_clock(r["case"]))
+        wall_ss = min(clock.items(), key=lambda kv: abs(kv[0] - t_ss))[1] if t_ss else float("nan")
+        print(f"| kiln-fluid | {n}x{n} | {a.re} | {label} | {t_ss} | {wall_ss:.1f} | {r['cpu_s']:.1f} "
+              f"| {ghia_error(rows[-1][1], n, a.re):.4f} |", flush=True)
 
 
 if __name__ == "__main__":
