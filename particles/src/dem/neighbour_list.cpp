@@ -37,7 +37,8 @@ std::int64_t CellGrid::cell_of(double x, double y, double z) const noexcept {
     auto i = static_cast<std::int64_t>(std::floor((c[d] - o[d]) * inv_size_[d]));
     idx[d] = std::clamp<std::int64_t>(i, 0, n_[d] - 1);
   }
-  return idx[0] + n_[0] * (idx[1] + static_cast<std::int64_t>(n_[1]) * idx[2]);
+  const int a0 = axis_[0], a1 = axis_[1], a2 = axis_[2];
+  return idx[a0] + n_[a0] * (idx[a1] + static_cast<std::int64_t>(n_[a1]) * idx[a2]);
 }
 
 std::vector<std::int32_t> CellGrid::sort(const ParticleArrays& p, const Domain& domain, double min_cell) {
@@ -72,6 +73,10 @@ std::vector<std::int32_t> CellGrid::sort(const ParticleArrays& p, const Domain& 
       if (!periodic_[d] && n_[d] > 1) { n_[d] = (n_[d] + 1) / 2; shrunk = true; }
     if (!shrunk) break;
   }
+  // The direction with the most cells varies slowest: neighbours along it then lie fewer slots
+  // apart in the sorted order than they would along the other two (long flat beds, tall silos).
+  axis_ = {0, 1, 2};
+  std::stable_sort(axis_.begin(), axis_.end(), [&](int a, int b) { return n_[a] < n_[b]; });
   origin_ = {lo[0], lo[1], lo[2]};
   for (int d = 0; d < 3; ++d) {
     const double size = periodic_[d] ? extent[d] / n_[d] : std::max(min_cell, extent[d] / n_[d]);
@@ -94,11 +99,13 @@ std::vector<std::int32_t> CellGrid::sort(const ParticleArrays& p, const Domain& 
 
 void CellGrid::build_pairs(const ParticleArrays& p, const Domain& domain, double skin, PairList& out) const {
   const std::size_t np = p.size();
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
+  // Logical axes k = 0, 1, 2 (fastest to slowest in the cell index) are physical axes axis_[k].
+  const int m[3] = {n_[axis_[0]], n_[axis_[1]], n_[axis_[2]]};
+  const bool per[3] = {periodic_[axis_[0]], periodic_[axis_[1]], periodic_[axis_[2]]};
   std::vector<std::int32_t> count(np + 1, 0);
   // Visits the candidates of every owner in cell order; `emit(owner, partner, image)` for each pair.
   auto visit = [&](std::int64_t c, auto&& emit) {
-    const int ix = static_cast<int>(c % nx), iy = static_cast<int>((c / nx) % ny), iz = static_cast<int>(c / (nx * ny));
+    const int l[3] = {static_cast<int>(c % m[0]), static_cast<int>((c / m[0]) % m[1]), static_cast<int>(c / (m[0] * m[1]))};
     const std::int32_t b = cell_start_[static_cast<std::size_t>(c)], e = cell_start_[static_cast<std::size_t>(c) + 1];
     for (std::int32_t i = b; i < e; ++i) {
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin;
@@ -109,14 +116,20 @@ void CellGrid::build_pairs(const ParticleArrays& p, const Domain& domain, double
       };
       for (std::int32_t j = i + 1; j < e; ++j) check(j, Domain::no_image, Vec3{});
       for (const auto& o : kForward) {
-        int jx = ix + o.dx, jy = iy + o.dy, jz = iz + o.dz;
-        int sx = 0, sy = 0, sz = 0;
-        if (jx < 0 || jx >= nx) { if (!periodic_[0]) continue; sx = jx < 0 ? -1 : 1; jx -= sx * nx; }
-        if (jy < 0 || jy >= ny) { if (!periodic_[1]) continue; sy = jy < 0 ? -1 : 1; jy -= sy * ny; }
-        if (jz < 0 || jz >= nz) { if (!periodic_[2]) continue; sz = jz < 0 ? -1 : 1; jz -= sz * nz; }
-        const std::uint8_t img = Domain::image_code(sx, sy, sz);
+        int jl[3] = {l[0] + o.dx, l[1] + o.dy, l[2] + o.dz};
+        int sp[3] = {0, 0, 0};  // periodic shift per physical axis
+        bool skip = false;
+        for (int k = 0; k < 3 && !skip; ++k) {
+          if (jl[k] >= 0 && jl[k] < m[k]) continue;
+          if (!per[k]) { skip = true; continue; }
+          const int sgn = jl[k] < 0 ? -1 : 1;
+          jl[k] -= sgn * m[k];
+          sp[axis_[k]] = sgn;
+        }
+        if (skip) continue;
+        const std::uint8_t img = Domain::image_code(sp[0], sp[1], sp[2]);
         const Vec3 shift = img == Domain::no_image ? Vec3{} : domain.image_shift(img);
-        const std::size_t cj = static_cast<std::size_t>(jx + nx * (jy + static_cast<std::int64_t>(ny) * jz));
+        const std::size_t cj = static_cast<std::size_t>(jl[0] + m[0] * (jl[1] + static_cast<std::int64_t>(m[1]) * jl[2]));
         for (std::int32_t j = cell_start_[cj]; j < cell_start_[cj + 1]; ++j) check(j, img, shift);
       }
     }

@@ -65,6 +65,7 @@ class CellGrid {
   Vec3 origin_;
   std::array<double, 3> inv_size_{1, 1, 1};
   std::array<bool, 3> periodic_{false, false, false};
+  std::array<int, 3> axis_{0, 1, 2};  // physical axis of each cell-index position, fastest first
   std::vector<std::int32_t> cell_start_;  // sorted slots of cell c: [cell_start[c], cell_start[c+1])
 };
 
