@@ -111,7 +111,12 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   } else {
     insert(d, thermal, 0.0, 0.0);
   }
-  if (sys.size() > 0) {
+  // The step is checked against the smallest particle present; an inlet-only scene is checked when
+  // its first particles arrive.
+  bool step_checked = false;
+  auto check_step = [&] {
+    if (step_checked || sys.size() == 0) return;
+    step_checked = true;
     const auto report = sys.time_step_report();
     spdlog::info("{}", report.describe(dt));
     if (report.too_large && !sys.settings().allow_large_time_step)
@@ -119,7 +124,8 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
                               fmt::format("{} exceeds {:.0f}% of the critical step ({:.3e} s); reduce it or set "
                                           "allow_large_time_step = true",
                                           dt, 100 * sys.settings().max_step_fraction, report.limit_s));
-  }
+  };
+  check_step();
   if (options.check_only) {
     spdlog::info("scene is valid: {}", options.scene_file.string());
     return 0;
@@ -161,6 +167,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     const double t_window = w * run.window_s;
     for (long k = 0; k < steps_per_window; ++k) {
       insert(d, thermal, sys.time(), dt);
+      check_step();
       sys.step();
       outlets::remove_departed(sys, d.outlets, view, remove);
     }
