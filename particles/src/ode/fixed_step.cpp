@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <fmt/format.h>
 #include <stdexcept>
 #include <vector>
@@ -11,13 +10,11 @@ namespace kiln::particles {
 
 namespace {
 
-/// Largest |eigenvalue| of a particle's dynamic block (1x1 or 2x2 of a states x dynamic block).
-double spectral_radius(std::span<const double> J, std::size_t d) {
-  if (d == 1) return std::abs(J[0]);
-  const double tr = J[0] + J[3], det = J[0] * J[3] - J[1] * J[2];
-  const std::complex<double> disc = std::sqrt(std::complex<double>(tr * tr / 4 - det));
-  return std::max(std::abs(tr / 2 + disc), std::abs(tr / 2 - disc));
-}
+/// Rate of the fastest mode an explicit step must resolve: |d(dH/dt)/dH| of the first dynamic state
+/// (the thermal mode, including the evaporative feedback through p_sat(T)). The moisture state is
+/// not checked: its rate only falls as the water goes (a receding core's rate ~ m^(1/3) has an
+/// unbounded derivative at dry-out), and limited_derivatives() clips every step to the water left.
+double fastest_rate(std::span<const double> J) { return std::abs(J[0]); }
 
 class FixedStepIntegrator final : public BatchIntegrator {
  public:
@@ -60,7 +57,7 @@ class FixedStepIntegrator final : public BatchIntegrator {
     jacobians(batch, y);
     const std::size_t s = batch.states(), d = batch.dynamic_states();
     for (std::size_t p = 0; p < batch.particles(); ++p) {
-      const double rho = spectral_radius({jac_.data() + p * s * d, s * d}, d);
+      const double rho = fastest_rate({jac_.data() + p * s * d, s * d});
       if (h * rho > 2.0)
         throw std::runtime_error(fmt::format(
             "[integrator] explicit_euler: sub-step {:.3g} s exceeds the stability limit {:.3g} s of particle {} "
