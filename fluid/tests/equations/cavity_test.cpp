@@ -9,8 +9,8 @@
 namespace kiln::fluid {
 namespace {
 
-TEST(LidDrivenCavity, Re100On64x64MatchesGhiaWithin3Percent) { EXPECT_LT(testing::cavity_ghia_error(64, 100, 2.0), 0.03); }
-TEST(LidDrivenCavity, Re400On64x64MatchesGhiaWithin3Percent) { EXPECT_LT(testing::cavity_ghia_error(64, 400, 2.0), 0.03); }
+TEST(LidDrivenCavity, Re100On64x64MatchesGhiaWithin3Percent) { EXPECT_LT(testing::cavity_ghia_error(64, 100, 4.0), 0.03); }
+TEST(LidDrivenCavity, Re400On64x64MatchesGhiaWithin3Percent) { EXPECT_LT(testing::cavity_ghia_error(64, 400, 4.0), 0.03); }
 
 }  // namespace
 }  // namespace kiln::fluid

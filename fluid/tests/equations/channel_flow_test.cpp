@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "support/cases.hpp"
@@ -60,6 +61,8 @@ double poiseuille_error(int n) {
 
 TEST(ChannelFlow, PlanePoiseuilleProfileConvergesAtSecondOrder) {
   const double e8 = poiseuille_error(8), e16 = poiseuille_error(16), e32 = poiseuille_error(32);
+  std::printf("Poiseuille max error 8/16/32 cells: %.3e %.3e %.3e, orders %.3f %.3f\n", e8, e16, e32, std::log2(e8 / e16),
+              std::log2(e16 / e32));
   EXPECT_LT(e32, 2e-3);  // of u_max = 1
   EXPECT_NEAR(std::log2(e8 / e16), 2.0, 0.15);
   EXPECT_NEAR(std::log2(e16 / e32), 2.0, 0.15);
@@ -98,6 +101,8 @@ TEST(ChannelFlow, SquareDuctProfileConvergesAtSecondOrder) {
   // u_max/(G a^2/mu) = 0.2947 for b/a = 1)
   EXPECT_NEAR(duct_exact(0.5, 0.5), 0.2947 * 8.0 * 0.25, 1e-3);
   const double e8 = duct_error(8), e16 = duct_error(16), e32 = duct_error(32);
+  std::printf("square duct max error 8/16/32 cells: %.3e %.3e %.3e, orders %.3f %.3f\n", e8, e16, e32, std::log2(e8 / e16),
+              std::log2(e16 / e32));
   EXPECT_LT(e32, 1e-3);
   EXPECT_NEAR(std::log2(e8 / e16), 2.0, 0.2);
   EXPECT_NEAR(std::log2(e16 / e32), 2.0, 0.2);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "support/cases.hpp"
 
@@ -58,6 +59,7 @@ double ergun_gradient(double U, double eps) {
 }
 
 TEST(PackedBed, PressureDropMatchesErgunAcrossSuperficialVelocities) {
+  double worst = 0.0;
   for (const double U : {0.01, 0.1, 0.5, 1.0, 2.0}) {
     for (const double eps : {0.4, 0.6}) {
       FluidSolver s(SceneFile::parse(bed_scene(U, eps)));
@@ -66,11 +68,13 @@ TEST(PackedBed, PressureDropMatchesErgunAcrossSuperficialVelocities) {
       // cells 40 and 60 (centres 0.405 and 0.605 m) lie well inside the bed
       const double dpdx = (f.gas_pressure[60] - f.gas_pressure[40]) / 0.2;
       EXPECT_NEAR(-dpdx / ergun_gradient(U, eps), 1.0, 1e-6) << "U = " << U << " eps = " << eps;
+      worst = std::max(worst, std::abs(-dpdx / ergun_gradient(U, eps) - 1.0));
       // continuity: interstitial velocity U/eps inside the bed, U outside
       EXPECT_NEAR(f.gas_velocity[3 * 50], U / eps, 1e-9 * U);
       EXPECT_NEAR(f.gas_velocity[3 * 90], U, 1e-9 * U);
     }
   }
+  std::printf("Ergun: largest relative deviation of the pressure gradient %.2e\n", worst);
 }
 
 TEST(PackedBed, PorosityStepFromBedToFreeGasIsStableAndConservesMass) {
