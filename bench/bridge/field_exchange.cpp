@@ -270,6 +270,8 @@ int main(int argc, char** argv) {
   int trials = 5;
   std::string peer, raw_ep, bridge_ep;
   std::size_t windows = 0;
+  bool round_trip_only = false;
+  app.add_flag("--round-trip-only", round_trip_only, "only the small-message round trip");
   app.add_option("--cells", cells, "cell counts (10 fields each way)");
   app.add_option("--transport", transports)->check(CLI::IsMember({"ipc", "tcp"}));
   app.add_option("--trials", trials, "alternating raw/bridge trials; medians are shown");
@@ -289,7 +291,8 @@ int main(int argc, char** argv) {
     std::printf("| net  |     cells | MB/dir   | raw ms/win | raw GB/s | bridge ms/win | GB/s | bridge/raw |\n");
     std::printf("|------|-----------|----------|------------|----------|---------------|------|------------|\n");
     for (const auto& t : transports)
-      for (auto n : cells) exchange(t, n, trials, dir, port += 2);
+      for (auto n : cells)
+        if (!round_trip_only) exchange(t, n, trials, dir, port += 2);
     std::printf("\nsmall-message round trip, %d alternating trials x 2000, medians\n\n", trials);
     for (const auto& t : transports) round_trip(t, trials, dir, port += 2);
     std::filesystem::remove_all(dir);

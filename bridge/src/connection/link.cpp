@@ -32,6 +32,7 @@ constexpr const char* monitor_address = "inproc://kiln-bridge-monitor";
 constexpr const char* zap_address = "inproc://zeromq.zap.01";
 constexpr int linger_ms = 1000;
 constexpr int max_receives_per_turn = 64;
+constexpr double service_interval_s = 0.1;  // the I/O thread drains the socket at least this often
 
 int ms(double seconds) { return static_cast<int>(std::lround(seconds * 1000.0)); }
 
@@ -63,12 +64,14 @@ std::string routing_text(const std::string& rid) {
 /// Every window frees the fields it received (tens of MiB) at once; glibc would hand that memory back
 /// to the kernel (trim, munmap) and fault it in again for the next window, which costs as much as
 /// the transfer. Raise the thresholds once per process so freed receive buffers are reused.
-void keep_freed_memory(std::size_t max_frame_bytes) {
+void keep_freed_memory() {
   static std::once_flag once;
-  std::call_once(once, [&] {
-    const auto frame = static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(2 * max_frame_bytes, 64u << 20), 1u << 30));
-    mallopt(M_MMAP_THRESHOLD, frame);
-    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  std::call_once(once, [] {
+    // 32 MiB is the largest mmap threshold glibc accepts on 64-bit systems (HEAP_MAX_SIZE / 2);
+    // frames are at most max_frame_bytes (4 MiB by default), so they come from the heap.
+    const bool mmap_ok = mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1;
+    const bool trim_ok = mallopt(M_TRIM_THRESHOLD, 512 << 20) == 1;
+    if (!mmap_ok || !trim_ok) spdlog::debug("bridge: glibc refused the malloc thresholds; receive buffers may be faulted in every window");
   });
 }
 
@@ -100,10 +103,9 @@ struct Link::Impl {
 
   // ---- Guarded by sock_m: the socket and the protocol state around it. Whoever holds sock_m may
   // use the socket (the I/O thread, or the solver thread inside send() and next()); a full memory
-  // barrier comes with the mutex, as libzmq asks for sockets that move between threads. ZMQ_FD only
-  // signals changes, so a zmq call can leave a message unread that wakes nobody: the I/O thread
-  // therefore drains the socket on every turn (at least every min(heartbeat_s, 1 s)) and next()
-  // drains before it sleeps.
+  // barrier comes with the mutex, as libzmq asks for sockets that move between threads. Only the
+  // solver thread waits on the socket's ZMQ_FD (in next(), after draining it: ZMQ_FD only signals
+  // changes); the I/O thread drains it on every turn, at least every service_interval_s.
   std::mutex sock_m;
   std::optional<zmq::socket_t> sock, monitor, zap;
   int sock_fd = -1, monitor_fd = -1, zap_fd = -1;
@@ -139,10 +141,9 @@ struct Link::Impl {
   Clock::time_point peer_status_at;
   std::string peer_desc;
   std::string note;
-  std::atomic<bool> app_waiting{false};  // the solver thread polls the socket itself
 
   explicit Impl(LinkSettings settings) : s(std::move(settings)), live(s.liveness) {
-    if (s.tune_malloc) keep_freed_memory(s.max_frame_bytes);
+    if (s.tune_malloc) keep_freed_memory();
     peer_desc = s.role == Role::controller ? "the fluid" : "the controller";
     open_socket();
     wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
@@ -351,12 +352,13 @@ struct Link::Impl {
         timers();
         due = next_due();
       }
-      std::array<pollfd, 4> fds{};
+      // Not the socket itself: data wakes only the solver thread (in next()); this thread services
+      // the socket on its timer, which is enough for STATUS, ABORT and checks while the solver computes.
+      std::array<pollfd, 3> fds{};
       nfds_t n = 0;
       fds[n++] = {wake_fd, POLLIN, 0};
       fds[n++] = {monitor_fd, POLLIN, 0};
       if (zap_fd >= 0) fds[n++] = {zap_fd, POLLIN, 0};
-      if (!app_waiting.load()) fds[n++] = {sock_fd, POLLIN, 0};  // else the solver thread polls it
       const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(due - Clock::now()).count() + 1;
       ::poll(fds.data(), n, static_cast<int>(std::max<long long>(0, wait)));
       if (fds[0].revents & POLLIN) reset(wake_fd);
@@ -364,7 +366,7 @@ struct Link::Impl {
   }
 
   Clock::time_point next_due() const {
-    auto due = Clock::now() + std::chrono::milliseconds(ms(std::min(live.heartbeat_s, 1.0)));
+    auto due = Clock::now() + std::chrono::milliseconds(ms(std::min(live.heartbeat_s, service_interval_s)));
     if (!pending.empty()) due = std::min(due, next_retry);
     return due;
   }
@@ -732,14 +734,6 @@ struct Link::Impl {
   }
 
   std::optional<LinkEvent> next(Clock::time_point deadline) {
-    struct Waiting {  // while the solver thread waits it polls the socket; the I/O thread leaves it alone
-      Impl& impl;
-      explicit Waiting(Impl& i) : impl(i) { impl.app_waiting = true; }
-      // No wake-up on the way out (it would cost a context switch per call): the I/O thread takes
-      // the socket back into its poll set at its next timer, at most min(heartbeat_s, 1 s) later.
-      ~Waiting() { impl.app_waiting = false; }
-    };
-    std::optional<Waiting> waiting;
     for (;;) {
       {
         std::lock_guard lock(m);
@@ -753,7 +747,6 @@ struct Link::Impl {
           return e;
         }
       }
-      if (!waiting) waiting.emplace(*this);
       {
         std::lock_guard sl(sock_m);
         if (sockets_closed) return std::nullopt;  // closed: nothing will come any more

@@ -163,7 +163,7 @@ void Controller::begin_window(const Window& w) {
   if (w.iteration != 0) throw std::invalid_argument("bridge: window iterations need the implicit scheme (not in protocol 1)");
   core.link->check();
   core.open_window(w);
-  core.link->send(detail::window_header(wire::MessageType::window, w));
+  core.staged_window = detail::window_header(wire::MessageType::window, w);  // goes out with the next call
 }
 
 Outbox Controller::outbox(Outbox::Init init) { return impl_->core.outbox(init); }
@@ -177,6 +177,7 @@ void Controller::finish() {
   core.require_connected("finish");
   if (!core.sent || !core.received) throw std::logic_error("bridge: finish() in the middle of a window");
   core.link->check();
+  core.submit_staged_window();
   core.link->set_state(wire::PeerState::finishing, core.window ? core.window->index : 0);
   wire::Header h;
   h.type = wire::MessageType::goodbye;

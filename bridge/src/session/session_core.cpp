@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -95,6 +96,7 @@ void SessionCore::send(Outbox&& out) {
     throw std::logic_error("bridge: send() with an outbox that was not made by this session's outbox()");
   link->check();
   Batch batch;
+  if (staged_window) batch.emplace_back(*std::exchange(staged_window, std::nullopt), wire::Payload{});
   for (std::size_t f = 0; f < out.specs_.size(); ++f) {
     wire::Header h = window_header(wire::MessageType::field, *window);
     h.array = static_cast<std::uint32_t>(f);
@@ -107,11 +109,16 @@ void SessionCore::send(Outbox&& out) {
   sent = true;
 }
 
+void SessionCore::submit_staged_window() {
+  if (staged_window) link->send(*std::exchange(staged_window, std::nullopt));
+}
+
 Fields SessionCore::receive() {
   require_connected("receive");
   if (!window) throw std::logic_error("bridge: receive() before a window is open");
   if (received) throw std::logic_error(fmt::format("bridge: receive() twice in window {}", window->index));
   received = true;
+  submit_staged_window();
   if (reads().empty()) {
     link->check();
     return Fields(*window, {});

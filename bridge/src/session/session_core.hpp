@@ -33,6 +33,10 @@ struct SessionCore {
   std::optional<Window> window;
   bool sent = true;
   bool received = true;
+  /// The controller's WINDOW, staged until the next send(), receive() or finish() so that WINDOW and
+  /// the fields that follow it reach libzmq in one batch (one wake-up of its I/O thread, not two).
+  std::optional<wire::Header> staged_window;
+  void submit_staged_window();
 
   [[nodiscard]] const std::vector<FieldSpec>& writes() const;
   [[nodiscard]] const std::vector<FieldSpec>& reads() const;

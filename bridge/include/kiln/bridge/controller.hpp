@@ -44,7 +44,8 @@ class Controller {
   [[nodiscard]] const CellLayout& cells() const;
   [[nodiscard]] const PeerInfo& peer() const;
 
-  /// Opens window `w` (indices increase by one from 0; t and dT are the controller's choice).
+  /// Opens window `w` (indices increase by one; t and dT are the controller's choice). The WINDOW
+  /// message leaves with the next send() or receive(), in one batch with the fields.
   void begin_window(const Window& w);
   /// Empty arrays for every field this side writes, one value (vector) per cell.
   [[nodiscard]] Outbox outbox(Outbox::Init init = Outbox::Init::zero);

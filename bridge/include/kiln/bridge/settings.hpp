@@ -91,7 +91,7 @@ struct ControllerSettings {
   std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
   std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
   std::filesystem::path trace{};                      // record every message to this HDF5 file
-  /// Raise glibc's mmap and trim thresholds once per process (M_MMAP_THRESHOLD >= 64 MiB,
+  /// Raise glibc's mmap and trim thresholds once per process (M_MMAP_THRESHOLD 32 MiB,
   /// M_TRIM_THRESHOLD 512 MiB), so the receive buffers freed every window are reused instead of
   /// being returned to the kernel and faulted in again. Off: leave the process's malloc alone.
   bool tune_malloc = true;
