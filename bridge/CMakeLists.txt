@@ -20,6 +20,7 @@ add_library(kiln_bridge STATIC
   src/trace/recorder.cpp
   src/trace/reader.cpp
   src/trace/replay.cpp
+  src/scene/scene_settings.cpp
   src/c_api/bridge_c.cpp)
 add_library(kiln::bridge ALIAS kiln_bridge)
 target_include_directories(kiln_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 #include <vector>
 
+#include "kiln/bridge/error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "standalone/model_catalogue.hpp"
@@ -62,6 +63,9 @@ int main(int argc, char** argv) {
   if (options.output_dir.empty()) options.output_dir = "out";
   try {
     return run(options);
+  } catch (const kiln::bridge::BridgeError& e) {
+    spdlog::error("{}", e.what());  // "bridge: <peer>: <cause> [code]", one line
+    return e.exit_status();
   } catch (const kiln::SceneError& e) {
     spdlog::error("{}", e.what());
     return 2;

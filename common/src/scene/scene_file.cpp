@@ -86,7 +86,8 @@ const std::vector<std::string>& SceneTables::particles_only() {
   static const std::vector<std::string> tables{"particles", "material", "drying", "heat_transfer",
                                                "mass_transfer", "integrator", "dem", "prescribed_gas",
                                                "contact", "contact_heat", "drag", "walls", "insertion",
-                                               "outlets", "liquid_bridge"};
+                                               "outlets", "liquid_bridge", "zones",
+                                               "particle_output"};
   return tables;
 }
 

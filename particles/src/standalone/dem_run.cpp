@@ -14,6 +14,7 @@
 #include "dem/dem_scene.hpp"
 #include "dem/restart.hpp"
 #include "dem/snapshot_writer.hpp"
+#include "standalone/dem_step_check.hpp"
 #include "standalone/run_modes.hpp"
 #include "standalone/run_output.hpp"
 #include "standalone/run_settings.hpp"
@@ -97,9 +98,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   auto& sys = *d.system;
   if (options.threads > 0) sys.set_threads(options.threads);
   const double dt = sys.settings().time_step_s;
-  const long steps_per_window = std::max(1L, std::lround(run.window_s / dt));
-  if (std::abs(steps_per_window * dt - run.window_s) > 1e-9 * run.window_s)
-    scene.table("run").fail("window_s", fmt::format("must be a whole number of DEM steps of {} s", dt));
+  const long steps_per_window = dem_steps_per_window(scene, run.window_s, dt);
 
   if (!d.restart_from.empty()) {
     dem::RestartExtras extras;
@@ -111,20 +110,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   } else {
     insert(d, thermal, 0.0, 0.0);
   }
-  // The step is checked against the smallest particle present; an inlet-only scene is checked when
-  // its first particles arrive.
-  bool step_checked = false;
-  auto check_step = [&] {
-    if (step_checked || sys.size() == 0) return;
-    step_checked = true;
-    const auto report = sys.time_step_report();
-    spdlog::info("{}", report.describe(dt));
-    if (report.too_large && !sys.settings().allow_large_time_step)
-      scene.table("dem").fail("time_step_s",
-                              fmt::format("{} exceeds {:.0f}% of the critical step ({:.3e} s); reduce it or set "
-                                          "allow_large_time_step = true",
-                                          dt, 100 * sys.settings().max_step_fraction, report.limit_s));
-  };
+  DemStepCheck check_step(scene, sys);
   check_step();
   if (options.check_only) {
     spdlog::info("scene is valid: {}", options.scene_file.string());

@@ -1,13 +1,13 @@
 #pragma once
-// Results of a run's particles: DIR/particles.h5 (per-particle time series, units as attributes),
-// DIR/summary.csv (means, spreads, drying rate and regime counts per output time) and
+// Results of a prescribed-gas run's particles: DIR/particles.h5 (per-particle time series, units as
+// attributes), DIR/summary.csv (means, spreads, drying rate and regime counts per output time) and
 // DIR/ledger.csv (energy and water books). Each row is flushed, so a stopped run keeps its rows.
 #include <filesystem>
 #include <memory>
 
 #include "kiln/io/csv_writer.hpp"
-#include "kiln/io/hdf5.hpp"
 #include "kiln/scene/scene_file.hpp"
+#include "standalone/drying_summary.hpp"
 #include "standalone/thermal_ledger.hpp"
 #include "thermal/gas_sample.hpp"
 #include "thermal/thermal_core.hpp"
@@ -29,14 +29,9 @@ class DryingOutput {
              double interval_s, const ThermalLedger& ledger);
 
  private:
-  void write_series(const ThermalCore& core);
-
-  DryingOutputSettings settings_;
-  h5::File file_;
-  std::unique_ptr<h5::GrowingTable> time_, gas_, temperature_, moisture_, moisture_wb_, regime_;
-  std::unique_ptr<CsvWriter> summary_;
-  std::unique_ptr<CsvWriter> ledger_;
-  std::size_t tracked_ = 0;
+  ParticleSeries series_;
+  DryingSummary summary_;
+  CsvWriter ledger_;
 };
 
 }  // namespace kiln::particles

@@ -2,6 +2,7 @@
 
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
+#include "drag/drag_law.hpp"
 #include "drying/drying_model.hpp"
 #include "heat/transfer_correlation.hpp"
 #include "insertion/insertion.hpp"
@@ -16,6 +17,7 @@ std::string model_catalogue_markdown() {
   out += describe_family(transfer_correlations(), "Gas-particle mass transfer (Sherwood, by analogy)", "mass_transfer");
   out += describe_family(drying_models(), "Drying", "drying");
   out += describe_family(integrators(), "Particle ODE integrator", "integrator");
+  out += describe_family(drag_laws(), "Gas-particle drag (beta of F = beta (u_g - u_p), coupled runs)", "drag");
   out += describe_family(contact::contact_models(), "DEM contact", "contact");
   out += describe_family(walls::wall_types(), "DEM walls (`type = ...`)", "[walls]");
   out += describe_family(insertion::insertion_types(), "DEM insertion (`type = ...`)", "[insertion]");

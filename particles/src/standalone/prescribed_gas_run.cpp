@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kiln/log/progress.hpp"
+#include "kiln/log/stop_request.hpp"
 #include "standalone/drying_output.hpp"
 #include "standalone/particle_batch.hpp"
 #include "standalone/prescribed_gas.hpp"
@@ -67,6 +68,7 @@ int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
   log::Progress progress(settings.end_time_s, "prescribed gas");
   double evaporated = 0, last_output = 0;
   const long windows = settings.windows();
+  install_stop_handlers();
   for (long w = 0; w < windows; ++w) {
     const double t = static_cast<double>(w) * settings.window_s;
     const double dt = std::min(settings.window_s, settings.end_time_s - t);
@@ -74,13 +76,18 @@ int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
     core.advance(t, dt, samples, {});
     ledger.add_window(core);
     evaporated += evaporated_in_window(core);
-    const bool last = w + 1 == windows;
+    const bool stopping = stop_requested();
+    const bool last = w + 1 == windows || stopping;
     if ((w + 1) % settings.windows_per_output() == 0 || last) {
       output.write(t + dt, core, gas.at(t + dt), evaporated, t + dt - last_output, ledger);
       evaporated = 0;
       last_output = t + dt;
     }
     progress.update(t + dt, w + 1);
+    if (stopping) {
+      spdlog::warn("stopped on request at t = {:.6g} s; the outputs hold every row up to here", t + dt);
+      return stopped_exit_status;
+    }
   }
   progress.finish(settings.end_time_s, windows);
   const auto stats = core.integration_stats();

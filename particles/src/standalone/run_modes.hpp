@@ -19,6 +19,10 @@ int run_prescribed_gas(const SceneFile& scene, const RunOptions& options);
 /// DEM without a fluid: packing, settling, drums, hoppers; optional contact heat.
 int run_dem(const SceneFile& scene, const RunOptions& options);
 
+/// Two-way coupled with a fluid code attached through the bridge ([coupling]); exit status 3 when the
+/// books do not close, 64 + code on a bridge failure.
+int run_coupled(const SceneFile& scene, const RunOptions& options);
+
 std::span<const RunMode> run_modes();
 
 }  // namespace kiln::particles

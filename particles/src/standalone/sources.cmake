@@ -7,6 +7,11 @@ target_sources(kiln_particles PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/prescribed_gas.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particle_batch.cpp
   ${CMAKE_CURRENT_LIST_DIR}/thermal_ledger.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/drying_summary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drying_output.cpp
   ${CMAKE_CURRENT_LIST_DIR}/prescribed_gas_run.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/dem_run.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/dem_step_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dem_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/coupled_particles.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/coupled_books.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/coupled_run.cpp)

@@ -44,6 +44,11 @@ void ThermalLedger::record_removal(const ThermalCore& core, std::size_t i) {
   if (core.has_drying()) removed_water_kg_ += core.moisture_kg()[i];
 }
 
+void ThermalLedger::record_insertion(const ThermalCore& core, std::size_t i) {
+  initial_enthalpy_J_ += core.enthalpy_J(i);
+  if (core.has_drying()) initial_water_kg_ += core.moisture_kg()[i];
+}
+
 LedgerClosure ThermalLedger::close(const ThermalCore& core) const {
   LedgerClosure c;
   c.energy_change_J = total_enthalpy(core) + removed_enthalpy_J_ - initial_enthalpy_J_;

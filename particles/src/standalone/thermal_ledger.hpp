@@ -26,6 +26,8 @@ class ThermalLedger {
   void add_window(const ThermalCore& core);
   /// Books particle i before it is removed (outlets): its enthalpy and water leave the particles.
   void record_removal(const ThermalCore& core, std::size_t i);
+  /// Books particle i just appended (inlets): its enthalpy and water join the particles' holdings.
+  void record_insertion(const ThermalCore& core, std::size_t i);
   [[nodiscard]] LedgerClosure close(const ThermalCore& core) const;
 
   [[nodiscard]] double heat_from_gas_J() const noexcept { return heat_from_gas_J_; }

@@ -1,0 +1,112 @@
+#include "kiln/bridge/scene_settings.hpp"
+
+#include <fstream>
+
+#include "kiln/bridge/error.hpp"
+
+namespace kiln::bridge {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A key file as kiln-bridge-keygen writes it: "public=<40 chars>" and (for its owner) "secret=<40 chars>".
+std::optional<CurveKeyPair> read_key_file(const Params& p, const SceneFile& scene, std::string_view key) {
+  if (!p.has(key)) return std::nullopt;
+  fs::path file = p.string(key);
+  if (file.is_relative()) file = scene.directory() / file;
+  std::ifstream in(file);
+  if (!in) p.fail(key, "cannot read the CURVE key file '" + file.string() + "'");
+  CurveKeyPair keys;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("public=", 0) == 0) keys.public_key = line.substr(7);
+    if (line.rfind("secret=", 0) == 0) keys.secret_key = line.substr(7);
+  }
+  if (keys.public_key.size() != 40 || !(keys.secret_key.empty() || keys.secret_key.size() == 40))
+    p.fail(key, "'" + file.string() + "' needs a 40-character 'public=' line (and, for its owner, a 'secret=' line)");
+  return keys;
+}
+
+CurveKeyPair with_secret(const std::optional<CurveKeyPair>& keys, std::string_view key) {
+  if (keys->secret_key.empty())
+    throw BridgeError(ErrorCode::bad_settings, "", "[coupling] " + std::string(key) + " has no 'secret=' line");
+  return *keys;
+}
+
+// What both roles take from the scene alike.
+template <class Settings>
+Settings common_settings(const CouplingScene& c, std::string code_name, std::string code_version) {
+  Settings s;
+  s.endpoint = c.endpoint;
+  s.code_name = std::move(code_name);
+  s.code_version = std::move(code_version);
+  s.connect_timeout_s = c.connect_timeout_s;
+  s.liveness = c.liveness;
+  return s;
+}
+
+}  // namespace
+
+CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& run_folder) {
+  CouplingScene c;
+  c.run_folder = run_folder;
+  c.endpoint = "ipc://" + (run_folder / "kiln-bridge.sock").string();
+  const auto t = scene.optional_table("coupling");
+  if (!t) return c;
+  c.scheme = t->choice_or("scheme", "serial", {"serial", "parallel"}) == "parallel" ? Scheme::parallel : Scheme::serial;
+  c.endpoint = t->string_or("endpoint", c.endpoint);
+  if (c.endpoint.rfind("ipc://", 0) != 0 && c.endpoint.rfind("tcp://", 0) != 0)
+    t->fail("endpoint", "must start with ipc:// or tcp://");
+  c.connect_timeout_s = t->number_or("connect_timeout_s", c.connect_timeout_s, Range::closed(0.1, 86400));
+  c.liveness.heartbeat_s = t->number_or("heartbeat_s", c.liveness.heartbeat_s, Range::closed(0.01, 600));
+  c.liveness.peer_timeout_s = t->number_or("peer_timeout_s", c.liveness.peer_timeout_s, Range::closed(0.05, 86400));
+  if (c.liveness.peer_timeout_s <= c.liveness.heartbeat_s)
+    t->fail("peer_timeout_s", "must be longer than heartbeat_s (" + std::to_string(c.liveness.heartbeat_s) + " s)");
+  c.liveness.stall_timeout_s = t->number_or("stall_timeout_s", c.liveness.stall_timeout_s, Range::closed(0.1, 1e7));
+  c.record_trace = t->boolean_or("record_trace", false);
+  c.allow_remote = t->boolean_or("allow_remote", false);
+  c.curve_server_keys = read_key_file(*t, scene, "curve_server_keys_file");
+  c.curve_client_keys = read_key_file(*t, scene, "curve_client_keys_file");
+  if (c.curve_client_keys && !c.curve_server_keys)
+    t->fail("curve_client_keys_file", "needs curve_server_keys_file (CURVE is configured by the server's keys)");
+  t->reject_unread_keys();
+  return c;
+}
+
+ControllerSettings CouplingScene::controller(std::string code_name, std::string code_version) const {
+  auto s = common_settings<ControllerSettings>(*this, std::move(code_name), std::move(code_version));
+  s.scheme = scheme;
+  s.allow_remote = allow_remote;
+  if (record_trace) s.trace = run_folder / "trace_controller.h5";
+  if (curve_server_keys) {
+    s.curve = with_secret(curve_server_keys, "curve_server_keys_file");
+    if (curve_client_keys) s.curve_allowed_clients = {curve_client_keys->public_key};
+  }
+  return s;
+}
+
+FluidSettings CouplingScene::fluid(std::string code_name, std::string code_version) const {
+  auto s = common_settings<FluidSettings>(*this, std::move(code_name), std::move(code_version));
+  s.schemes = {scheme};
+  if (record_trace) s.trace = run_folder / "trace_fluid.h5";
+  if (curve_server_keys) {
+    if (!curve_client_keys)
+      throw BridgeError(ErrorCode::bad_settings, "",
+                        "[coupling] curve_server_keys_file is set: the fluid needs its own key pair in curve_client_keys_file");
+    s.curve_server_key = curve_server_keys->public_key;
+    s.curve = with_secret(curve_client_keys, "curve_client_keys_file");
+  }
+  return s;
+}
+
+ControllerSettings controller_settings_from_scene(const SceneFile& scene, const fs::path& run_folder,
+                                                  std::string code_version) {
+  return CouplingScene::from_scene(scene, run_folder).controller("kiln-particles", std::move(code_version));
+}
+
+FluidSettings fluid_settings_from_scene(const SceneFile& scene, const fs::path& run_folder, std::string code_name,
+                                        std::string code_version) {
+  return CouplingScene::from_scene(scene, run_folder).fluid(std::move(code_name), std::move(code_version));
+}
+
+}  // namespace kiln::bridge

@@ -1,0 +1,171 @@
+#include "coupling/window_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "kiln/units/constants.hpp"
+
+namespace kiln::particles::coupling {
+
+namespace {
+
+double sphere_volume(double d) { return constants::pi / 6.0 * d * d * d; }
+
+void zero(std::vector<double>& v, std::size_t n) { v.assign(n, 0.0); }
+
+}  // namespace
+
+std::vector<double> solid_fraction(const CellLocator& cells, std::span<const Vec3> x, std::span<const double> d) {
+  WeightTable w;
+  cells.weights(x, w);
+  std::vector<double> phi(cells.cells(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i) w.deposit(i, sphere_volume(d[i]), phi);
+  for (std::size_t c = 0; c < phi.size(); ++c) phi[c] /= cells.volume(c);
+  return phi;
+}
+
+WindowCoupling::WindowCoupling(const CellLocator& cells, DragOptions drag, std::size_t thermal_samples)
+    : cells_(cells), drag_(drag), thermal_samples_(std::max<std::size_t>(1, thermal_samples)) {}
+
+void WindowCoupling::begin_window(const GasOnCells& gas, std::span<const Vec3> x, std::span<const double> d,
+                                  long substeps) {
+  const std::size_t nc = cells_.cells(), n = x.size();
+  if (drag_.law && (gas.density.size() != nc || gas.viscosity.size() != nc || gas.velocity.size() != 3 * nc))
+    throw std::invalid_argument("window coupling: drag needs gas_velocity, gas_density and gas_viscosity on every cell");
+  gas_ = gas;
+  substeps_ = std::max(1L, substeps);
+  substep_ = 0;
+  // Solid fraction at the window start, for the porosity the drag law and the thermal core see.
+  start_solid_ = solid_fraction(cells_, x, d);
+  porosity_cells_.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c) porosity_cells_[c] = std::clamp(1.0 - start_solid_[c], drag_.min_porosity, 1.0);
+  zero(sums_.volume_time, nc);
+  zero(sums_.beta_time, drag_.law ? nc : 0);
+  zero(sums_.beta_u_time, drag_.law ? 3 * nc : 0);
+  zero(sums_.heat_J, nc);
+  zero(sums_.vapour_kg, nc);
+  zero(sums_.vapour_enthalpy_J, nc);
+  totals_ = {};
+  slip_sum_.assign(n, 0.0);
+  slip_steps_.assign(n, 0);
+  thermal_w_.resize(n);
+  for (auto& t : thermal_w_) t.clear();
+  thermal_n_.assign(n, 0);
+}
+
+void WindowCoupling::append(std::size_t count) {
+  slip_sum_.resize(slip_sum_.size() + count, 0.0);
+  slip_steps_.resize(slip_steps_.size() + count, 0);
+  thermal_w_.resize(thermal_w_.size() + count);
+  thermal_n_.resize(thermal_n_.size() + count, 0);
+}
+
+void WindowCoupling::swap_remove(std::size_t i) {
+  auto move_last = [i](auto& v) {
+    v[i] = std::move(v.back());
+    v.pop_back();
+  };
+  move_last(slip_sum_);
+  move_last(slip_steps_);
+  move_last(thermal_w_);
+  move_last(thermal_n_);
+}
+
+void WindowCoupling::sample_thermal(std::size_t i) {
+  auto& acc = thermal_w_[i];
+  for (std::size_t k = i * w_.stride; k < (i + 1) * w_.stride; ++k) {
+    if (w_.weight[k] == 0.0) continue;
+    const auto it = std::ranges::find(acc, w_.cell[k], &Weighted::cell);
+    if (it == acc.end()) acc.push_back({w_.cell[k], w_.weight[k]});
+    else it->weight += w_.weight[k];
+  }
+  ++thermal_n_[i];
+}
+
+void WindowCoupling::substep(std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> d, double dt,
+                             std::span<Vec3> force) {
+  const std::size_t n = x.size();
+  if (slip_sum_.size() != n) throw std::logic_error("window coupling: particle count changed without append/swap_remove");
+  cells_.weights(x, w_);
+  const auto K = static_cast<long>(thermal_samples_);
+  const bool sample_all = (substep_ + 1) * K / substeps_ > substep_ * K / substeps_ || substep_ + 1 >= substeps_;
+  for (std::size_t i = 0; i < n; ++i) {
+    w_.deposit(i, sphere_volume(d[i]) * dt, sums_.volume_time);
+    totals_.volume_time += sphere_volume(d[i]) * dt;
+    if (sample_all || thermal_n_[i] == 0) sample_thermal(i);
+  }
+  // Gas velocity at each particle (zero when the fluid sends none) and the slip.
+  std::vector<Vec3> slip(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 ug;
+    if (!gas_.velocity.empty())
+      ug = {w_.interpolate(i, gas_.velocity, 3, 0), w_.interpolate(i, gas_.velocity, 3, 1), w_.interpolate(i, gas_.velocity, 3, 2)};
+    slip[i] = ug - v[i];
+    slip_sum_[i] += norm(slip[i]);
+    ++slip_steps_[i];
+    force[i] = {};
+  }
+  ++substep_;
+  if (!drag_.law) return;
+  drag_in_.resize(n);
+  beta_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    drag_in_[i] = {d[i], norm(slip[i]), w_.interpolate(i, gas_.density), w_.interpolate(i, gas_.viscosity),
+                   w_.interpolate(i, porosity_cells_)};
+  drag_.law->coefficients(drag_in_, beta_);
+  const bool grad_p = drag_.pressure_gradient_force && !gas_.pressure_gradient.empty();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double b = beta_[i];
+    const Vec3 f = b * slip[i];
+    force[i] = f;
+    totals_.drag_impulse += f * dt;
+    totals_.drag_impulse_scale += (std::abs(f.x) + std::abs(f.y) + std::abs(f.z)) * dt;
+    w_.deposit(i, b * dt, sums_.beta_time);
+    w_.deposit(i, b * v[i].x * dt, sums_.beta_u_time, 3, 0);
+    w_.deposit(i, b * v[i].y * dt, sums_.beta_u_time, 3, 1);
+    w_.deposit(i, b * v[i].z * dt, sums_.beta_u_time, 3, 2);
+    if (grad_p) {
+      const double vp = sphere_volume(d[i]);
+      force[i] += Vec3{pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 0)),
+                       pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 1)),
+                       pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 2))};
+    }
+  }
+}
+
+double WindowCoupling::interpolate_mean(std::size_t i, std::span<const double> field, double fallback) const {
+  if (field.empty()) return fallback;
+  double v = 0;
+  for (const auto& e : thermal_w_[i]) v += e.weight * field[e.cell];
+  return v / thermal_n_[i];
+}
+
+void WindowCoupling::gas_samples(std::span<GasSample> out) const {
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (thermal_n_[i] == 0) throw std::logic_error("window coupling: gas_samples before any sub-step");
+    GasSample& g = out[i];
+    g.temperature_K = interpolate_mean(i, gas_.temperature, g.temperature_K);
+    g.pressure_Pa = interpolate_mean(i, gas_.pressure, constants::standard_pressure);
+    g.vapour_mass_fraction = std::clamp(interpolate_mean(i, gas_.vapour_mass_fraction, 0.0), 0.0, 1.0);
+    g.slip_speed_m_per_s = slip_steps_[i] > 0 ? slip_sum_[i] / static_cast<double>(slip_steps_[i]) : 0.0;
+    g.porosity = std::clamp(interpolate_mean(i, porosity_cells_, 1.0), 1e-6, 1.0);
+  }
+}
+
+void WindowCoupling::add_exchange(const WindowExchange& e) {
+  auto spread = [&](std::span<const double> per_particle, double sign, std::vector<double>& cells, double& total,
+                    double& scale) {
+    for (std::size_t i = 0; i < per_particle.size(); ++i) {
+      total += per_particle[i];
+      scale += std::abs(per_particle[i]);
+      const double q = sign * per_particle[i] / thermal_n_[i];
+      for (const auto& w : thermal_w_[i]) cells[w.cell] += w.weight * q;
+    }
+  };
+  spread(e.heat_from_gas_J, -1.0, sums_.heat_J, totals_.heat_from_gas_J, totals_.heat_scale_J);
+  spread(e.vapour_released_kg, 1.0, sums_.vapour_kg, totals_.vapour_kg, totals_.vapour_scale_kg);
+  spread(e.vapour_enthalpy_J, 1.0, sums_.vapour_enthalpy_J, totals_.vapour_enthalpy_J, totals_.vapour_enthalpy_scale_J);
+}
+
+}  // namespace kiln::particles::coupling

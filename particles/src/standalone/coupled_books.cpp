@@ -1,0 +1,166 @@
+#include "standalone/coupled_books.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "standalone/drying_summary.hpp"
+
+namespace kiln::particles {
+
+namespace {
+
+double relative(double a, double b, double scale) {
+  const double s = std::max({std::abs(a), std::abs(b), scale});
+  return s > 0 ? std::abs(a - b) / s : 0.0;
+}
+
+struct Term {
+  const char* name;
+  double particles, cells, scale;
+};
+
+std::vector<Term> exchange_terms(const coupling::ParticleTotals& p, const coupling::SentTotals& s) {
+  const double m = p.drag_impulse_scale;
+  return {{"solid volume x time [m3 s]", p.volume_time, s.volume_time, 0.0},
+          {"heat into the gas [J]", -p.heat_from_gas_J, s.heat_J, p.heat_scale_J},
+          {"vapour [kg]", p.vapour_kg, s.vapour_kg, p.vapour_scale_kg},
+          {"vapour enthalpy [J]", p.vapour_enthalpy_J, s.vapour_enthalpy_J, p.vapour_enthalpy_scale_J},
+          {"drag momentum x [N s]", -p.drag_impulse.x, s.momentum_to_gas.x, m},
+          {"drag momentum y [N s]", -p.drag_impulse.y, s.momentum_to_gas.y, m},
+          {"drag momentum z [N s]", -p.drag_impulse.z, s.momentum_to_gas.z, m}};
+}
+
+void add(coupling::ParticleTotals& a, const coupling::ParticleTotals& b) {
+  a.volume_time += b.volume_time;
+  a.drag_impulse += b.drag_impulse;
+  a.drag_impulse_scale += b.drag_impulse_scale;
+  a.heat_from_gas_J += b.heat_from_gas_J;
+  a.vapour_kg += b.vapour_kg;
+  a.vapour_enthalpy_J += b.vapour_enthalpy_J;
+  a.heat_scale_J += b.heat_scale_J;
+  a.vapour_scale_kg += b.vapour_scale_kg;
+  a.vapour_enthalpy_scale_J += b.vapour_enthalpy_scale_J;
+}
+
+}  // namespace
+
+CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones)
+    : zones_(std::move(zones)), zone_vapour_kg_(zones_.size(), 0.0) {
+  if (core) thermal_.emplace(*core);
+  ledger_ = std::make_unique<CsvWriter>(
+      dir / "ledger.csv",
+      std::vector<std::string>{"time_s", "particle_enthalpy_change_J", "heat_from_gas_J", "external_heat_J",
+                               "vapour_enthalpy_J", "energy_residual_J", "water_lost_kg", "vapour_released_kg",
+                               "water_residual_kg", "heat_to_gas_sent_J", "vapour_sent_kg", "vapour_enthalpy_sent_J",
+                               "solid_volume_time_sent_m3s", "drag_impulse_x_Ns", "drag_impulse_y_Ns",
+                               "drag_impulse_z_Ns", "momentum_sent_x_Ns", "momentum_sent_y_Ns", "momentum_sent_z_Ns",
+                               "wall_heat_out_J", "outlet_particles", "outlet_mass_kg", "outlet_water_kg",
+                               "outlet_enthalpy_J"});
+  if (!zones_.empty()) {
+    zones_csv_ = std::make_unique<std::ofstream>(dir / "zones.csv");
+    *zones_csv_ << "time_s,zone,particles,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s\n";
+  }
+}
+
+void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core) {
+  add(exchanged_, e);
+  if (thermal_ && core) thermal_->add_window(*core);
+}
+
+void CoupledBooks::add_sent(const coupling::SentTotals& s, const coupling::ParticleTotals& e) {
+  add(delivered_, e);
+  sent_.volume_time += s.volume_time;
+  sent_.momentum_to_gas += s.momentum_to_gas;
+  sent_.heat_J += s.heat_J;
+  sent_.vapour_kg += s.vapour_kg;
+  sent_.vapour_enthalpy_J += s.vapour_enthalpy_J;
+}
+
+void CoupledBooks::add_zone_vapour(const std::vector<Vec3>& x, const ThermalCore& core) {
+  const auto& released = core.exchange().vapour_released_kg;
+  for (std::size_t i = 0; i < released.size() && i < x.size(); ++i)
+    for (std::size_t z = 0; z < zones_.size(); ++z)
+      if (zones_[z].contains(x[i])) zone_vapour_kg_[z] += released[i];
+}
+
+void CoupledBooks::write_ledger_row(double t, const ThermalCore* core, double wall_heat, const OutletTotals& o) {
+  LedgerClosure c;
+  double q_gas = 0, q_ext = 0, h_vap = 0;
+  if (thermal_ && core) {
+    c = thermal_->close(*core);
+    q_gas = thermal_->heat_from_gas_J();
+    q_ext = thermal_->external_heat_J();
+    h_vap = thermal_->vapour_enthalpy_J();
+  }
+  const auto& p = exchanged_;
+  const std::vector<double> row{t,
+                                c.energy_change_J,
+                                q_gas,
+                                q_ext,
+                                h_vap,
+                                c.energy_change_J - c.energy_exchanged_J,
+                                c.water_change_kg,
+                                c.water_evaporated_kg,
+                                c.water_change_kg - c.water_evaporated_kg,
+                                sent_.heat_J,
+                                sent_.vapour_kg,
+                                sent_.vapour_enthalpy_J,
+                                sent_.volume_time,
+                                p.drag_impulse.x,
+                                p.drag_impulse.y,
+                                p.drag_impulse.z,
+                                sent_.momentum_to_gas.x,
+                                sent_.momentum_to_gas.y,
+                                sent_.momentum_to_gas.z,
+                                wall_heat,
+                                o.count,
+                                o.mass_kg,
+                                o.water_kg,
+                                o.enthalpy_J};
+  ledger_->write_row(row);
+}
+
+void CoupledBooks::write_zones(double t, const std::vector<Vec3>& x, const ThermalCore& core, double interval) {
+  if (!zones_csv_) return;
+  std::vector<double> wb(core.size());
+  for (std::size_t i = 0; i < core.size(); ++i) wb[i] = wet_basis(core, i);
+  std::vector<std::size_t> members;
+  for (std::size_t z = 0; z < zones_.size(); ++z) {
+    members.clear();
+    for (std::size_t i = 0; i < x.size() && i < core.size(); ++i)
+      if (zones_[z].contains(x[i])) members.push_back(i);
+    const auto T = members.empty() ? MeanStd{} : mean_std(core.temperature_K(), members);
+    const auto X = members.empty() ? MeanStd{} : mean_std(wb, members);
+    *zones_csv_ << fmt::format("{:.9g},{},{},{:.9g},{:.6g},{:.9g},{:.6g},{:.9g}\n", t, zones_[z].name, members.size(),
+                               T.mean, T.std, X.mean, X.std, interval > 0 ? zone_vapour_kg_[z] / interval : 0.0);
+    zone_vapour_kg_[z] = 0;
+  }
+  zones_csv_->flush();
+}
+
+std::string CoupledBooks::verdict(const ThermalCore* core, double tolerance) const {
+  std::string out = thermal_ && core ? thermal_->close(*core).verdict(tolerance) : "";
+  for (const auto& term : exchange_terms(delivered_, sent_))
+    if (relative(term.particles, term.cells, term.scale) > tolerance)
+      out += fmt::format("{} leaks between particles and cells: particles exchanged {:.12g}, cells received {:.12g} "
+                         "(relative residual {:.2e} > {:.0e}); ",
+                         term.name, term.particles, term.cells, relative(term.particles, term.cells, term.scale),
+                         tolerance);
+  return out;
+}
+
+std::string CoupledBooks::closure_summary(const ThermalCore* core) const {
+  double worst = 0;
+  for (const auto& term : exchange_terms(delivered_, sent_))
+    worst = std::max(worst, relative(term.particles, term.cells, term.scale));
+  std::string out = fmt::format("particles -> cells close to {:.2e} relative", worst);
+  if (thermal_ && core) {
+    const auto c = thermal_->close(*core);
+    out += fmt::format("; particle energy to {:.2e}, water to {:.2e}", c.energy_relative_residual(),
+                       c.water_relative_residual());
+  }
+  return out;
+}
+
+}  // namespace kiln::particles

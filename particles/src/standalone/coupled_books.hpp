@@ -1,0 +1,56 @@
+#pragma once
+// The particle side's books of a coupled run: DIR/ledger.csv (one row per window, cumulative) and
+// DIR/zones.csv (per [[zones]] box at each output time). They check that
+//  - the particles' enthalpy and water changed by exactly what they exchanged (ThermalLedger), and
+//  - what the cells received (reconstructed from the values sent) equals what the particles exchanged
+//    in the windows whose sources were sent: volume x time, drag impulse, heat, vapour, its enthalpy.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling/exchange_fields.hpp"
+#include "kiln/io/csv_writer.hpp"
+#include "standalone/coupled_particles.hpp"
+#include "standalone/thermal_ledger.hpp"
+
+namespace kiln::particles {
+
+/// Outlet totals (all outlets together) for the books.
+struct OutletTotals {
+  double count = 0, mass_kg = 0, water_kg = 0, enthalpy_J = 0;
+};
+
+class CoupledBooks {
+ public:
+  CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones);
+
+  [[nodiscard]] ThermalLedger* thermal() noexcept { return thermal_ ? &*thermal_ : nullptr; }
+  /// The window just computed: what the particles exchanged (and, with a thermal core, the thermal books).
+  void add_window(const coupling::ParticleTotals& exchanged, const ThermalCore* core);
+  /// Sources of one window were sent (serial: the window just computed; parallel: the previous one).
+  void add_sent(const coupling::SentTotals& sent, const coupling::ParticleTotals& exchanged_in_that_window);
+  /// Evaporation per particle of the last window, booked to the zone each particle is in now.
+  void add_zone_vapour(const std::vector<Vec3>& x, const ThermalCore& core);
+
+  void write_ledger_row(double t_s, const ThermalCore* core, double wall_heat_out_J, const OutletTotals& outlets);
+  void write_zones(double t_s, const std::vector<Vec3>& x, const ThermalCore& core, double interval_s);
+
+  /// "" when every book closes to `tolerance` relative, else which term leaks and by how much.
+  [[nodiscard]] std::string verdict(const ThermalCore* core, double tolerance) const;
+  [[nodiscard]] std::string closure_summary(const ThermalCore* core) const;
+
+ private:
+  std::optional<ThermalLedger> thermal_;
+  coupling::ParticleTotals exchanged_;   // all windows computed
+  coupling::ParticleTotals delivered_;   // windows whose sources were sent
+  coupling::SentTotals sent_;
+  std::unique_ptr<CsvWriter> ledger_;
+  std::vector<Zone> zones_;
+  std::vector<double> zone_vapour_kg_;
+  std::unique_ptr<std::ofstream> zones_csv_;
+};
+
+}  // namespace kiln::particles

@@ -1,0 +1,150 @@
+#include "standalone/coupled_particles.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <random>
+
+#include "standalone/particle_batch.hpp"
+
+namespace kiln::particles {
+
+namespace {
+
+Vec3 vec3(const Params& p, std::string_view key) {
+  const auto v = p.numbers(key, Range::any(), 3);
+  return {v[0], v[1], v[2]};
+}
+
+// [particles] positions_m = [x1, y1, z1, x2, ...], or region_min_m / region_max_m with placement
+// "random" (uniform, seeded by [particles] seed) or "lattice" (the most cubic grid of at least
+// `count` points filling the box, first `count` points in x-fastest order).
+std::vector<Vec3> fixed_positions(const Params& p, std::size_t count) {
+  std::vector<Vec3> x;
+  if (p.has("positions_m")) {
+    if (p.has("region_min_m")) p.fail("positions_m", "give positions_m or region_min_m/region_max_m, not both");
+    const auto v = p.numbers("positions_m", Range::any(), 3 * count);
+    for (std::size_t i = 0; i < count; ++i) x.push_back({v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+    return x;
+  }
+  if (!p.has("region_min_m"))
+    p.fail("positions_m", "a coupled run without [dem] places its particles: give positions_m = [x, y, z, ...] "
+                          "(3 x count numbers) or region_min_m and region_max_m");
+  const Vec3 lo = vec3(p, "region_min_m"), hi = vec3(p, "region_max_m");
+  if (!(hi.x >= lo.x && hi.y >= lo.y && hi.z >= lo.z)) p.fail("region_max_m", "must not be below region_min_m");
+  const std::string placement = p.choice_or("placement", "random", {"random", "lattice"});
+  const Vec3 size = hi - lo;
+  if (placement == "random") {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(p.integer_or("seed", 1, Range::non_negative())) + 7919);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (std::size_t i = 0; i < count; ++i) x.push_back({lo.x + u(rng) * size.x, lo.y + u(rng) * size.y, lo.z + u(rng) * size.z});
+    return x;
+  }
+  // Lattice: points per axis in proportion to the box's extent.
+  const double extent[3] = {size.x, size.y, size.z};
+  const double volume = std::max(size.x, 1e-300) * std::max(size.y, 1e-300) * std::max(size.z, 1e-300);
+  std::size_t n[3];
+  for (int a = 0; a < 3; ++a)
+    n[a] = extent[a] > 0 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(
+                                                     extent[a] * std::cbrt(static_cast<double>(count) / volume))))
+                         : 1;
+  while (n[0] * n[1] * n[2] < count) ++n[0];
+  for (std::size_t k = 0; k < n[2] && x.size() < count; ++k)
+    for (std::size_t j = 0; j < n[1] && x.size() < count; ++j)
+      for (std::size_t i = 0; i < n[0] && x.size() < count; ++i) {
+        auto at = [](double l, double e, std::size_t idx, std::size_t m) { return l + e * (static_cast<double>(idx) + 0.5) / static_cast<double>(m); };
+        x.push_back({at(lo.x, size.x, i, n[0]), at(lo.y, size.y, j, n[1]), at(lo.z, size.z, k, n[2])});
+      }
+  return x;
+}
+
+}  // namespace
+
+std::vector<Zone> zones_from_scene(const SceneFile& scene) {
+  std::vector<Zone> zones;
+  if (!scene.has("zones")) return zones;
+  for (const auto& z : scene.root().tables("zones")) {
+    Zone zone{z.string("name"), vec3(z, "min_m"), vec3(z, "max_m")};
+    if (!(zone.hi.x >= zone.lo.x && zone.hi.y >= zone.lo.y && zone.hi.z >= zone.lo.z))
+      z.fail("max_m", "must not be below min_m");
+    for (const auto& other : zones)
+      if (other.name == zone.name) z.fail("name", fmt::format("zone '{}' is defined twice", zone.name));
+    z.reject_unread_keys();
+    zones.push_back(std::move(zone));
+  }
+  return zones;
+}
+
+CoupledParticles CoupledParticles::from_scene(const SceneFile& scene) {
+  CoupledParticles c;
+  const bool thermal_models = scene.has("heat_transfer") || scene.has("drying") || scene.has("contact_heat");
+  if (scene.has("dem")) {
+    c.dem.emplace(dem::build_dem_scene(scene));
+    if (thermal_models) c.thermal.emplace(scene);
+    return c;
+  }
+  if (scene.has("contact_heat")) scene.root().fail("contact_heat", "contact heat needs particles that move: add [dem]");
+  if (thermal_models || scene.has("material")) c.thermal.emplace(scene);
+  const auto specs = particle_specs_from_scene(scene, c.thermal && c.thermal->has_drying());
+  const auto table = scene.table("particles");
+  c.fixed_ = fixed_positions(table, specs.size());
+  for (const auto& s : specs) {
+    if (!c.thermal) {
+      c.fixed_diameter_.push_back(s.diameter_m);
+      continue;
+    }
+    try {
+      c.thermal->append(s);
+    } catch (const std::invalid_argument& e) {
+      table.fail(c.thermal->has_drying() ? "moisture_dry_basis" : "diameter_m", e.what());
+    }
+  }
+  return c;
+}
+
+void CoupledParticles::gather(std::vector<Vec3>& x, std::vector<Vec3>& v, std::vector<double>& d) const {
+  const std::size_t n = size();
+  x.resize(n);
+  v.resize(n);
+  d.resize(n);
+  if (dem) {
+    const auto& sys = *dem->system;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = sys.position(i);
+      v[i] = sys.velocity(i);
+      d[i] = 2.0 * sys.radius(i);
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = fixed_[i];
+    v[i] = {};
+    d[i] = thermal ? thermal->diameter_m()[i] : fixed_diameter_[i];
+  }
+}
+
+void CoupledParticles::insert(double t, double dt, const std::function<void(std::size_t, std::size_t)>& added) {
+  if (!dem) return;
+  auto& sys = *dem->system;
+  for (auto& ins : dem->inserters) {
+    const auto a = ins->insert(sys, t, dt);
+    if (a.empty()) continue;
+    if (thermal)
+      for (std::size_t i : a) {
+        thermal->append({2 * sys.radius(i), sys.temperature(i), ins->start().moisture_dry_basis});
+        sys.set_mass_radius(i, thermal->mass_kg(i), 0.5 * thermal->diameter_m()[i]);
+      }
+    added(a.front(), a.size());
+  }
+}
+
+void CoupledParticles::sync_dem() {
+  if (!dem || !thermal) return;
+  auto& sys = *dem->system;
+  const auto T = thermal->temperature_K();
+  for (std::size_t i = 0; i < sys.size(); ++i) {
+    sys.set_temperature(i, T[i]);
+    sys.set_mass_radius(i, thermal->mass_kg(i), 0.5 * thermal->diameter_m()[i]);
+  }
+}
+
+}  // namespace kiln::particles

@@ -1,0 +1,53 @@
+#pragma once
+// The particles of a coupled run: moved by the DEM when the scene has [dem] (placed by
+// [[insertion]], removed by [[outlets]]), or fixed where [particles] puts them (a list of positions
+// or a region), for a particle in a flow-through box or a fixed bed. A thermal core follows them
+// when the scene names a thermal model ([heat_transfer], [drying], [contact_heat]) or, without
+// DEM, gives a [material]. Index i is the same particle in the DEM, the thermal core and the
+// coupling (all three append at the end and swap-remove).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem/dem_scene.hpp"
+#include "kiln/scene/scene_file.hpp"
+#include "thermal/thermal_core.hpp"
+
+namespace kiln::particles {
+
+using dem::Vec3;
+
+/// [[zones]]: a named box whose particles get their own curves in zones.csv.
+struct Zone {
+  std::string name;
+  Vec3 lo, hi;
+  [[nodiscard]] bool contains(const Vec3& x) const {
+    return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+  }
+};
+std::vector<Zone> zones_from_scene(const SceneFile& scene);
+
+class CoupledParticles {
+ public:
+  static CoupledParticles from_scene(const SceneFile& scene);
+
+  [[nodiscard]] bool moving() const noexcept { return dem.has_value(); }
+  [[nodiscard]] std::size_t size() const noexcept { return dem ? dem->system->size() : fixed_.size(); }
+  /// Current positions, velocities (zero without DEM) and diameters, in particle order.
+  void gather(std::vector<Vec3>& x, std::vector<Vec3>& v, std::vector<double>& d) const;
+
+  /// Runs the inserters over [t, t + dt]: appends to the thermal core and calls added(first, count).
+  void insert(double t, double dt, const std::function<void(std::size_t, std::size_t)>& added);
+  /// Hands the thermal state (temperature, mass, diameter) back to the DEM after a window.
+  void sync_dem();
+
+  std::optional<dem::DemScene> dem;
+  std::optional<ThermalCore> thermal;
+
+ private:
+  std::vector<Vec3> fixed_;
+  std::vector<double> fixed_diameter_;  // without a thermal core
+};
+
+}  // namespace kiln::particles

@@ -1,0 +1,307 @@
+// The coupled run mode: kiln-particles as the coupling controller of a two-way coupled run.
+//
+// Binds the bridge ([coupling]), offers exactly the fields the scene's models need
+// (coupling/exchange_fields.hpp), accepts the fluid and its cells, then per window [t, t + dT]:
+//   serial:   WINDOW, receive the gas at t, advance the particles, send the sources of the window
+//   parallel: WINDOW + the sources of the previous window, receive the gas, advance the particles
+// Advancing: the DEM sub-steps ([dem] time_step_s) with the drag recomputed at every sub-step from
+// the particle's velocity and the window's gas; without [dem] the particles stay where [particles]
+// puts them (one sub-step of dT). Then the thermal core over the window with the gas interpolated to
+// each particle (slip averaged over the sub-steps) and the DEM's contact heat.
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <omp.h>
+#include <optional>
+#include <spdlog/spdlog.h>
+
+#include "coupling/exchange_fields.hpp"
+#include "dem/snapshot_writer.hpp"
+#include "drag/drag_law.hpp"
+#include "kiln/bridge/controller.hpp"
+#include "kiln/bridge/scene_settings.hpp"
+#include "kiln/log/progress.hpp"
+#include "standalone/coupled_books.hpp"
+#include "standalone/dem_step_check.hpp"
+#include "standalone/drying_output.hpp"
+#include "standalone/run_modes.hpp"
+#include "standalone/run_output.hpp"
+#include "standalone/run_settings.hpp"
+
+namespace kiln::particles {
+
+namespace {
+
+constexpr double ledger_tolerance = 1e-8;  // relative; issue 6: "closure within 1e-8 relative"
+
+struct DragSetup {
+  std::unique_ptr<DragLaw> law;
+  coupling::DragOptions options;
+};
+
+DragSetup drag_from_scene(const SceneFile& scene) {
+  DragSetup s;
+  const auto t = scene.optional_table("drag");
+  if (!t) return s;
+  s.options.pressure_gradient_force = t->boolean_or("pressure_gradient_force", false);
+  s.options.min_porosity = t->number_or("min_porosity", 0.3, Range::open(0.0, 1.0));
+  s.law = select<DragLaw>(drag_laws(), "drag", *t);
+  s.options.law = s.law.get();
+  return s;
+}
+
+std::string field_list(const std::vector<bridge::FieldSpec>& fields) {
+  std::string out;
+  for (const auto& f : fields) out += (out.empty() ? "" : ", ") + f.name;
+  return out.empty() ? "none" : out;
+}
+
+// Explicit drag is stable while dt beta / m < 1 (the relaxation time m / beta exceeds the step).
+void check_drag_step(const CoupledParticles& p, const coupling::WindowCoupling& wc, double dt) {
+  const auto& beta = wc.last_beta();
+  if (!p.dem || beta.empty()) return;
+  for (std::size_t i = 0; i < beta.size(); ++i) {
+    const double m = p.dem->system->mass(i);
+    if (dt * beta[i] > m)
+      throw std::runtime_error(fmt::format("explicit drag is unstable: particle {} has the drag relaxation time m/beta = "
+                                           "{:.3e} s below the DEM step {:.3e} s; reduce [dem] time_step_s",
+                                           i, m / beta[i], dt));
+  }
+}
+
+struct Pending {  // parallel scheme: the sources of the previous window
+  bridge::Outbox outbox;
+  coupling::SentTotals sent;
+  coupling::ParticleTotals exchanged;
+};
+
+class Outputs {
+ public:
+  Outputs(const RunOptions& o, const CoupledParticles& p, const DryingOutputSettings& s) {
+    if (p.moving()) snapshots_.emplace(o.output_dir);
+    if (p.thermal) {
+      summary_.emplace(o.output_dir);
+      if (!p.moving()) series_.emplace(o.output_dir, *p.thermal, s.particle_series, s.stride);
+    }
+  }
+  void write(double t, const CoupledParticles& p, const GasSample& gas, double evaporated, double interval) {
+    if (summary_) summary_->write(t, *p.thermal, gas, evaporated, interval);
+    if (series_) series_->write(t, *p.thermal, gas);
+    if (!snapshots_) return;
+    std::vector<dem::SnapshotField> extra;
+    if (p.thermal && p.thermal->has_drying()) {
+      const auto m = p.thermal->moisture_kg();
+      std::vector<double> wb(p.size());
+      for (std::size_t i = 0; i < wb.size(); ++i) wb[i] = wet_basis(*p.thermal, i);
+      extra.push_back({"moisture_kg", std::vector<double>(m.begin(), m.end())});
+      extra.push_back({"moisture_wet_basis", std::move(wb)});
+    }
+    snapshots_->write(*p.dem->system, extra);
+  }
+
+ private:
+  std::optional<dem::SnapshotWriter> snapshots_;
+  std::optional<DryingSummary> summary_;
+  std::optional<ParticleSeries> series_;
+};
+
+GasSample mean_gas(std::span<const GasSample> g) {
+  GasSample m{0, 0, 0, 0, 0};
+  if (g.empty()) return GasSample{};
+  for (const auto& s : g) {
+    m.temperature_K += s.temperature_K / static_cast<double>(g.size());
+    m.vapour_mass_fraction += s.vapour_mass_fraction / static_cast<double>(g.size());
+  }
+  return m;
+}
+
+OutletTotals outlet_totals(const CoupledParticles& p) {
+  OutletTotals o;
+  if (!p.dem) return o;
+  for (const auto& out : p.dem->outlets) {
+    o.count += static_cast<double>(out.count);
+    o.mass_kg += out.mass_kg;
+    o.water_kg += out.water_kg;
+    o.enthalpy_J += out.enthalpy_J;
+  }
+  return o;
+}
+
+double wall_heat_out(const CoupledParticles& p) {
+  double q = 0;
+  if (p.dem)
+    for (double w : p.dem->system->wall_heat_out_J()) q += w;
+  return q;
+}
+
+}  // namespace
+
+int run_coupled(const SceneFile& scene, const RunOptions& options) {
+  const auto run = RunSettings::from_scene(scene);
+  CoupledParticles particles = CoupledParticles::from_scene(scene);
+  auto drag = drag_from_scene(scene);
+  auto zones = zones_from_scene(scene);
+  if (!zones.empty() && !particles.thermal)
+    scene.root().fail("zones", "zone curves show moisture and temperature: they need a thermal model");
+  const auto output_settings = DryingOutputSettings::from_scene(scene);
+  const auto coupling_scene = bridge::CouplingScene::from_scene(scene, options.output_dir);
+  scene.check_unread(SceneTables::fluid_only());
+
+  ThermalCore* thermal = particles.thermal ? &*particles.thermal : nullptr;
+  const coupling::ModelNeeds needs{drag.law != nullptr, drag.options.pressure_gradient_force,
+                                   thermal && thermal->has_gas_heat_transfer(), thermal && thermal->has_drying()};
+  const bool gas_thermal = needs.gas_heat || needs.drying;
+  const auto offer = coupling::particle_offer(needs);
+  const double dt_dem = particles.dem ? particles.dem->system->settings().time_step_s : run.window_s;
+  const long steps = particles.dem ? dem_steps_per_window(scene, run.window_s, dt_dem) : 1;
+  std::optional<DemStepCheck> check_step;
+  if (particles.dem) {
+    if (!particles.dem->restart_from.empty())
+      scene.table("dem").fail("restart_from", "coupled runs do not restart from DEM restart files yet");
+    if (options.threads > 0) particles.dem->system->set_threads(options.threads);
+    particles.insert(0.0, 0.0, [](std::size_t, std::size_t) {});
+    check_step.emplace(scene, *particles.dem->system);
+    (*check_step)();
+  }
+  spdlog::info("coupled: {} particles, {} windows of {:.4g} s, {} sub-steps each; offers writes [{}], reads [{}]",
+               particles.size(), run.windows(), run.window_s, steps, field_list(offer.writes), [&] {
+                 std::vector<bridge::FieldSpec> r;
+                 for (const auto& f : offer.reads) r.push_back(f.field);
+                 return field_list(r);
+               }());
+  if (options.check_only) {
+    spdlog::info("scene is valid: {}", options.scene_file.string());
+    return 0;
+  }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  prepare_output_dir(options);
+
+  bridge::Controller controller(coupling_scene.controller("kiln-particles", KILN_VERSION));
+  spdlog::info("waiting for the fluid on {} ({} scheme)", controller.endpoint(),
+               coupling_scene.scheme == bridge::Scheme::serial ? "serial" : "parallel");
+  controller.accept(offer);
+  spdlog::info("fluid attached: {}; exchanged: particles -> fluid [{}], fluid -> particles [{}]",
+               controller.peer().describe(), field_list(controller.schema().controller_writes),
+               field_list(controller.schema().fluid_writes));
+  const auto locator = coupling::make_locator(controller.cells());
+  coupling::WindowCoupling wc(*locator, drag.options);
+
+  Outputs outputs(options, particles, output_settings);
+  CoupledBooks books(options.output_dir, thermal, std::move(zones));
+  std::vector<Vec3> x, v, force;
+  std::vector<double> d;
+  std::vector<GasSample> samples;
+  GasSample shown_gas;
+  double evaporated = 0, last_output = 0;
+  outputs.write(0.0, particles, shown_gas, 0.0, 0.0);
+  if (thermal) {
+    particles.gather(x, v, d);
+    books.write_zones(0.0, x, *thermal, 0.0);
+  }
+
+  outlets::ThermalView view;
+  if (thermal) {
+    view.temperature_K = [&](std::size_t i) { return thermal->temperature_K()[i]; };
+    view.enthalpy_J = [&](std::size_t i) { return thermal->enthalpy_J(i); };
+    if (thermal->has_drying()) view.water_kg = [&](std::size_t i) { return thermal->moisture_kg()[i]; };
+  }
+  auto remove = [&](std::size_t i) {
+    if (thermal) {
+      books.thermal()->record_removal(*thermal, i);
+      thermal->swap_remove(i);
+    }
+    particles.dem->system->swap_remove(i);
+    wc.swap_remove(i);
+  };
+  auto added = [&](std::size_t first, std::size_t count) {
+    wc.append(count);
+    if (thermal)
+      for (std::size_t i = first; i < first + count; ++i) books.thermal()->record_insertion(*thermal, i);
+  };
+
+  const bool parallel = controller.schema().scheme == bridge::Scheme::parallel;
+  std::optional<Pending> pending;
+  if (parallel) {  // the first window's "previous sources": the solid fraction of the initial positions
+    pending.emplace();
+    pending->outbox = controller.outbox();
+    particles.gather(x, v, d);
+    if (pending->outbox.has("solid_volume_fraction"))
+      pending->outbox.set("solid_volume_fraction", coupling::solid_fraction(*locator, x, d));
+  }
+  log::Progress progress(run.end_time_s, "coupled");
+  const long windows = run.windows();
+  for (long w = 0; w < windows; ++w) {
+    const double t = static_cast<double>(w) * run.window_s;
+    const double dT = std::min(run.window_s, run.end_time_s - t);
+    const long n_steps = particles.dem ? dem_steps_per_window(scene, dT, dt_dem) : 1;
+    const double dt = particles.dem ? dt_dem : dT;
+    controller.begin_window({static_cast<std::uint64_t>(w), t, dT, 0});
+    if (parallel) {
+      controller.send(std::move(pending->outbox));
+      if (w > 0) books.add_sent(pending->sent, pending->exchanged);
+    }
+    const bridge::Fields gas = controller.receive();
+    const auto gas_cells = coupling::gas_on_cells(gas);
+    particles.gather(x, v, d);
+    wc.begin_window(gas_cells, x, d, n_steps);
+    for (long k = 0; k < n_steps; ++k) {
+      particles.insert(t + static_cast<double>(k) * dt, dt, added);
+      if (check_step) (*check_step)();
+      particles.gather(x, v, d);
+      force.resize(x.size());
+      wc.substep(x, v, d, dt, force);
+      if (!particles.dem) continue;
+      if (k == 0) check_drag_step(particles, wc, dt);
+      auto& sys = *particles.dem->system;
+      for (std::size_t i = 0; i < x.size(); ++i) sys.set_external_force(i, force[i]);
+      sys.step();
+      outlets::remove_departed(sys, particles.dem->outlets, view, remove);
+      if (k % 64 == 63) controller.progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
+    }
+    if (thermal) {
+      std::vector<double> contact_heat;
+      if (particles.dem && particles.dem->system->has_contact_heat()) contact_heat = particles.dem->system->take_heat_W(dT);
+      samples.assign(thermal->size(), GasSample{});
+      if (gas_thermal) wc.gas_samples(samples);
+      thermal->advance(t, dT, gas_thermal ? std::span<const GasSample>(samples) : std::span<const GasSample>{},
+                       contact_heat);
+      if (gas_thermal) wc.add_exchange(thermal->exchange());
+      particles.sync_dem();
+      for (double m : thermal->exchange().vapour_released_kg) evaporated += m;
+      shown_gas = mean_gas(samples);
+    }
+    books.add_window(wc.totals(), thermal);
+    bridge::Outbox out = controller.outbox();
+    const auto sent = coupling::write_sources(wc, dT, gas_cells.velocity, out);
+    if (parallel) {
+      pending = Pending{std::move(out), sent, wc.totals()};
+    } else {
+      controller.send(std::move(out));
+      books.add_sent(sent, wc.totals());
+    }
+    particles.gather(x, v, d);
+    if (thermal) books.add_zone_vapour(x, *thermal);
+    books.write_ledger_row(t + dT, thermal, wall_heat_out(particles), outlet_totals(particles));
+    if ((w + 1) % run.windows_per_output() == 0 || w + 1 == windows) {
+      outputs.write(t + dT, particles, shown_gas, evaporated, t + dT - last_output);
+      if (thermal) books.write_zones(t + dT, x, *thermal, t + dT - last_output);
+      evaporated = 0;
+      last_output = t + dT;
+    }
+    progress.update(t + dT, w + 1);
+  }
+  controller.finish();
+  progress.finish(run.end_time_s, windows);
+  if (locator->outside_count() > 0)
+    spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",
+                 locator->outside_count());
+  spdlog::info("books: {}", books.closure_summary(thermal));
+  if (const auto verdict = books.verdict(thermal, ledger_tolerance); !verdict.empty()) {
+    spdlog::error("{}", verdict);
+    return 3;
+  }
+  spdlog::info("results in {}", options.output_dir.string());
+  return 0;
+}
+
+}  // namespace kiln::particles

@@ -1,0 +1,49 @@
+#pragma once
+// The pieces of a drying run's results that every run mode shares: summary.csv rows (means,
+// spreads, drying rate, regime counts) and particles.h5 per-particle series of a fixed population.
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "kiln/io/csv_writer.hpp"
+#include "kiln/io/hdf5.hpp"
+#include "thermal/gas_sample.hpp"
+#include "thermal/thermal_core.hpp"
+
+namespace kiln::particles {
+
+struct MeanStd {
+  double mean = 0, std = 0;
+};
+
+/// Mean and (population) standard deviation of the particles in `members` (all when empty).
+MeanStd mean_std(std::span<const double> values, std::span<const std::size_t> members = {});
+/// Moisture of particle i on wet basis (0 without a drying model).
+double wet_basis(const ThermalCore& core, std::size_t i);
+
+/// DIR/summary.csv: time_s, T_mean_K, T_std_K, moisture_wb_mean, moisture_wb_std, drying_rate_kg_per_s,
+/// n_wet_surface, n_receding_core, n_dry, gas_temperature_K, gas_vapour_mass_fraction.
+class DryingSummary {
+ public:
+  explicit DryingSummary(const std::filesystem::path& dir);
+  /// `evaporated_kg` since the previous row, over `interval_s`; `gas` is the gas shown beside the row.
+  void write(double t_s, const ThermalCore& core, const GasSample& gas, double evaporated_kg, double interval_s);
+
+ private:
+  CsvWriter csv_;
+};
+
+/// DIR/particles.h5 time series of a population that neither grows nor shrinks.
+class ParticleSeries {
+ public:
+  ParticleSeries(const std::filesystem::path& dir, const ThermalCore& core, bool series, std::size_t stride);
+  void write(double t_s, const ThermalCore& core, const GasSample& gas);
+
+ private:
+  h5::File file_;
+  std::unique_ptr<h5::GrowingTable> time_, gas_, temperature_, moisture_, moisture_wb_, regime_;
+  std::size_t stride_ = 1, tracked_ = 0;
+};
+
+}  // namespace kiln::particles

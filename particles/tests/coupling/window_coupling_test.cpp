@@ -1,0 +1,151 @@
+// One window of sources, against the particles' own totals: every quantity the particles exchange
+// reaches the cells exactly (to round-off), across sub-steps, moving particles, solid cells,
+// insertions and removals; the gas seen by each particle is the same-weight interpolation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "coupling/exchange_fields.hpp"
+#include "drag/drag_law.hpp"
+#include "kiln/scene/scene_file.hpp"
+
+namespace kiln::particles::coupling {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Bed {
+  bridge::CartesianBlock cells = bridge::make_block({0, 0, 0}, {4e-3, 4e-3, 4e-3}, {5, 4, 6});
+  std::vector<double> u, rho, mu, T, Y;
+  Bed() {
+    cells.solid[3] = cells.solid[17] = cells.solid[60] = 1;
+    const std::size_t n = 120;
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> r(0.0, 1.0);
+    for (std::size_t c = 0; c < n; ++c) {
+      u.insert(u.end(), {0.3 * r(rng), -0.2 * r(rng), 1.0 + r(rng)});
+      rho.push_back(1.1 + 0.1 * r(rng));
+      mu.push_back(1.8e-5 + 2e-6 * r(rng));
+      T.push_back(350 + 20 * r(rng));
+      Y.push_back(0.01 * r(rng));
+    }
+  }
+  GasOnCells gas() const { return {u, {}, T, Y, rho, mu, {}}; }
+};
+
+std::unique_ptr<DragLaw> wen_yu() {
+  const auto scene = SceneFile::parse("[drag]\nmodel = \"huilin_gidaspow\"\n");
+  return select<DragLaw>(drag_laws(), "drag", scene.table("drag"));
+}
+
+TEST(WindowCoupling, EverythingExchangedReachesTheCellsExactly) {
+  Bed bed;
+  const auto loc = make_locator(bed.cells);
+  const auto law = wen_yu();
+  WindowCoupling wc(*loc, {law.get(), false, 0.3}, 4);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> r(0.0, 1.0);
+  std::vector<Vec3> x(300), v(300);
+  std::vector<double> d(300);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = {0.02 * r(rng), 0.016 * r(rng), 0.024 * r(rng)};
+    v[i] = {r(rng) - 0.5, r(rng) - 0.5, 2 * r(rng) - 1};
+    d[i] = 1e-3 + 1e-3 * r(rng);
+  }
+  const long steps = 13;
+  const double dt = 1e-3, dT = steps * dt;
+  wc.begin_window(bed.gas(), x, d, steps);
+  std::vector<Vec3> f(x.size());
+  Vec3 impulse;
+  for (long k = 0; k < steps; ++k) {
+    if (k == 5) {  // an outlet takes particle 7, an inlet adds two
+      x[7] = x.back(), v[7] = v.back(), d[7] = d.back();
+      x.pop_back(), v.pop_back(), d.pop_back();
+      wc.swap_remove(7);
+      for (int j = 0; j < 2; ++j) x.push_back({0.01, 0.008, 0.001}), v.push_back({0, 0, 3}), d.push_back(2e-3);
+      wc.append(2);
+    }
+    f.resize(x.size());
+    wc.substep(x, v, d, dt, f);
+    // The force is beta (u_g - u_p) with u_g interpolated with the particle's weights.
+    WeightTable w;
+    loc->weights(x, w);
+    for (std::size_t i = 0; i < x.size(); i += 37) {
+      const Vec3 ug{w.interpolate(i, bed.u, 3, 0), w.interpolate(i, bed.u, 3, 1), w.interpolate(i, bed.u, 3, 2)};
+      const Vec3 expected = wc.last_beta()[i] * (ug - v[i]);
+      EXPECT_NEAR(norm(f[i] - expected), 0.0, 1e-12 * norm(expected));
+    }
+    for (const auto& fi : f) impulse += fi * dt;
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += v[i] * dt;
+  }
+  // Made-up thermal exchange of the window (signs of both kinds).
+  WindowExchange e;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    e.heat_from_gas_J.push_back(1e-3 * (r(rng) - 0.3));
+    e.external_heat_J.push_back(0.0);
+    e.vapour_released_kg.push_back(1e-7 * (r(rng) - 0.1));
+    e.vapour_enthalpy_J.push_back(2.6e6 * e.vapour_released_kg.back());
+  }
+  wc.add_exchange(e);
+  std::map<std::string, std::vector<double>, std::less<>> fields;
+  for (const char* name : {"solid_volume_fraction", "heat_source", "vapour_source", "vapour_enthalpy_source",
+                           "drag_coefficient"})
+    fields[name].assign(loc->cells(), 0.0);
+  fields["drag_momentum_explicit"].assign(3 * loc->cells(), 0.0);
+  const auto sent = write_sources(wc, dT, bed.u, [&](std::string_view n) { return std::span<double>(fields.find(n)->second); });
+  const auto& p = wc.totals();
+  EXPECT_NEAR(sent.volume_time / p.volume_time, 1.0, 1e-13);
+  double heat = 0, vap = 0, vh = 0, abs_heat = 0;
+  for (std::size_t i = 0; i < e.heat_from_gas_J.size(); ++i) {
+    heat -= e.heat_from_gas_J[i], vap += e.vapour_released_kg[i], vh += e.vapour_enthalpy_J[i];
+    abs_heat += std::abs(e.heat_from_gas_J[i]);
+  }
+  EXPECT_NEAR(sent.heat_J, heat, 1e-13 * abs_heat);
+  EXPECT_NEAR(sent.vapour_kg / vap, 1.0, 1e-12);
+  EXPECT_NEAR(sent.vapour_enthalpy_J / vh, 1.0, 1e-12);
+  // Momentum: the gas gets exactly what the particles got, with the opposite sign.
+  EXPECT_NEAR(norm(sent.momentum_to_gas + impulse), 0.0, 1e-12 * p.drag_impulse_scale);
+  EXPECT_NEAR(norm(p.drag_impulse - impulse), 0.0, 1e-13 * p.drag_impulse_scale);
+  for (std::size_t c : {3u, 17u, 60u})
+    for (const auto& [name, values] : fields) {
+      const std::size_t comps = values.size() / loc->cells();
+      for (std::size_t k = 0; k < comps; ++k) EXPECT_EQ(values[comps * c + k], 0.0) << name << " on solid cell " << c;
+    }
+  // Window average of the solid fraction: sum V_p dt / (V_c dT) summed over cells = mean particle volume / V_c.
+  double phi_total = 0;
+  for (double phi : fields["solid_volume_fraction"]) phi_total += phi * 64e-9 * dT;
+  EXPECT_NEAR(phi_total / p.volume_time, 1.0, 1e-13);
+}
+
+TEST(WindowCoupling, GasSampleIsTheSameWeightInterpolationAndSlipIsAveraged) {
+  Bed bed;
+  const auto loc = make_locator(bed.cells);
+  WindowCoupling wc(*loc, {}, 8);
+  std::vector<Vec3> x{{0.005, 0.006, 0.011}}, v{{0.0, 0.0, 0.5}};
+  const std::vector<double> d{2e-3};
+  wc.begin_window(bed.gas(), x, d, 8);
+  std::vector<Vec3> f(1);
+  double T_expected = 0, slip_expected = 0;
+  WeightTable w;
+  for (int k = 0; k < 8; ++k) {
+    wc.substep(x, v, d, 1e-3, f);
+    loc->weights(x, w);
+    T_expected += w.interpolate(0, bed.T) / 8;
+    const Vec3 ug{w.interpolate(0, bed.u, 3, 0), w.interpolate(0, bed.u, 3, 1), w.interpolate(0, bed.u, 3, 2)};
+    slip_expected += norm(ug - v[0]) / 8;
+    x[0] += Vec3{1e-3, 0, 0};  // one quarter cell per sub-step: crosses a face
+  }
+  std::vector<GasSample> g(1);
+  wc.gas_samples(g);
+  EXPECT_NEAR(g[0].temperature_K, T_expected, 1e-11);
+  EXPECT_NEAR(g[0].slip_speed_m_per_s, slip_expected, 1e-13);
+  EXPECT_DOUBLE_EQ(g[0].pressure_Pa, 101325.0);  // no gas_pressure field: standard pressure
+  // Porosity from the window-start solid fraction: one particle of pi/6 (2 mm)^3 in 64 mm3 cells.
+  EXPECT_GT(g[0].porosity, 1.0 - pi / 6 * 8e-9 / 64e-9);
+  EXPECT_LT(g[0].porosity, 1.0);
+}
+
+}  // namespace
+}  // namespace kiln::particles::coupling
