@@ -13,7 +13,8 @@ add_library(kiln_common STATIC
   src/io/hdf5.cpp
   src/io/csv_writer.cpp
   src/log/logging.cpp
-  src/log/progress.cpp)
+  src/log/progress.cpp
+  src/log/stop_request.cpp)
 add_library(kiln::common ALIAS kiln_common)
 target_include_directories(kiln_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kiln_common PUBLIC toml11::toml11 fmt::fmt spdlog::spdlog kiln::hdf5 PRIVATE kiln_warnings)
