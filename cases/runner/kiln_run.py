@@ -72,19 +72,82 @@ class Process:
             self.proc.send_signal(signal.SIGINT)
 
 
-def run_single(exe, args, out, name):
-    out.mkdir(parents=True, exist_ok=True)
-    p = Process(name, [str(exe)] + args, out / f"{name}.log")
+def stop_all(processes, grace_s):
+    """Waits up to grace_s for every process to end on its own, then terminates, then kills."""
+    deadline = time.monotonic() + grace_s
+    for p in processes:
+        while p.proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.1)
+    for p in processes:
+        if p.proc.poll() is None:
+            p.proc.terminate()
+    deadline = time.monotonic() + 5
+    for p in processes:
+        while p.proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.1)
+        if p.proc.poll() is None:
+            p.proc.kill()
+
+
+def supervise(processes, out):
+    """Runs until every process has ended. When one fails, the others get a few seconds to notice
+    through the bridge (they exit on their own with the peer named), then they are stopped. Ctrl-C
+    is passed on: each process stops at its next window with complete output files."""
+    interrupted = []
 
     def on_sigint(signum, frame):
-        print(f"kiln: interrupted, stopping {name}", file=sys.stderr)
-        p.interrupt()
+        if not interrupted:
+            print("kiln: interrupted, stopping " + " and ".join(p.name for p in processes), file=sys.stderr)
+        interrupted.append(True)
+        for p in processes:
+            p.interrupt()
 
     signal.signal(signal.SIGINT, on_sigint)
-    code = p.wait()
-    if code != 0:
-        cause = p.last_line or f"exited with status {code}"
-        fail(f"{name} failed: {cause} (log: {out / (name + '.log')})", code if 0 < code < 128 else 1)
+    failed = None
+    while any(p.proc.poll() is None for p in processes):
+        for p in processes:
+            code = p.proc.poll()
+            if code not in (None, 0) and failed is None and not interrupted:
+                failed = p
+                others = [q for q in processes if q is not p]
+                stop_all(others, grace_s=15)
+        time.sleep(0.2)
+    codes = {p.name: p.wait() for p in processes}
+    if interrupted:
+        fail(f"stopped on request; outputs up to the last window are in {out}", 130)
+    bad = [p for p in processes if codes[p.name] != 0]
+    if bad:
+        first = failed or bad[0]
+        code = codes[first.name]
+        cause = first.last_line or f"exited with status {code}"
+        logs = ", ".join(str(out / f"{p.name}.log") for p in processes)
+        fail(f"{first.name} failed: {cause} (logs: {logs})", code if 0 < code < 128 else 1)
+
+
+def run_single(exe, args, out, name):
+    out.mkdir(parents=True, exist_ok=True)
+    supervise([Process(name, [str(exe)] + args, out / f"{name}.log")], out)
+
+
+def fluid_command(build, scene, data):
+    """kiln-fluid by default; [coupling] fluid = "path/to/code" starts another fluid code (a .py file
+    runs with Debian's python3) with the same arguments: SCENE --out DIR."""
+    fluid = data.get("coupling", {}).get("fluid", "kiln-fluid")
+    if fluid == "kiln-fluid":
+        return [str(build / "fluid" / "kiln-fluid")]
+    path = (scene.parent / fluid).resolve()
+    if not path.exists():
+        fail(f"{scene}: [coupling] fluid = '{fluid}' not found (looked for {path})", 2)
+    return ["/usr/bin/python3", str(path)] if path.suffix == ".py" else [str(path)]
+
+
+def run_coupled(build, scene, data, out, threads):
+    out.mkdir(parents=True, exist_ok=True)
+    common = [str(scene), "--out", str(out), "--threads", str(threads)]
+    # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
+    particles = Process("particles", [str(build / "particles" / "kiln-particles")] + common, out / "particles.log")
+    fluid = Process("fluid", fluid_command(build, scene, data) + common, out / "fluid.log")
+    supervise([particles, fluid], out)
 
 
 def plot(out):
@@ -102,12 +165,14 @@ def main():
     args = parser.parse_args()
 
     scene = args.scene.resolve()
-    mode, _ = read_mode(scene)
+    mode, data = read_mode(scene)
     particles = args.build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
     common = [str(scene), "--threads", str(args.threads)]
     if args.check:
         code = subprocess.run([str(particles)] + common + ["--check"]).returncode
+        if code == 0 and mode == "coupled" and data.get("coupling", {}).get("fluid", "kiln-fluid") == "kiln-fluid":
+            code = subprocess.run([str(args.build / "fluid" / "kiln-fluid")] + common + ["--check"]).returncode
         sys.exit(code)
     if mode in ("prescribed_gas", "dem"):
         started = time.monotonic()
@@ -115,7 +180,10 @@ def main():
         plot(out)
         print(f"kiln: {scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}", file=sys.stderr)
     elif mode == "coupled":
-        fail("the coupled mode needs the coupled-runs work (issue 6), which has not landed yet", 2)
+        started = time.monotonic()
+        run_coupled(args.build, scene, data, out, args.threads)
+        plot(out)
+        print(f"kiln: {scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}", file=sys.stderr)
     else:
         fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
 
