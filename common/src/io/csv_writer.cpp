@@ -5,8 +5,8 @@
 
 namespace kiln {
 
-CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
-    : out_(path), columns_(std::move(columns)) {
+CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits)
+    : out_(path), columns_(std::move(columns)), digits_(significant_digits) {
   if (!out_) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
   for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];
   out_ << '\n' << std::flush;
@@ -16,7 +16,7 @@ void CsvWriter::write_row(std::span<const double> values) {
   if (values.size() != columns_.size())
     throw std::invalid_argument(fmt::format("CSV row has {} values for {} columns", values.size(), columns_.size()));
   std::string line;
-  for (std::size_t i = 0; i < values.size(); ++i) line += fmt::format("{}{:.10g}", i ? "," : "", values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) line += fmt::format("{}{:.{}g}", i ? "," : "", values[i], digits_);
   out_ << line << '\n' << std::flush;
 }
 

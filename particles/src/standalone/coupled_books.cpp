@@ -56,7 +56,8 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
                                "solid_volume_time_sent_m3s", "drag_impulse_x_Ns", "drag_impulse_y_Ns",
                                "drag_impulse_z_Ns", "momentum_sent_x_Ns", "momentum_sent_y_Ns", "momentum_sent_z_Ns",
                                "wall_heat_out_J", "outlet_particles", "outlet_mass_kg", "outlet_water_kg",
-                               "outlet_enthalpy_J"});
+                               "outlet_enthalpy_J"},
+      17);
   if (!zones_.empty()) {
     zones_csv_ = std::make_unique<std::ofstream>(dir / "zones.csv");
     *zones_csv_ << "time_s,zone,particles,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s\n";

@@ -11,13 +11,15 @@ namespace kiln {
 
 class CsvWriter {
  public:
-  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+  /// `significant_digits` per value (10 by default; 17 keeps every bit of a double, for books).
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits = 10);
   void write_row(std::span<const double> values);
   [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return columns_; }
 
  private:
   std::ofstream out_;
   std::vector<std::string> columns_;
+  int digits_ = 10;
 };
 
 }  // namespace kiln

@@ -1,0 +1,298 @@
+// The coupled run mode against an in-process fluid peer that serves a uniform gas:
+//  - a fixed particle's temperature and moisture histories equal the prescribed_gas mode's with
+//    the same gas (that mode is itself tested against analytical solutions);
+//  - what the peer receives, integrated over cells and windows, equals what the particles exchanged
+//    (ledger.csv, particle side) for heat, vapour, its enthalpy and drag momentum, with moving DEM
+//    particles, in the serial and the parallel scheme;
+//  - a scene without drying exchanges no vapour field, one without heat transfer no heat;
+//  - a peer that dies mid-window ends the run within seconds with a BridgeError naming it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <future>
+#include <map>
+#include <sstream>
+
+#include "kiln/bridge/error.hpp"
+#include "standalone/run_modes.hpp"
+#include "support/uniform_gas_peer.hpp"
+
+namespace kiln::particles {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::PeerReport;
+using testing::UniformGas;
+
+const char* kThermal = R"(
+[material]
+dry_density_kg_per_m3 = 1200.0
+solid_heat_capacity_J_per_kgK = 900.0
+porosity = 0.5
+critical_moisture_dry_basis = 0.15
+solid_conductivity_W_per_mK = 0.5
+
+[heat_transfer]
+model = "ranz_marshall"
+
+[integrator]
+model = "cvode"
+rtol = 1e-10
+)";
+
+const char* kDrying = R"(
+[drying]
+model = "receding_core"
+crust_porosity = 0.4
+)";
+
+const char* kCoupling = R"(
+[coupling]
+heartbeat_s = 0.2
+peer_timeout_s = 3.0
+stall_timeout_s = 60.0
+connect_timeout_s = 30.0
+)";
+
+struct Folder {
+  fs::path dir;
+  Folder() {
+    dir = fs::temp_directory_path() /
+          fmt::format("kiln_cpl_{}_{}", ::testing::UnitTest::GetInstance()->current_test_info()->name(), ::getpid());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Folder() { fs::remove_all(dir); }
+  [[nodiscard]] RunOptions options(const std::string& scene, const std::string& name) const {
+    std::ofstream(dir / (name + ".toml")) << scene;
+    return {dir / (name + ".toml"), dir / name, 1, false};
+  }
+  [[nodiscard]] std::string endpoint(const std::string& name) const { return "ipc://" + (dir / name / "kiln-bridge.sock").string(); }
+};
+
+using Table = std::map<std::string, std::vector<double>>;
+
+Table read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::stringstream s(line); std::getline(s, line, ',');) names.push_back(line);
+  Table t;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    for (const auto& n : names) {
+      std::string cell;
+      std::getline(s, cell, ',');
+      t[n].push_back(std::stod(cell));
+    }
+  }
+  return t;
+}
+
+// Runs the coupled scene against the uniform-gas peer; returns the run's exit code and the peer's report.
+std::pair<int, PeerReport> run_against_peer(const Folder& f, const std::string& scene, const std::string& name,
+                                            const bridge::CartesianBlock& cells, const UniformGas& gas) {
+  auto peer = std::async(std::launch::async, [&] { return testing::serve_uniform_gas(f.endpoint(name), cells, gas); });
+  const auto options = f.options(scene, name);
+  int code = -1;
+  try {
+    code = run_coupled(SceneFile::load(options.scene_file), options);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  return {code, peer.get()};
+}
+
+TEST(CoupledRun, FixedParticleInUniformGasDriesLikeThePrescribedGasMode) {
+  Folder f;
+  const std::string particles = R"(
+[particles]
+count = 1
+diameter_m = 3e-3
+temperature_K = 293.15
+moisture_dry_basis = 0.3
+)";
+  const std::string run = "[run]\nend_time_s = 240.0\nwindow_s = 1.0\noutput_interval_s = 4.0\n";
+  const std::string coupled = std::string(run) + "mode = \"coupled\"\n" + kCoupling + particles +
+                              "positions_m = [0.012, 0.007, 0.013]\n" + kThermal + kDrying;
+  const std::string prescribed = std::string(run) + "mode = \"prescribed_gas\"\n" + particles + kThermal + kDrying +
+                                 "[prescribed_gas]\ntemperature_K = 373.15\nvapour_mass_fraction = 0.004\n"
+                                 "slip_speed_m_per_s = 1.5\n";
+  const auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {3, 2, 2});  // a flow-through box
+  UniformGas gas;
+  gas.vapour_mass_fraction = 0.004;
+  gas.velocity[0] = 1.5;
+  const auto [code, peer] = run_against_peer(f, coupled, "coupled", cells, gas);
+  ASSERT_EQ(code, 0) << peer.error;
+  ASSERT_EQ(peer.windows, 240);
+  const auto o = f.options(prescribed, "prescribed");
+  ASSERT_EQ(run_prescribed_gas(SceneFile::load(o.scene_file), o), 0);
+  const auto a = read_csv(f.dir / "coupled" / "summary.csv"), b = read_csv(f.dir / "prescribed" / "summary.csv");
+  ASSERT_EQ(a.at("time_s"), b.at("time_s"));
+  double worst_T = 0, worst_X = 0;
+  for (std::size_t r = 0; r < a.at("time_s").size(); ++r) {
+    if (r > 0) {
+      EXPECT_NEAR(a.at("gas_temperature_K")[r], 373.15, 1e-12) << r;
+    }
+    worst_T = std::max(worst_T, std::abs(a.at("T_mean_K")[r] - b.at("T_mean_K")[r]) / b.at("T_mean_K")[r]);
+    worst_X = std::max(worst_X, std::abs(a.at("moisture_wb_mean")[r] - b.at("moisture_wb_mean")[r]));
+  }
+  // Identical physics; what differs is the last bit of the interpolated gas (weights summing to 1 in
+  // floating point), which moves CVODE's adaptive steps: differences scale with rtol (1e-10 here).
+  EXPECT_LT(worst_T, 1e-8) << "relative temperature difference";
+  EXPECT_LT(worst_X, 1e-8) << "wet-basis moisture difference";
+  // The run went through all three periods: it ends warmer than the wet bulb and drier.
+  EXPECT_LT(a.at("moisture_wb_mean").back(), 0.5 * a.at("moisture_wb_mean").front());
+  std::printf("coupled vs prescribed_gas over %zu rows: temperature %.2e relative, moisture %.2e\n",
+              a.at("time_s").size(), worst_T, worst_X);
+}
+
+std::string dem_scene(const std::string& scheme) {
+  return fmt::format(R"(
+[run]
+mode = "coupled"
+end_time_s = 0.024
+window_s = 0.004
+[coupling]
+scheme = "{}"
+heartbeat_s = 0.2
+peer_timeout_s = 3.0
+stall_timeout_s = 60.0
+[dem]
+time_step_s = 2e-5
+[contact]
+model = "hertz_mindlin"
+youngs_modulus_Pa = 5e6
+poisson_ratio = 0.3
+restitution = 0.5
+friction = 0.4
+[[walls]]
+type = "box"
+min_m = [0, 0, 0]
+max_m = [0.02, 0.02, 0.04]
+[[insertion]]
+type = "pack"
+count = 80
+diameter_m = {{ distribution = "uniform", min = 2.5e-3, max = 3.5e-3 }}
+temperature_K = 300.0
+moisture_dry_basis = 0.2
+region = {{shape = "box", min_m = [0, 0, 0], max_m = [0.02, 0.02, 0.03]}}
+[drag]
+model = "huilin_gidaspow"
+[[zones]]
+name = "bottom"
+min_m = [0, 0, 0]
+max_m = [0.02, 0.02, 0.01]
+)",
+                     scheme) +
+         kThermal + kDrying;
+}
+
+void expect_peer_received_what_particles_exchanged(const PeerReport& peer, const Table& ledger, std::size_t row) {
+  auto close = [](double a, double b, double scale, const char* what) {
+    EXPECT_LE(std::abs(a - b), 1e-10 * std::max({std::abs(a), std::abs(b), scale})) << what << ": " << a << " vs " << b;
+  };
+  const double heat = -ledger.at("heat_from_gas_J")[row];
+  close(peer.heat_J, heat, 0.0, "heat into the gas");
+  close(peer.vapour_kg, ledger.at("vapour_released_kg")[row], 0.0, "vapour");
+  close(peer.vapour_enthalpy_J, ledger.at("vapour_enthalpy_J")[row], 0.0, "vapour enthalpy");
+  const double imp[3] = {ledger.at("drag_impulse_x_Ns")[row], ledger.at("drag_impulse_y_Ns")[row],
+                         ledger.at("drag_impulse_z_Ns")[row]};
+  const double scale = std::abs(imp[0]) + std::abs(imp[1]) + std::abs(imp[2]);
+  for (int k = 0; k < 3; ++k) close(peer.momentum[k], -imp[k], scale, "drag momentum");
+  EXPECT_LT(heat, 0.0) << "hot gas, cold particles: the heat into the gas is negative";
+}
+
+TEST(CoupledRun, PeerReceivesExactlyWhatMovingParticlesExchanged) {
+  const auto cells = bridge::make_block({0, 0, 0}, {5e-3, 5e-3, 5e-3}, {4, 4, 8});
+  UniformGas gas;
+  gas.velocity[0] = 0.0, gas.velocity[2] = 1.2;  // upward through the bed
+  for (const std::string scheme : {"serial", "parallel"}) {
+    Folder f;
+    const auto [code, peer] = run_against_peer(f, dem_scene(scheme), scheme, cells, gas);
+    ASSERT_EQ(code, 0) << scheme << ": " << peer.error;
+    EXPECT_EQ(peer.windows, 6);
+    const auto ledger = read_csv(f.dir / scheme / "ledger.csv");
+    ASSERT_EQ(ledger.at("time_s").size(), 6u);
+    // Serial: all 6 windows' sources reached the fluid; parallel: the first 5 (lagged by one window).
+    const std::size_t row = scheme == "serial" ? 5 : 4;
+    expect_peer_received_what_particles_exchanged(peer, ledger, row);
+    EXPECT_GT(ledger.at("drag_impulse_z_Ns")[row], 0.0) << "upward gas pushes the particles up";
+    EXPECT_TRUE(fs::exists(f.dir / scheme / "particles.xmf"));
+    const auto zones = read_csv(f.dir / scheme / "summary.csv");
+    EXPECT_EQ(zones.at("time_s").size(), 7u);
+    EXPECT_TRUE(fs::exists(f.dir / scheme / "zones.csv"));
+  }
+}
+
+TEST(CoupledRun, OnlyTheFieldsTheModelsNeedAreExchanged) {
+  const auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2});
+  auto names = [](const std::vector<bridge::FieldSpec>& fields) {
+    std::vector<std::string> n;
+    for (const auto& f : fields) n.push_back(f.name);
+    return n;
+  };
+  using V = std::vector<std::string>;
+  const std::string base = std::string("[run]\nmode = \"coupled\"\nend_time_s = 2.0\nwindow_s = 1.0\n") + kCoupling +
+                           "[particles]\ncount = 4\ndiameter_m = 2e-3\ntemperature_K = 300.0\n"
+                           "region_min_m = [0.002, 0.002, 0.002]\nregion_max_m = [0.018, 0.018, 0.018]\n";
+  {  // heating without drying: no vapour field either way
+    Folder f;
+    const auto [code, peer] = run_against_peer(f, base + kThermal, "heat", cells, UniformGas{});
+    ASSERT_EQ(code, 0) << peer.error;
+    EXPECT_EQ(names(peer.schema.controller_writes), (V{"solid_volume_fraction", "heat_source"}));
+    EXPECT_EQ(names(peer.schema.fluid_writes), (V{"gas_velocity", "gas_temperature", "gas_pressure"}));
+  }
+  {  // a fixed bed with drag only: no thermal field, no temperature read
+    Folder f;
+    const auto [code, peer] =
+        run_against_peer(f, base + "placement = \"lattice\"\n[drag]\nmodel = \"gidaspow\"\n", "drag", cells, UniformGas{});
+    ASSERT_EQ(code, 0) << peer.error;
+    EXPECT_EQ(names(peer.schema.controller_writes), (V{"solid_volume_fraction", "drag_coefficient", "drag_momentum_explicit"}));
+    EXPECT_EQ(names(peer.schema.fluid_writes), (V{"gas_velocity", "gas_density", "gas_viscosity"}));
+    // Four fixed particles in a gas at 1 m/s: the gas loses 2 windows x 4 x beta x 1 m/s x 1 s of x momentum.
+    EXPECT_LT(peer.momentum[0], 0.0);
+    EXPECT_NEAR(peer.momentum[1], 0.0, 1e-18);
+  }
+}
+
+TEST(CoupledRun, APeerThatDiesMidRunEndsTheRunWithinSeconds) {
+  Folder f;
+  const auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2});
+  const std::string scene = std::string("[run]\nmode = \"coupled\"\nend_time_s = 100.0\nwindow_s = 1.0\n") + kCoupling +
+                            "[particles]\ncount = 1\ndiameter_m = 2e-3\ntemperature_K = 300.0\n"
+                            "positions_m = [0.01, 0.01, 0.01]\n" + kThermal;
+  const auto options = f.options(scene, "dies");
+  fs::create_directories(options.output_dir);
+  const pid_t child = ::fork();  // before this process starts any bridge thread
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    (void)testing::serve_uniform_gas(f.endpoint("dies"), cells, UniformGas{}, 3);
+    ::_exit(0);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  bridge::ErrorCode code = bridge::ErrorCode::none;
+  std::string message;
+  try {
+    (void)run_coupled(SceneFile::load(options.scene_file), options);
+  } catch (const bridge::BridgeError& e) {
+    code = e.code();
+    message = e.what();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_EQ(code, bridge::ErrorCode::peer_lost) << message;
+  EXPECT_NE(message.find("uniform-gas"), std::string::npos) << message;
+  EXPECT_LT(seconds, 10.0);
+  std::printf("the run ended %.2f s after it started: %s\n", seconds, message.c_str());
+}
+
+}  // namespace
+}  // namespace kiln::particles
