@@ -1,11 +1,14 @@
 #pragma once
-// One connection of a session: the socket, the I/O thread that owns it, and everything that keeps
-// the session alive or declares it dead (PROTOCOL.md section 9):
+// One connection of a session: the socket, an I/O thread, and everything that keeps the session
+// alive or declares it dead (PROTOCOL.md section 9). The socket is guarded by a mutex: the solver
+// thread sends and receives on it itself inside send() and next() (no thread hand-off per message),
+// and the I/O thread services it whenever the solver is elsewhere, at least every 100 ms:
 //  - ZMTP heartbeats (ZMQ_HEARTBEAT_IVL / TIMEOUT / TTL),
 //  - STATUS to the peer whenever nothing else was sent for heartbeat_s,
 //  - "peer lost" when the connection closes (monitor, EHOSTUNREACH) or nothing is heard for
 //    peer_timeout_s, ABORT received, or a message that breaks the protocol (checked by wire::Inbound
-//    on this thread, so a bad message is answered with ABORT even while the solver computes),
+//    on whichever thread reads it, so a bad message is answered with ABORT even while the solver
+//    computes),
 //  - exit after exit_grace_s when the solver thread does not pick a failure up.
 // Sends are zero-copy: a Payload's owner stays alive until libzmq releases the frame.
 #include <chrono>

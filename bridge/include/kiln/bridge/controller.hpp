@@ -1,7 +1,8 @@
 #pragma once
 // The coupling controller (the particle side): binds, waits for the fluid, negotiates the schema,
-// receives the cell layout and then drives the windows. One I/O thread owns the socket, answers
-// heartbeats and sends STATUS while the solver computes.
+// receives the cell layout and then drives the windows. A background I/O thread keeps the session
+// alive while the solver computes (heartbeats, STATUS, failure detection); send() and receive()
+// use the socket directly, zero-copy, without a thread hand-off.
 //
 //   Controller bridge({.endpoint = "ipc://run/kiln-bridge.sock", .scheme = Scheme::serial});
 //   bridge.accept({.writes = sources, .reads = gas_fields});  // HELLO, WELCOME, cells
