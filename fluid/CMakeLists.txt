@@ -1,5 +1,6 @@
 # kiln_fluid: the gas phase (volume-averaged Navier-Stokes, gas energy and water vapour on a
-# Cartesian finite-volume grid). kiln-fluid is a thin executable on top of it.
+# Cartesian finite-volume grid), standalone or coupled through the bridge. kiln-fluid is a thin
+# executable on top of it.
 add_library(kiln_fluid STATIC
   src/grid/grid.cpp
   src/grid/shapes.cpp
@@ -19,10 +20,13 @@ add_library(kiln_fluid STATIC
   src/solver/settings.cpp
   src/solver/fluid_solver.cpp
   src/output/field_writer.cpp
-  src/output/run.cpp)
+  src/output/run.cpp
+  src/coupling/exchange.cpp
+  src/coupling/coupled_balance.cpp
+  src/coupling/coupled_run.cpp)
 add_library(kiln::fluid ALIAS kiln_fluid)
 target_include_directories(kiln_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(kiln_fluid PUBLIC kiln::common Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE kiln_warnings)
+target_link_libraries(kiln_fluid PUBLIC kiln::common kiln::bridge Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE kiln_warnings)
 
 add_executable(kiln-fluid app/main.cpp)
 target_link_libraries(kiln-fluid PRIVATE kiln::fluid CLI11::CLI11 kiln_warnings)
@@ -39,9 +43,21 @@ if(KILN_BUILD_TESTS)
     tests/solver/extremes_test.cpp
     tests/solver/scene_errors_test.cpp
     tests/solver/coupling_api_test.cpp
-    tests/output/run_test.cpp)
+    tests/output/run_test.cpp
+    tests/coupling/exchange_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # Coupled runs: kiln-fluid (in-process and as a process) and the plug-flow example against
+  # scripted controllers over real sockets.
+  kiln_add_tests(fluid_coupled_tests
+    SOURCES tests/support/scripted_controller.cpp tests/coupling/coupled_run_test.cpp
+            tests/coupling/coupled_process_test.cpp ${PROJECT_SOURCE_DIR}/bridge/tests/support/process.cpp
+    LIBS kiln::fluid LABELS integration)
+  target_include_directories(fluid_coupled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/bridge/tests)
+  target_compile_definitions(fluid_coupled_tests PRIVATE KILN_FLUID_EXE="$<TARGET_FILE:kiln-fluid>"
+    KILN_PLUG_FLOW="${PROJECT_SOURCE_DIR}/examples/plug_flow_fluid/plug_flow.py"
+    KILN_BRIDGE_PYTHON="${PROJECT_SOURCE_DIR}/bridge/python")
+  add_dependencies(fluid_coupled_tests kiln-fluid)
   # the 128 x 128 Ghia comparisons take minutes on a shared machine: label them slow
   kiln_add_tests(fluid_slow_tests SOURCES tests/equations/cavity_slow_test.cpp tests/support/cavity.cpp
                  LIBS kiln::fluid LABELS slow)

@@ -1,15 +1,31 @@
-// kiln-fluid: the gas-phase process. Standalone it runs a scene with prescribed porosity and
-// sources and writes fields (HDF5 + XDMF), probes and the balance ledger to the output folder.
+// kiln-fluid: the gas-phase process. [run] mode = "coupled": the fluid side of a two-way coupled
+// run, attached to kiln-particles through the bridge. Otherwise standalone: prescribed porosity and
+// sources from the scene (or an HDF5 file). Either way it writes fields (HDF5 + XDMF), probes and
+// the balance ledger to the output folder.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fmt/format.h>
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include "coupling/coupled_run.hpp"
+#include "kiln/bridge/error.hpp"
 #include "kiln/log/logging.hpp"
+#include "kiln/log/stop_request.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "output/run.hpp"
 #include "solver/fluid_solver.hpp"
+
+namespace {
+
+int run(const kiln::fluid::RunOptions& options) {
+  const auto scene = kiln::SceneFile::load(options.scene_file);
+  const auto run_table = scene.table("run");
+  const bool coupled = run_table.has("mode") && run_table.string("mode") == "coupled";
+  return coupled ? kiln::fluid::run_coupled(scene, options) : kiln::fluid::run_prescribed(scene, options);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"kiln-fluid: volume-averaged gas flow with energy and water vapour on a Cartesian grid.\n"
@@ -19,9 +35,11 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   int threads = 0;
   app.add_option("scene", scene, "scene file (TOML)")->check(CLI::ExistingFile);
-  app.add_option("--out,-o", options.output_dir, "output folder (created if missing)")->default_str("out");
+  app.add_option("--out,-o", options.output_dir, "output folder (created if missing); in a coupled run also the "
+                                                 "folder of the bridge socket")
+      ->default_str("out");
   app.add_option("--threads,-t", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
-  app.add_flag("--check", options.check_only, "validate the scene and build the solver, run nothing");
+  app.add_flag("--check", options.check_only, "validate the scene and build the solver, run nothing (no connection)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app.set_version_flag("--version", fmt::format("kiln-fluid {}", KILN_VERSION));
@@ -34,8 +52,12 @@ int main(int argc, char** argv) {
   }
   if (threads > 0) omp_set_num_threads(threads);
   options.scene_file = scene;
+  kiln::install_stop_handlers();  // Ctrl-C / SIGTERM: stop at the next window with complete files
   try {
-    return kiln::fluid::run_prescribed(kiln::SceneFile::load(options.scene_file), options);
+    return run(options);
+  } catch (const kiln::bridge::BridgeError& e) {
+    spdlog::error("{}", e.what());  // "bridge: <peer>: <cause> [code]", one line
+    return e.exit_status();
   } catch (const kiln::SceneError& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -1,4 +1,5 @@
 #include "equations/momentum.hpp"
+#include "equations/face_kinds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,9 @@
 
 namespace kiln::fluid {
 
-MomentumPredictor::MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings)
-    : grid_(grid), bc_(boundaries), settings_(settings) {
+MomentumPredictor::MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings,
+                                     double reference_pressure_Pa)
+    : grid_(grid), bc_(boundaries), settings_(settings), p_ref_(reference_pressure_Pa) {
   system_.resize(grid.layout());
   em_.assign(grid.layout().size, 0.0);
 }
@@ -34,7 +36,17 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
           const double inner = u[lo ? f + sd : f - sd];
           const bool outflow = lo ? inner < 0.0 : inner > 0.0;
           row.ap = 1.0;
-          if (outflow) row.a[static_cast<std::size_t>(2 * d + (lo ? 1 : 0))] = 1.0;
+          if (!outflow) return;
+          row.a[static_cast<std::size_t>(2 * d + (lo ? 1 : 0))] = 1.0;
+          // Zero gradient applies to the velocity without its pressure-gradient part (OpenFOAM's
+          // HbyA): add back the inner face's tau dp/dx. The projection then puts the whole outlet
+          // face gradient, (p_b - p_P)/(h/2), on this face. Without it the pressure of the last
+          // cell equals the outlet's and the gradient there is half the bed's.
+          const std::size_t P = lo ? f : f - sd;  // the boundary cell
+          const double eps = s.eps[P], rho = s.rho[P];
+          const double tau = eps / (rho * eps / dt + s.beta[P]);
+          const double grad_inner = lo ? (s.p[P + sd] - s.p[P]) / h[d] : (s.p[P] - s.p[P - sd]) / h[d];
+          row.b = tau * grad_inner;
           return;
         }
         if (kind[f] != FaceKind::unknown) return;
@@ -108,6 +120,24 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
   });
 }
 
+// The solvers sweep faces 0 .. n-1 of each row; an outlet on the upper side (face n) has its row
+// assembled but not visited, so it is applied here from the solved inner face.
+void MomentumPredictor::set_upper_outlet_faces(int d, const std::vector<FaceKind>& kind, std::vector<double>& u) const {
+  const auto& l = grid_.layout();
+  if (grid_.periodic(d)) return;
+  const auto sd = static_cast<std::size_t>(l.stride[d]);
+  const auto slot = static_cast<std::size_t>(2 * d);
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  std::array<int, 3> c{};
+  c[d] = l.n[d];
+  for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
+    for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
+      const auto f = static_cast<std::size_t>(l.at(c[0], c[1], c[2]));
+      const StencilRow& row = system_.rows[f];
+      if (row.ap != 0.0 && kind[f] == FaceKind::outlet) u[f] = (row.b + row.a[slot] * u[f - sd]) / row.ap;
+    }
+}
+
 SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vector<double>, 3>& u_old, double dt,
                                        const std::array<double, 3>& gravity, double rho_ref) {
   const auto& l = grid_.layout();
@@ -129,6 +159,7 @@ SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vecto
                               ? solve_bicgstab(system_, s.u[d], periodic, settings_.tolerance, settings_.max_iterations)
                               : solve_gauss_seidel(system_, s.u[d], periodic, settings_.tolerance * scale,
                                                    settings_.max_iterations);
+    set_upper_outlet_faces(d, s.face[d], s.u[d]);
     worst.iterations = std::max(worst.iterations, r.iterations);
     worst.residual = std::max(worst.residual, r.residual);
     worst.converged = worst.converged && r.converged;

@@ -34,7 +34,9 @@ struct MomentumSettings {
 
 class MomentumPredictor {
  public:
-  MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings);
+  /// `reference_pressure_Pa` is the pressure the solved (relative) pressure is measured from.
+  MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings,
+                    double reference_pressure_Pa);
   /// Replaces state.u[d] by the predicted velocities u* for every direction; `u_old` holds u^n.
   /// Returns the worst solver report over the directions.
   /// Gravity acts through (rho - rho_ref) g: the pressure solved for is p - rho_ref g.(x - origin)
@@ -47,10 +49,12 @@ class MomentumPredictor {
  private:
   void assemble(int d, const FlowState& s, const std::vector<double>& u_old, double dt, const std::array<double, 3>& g,
                 double rho_ref);
+  void set_upper_outlet_faces(int d, const std::vector<FaceKind>& kind, std::vector<double>& u) const;
 
   const Grid& grid_;
   const Boundaries& bc_;
   MomentumSettings settings_;
+  double p_ref_;
   Stencil7 system_;
   std::vector<double> em_;  // eps * mu_eff per cell
 };

@@ -92,6 +92,18 @@ void ProbeWriter::write(const FluidSolver& solver) {
   csv_->write_row(row);
 }
 
+OutputSettings read_output_settings(const Params& fluid, double default_interval_s) {
+  OutputSettings s{default_interval_s, {}};
+  if (const auto out = fluid.optional_table("output")) {
+    s.interval_s = out->number_or("interval_s", default_interval_s, Range::positive());
+    for (const auto& p : out->tables("probe")) {
+      const auto x = p.numbers("position_m", Range::any(), 3);
+      s.probes.push_back({x[0], x[1], x[2]});
+    }
+  }
+  return s;
+}
+
 std::vector<double> balance_row(const StepRecord& r, const StepRecord& before) {
   std::vector<double> row{r.time_s, r.dt_s, r.courant, static_cast<double>(r.momentum_iterations),
                           static_cast<double>(r.pressure_iterations), static_cast<double>(r.scalar_substeps),

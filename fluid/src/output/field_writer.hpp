@@ -39,6 +39,13 @@ class ProbeWriter {
   std::unique_ptr<CsvWriter> csv_;
 };
 
+/// [fluid.output]: snapshot interval and probe points (shared by the prescribed and coupled runs).
+struct OutputSettings {
+  double interval_s = 0.0;
+  std::vector<std::array<double, 3>> probes;
+};
+OutputSettings read_output_settings(const Params& fluid, double default_interval_s);
+
 /// The balance ledger row of one step, in the order of balance_columns.
 std::vector<double> balance_row(const StepRecord& r, const StepRecord& before);
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "kiln/log/stop_request.hpp"
 #include "output/field_writer.hpp"
 #include "solver/fluid_solver.hpp"
 
@@ -12,21 +13,12 @@ namespace kiln::fluid {
 
 int run_prescribed(const SceneFile& scene, const RunOptions& options) {
   const auto run = scene.table("run");
-  if (run.has("mode") && run.string("mode") == "coupled")
-    run.fail("mode", "kiln-fluid runs standalone with prescribed sources; coupled runs are started by the runner "
-                     "through the bridge");
+  (void)run.has("mode");  // read by the executable to pick the run mode
   const double end_time = run.number("end_time_s", Range::positive());
   FluidSolver solver(scene);
-  const auto fluid = scene.table("fluid");
-  double interval = end_time / 10.0;
-  std::vector<std::array<double, 3>> probes;
-  if (const auto out = fluid.optional_table("output")) {
-    interval = out->number_or("interval_s", interval, Range::positive());
-    for (const auto& p : out->tables("probe")) {
-      const auto x = p.numbers("position_m", Range::any(), 3);
-      probes.push_back({x[0], x[1], x[2]});
-    }
-  }
+  const auto output = read_output_settings(scene.table("fluid"), end_time / 10.0);
+  const double interval = output.interval_s;
+  const auto& probes = output.probes;
   const double window = run.number_or("window_s", interval, Range::positive());
   scene.check_unread(SceneTables::particles_only());
   if (options.check_only) {
@@ -49,11 +41,13 @@ int run_prescribed(const SceneFile& scene, const RunOptions& options) {
   double next_output = interval;
   const auto wall0 = std::chrono::steady_clock::now();
   long steps = 0;
-  while (solver.time() < end_time * (1.0 - 1e-12)) {
+  bool stopped = false;
+  while (solver.time() < end_time * (1.0 - 1e-12) && !stopped) {
     const double dT = std::min({window, end_time - solver.time(), next_output - solver.time()});
     const auto rep = solver.advance(solver.time(), dT);
     steps += rep.steps;
-    if (solver.time() >= next_output * (1.0 - 1e-12) || solver.time() >= end_time * (1.0 - 1e-12)) {
+    stopped = stop_requested();  // Ctrl-C / SIGTERM: this window was the last; its snapshot is written
+    if (stopped || solver.time() >= next_output * (1.0 - 1e-12) || solver.time() >= end_time * (1.0 - 1e-12)) {
       fields.write(solver);
       next_output += interval;
       const auto& tot = solver.totals();
@@ -64,10 +58,10 @@ int run_prescribed(const SceneFile& scene, const RunOptions& options) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  spdlog::info("done: {} steps in {:.3g} s ({:.3g} cell-steps/s); results in {}", steps, wall,
+  spdlog::info("{} {} steps in {:.3g} s ({:.3g} cell-steps/s); results in {}", stopped ? "stopped after" : "done:", steps, wall,
                static_cast<double>(steps) * static_cast<double>(solver.cells().cell_count()) / wall,
                options.output_dir.string());
-  return 0;
+  return stopped ? stopped_exit_status : 0;
 }
 
 }  // namespace kiln::fluid

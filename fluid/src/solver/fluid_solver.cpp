@@ -59,7 +59,7 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
   if (settings_.vapour && settings_.vapour_mass_source_in_continuity && closed_)
     spdlog::info("fluid: closed domain (no pressure outlet): vapour sources change the vapour mass fraction but "
                  "not the gas volume (constant density)");
-  momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum);
+  momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum, gas_->pressure());
   projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure());
   scalars_ = std::make_unique<ScalarTransport>(grid_, bc_, limiter_named(settings_.scalar_limiter));
   gamma_.assign(l.size, 0.0);
@@ -128,6 +128,17 @@ void FluidSolver::set_particle_sources(const ParticleSources& s) {
   for (auto* v : {&state_.beta, &state_.heat_source, &state_.vapour_source, &state_.vapour_enthalpy_source})
     fill_ghosts(grid_.layout(), periodic, *v, GhostRule::copy_nearest);
   for (auto& v : state_.drag_explicit) fill_ghosts(grid_.layout(), periodic, v, GhostRule::copy_nearest);
+}
+
+void FluidSolver::set_initial_solid_fraction(std::span<const double> phi) {
+  if (time_ != 0.0 || totals_.dt_s != 0.0)
+    throw FluidError(fmt::format("the initial solid volume fraction can only be set before the first step (fluid time {} s)",
+                                 time_));
+  set_particle_source("solid_volume_fraction", phi);
+  eps_window_start_ = eps_window_end_;
+  state_.eps = eps_window_end_;
+  state_.eps_old = eps_window_end_;
+  state_changed();
 }
 
 void FluidSolver::state_changed() {
@@ -270,7 +281,9 @@ void FluidSolver::step(double dt, double fraction_end) {
   const auto& l = grid_.layout();
   const double V = grid_.cell_volume();
   const auto planes = active_planes(l);
-  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+  // the whole padded array: the face volume fractions of the lowest z faces read the ghost planes
+  // below k = 0 (periodic images), which the active-plane range leaves out
+  for (std::size_t p = 0; p < state_.eps.size(); ++p) {
     state_.eps_old[p] = state_.eps[p];
     state_.eps[p] = eps_window_start_[p] + fraction_end * (eps_window_end_[p] - eps_window_start_[p]);
   }

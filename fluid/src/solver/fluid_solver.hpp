@@ -72,6 +72,10 @@ class FluidSolver {
   void set_particle_sources(const ParticleSources& sources);
   /// One field by canonical name (the bridge's per-field path); throws for an unknown name or size.
   void set_particle_source(std::string_view name, std::span<const double> values);
+  /// Before the first advance(): the particles are there from the start, so the gas volume fraction
+  /// at t = 0 is 1 minus this (instead of moving there from 1 over the first window). Restarts the
+  /// ledger: initial() is the storage with this volume fraction.
+  void set_initial_solid_fraction(std::span<const double> solid_volume_fraction);
   /// Advances from t to t + dT (t must equal time()); the solid volume fraction moves linearly
   /// from its previous value to the one last set over the window.
   AdvanceReport advance(double t, double dT);

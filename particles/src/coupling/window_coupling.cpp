@@ -96,7 +96,8 @@ void WindowCoupling::substep(std::span<const Vec3> x, std::span<const Vec3> v, s
     if (sample_all || thermal_n_[i] == 0) sample_thermal(i);
   }
   // Gas velocity at each particle (zero when the fluid sends none) and the slip.
-  std::vector<Vec3> slip(n);
+  auto& slip = slip_;
+  slip.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 ug;
     if (!gas_.velocity.empty())

@@ -112,6 +112,7 @@ class WindowCoupling {
   WeightTable w_;
   std::vector<DragSample> drag_in_;
   std::vector<double> beta_;
+  std::vector<Vec3> slip_;
   // Per particle over the window.
   std::vector<double> slip_sum_;
   std::vector<long> slip_steps_;

@@ -50,7 +50,8 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
   if (core) thermal_.emplace(*core);
   ledger_ = std::make_unique<CsvWriter>(
       dir / "ledger.csv",
-      std::vector<std::string>{"time_s", "particle_enthalpy_change_J", "heat_from_gas_J", "external_heat_J",
+      std::vector<std::string>{"time_s", "particles", "particle_enthalpy_J", "particle_water_kg",
+                               "particle_enthalpy_change_J", "heat_from_gas_J", "external_heat_J",
                                "vapour_enthalpy_J", "energy_residual_J", "water_lost_kg", "vapour_released_kg",
                                "water_residual_kg", "heat_to_gas_sent_J", "vapour_sent_kg", "vapour_enthalpy_sent_J",
                                "solid_volume_time_sent_m3s", "drag_impulse_x_Ns", "drag_impulse_y_Ns",
@@ -95,7 +96,15 @@ void CoupledBooks::write_ledger_row(double t, const ThermalCore* core, double wa
     h_vap = thermal_->vapour_enthalpy_J();
   }
   const auto& p = exchanged_;
+  double holding_J = 0, water_kg = 0;
+  if (core) {
+    for (std::size_t i = 0; i < core->size(); ++i) holding_J += core->enthalpy_J(i);
+    for (double m : core->moisture_kg()) water_kg += m;
+  }
   const std::vector<double> row{t,
+                                core ? static_cast<double>(core->size()) : 0.0,
+                                holding_J,
+                                water_kg,
                                 c.energy_change_J,
                                 q_gas,
                                 q_ext,

@@ -147,5 +147,27 @@ TEST(WindowCoupling, GasSampleIsTheSameWeightInterpolationAndSlipIsAveraged) {
   EXPECT_LT(g[0].porosity, 1.0);
 }
 
+TEST(WindowCoupling, PressureGradientForceActsOnTheParticlesOnly) {
+  Bed bed;
+  const auto loc = make_locator(bed.cells);
+  const auto law = wen_yu();
+  std::vector<double> grad_p(3 * loc->cells());
+  for (std::size_t c = 0; c < loc->cells(); ++c) grad_p[3 * c + 2] = -1.2 * 9.81;  // hydrostatic air
+  auto gas = bed.gas();
+  gas.pressure_gradient = grad_p;
+  WindowCoupling with(*loc, {law.get(), true, 0.3}), without(*loc, {law.get(), false, 0.3});
+  const std::vector<Vec3> x{{0.009, 0.007, 0.013}}, v{{0, 0, 0.1}};
+  const std::vector<double> d{2e-3};
+  std::vector<Vec3> f1(1), f0(1);
+  with.begin_window(gas, x, d, 1), without.begin_window(gas, x, d, 1);
+  with.substep(x, v, d, 1e-3, f1), without.substep(x, v, d, 1e-3, f0);
+  // The difference is the buoyancy -V_p grad p (rocky seed eq. 17) ...
+  EXPECT_NEAR(f1[0].z - f0[0].z, pi / 6 * 8e-9 * 1.2 * 9.81, 1e-18);
+  EXPECT_EQ(f1[0].x, f0[0].x);
+  // ... which the gas does not get back through the drag fields (it carries -eps grad p itself).
+  EXPECT_EQ(with.sums().beta_u_time, without.sums().beta_u_time);
+  EXPECT_EQ(with.totals().drag_impulse, without.totals().drag_impulse);
+}
+
 }  // namespace
 }  // namespace kiln::particles::coupling

@@ -1,0 +1,172 @@
+// The coupled run of kiln-fluid. The controller (kiln-particles) opens the windows; per window
+// [t, t + dT] this side, in both schemes alike (bridge/PROTOCOL.md section 7):
+//   waits for WINDOW (or GOODBYE: the run is over), sends its gas fields at t,
+//   receives the particle sources (serial: of this window; parallel: of the previous one),
+//   advances the gas from t to t + dT with them, writes the window's balance row.
+// The first window's solid fraction is also the gas volume fraction at t = 0 (the particles are
+// there from the start). A stop request (Ctrl-C, SIGTERM) ends the run at the next window with
+// ABORT (or with GOODBYE when the controller stops too); the output files are complete either way.
+#include "coupling/coupled_run.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <spdlog/spdlog.h>
+#include <string>
+
+#include "coupling/coupled_balance.hpp"
+#include "coupling/exchange.hpp"
+#include "kiln/bridge/fluid_peer.hpp"
+#include "kiln/bridge/scene_settings.hpp"
+#include "kiln/log/progress.hpp"
+#include "kiln/log/stop_request.hpp"
+#include "output/field_writer.hpp"
+
+namespace kiln::fluid {
+
+namespace {
+
+std::string names(const std::vector<bridge::FieldSpec>& fields) {
+  std::string out;
+  for (const auto& f : fields) out += (out.empty() ? "" : ", ") + f.name;
+  return out.empty() ? "none" : out;
+}
+
+std::string read_names(const std::vector<bridge::FieldRead>& reads) {
+  std::vector<bridge::FieldSpec> f;
+  for (const auto& r : reads) f.push_back(r.field);
+  return names(f);
+}
+
+// Field snapshots at the output interval, probes and balance rows every window.
+class CoupledOutputs {
+ public:
+  CoupledOutputs(const RunOptions& o, const FluidSolver& solver, const OutputSettings& s)
+      : fields_(o.output_dir, solver.cells()), balance_(o.output_dir / "balance.csv"), interval_(s.interval_s),
+        next_(s.interval_s) {
+    if (!s.probes.empty()) probes_ = std::make_unique<ProbeWriter>(o.output_dir / "probes.csv", s.probes, solver);
+  }
+  void initial(const FluidSolver& solver, const coupling::ReceivedSources& none) {
+    balance_.write(0, 0.0, {}, solver, none);
+    snapshot(solver);
+    if (probes_) probes_->write(solver);
+  }
+  void window(long windows, double dT, const AdvanceReport& rep, const FluidSolver& solver,
+              const coupling::ReceivedSources& received) {
+    balance_.write(windows, dT, rep, solver, received);
+    if (probes_) probes_->write(solver);
+    if (solver.time() >= next_ * (1.0 - 1e-12)) {
+      snapshot(solver);
+      while (next_ <= solver.time() * (1.0 + 1e-12)) next_ += interval_;
+    }
+  }
+  /// The last state, unless it was just written.
+  void finish(const FluidSolver& solver) {
+    if (fields_.snapshots() > 0 && last_ < solver.time()) snapshot(solver);
+  }
+
+ private:
+  void snapshot(const FluidSolver& solver) {
+    fields_.write(solver);
+    last_ = solver.time();
+  }
+  FieldWriter fields_;
+  coupling::CoupledBalance balance_;
+  std::unique_ptr<ProbeWriter> probes_;
+  double interval_, next_, last_ = -1.0;
+};
+
+}  // namespace
+
+int run_coupled(const SceneFile& scene, const RunOptions& options) {
+  const auto run = scene.table("run");
+  (void)run.has("mode");  // read by the executable to pick the run mode
+  const double end_time = run.number("end_time_s", Range::positive());  // for the progress line
+  // The controller chooses the windows and its outputs; its [run] keys are not the fluid's concern.
+  for (const char* key : {"window_s", "output_interval_s"}) (void)run.has(key);
+  const auto fluid = scene.table("fluid");
+  if (fluid.has("prescribed"))
+    fluid.fail("prescribed", "[fluid.prescribed] sets the porosity and sources of standalone runs; in a coupled run "
+                             "the particles send them (remove the table or set [run] mode to run standalone)");
+  FluidSolver solver(scene);
+  const auto output = read_output_settings(fluid, end_time / 10.0);
+  const auto coupling = bridge::CouplingScene::from_scene(scene, options.output_dir);
+  if (const auto c = scene.optional_table("coupling")) (void)c->has("fluid");  // the runner's: which fluid code
+  scene.check_unread(SceneTables::particles_only());
+  const auto offer = coupling::fluid_offer(solver.settings());
+  spdlog::info("coupled: {} cells, offers writes [{}], reads [{}] (solid_volume_fraction required); endpoint {}, {} scheme",
+               solver.cells().cell_count(), names(offer.writes), read_names(offer.reads), coupling.endpoint,
+               coupling.scheme == bridge::Scheme::parallel ? "parallel" : "serial");
+  if (options.check_only) {
+    spdlog::info("scene {} is valid for a coupled run (not connecting)", options.scene_file.string());
+    return 0;
+  }
+
+  std::filesystem::create_directories(options.output_dir);
+  CoupledOutputs outputs(options, solver, output);
+  bridge::FluidPeer peer(coupling.fluid("kiln-fluid", KILN_VERSION));
+  peer.connect(offer, coupling::announced_cells(solver.cells()));
+  const auto& schema = peer.schema();
+  spdlog::info("attached to {}; particles -> fluid [{}], fluid -> particles [{}]", peer.peer().describe(),
+               names(schema.controller_writes), names(schema.fluid_writes));
+
+  double window_t = 0.0, window_dT = 1.0;
+  solver.on_step([&](const StepRecord&) {
+    peer.check();  // a lost or aborting controller ends a long window at once, not at its end
+    peer.progress((solver.time() - window_t) / window_dT);
+  });
+  coupling::ReceivedSources received;
+  log::Progress progress(end_time, "fluid");
+  long windows = 0, steps = 0;
+  bool stopped = false;
+  try {
+    while (const auto w = peer.next_window()) {
+      if (stop_requested()) {
+        stopped = true;
+        peer.abort(fmt::format("kiln-fluid was stopped (Ctrl-C or SIGTERM) after {} windows at t = {:.6g} s", windows,
+                               solver.time()));
+        break;
+      }
+      if (std::abs(w->t - solver.time()) > 1e-9 * std::max(1.0, std::abs(w->t)))
+        throw FluidError(fmt::format("the controller opened window {} at t = {:.9g} s, but the fluid is at t = {:.9g} s "
+                                     "(a coupled fluid starts at 0 and follows the windows without gaps)",
+                                     w->index, w->t, solver.time()));
+      bridge::Outbox gas = peer.outbox(bridge::Outbox::Init::none);
+      coupling::write_gas_fields(solver, gas);
+      peer.send(std::move(gas));
+      const bridge::Fields sources = peer.receive();
+      const auto got = coupling::apply_sources(solver, sources, w->dT, windows == 0);
+      if (windows == 0) outputs.initial(solver, received);
+      received.all += got.all;
+      received.solid_cells += got.solid_cells;
+      window_t = w->t;
+      window_dT = w->dT;
+      const AdvanceReport rep = solver.advance(w->t, w->dT);
+      ++windows;
+      steps += rep.steps;
+      outputs.window(windows, w->dT, rep, solver, received);
+      progress.update(solver.time(), windows);
+    }
+  } catch (const bridge::BridgeError&) {
+    throw;  // the controller failed or left: it knows (or the bridge told it); nothing to add
+  } catch (const std::exception& e) {
+    peer.abort(fmt::format("kiln-fluid: {}", e.what()));
+    throw;
+  }
+  outputs.finish(solver);
+  progress.finish(solver.time(), windows);
+  const double worst = coupling::CoupledBalance::worst_relative_imbalance(solver, received);
+  spdlog::info("{} {} windows to t = {:.6g} s, {} fluid steps; gas books close to {:.2e} relative; heat {:.6g} J, "
+               "vapour {:.6g} kg received; results in {}",
+               stopped ? "stopped after" : "done:", windows, solver.time(), steps, worst,
+               received.all.heat_J + received.all.vapour_enthalpy_J, received.all.vapour_kg,
+               options.output_dir.string());
+  const auto& lost = received.solid_cells;
+  if (lost.heat_J != 0.0 || lost.vapour_kg != 0.0 || lost.vapour_enthalpy_J != 0.0)
+    spdlog::warn("sources sent into solid cells were not applied: heat {:.6g} J, vapour {:.6g} kg, vapour enthalpy "
+                 "{:.6g} J (balance.csv *_in_solid_cells)",
+                 lost.heat_J, lost.vapour_kg, lost.vapour_enthalpy_J);
+  return stopped || stop_requested() ? stopped_exit_status : 0;
+}
+
+}  // namespace kiln::fluid
