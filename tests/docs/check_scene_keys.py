@@ -12,7 +12,8 @@ import tomllib
 root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 documented = set()
 for page in (root / "docs").glob("*.md"):
-    for span in re.findall(r"`([^`]+)`", page.read_text()):  # `key`, `[table]`, `[[a.b]]`, `x = 1`
+    text = re.sub(r"^```.*?^```", "", page.read_text(), flags=re.S | re.M)  # fenced blocks are examples
+    for span in re.findall(r"`([^`]+)`", text):  # `key`, `[table]`, `[[a.b]]`, `x = 1`
         documented |= set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", span))
 
 

@@ -55,6 +55,8 @@ CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& 
   if (!t) return c;
   c.scheme = t->choice_or("scheme", "serial", {"serial", "parallel"}) == "parallel" ? Scheme::parallel : Scheme::serial;
   c.endpoint = t->string_or("endpoint", c.endpoint);
+  c.fluid_code = t->string_or("fluid", c.fluid_code);
+  if (c.fluid_code.empty()) t->fail("fluid", "must name a fluid code: \"kiln-fluid\" or a path to one");
   if (c.endpoint.rfind("ipc://", 0) != 0 && c.endpoint.rfind("tcp://", 0) != 0)
     t->fail("endpoint", "must start with ipc:// or tcp://");
   c.connect_timeout_s = t->number_or("connect_timeout_s", c.connect_timeout_s, Range::closed(0.1, 86400));

@@ -25,6 +25,9 @@ struct CouplingScene {
   bool record_trace = false;
   bool allow_remote = false;
   std::filesystem::path run_folder{};
+  /// Which fluid code the runner (./kiln run) starts: "kiln-fluid" or a path relative to the scene
+  /// file. The solvers only validate it (the runner reads it).
+  std::string fluid_code = "kiln-fluid";
   /// CURVE keys from curve_server_keys_file / curve_client_keys_file ("public=...", "secret=..." lines as
   /// kiln-bridge-keygen prints them). A secret may be missing from the other side's file.
   std::optional<CurveKeyPair> curve_server_keys{};
