@@ -43,6 +43,7 @@ if(KILN_BUILD_TESTS)
     tests/solver/extremes_test.cpp
     tests/solver/scene_errors_test.cpp
     tests/solver/coupling_api_test.cpp
+    tests/solver/inlet_schedule_test.cpp
     tests/output/run_test.cpp
     tests/coupling/exchange_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)

@@ -28,6 +28,30 @@ void Boundaries::update_uniform() {
   }
 }
 
+double BoundaryPatch::scheduled_normal_velocity(double t) const {
+  const auto& ts = schedule_time_s;
+  const auto& us = schedule_normal_velocity_m_s;
+  if (t <= ts.front()) return us.front();
+  if (t >= ts.back()) return us.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin());  // ts[k-1] <= t < ts[k]
+  const double w = (t - ts[k - 1]) / (ts[k] - ts[k - 1]);
+  return (1.0 - w) * us[k - 1] + w * us[k];
+}
+
+bool Boundaries::has_schedules() const {
+  return std::any_of(patches_.begin(), patches_.end(), [](const BoundaryPatch& p) { return p.scheduled(); });
+}
+
+bool Boundaries::apply_schedules(double t) {
+  bool any = false;
+  for (auto& p : patches_)
+    if (p.scheduled()) {
+      p.velocity_m_s[static_cast<std::size_t>(p.normal_axis)] = p.inward_sign * p.scheduled_normal_velocity(t);
+      any = true;
+    }
+  return any;
+}
+
 bool Boundaries::has(BoundaryType t) const {
   for (int s = 0; s < 6; ++s)
     for (const int id : face_patch_[s])
@@ -72,7 +96,21 @@ BoundaryPatch read_patch(const Params& t, std::string name, int side, const Boun
     if (t.has("temperature_K")) p.temperature_K = t.number("temperature_K", Range::positive());
   } else if (type == "inlet") {
     p.type = BoundaryType::inlet;
-    if (t.has("normal_velocity_m_s")) {
+    if (t.has("schedule_time_s")) {
+      if (t.has("normal_velocity_m_s") || t.has("velocity_m_s"))
+        t.fail("schedule_time_s", "a scheduled inlet takes its velocity from schedule_normal_velocity_m_s: "
+                                  "remove normal_velocity_m_s / velocity_m_s");
+      p.schedule_time_s = t.numbers("schedule_time_s", Range::non_negative());
+      p.schedule_normal_velocity_m_s =
+          t.numbers("schedule_normal_velocity_m_s", Range::non_negative(), p.schedule_time_s.size());
+      if (p.schedule_time_s.empty()) t.fail("schedule_time_s", "give at least one time");
+      for (std::size_t k = 1; k < p.schedule_time_s.size(); ++k)
+        if (!(p.schedule_time_s[k] > p.schedule_time_s[k - 1]))
+          t.fail("schedule_time_s", "the times must increase strictly");
+      p.normal_axis = d;
+      p.inward_sign = side % 2 == 0 ? 1.0 : -1.0;
+      p.velocity_m_s[d] = p.inward_sign * p.scheduled_normal_velocity(0.0);
+    } else if (t.has("normal_velocity_m_s")) {
       const double un = t.number("normal_velocity_m_s", Range::non_negative());
       p.velocity_m_s[d] = side % 2 == 0 ? un : -un;
     } else {

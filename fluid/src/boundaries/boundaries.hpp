@@ -22,6 +22,15 @@ struct BoundaryPatch {
   std::optional<double> temperature_K;     // wall: fixed temperature (absent: adiabatic); inlet: gas
   double vapour_mass_fraction = 0.0;       // inlet gas, or outlet backflow
   double pressure_Pa = 0.0;                // outlet static pressure (absolute)
+  // inlet with a schedule: the normal velocity [m/s] is linear in time between the points and held
+  // outside them (empty: the constant velocity_m_s); normal_axis and inward_sign place it
+  std::vector<double> schedule_time_s;
+  std::vector<double> schedule_normal_velocity_m_s;
+  int normal_axis = 0;
+  double inward_sign = 1.0;
+  [[nodiscard]] bool scheduled() const { return !schedule_time_s.empty(); }
+  /// The scheduled normal velocity (into the domain) at time t.
+  [[nodiscard]] double scheduled_normal_velocity(double t) const;
 };
 
 /// Defaults that boundary tables fall back on.
@@ -53,6 +62,9 @@ class Boundaries {
   [[nodiscard]] std::array<bool, 3> periodic_directions() const { return {periodic(0), periodic(1), periodic(2)}; }
   [[nodiscard]] bool has(BoundaryType t) const;
   [[nodiscard]] const std::vector<BoundaryPatch>& patches() const { return patches_; }
+  [[nodiscard]] bool has_schedules() const;
+  /// Sets the velocity of every scheduled inlet to its value at time t; false when there are none.
+  bool apply_schedules(double t);
   /// Assigns `patch` to the boundary faces of `side` whose centres `inside(x)` accepts.
   template <class Inside>
   void add_patch(const Grid& grid, int side, BoundaryPatch patch, Inside&& inside);

@@ -281,6 +281,8 @@ void FluidSolver::step(double dt, double fraction_end) {
   const auto& l = grid_.layout();
   const double V = grid_.cell_volume();
   const auto planes = active_planes(l);
+  // scheduled inlets take their velocity at the end of the step (backward Euler)
+  if (bc_.apply_schedules(time_ + dt)) classify_faces(grid_, bc_, state_);
   // the whole padded array: the face volume fractions of the lowest z faces read the ghost planes
   // below k = 0 (periodic images), which the active-plane range leaves out
   for (std::size_t p = 0; p < state_.eps.size(); ++p) {
