@@ -5,14 +5,14 @@ Three panels share the time axis: mean moisture (wet basis) with the particle sp
 shaded, mean particle temperature with its spread and the gas temperature, and the drying rate
 with the number of particles in each regime. Usage: drying_curves.py RUN_DIR [--title TEXT]
 """
-import argparse
-import pathlib
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+import figure  # noqa: E402
 
 
 def read_summary(path):
@@ -58,19 +58,8 @@ def plot(run_dir, title):
     lines = a3.get_legend_handles_labels()
     more = counts.get_legend_handles_labels()
     a3.legend(lines[0] + more[0], lines[1] + more[1], loc="upper right", fontsize=8)
-    fig.suptitle(title or run_dir.name)
-    out = run_dir / "drying.png"
-    fig.savefig(out, dpi=120)
-    return out
-
-
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("run_dir", type=pathlib.Path)
-    parser.add_argument("--title", default="")
-    args = parser.parse_args()
-    print(plot(args.run_dir, args.title))
+    return figure.save(fig, run_dir, "drying.png", title)
 
 
 if __name__ == "__main__":
-    main()
+    figure.main(__doc__, plot)

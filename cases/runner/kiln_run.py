@@ -2,15 +2,25 @@
 """Runs a kiln scene: launches the solver processes, supervises them, keeps their logs, draws plots.
 
 Usage (normally through ./kiln run / ./kiln check):
-    kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check]
+    kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S]
 
 The scene's [run] mode decides which processes run:
     prescribed_gas, dem   kiln-particles alone
     coupled               kiln-particles and kiln-fluid joined by the bridge
-Logs of each process go to the terminal and to DIR/<process>.log; the exit status is non-zero
-with a one-line cause when a process fails. Ctrl-C stops every process cleanly.
+Logs of each process go to the terminal and to DIR/<process>.log. Every few seconds the runner
+prints the simulated time, windows per second and the time left (read from the books the
+processes flush each window, so it works at any --log-level). When a process fails the others are
+stopped and the runner exits non-zero with one line naming the process that failed first and why.
+Ctrl-C stops every process at its next window with complete output files (exit status 130).
+
+After a coupled run the runner also writes DIR/run.xmf (gas and particles together for ParaView,
+run_xdmf.py), checks the conservation ledger across both processes (DIR/ledger_summary.csv,
+coupled_ledger.py; a leak is an error: exit status 3) and draws the plots (cases/plots/).
+Exit statuses: 0 done, 2 scene error, 3 a conservation book leaks, 130 stopped on request, the
+failing process's status when it is below 128, 1 otherwise (e.g. a process killed by a signal).
 """
 import argparse
+import ctypes
 import pathlib
 import signal
 import subprocess
@@ -21,14 +31,25 @@ import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 PLOTS = HERE.parent / "plots"
+sys.path.insert(0, str(HERE))
+import coupled_ledger  # noqa: E402
+import run_xdmf  # noqa: E402
+
+# One script per figure family, drawn when its input exists: (script, input file, output).
+PLOT_SCRIPTS = (("drying_curves.py", "summary.csv"), ("gas_probes.py", "probes.csv"), ("zone_curves.py", "zones.csv"))
+BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+
+
+def say(message):
+    print(f"kiln: {message}", file=sys.stderr, flush=True)
 
 
 def fail(message, code=1):
-    print(f"kiln: error: {message}", file=sys.stderr)
+    print(f"kiln: error: {message}", file=sys.stderr, flush=True)
     sys.exit(code)
 
 
-def read_mode(scene):
+def read_scene(scene):
     try:
         with open(scene, "rb") as f:
             data = tomllib.load(f)
@@ -42,96 +63,228 @@ def read_mode(scene):
     return mode, data
 
 
-class Process:
-    """A solver process whose stderr is copied to the terminal and to a log file."""
+def _stop_when_parent_dies():
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
 
-    def __init__(self, name, argv, log_path):
+
+def is_progress_line(line):
+    """The processes' own progress lines (kiln/log/progress.hpp); the runner shows its own instead."""
+    return " s left" in line and "windows/s" in line
+
+
+class Process:
+    """A solver process whose output is copied to its log file and (less its progress lines) to the
+    terminal; records when it ended and the last error line it printed."""
+
+    def __init__(self, name, command, args, log_path):
         self.name = name
+        self.label = pathlib.Path(command[-1]).name  # kiln-fluid, plug_flow.py, ...
         self.log = open(log_path, "w", encoding="utf-8")
-        self.proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
-        self.last_line = ""
-        self.thread = threading.Thread(target=self._pump, daemon=True)
-        self.thread.start()
+        # Own session: a Ctrl-C in the terminal reaches the runner only, which passes it to the
+        # controller (see supervise). The parent-death signal stops a process at its next window
+        # if the runner itself is killed.
+        self.proc = subprocess.Popen(command + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                     bufsize=1, start_new_session=True, preexec_fn=_stop_when_parent_dies)
+        self.last_error = ""
+        self.ended_at = None
+        self.code = None
+        self.pump = threading.Thread(target=self._pump, daemon=True)
+        self.pump.start()
+        self.waiter = threading.Thread(target=self._wait, daemon=True)
+        self.waiter.start()
 
     def _pump(self):
         for line in self.proc.stdout:
             self.log.write(line)
             self.log.flush()
-            sys.stderr.write(line)
+            if not is_progress_line(line):
+                sys.stderr.write(line)
             if "[error]" in line or "error:" in line:
-                self.last_line = line.strip()
+                self.last_error = line.strip()
 
-    def wait(self):
-        code = self.proc.wait()
-        self.thread.join(timeout=5)
+    def _wait(self):
+        self.code = self.proc.wait()
+        self.ended_at = time.monotonic()
+
+    def running(self):
+        return self.ended_at is None
+
+    def finish(self):
+        self.waiter.join()
+        self.pump.join(timeout=5)
         self.log.close()
-        return code
+        return self.code
 
-    def interrupt(self):
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)
+    def signal(self, sig):
+        if self.running():
+            try:
+                self.proc.send_signal(sig)
+            except ProcessLookupError:
+                pass
+
+    def cause(self):
+        """One line: why this process ended."""
+        if self.code is not None and self.code < 0:
+            try:
+                name = signal.Signals(-self.code).name
+            except ValueError:
+                name = f"signal {-self.code}"
+            return f"killed by {name} (signal {-self.code})"
+        if self.last_error:
+            # "[12:00:00.000] [fluid] [error] message" -> "message"
+            return self.last_error.split("[error]", 1)[-1].strip()
+        return f"exited with status {self.code}"
 
 
-def stop_all(processes, grace_s):
-    """Waits up to grace_s for every process to end on its own, then terminates, then kills."""
+class ProgressMonitor:
+    """Shows progress from the books each process flushes after every window: the last row's time_s
+    of the controller's ledger.csv (summary.csv for DEM runs) and of the fluid's balance.csv."""
+
+    def __init__(self, out, end_time_s, window_s, interval_s, with_fluid):
+        self.out, self.end, self.window = out, end_time_s, window_s
+        self.interval = interval_s
+        self.with_fluid = with_fluid
+        self.started = time.monotonic()
+        self.next_report = self.started + min(2.0, interval_s)
+        self.history = []  # (wall, t) for the recent rate
+
+    @staticmethod
+    def last_time(path):
+        """time_s of the last complete row of a CSV file (None when there is none yet)."""
+        try:
+            with open(path, "rb") as f:
+                header = f.readline().decode().strip().split(",")
+                if "time_s" not in header:
+                    return None
+                col = header.index("time_s")
+                f.seek(0, 2)
+                size = f.tell()
+                f.seek(max(0, size - 8192))
+                lines = f.read().decode(errors="replace").split("\n")
+        except OSError:
+            return None
+        for line in reversed(lines[:-1] if lines and lines[-1] != "" else lines):
+            fields = line.split(",")
+            if len(fields) == len(header):
+                try:
+                    return float(fields[col])
+                except ValueError:
+                    return None
+        return None
+
+    def particle_time(self):
+        for name in ("ledger.csv", "summary.csv"):
+            t = self.last_time(self.out / name)
+            if t is not None:
+                return t
+        return None
+
+    def line(self, now):
+        t = self.particle_time()
+        if t is None:
+            return None
+        elapsed = now - self.started
+        self.history = [(w, s) for (w, s) in self.history if now - w < 30.0] + [(now, t)]
+        w0, t0 = self.history[0]
+        rate = (t - t0) / (now - w0) if now - w0 > 0.5 and t > t0 else (t / elapsed if elapsed > 0 else 0.0)
+        windows = t / self.window if self.window else 0.0
+        left = f"about {(self.end - t) / rate:.0f} s left" if rate > 0 else "time left unknown"
+        text = (f"t = {t:.6g} s of {self.end:.6g} s ({100.0 * t / self.end:.1f} %), "
+                f"{windows / elapsed if elapsed > 0 else 0.0:.3g} windows/s, {elapsed:.0f} s elapsed, {left}")
+        if self.with_fluid:
+            tf = self.last_time(self.out / "balance.csv")
+            text += f"; fluid at t = {tf:.6g} s" if tf is not None else "; fluid not started yet"
+        return text
+
+    def tick(self):
+        now = time.monotonic()
+        if now >= self.next_report:
+            self.next_report = now + self.interval
+            text = self.line(now)
+            if text:
+                say(text)
+
+
+def stop(processes, grace_s, sig=signal.SIGTERM):
+    """Gives every process grace_s to end on its own, then sends `sig` (a graceful stop at the next
+    window), then after 5 s SIGKILL."""
     deadline = time.monotonic() + grace_s
+    while any(p.running() for p in processes) and time.monotonic() < deadline:
+        time.sleep(0.05)
     for p in processes:
-        while p.proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.1)
-    for p in processes:
-        if p.proc.poll() is None:
-            p.proc.terminate()
+        p.signal(sig)
     deadline = time.monotonic() + 5
+    while any(p.running() for p in processes) and time.monotonic() < deadline:
+        time.sleep(0.05)
     for p in processes:
-        while p.proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.1)
-        if p.proc.poll() is None:
-            p.proc.kill()
+        p.signal(signal.SIGKILL)
 
 
-def supervise(processes, out):
-    """Runs until every process has ended. When one fails, the others get a few seconds to notice
-    through the bridge (they exit on their own with the peer named), then they are stopped. Ctrl-C
-    is passed on: each process stops at its next window with complete output files."""
+class Outcome:
+    def __init__(self, interrupted, codes, root, processes):
+        self.interrupted, self.codes, self.root, self.processes = interrupted, codes, root, processes
+
+    @property
+    def ok(self):
+        return not self.interrupted and self.root is None
+
+
+def supervise(processes, monitor=None, grace_s=3.0):
+    """Runs until every process has ended. When one fails, the others get grace_s to notice through
+    the bridge (they exit on their own naming the peer), then they are stopped. Ctrl-C goes to the
+    controller (the first process): it ends its window, writes its outputs and says GOODBYE, which
+    ends the fluid cleanly. (A fluid that got SIGINT too would abort at the WINDOW the controller is
+    waiting on.) Whatever still runs 10 s later gets SIGINT, then SIGKILL."""
     interrupted = []
 
     def on_sigint(signum, frame):
         if not interrupted:
-            print("kiln: interrupted, stopping " + " and ".join(p.name for p in processes), file=sys.stderr)
+            say("interrupted, stopping " + " and ".join(p.label for p in processes))
+            processes[0].signal(signal.SIGINT)
         interrupted.append(True)
-        for p in processes:
-            p.interrupt()
 
-    signal.signal(signal.SIGINT, on_sigint)
-    failed = None
-    while any(p.proc.poll() is None for p in processes):
-        for p in processes:
-            code = p.proc.poll()
-            if code not in (None, 0) and failed is None and not interrupted:
-                failed = p
-                others = [q for q in processes if q is not p]
-                stop_all(others, grace_s=15)
-        time.sleep(0.2)
-    codes = {p.name: p.wait() for p in processes}
-    if interrupted:
-        fail(f"stopped on request; outputs up to the last window are in {out}", 130)
-    bad = [p for p in processes if codes[p.name] != 0]
-    if bad:
-        first = failed or bad[0]
-        code = codes[first.name]
-        cause = first.last_line or f"exited with status {code}"
-        logs = ", ".join(str(out / f"{p.name}.log") for p in processes)
-        fail(f"{first.name} failed: {cause} (logs: {logs})", code if 0 < code < 128 else 1)
+    previous = {s: signal.signal(s, on_sigint) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        while any(p.running() for p in processes):
+            failed = [p for p in processes if not p.running() and p.code != 0]
+            if failed and not interrupted:
+                stop([p for p in processes if p.running()], grace_s)
+                break
+            if monitor:
+                monitor.tick()
+            time.sleep(0.1)
+        if interrupted:
+            stop([p for p in processes if p.running()], 10.0, signal.SIGINT)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    codes = {p.name: p.finish() for p in processes}
+    failed = [p for p in processes if codes[p.name] != 0]
+    # The root cause ended first; a process that only reports its peer's failure (bridge status) or
+    # was stopped by the runner comes after one that failed on its own.
+    root = min(failed, key=lambda p: (p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
+    return Outcome(bool(interrupted), codes, root, processes)
 
 
-def run_single(exe, args, out, name):
-    out.mkdir(parents=True, exist_ok=True)
-    supervise([Process(name, [str(exe)] + args, out / f"{name}.log")], out)
+def report_failure(outcome, out):
+    """Exits with the one-line cause: which process failed first and why (plus what the others said)."""
+    logs = ", ".join(str(out / f"{p.name}.log") for p in outcome.processes)
+    if outcome.interrupted:
+        fail(f"stopped on request; outputs up to the last window are in {out} (logs: {logs})", 130)
+    root = outcome.root
+    others = [p for p in outcome.processes if p is not root]
+    then = "".join(f"; {p.label} then {'stopped' if p.code == 0 else 'exited'} ({p.cause()})" for p in others
+                   if p.code != 0)
+    code = root.code if 0 < root.code < 128 else 1
+    fail(f"{root.label} failed: {root.cause()}{then} (logs: {logs})", code)
 
 
 def fluid_command(build, scene, data):
     """kiln-fluid by default; [coupling] fluid = "path/to/code" starts another fluid code (a .py file
-    runs with Debian's python3) with the same arguments: SCENE --out DIR."""
+    runs with Debian's python3) with the same arguments: SCENE --out DIR --threads N."""
     fluid = data.get("coupling", {}).get("fluid", "kiln-fluid")
     if fluid == "kiln-fluid":
         return [str(build / "fluid" / "kiln-fluid")]
@@ -141,18 +294,35 @@ def fluid_command(build, scene, data):
     return ["/usr/bin/python3", str(path)] if path.suffix == ".py" else [str(path)]
 
 
-def run_coupled(build, scene, data, out, threads):
-    out.mkdir(parents=True, exist_ok=True)
-    common = [str(scene), "--out", str(out), "--threads", str(threads)]
-    # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
-    particles = Process("particles", [str(build / "particles" / "kiln-particles")] + common, out / "particles.log")
-    fluid = Process("fluid", fluid_command(build, scene, data) + common, out / "fluid.log")
-    supervise([particles, fluid], out)
-
-
 def plot(out):
-    if (out / "summary.csv").exists():
-        subprocess.run([sys.executable, str(PLOTS / "drying_curves.py"), str(out)], check=False)
+    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates)."""
+    jobs = [subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out)], stdout=subprocess.DEVNULL)
+            for script, needs in PLOT_SCRIPTS if (out / needs).exists()]
+    for job in jobs:
+        job.wait()
+
+
+def after_coupled(out, outcome):
+    """run.xmf and the cross-process ledger; returns the ledger's exit status (0 when it closes or a
+    failed run was not checked)."""
+    try:
+        path, frames, notes = run_xdmf.write(out)
+        say(f"{path.name}: gas and particles at {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))
+    except (FileNotFoundError, OSError, KeyError) as e:
+        say(f"no run.xmf: {e}")
+    code, message = coupled_ledger.run(out)
+    if code == coupled_ledger.EXIT_MISSING:
+        if outcome.ok:
+            say(message)  # e.g. a foreign fluid code that writes no balance.csv
+        return 0
+    if code == 0:
+        say(message)
+        return 0
+    if not outcome.ok:
+        say(f"ledger of the partial run: {message}")
+        return 0
+    print(f"kiln: error: {message}", file=sys.stderr, flush=True)
+    return coupled_ledger.EXIT_LEAK
 
 
 def main():
@@ -162,30 +332,43 @@ def main():
     parser.add_argument("--out", type=pathlib.Path)
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--check", action="store_true", help="validate the scene, run nothing")
+    parser.add_argument("--progress-s", type=float, default=5.0, help="wall seconds between progress lines")
     args = parser.parse_args()
 
     scene = args.scene.resolve()
-    mode, data = read_mode(scene)
-    particles = args.build / "particles" / "kiln-particles"
+    build = args.build.resolve()
+    mode, data = read_scene(scene)
+    particles = build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
     common = [str(scene), "--threads", str(args.threads)]
     if args.check:
         code = subprocess.run([str(particles)] + common + ["--check"]).returncode
         if code == 0 and mode == "coupled" and data.get("coupling", {}).get("fluid", "kiln-fluid") == "kiln-fluid":
-            code = subprocess.run([str(args.build / "fluid" / "kiln-fluid")] + common + ["--check"]).returncode
+            code = subprocess.run([str(build / "fluid" / "kiln-fluid")] + common + ["--check"]).returncode
         sys.exit(code)
-    if mode in ("prescribed_gas", "dem"):
-        started = time.monotonic()
-        run_single(particles, common + ["--out", str(out)], out, "particles")
-        plot(out)
-        print(f"kiln: {scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}", file=sys.stderr)
-    elif mode == "coupled":
-        started = time.monotonic()
-        run_coupled(args.build, scene, data, out, args.threads)
-        plot(out)
-        print(f"kiln: {scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}", file=sys.stderr)
-    else:
+    if mode not in ("prescribed_gas", "dem", "coupled"):
         fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
+    run = data.get("run", {})
+    started = time.monotonic()
+    out.mkdir(parents=True, exist_ok=True)
+    for stale in ("ledger.csv", "summary.csv", "balance.csv"):  # progress must not read a previous run's books
+        (out / stale).unlink(missing_ok=True)
+    coupled = mode == "coupled"
+    argv = common + ["--out", str(out)]
+    # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
+    processes = [Process("particles", [str(particles)], argv, out / "particles.log")]
+    if coupled:
+        processes.append(Process("fluid", fluid_command(build, scene, data), argv, out / "fluid.log"))
+    monitor = ProgressMonitor(out, float(run.get("end_time_s", 0.0)) or 1.0, float(run.get("window_s", 0.0)),
+                              args.progress_s, coupled)
+    outcome = supervise(processes, monitor)
+    ledger_code = after_coupled(out, outcome) if coupled else 0
+    plot(out)
+    if not outcome.ok:
+        report_failure(outcome, out)
+    if ledger_code:
+        sys.exit(ledger_code)
+    say(f"{scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}")
 
 
 if __name__ == "__main__":

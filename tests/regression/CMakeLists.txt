@@ -8,3 +8,5 @@ function(kiln_regression name scene expected)
 endfunction()
 kiln_regression(single_particle cases/single_particle/scene.toml cases/single_particle/expected/summary.csv)
 kiln_regression(particle_batch_small cases/particle_batch/scene_small.toml cases/particle_batch/expected/summary_small.csv)
+kiln_regression(single_particle_coupled cases/single_particle_coupled/scene.toml
+                cases/single_particle_coupled/expected/summary.csv)

@@ -2,13 +2,17 @@
 """Regression guard: a run's summary.csv against the scene's committed expected/summary.csv.
 
 Usage: compare_summary.py KILN_PARTICLES SCENE.toml EXPECTED.csv WORKDIR [--rtol 1e-5]
-Runs the scene and compares every column (relative to the column's largest magnitude). This
-guards refactoring; it is not a validation (the physics tests compare with independent oracles).
+Runs the scene and compares every column (relative to the column's largest magnitude). A coupled
+scene ([run] mode = "coupled") runs through the runner (cases/runner/kiln_run.py) with both
+processes of the build that holds KILN_PARTICLES. This guards refactoring; it is not a validation
+(the physics tests compare with independent oracles).
 """
 import argparse
+import os
 import pathlib
 import subprocess
 import sys
+import tomllib
 
 import numpy as np
 
@@ -21,7 +25,15 @@ parser.add_argument("--rtol", type=float, default=1e-5)
 args = parser.parse_args()
 
 out = args.workdir / args.scene.stem
-result = subprocess.run([args.exe, str(args.scene), "--out", str(out), "--log-level", "warn"])
+with open(args.scene, "rb") as f:
+    coupled = tomllib.load(f).get("run", {}).get("mode") == "coupled"
+if coupled:
+    runner = pathlib.Path(__file__).resolve().parents[2] / "cases" / "runner" / "kiln_run.py"
+    build = pathlib.Path(args.exe).resolve().parents[1]  # BUILD/particles/kiln-particles
+    result = subprocess.run(["/usr/bin/python3", str(runner), "--build", str(build), str(args.scene), "--out", str(out),
+                             "--threads", "1"], env={**os.environ, "KILN_LOG_LEVEL": "warn"})
+else:
+    result = subprocess.run([args.exe, str(args.scene), "--out", str(out), "--log-level", "warn"])
 if result.returncode != 0:
     sys.exit(f"the run failed with status {result.returncode}")
 got = np.genfromtxt(out / "summary.csv", delimiter=",", names=True)

@@ -82,14 +82,17 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   const auto run = scene.table("run");
   (void)run.has("mode");  // read by the executable to pick the run mode
   const double end_time = run.number("end_time_s", Range::positive());  // for the progress line
-  // The controller chooses the windows and its outputs; its [run] keys are not the fluid's concern.
-  for (const char* key : {"window_s", "output_interval_s"}) (void)run.has(key);
+  // The controller chooses the windows; the field snapshots follow the particles' output times
+  // ([run] output_interval_s, unless [fluid.output] interval_s says otherwise), so that the runner's
+  // run.xmf shows gas and particles of the same instant.
+  (void)run.has("window_s");
+  const double output_interval = run.number_or("output_interval_s", end_time / 10.0, Range::positive());
   const auto fluid = scene.table("fluid");
   if (fluid.has("prescribed"))
     fluid.fail("prescribed", "[fluid.prescribed] sets the porosity and sources of standalone runs; in a coupled run "
                              "the particles send them (remove the table or set [run] mode to run standalone)");
   FluidSolver solver(scene);
-  const auto output = read_output_settings(fluid, end_time / 10.0);
+  const auto output = read_output_settings(fluid, output_interval);
   const auto coupling = bridge::CouplingScene::from_scene(scene, options.output_dir);
   if (const auto c = scene.optional_table("coupling")) (void)c->has("fluid");  // the runner's: which fluid code
   scene.check_unread(SceneTables::particles_only());

@@ -21,6 +21,7 @@
 #include "kiln/bridge/controller.hpp"
 #include "kiln/bridge/scene_settings.hpp"
 #include "kiln/log/progress.hpp"
+#include "kiln/log/stop_request.hpp"
 #include "standalone/coupled_books.hpp"
 #include "standalone/dem_step_check.hpp"
 #include "standalone/drying_output.hpp"
@@ -81,7 +82,14 @@ class Outputs {
     if (p.moving()) snapshots_.emplace(o.output_dir);
     if (p.thermal) {
       summary_.emplace(o.output_dir);
-      if (!p.moving()) series_.emplace(o.output_dir, *p.thermal, s.particle_series, s.stride);
+      if (!p.moving()) {
+        series_.emplace(o.output_dir, *p.thermal, s.particle_series, s.stride);
+        std::vector<Vec3> x, v;
+        std::vector<double> d, xyz;
+        p.gather(x, v, d);
+        for (const Vec3& xi : x) xyz.insert(xyz.end(), {xi.x, xi.y, xi.z});
+        series_->write_positions(xyz);
+      }
     }
   }
   void write(double t, const CoupledParticles& p, const GasSample& gas, double evaporated, double interval) {
@@ -230,6 +238,12 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   }
   log::Progress progress(run.end_time_s, "coupled");
   const long windows = run.windows();
+  // Ctrl-C / SIGTERM (the runner passes Ctrl-C to the controller only): end after this window with
+  // its outputs and GOODBYE, which ends the fluid cleanly. A fluid stopped by a signal of its own
+  // aborts at the next WINDOW instead; that ends this side with the fluid named.
+  install_stop_handlers();
+  std::optional<double> stopped_at;
+  long done = windows;
   for (long w = 0; w < windows; ++w) {
     const double t = static_cast<double>(w) * run.window_s;
     const double dT = std::min(run.window_s, run.end_time_s - t);
@@ -282,16 +296,22 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     particles.gather(x, v, d);
     if (thermal) books.add_zone_vapour(x, *thermal);
     books.write_ledger_row(t + dT, thermal, wall_heat_out(particles), outlet_totals(particles));
-    if ((w + 1) % run.windows_per_output() == 0 || w + 1 == windows) {
+    const bool stopping = stop_requested();
+    if ((w + 1) % run.windows_per_output() == 0 || w + 1 == windows || stopping) {
       outputs.write(t + dT, particles, shown_gas, evaporated, t + dT - last_output);
       if (thermal) books.write_zones(t + dT, x, *thermal, t + dT - last_output);
       evaporated = 0;
       last_output = t + dT;
     }
     progress.update(t + dT, w + 1);
+    if (stopping) {
+      stopped_at = t + dT;
+      done = w + 1;
+      break;
+    }
   }
   controller.finish();
-  progress.finish(run.end_time_s, windows);
+  progress.finish(stopped_at.value_or(run.end_time_s), done);
   if (locator->outside_count() > 0)
     spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",
                  locator->outside_count());
@@ -299,6 +319,11 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   if (const auto verdict = books.verdict(thermal, ledger_tolerance); !verdict.empty()) {
     spdlog::error("{}", verdict);
     return 3;
+  }
+  if (stopped_at) {
+    spdlog::warn("stopped on request after {} windows at t = {:.6g} s; the outputs hold every row up to here", done,
+                 *stopped_at);
+    return stopped_exit_status;
   }
   spdlog::info("results in {}", options.output_dir.string());
   return 0;

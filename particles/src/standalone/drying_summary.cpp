@@ -99,4 +99,11 @@ void ParticleSeries::write(double t, const ThermalCore& core, const GasSample& g
   file_.flush();
 }
 
+void ParticleSeries::write_positions(std::span<const double> xyz) {
+  std::vector<double> tracked;
+  for (std::size_t i = 0; 3 * i + 2 < xyz.size(); i += stride_) tracked.insert(tracked.end(), &xyz[3 * i], &xyz[3 * i] + 3);
+  file_.root().open_group("particles").write("position_m", tracked, {tracked.size() / 3, 3}, "m");
+  file_.flush();
+}
+
 }  // namespace kiln::particles

@@ -39,6 +39,9 @@ class ParticleSeries {
  public:
   ParticleSeries(const std::filesystem::path& dir, const ThermalCore& core, bool series, std::size_t stride);
   void write(double t_s, const ThermalCore& core, const GasSample& gas);
+  /// The positions of fixed particles (x, y, z of every particle): /particles/position_m [tracked, 3],
+  /// so that the run's XDMF index can place the series (cases/runner/run_xdmf.py).
+  void write_positions(std::span<const double> xyz);
 
  private:
   h5::File file_;

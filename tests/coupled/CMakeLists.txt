@@ -1,0 +1,38 @@
+# Coupled runs through the runner (cases/runner/kiln_run.py) with the real kiln-particles and
+# kiln-fluid, and the runner's own pieces (cross-process ledger, run.xmf) on hand-made inputs.
+set(coupled_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(coupled_work ${CMAKE_CURRENT_BINARY_DIR})
+set(coupled_env OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1)
+
+add_test(NAME coupled.runner.ledger_check COMMAND /usr/bin/python3 -m unittest -v test_coupled_ledger
+         WORKING_DIRECTORY ${coupled_dir})
+add_test(NAME coupled.runner.run_xdmf COMMAND /usr/bin/python3 -m unittest -v test_run_xdmf
+         WORKING_DIRECTORY ${coupled_dir})
+set_tests_properties(coupled.runner.ledger_check coupled.runner.run_xdmf PROPERTIES LABELS unit)
+
+# cases/single_particle_coupled against the prescribed-gas oracle (cases/single_particle).
+set(sp /usr/bin/python3 ${coupled_dir}/single_particle.py ${CMAKE_BINARY_DIR} ${coupled_work}/single_particle)
+add_test(NAME coupled.single_particle.run COMMAND ${sp} run)
+add_test(NAME coupled.single_particle.prescribed COMMAND ${sp} prescribed)
+add_test(NAME coupled.single_particle.vs_prescribed COMMAND ${sp} compare)
+add_test(NAME coupled.single_particle.outputs COMMAND ${sp} outputs)
+set_tests_properties(coupled.single_particle.run PROPERTIES FIXTURES_SETUP coupled_spc)
+set_tests_properties(coupled.single_particle.prescribed PROPERTIES FIXTURES_SETUP coupled_sp)
+set_tests_properties(coupled.single_particle.vs_prescribed PROPERTIES FIXTURES_REQUIRED "coupled_spc;coupled_sp")
+set_tests_properties(coupled.single_particle.outputs PROPERTIES FIXTURES_REQUIRED coupled_spc)
+
+# A run ended half-way: each process killed, and Ctrl-C.
+foreach(case kill-fluid kill-particles interrupt)
+  add_test(NAME coupled.runner.${case}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_failures.py ${CMAKE_BINARY_DIR} ${coupled_work}/failures ${case})
+  set_tests_properties(coupled.runner.${case} PROPERTIES TIMEOUT 120)
+endforeach()
+
+# Both processes started by hand over tcp, each in its own folder (as on two machines).
+add_test(NAME coupled.by_hand_tcp COMMAND /usr/bin/python3 ${coupled_dir}/by_hand_tcp.py ${CMAKE_BINARY_DIR}
+                                          ${coupled_work}/by_hand_tcp)
+
+set_tests_properties(coupled.single_particle.run coupled.single_particle.prescribed coupled.single_particle.vs_prescribed
+                     coupled.single_particle.outputs coupled.runner.kill-fluid coupled.runner.kill-particles
+                     coupled.runner.interrupt coupled.by_hand_tcp
+                     PROPERTIES LABELS integration ENVIRONMENT "${coupled_env}")

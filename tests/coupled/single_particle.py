@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""cases/single_particle_coupled through the runner against the prescribed-gas oracle.
+
+  run          run the coupled scene with the runner into WORK/coupled (fixture)
+  prescribed   run cases/single_particle/scene.toml with kiln-particles alone into WORK/prescribed
+  compare      the coupled particle's moisture and temperature curves against the prescribed-gas run
+  outputs      run.xmf against its HDF5 files, the cross-process ledger, the plots, the probes
+
+The oracle: the same particle, same models and integrator, in a gas held at the inlet state
+(373.15 K, 1 % relative humidity, 0.5 m/s). In the coupled run the particle sits in a 30 mm cell of
+a gas stream of 0.5 m/s; the cell's gas is what it sees, and the cell's gas is cooled and
+humidified by the particle itself. That is the coupling error, and it is bounded by hand (ideal
+mixing in the particle's cell, upwind outflow):
+  gas through the cell   m = rho u A = 0.946 kg/m3 * 0.5 m/s * (0.03 m)^2 = 4.3e-4 kg/s, m c_p = 0.43 W/K
+  heat to the particle   Q = h A dT <= (Nu = 2 + 0.6 Re^0.5 Pr^1/3 = 6.3 at Re = 65) * 0.031 W/mK / 3 mm
+                           * pi (3 mm)^2 * (373 - 293 K) = 0.15 W  (largest at the start)
+  gas cooled by          dT_gas = Q / (m c_p) <= 0.35 K, 0.5 % of the 67 K wet-bulb depression
+  gas humidified by      dY = (Q / 2.4e6 J/kg) / m <= 1.5e-4, 0.6 % of the 0.026 surface-gas difference
+So the coupled particle dries up to ~0.6 % slower, and its temperature differs by less than
+dT_gas. Tolerances (twice the bounds): particle temperature within 0.7 K at every output, moisture
+within 1.2 % of the initial wet-basis moisture, and the coupled particle never ahead of the oracle
+on average (it must dry slower, not faster). The bounds hold only because the box gas barely
+changes: this is not a tolerance for arbitrary coupled scenes.
+
+Usage: single_particle.py BUILD_DIR WORK_DIR {run,prescribed,compare,outputs}
+"""
+import argparse
+import csv
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+
+import check_xdmf
+import harness
+
+ROOT = harness.ROOT
+T_TOL_K = 0.7
+MOISTURE_TOL = 0.012  # of the initial wet-basis moisture
+
+
+def summary(path):
+    return np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+
+
+def run(build, work):
+    out = harness.fresh(work / "coupled")
+    code, stderr, wall = harness.run_runner(build, harness.COUPLED_SCENE, out)
+    print(stderr[-3000:])
+    print(f"coupled run: status {code}, {wall:.1f} s")
+    return 0 if code == 0 else 1
+
+
+def prescribed(build, work):
+    out = harness.fresh(work / "prescribed")
+    code = subprocess.run([str(build / "particles" / "kiln-particles"), str(ROOT / "cases/single_particle/scene.toml"),
+                           "--out", str(out), "--threads", "1", "--log-level", "warn"], env=harness.environment()).returncode
+    return 0 if code == 0 else 1
+
+
+def compare(work):
+    c, p = summary(work / "coupled" / "summary.csv"), summary(work / "prescribed" / "summary.csv")
+    if c.shape != p.shape or not np.allclose(c["time_s"], p["time_s"]):
+        sys.exit(f"output times differ: {c.shape} vs {p.shape}")
+    dT = c["T_mean_K"] - p["T_mean_K"]
+    dX = c["moisture_wb_mean"] - p["moisture_wb_mean"]
+    x0 = p["moisture_wb_mean"][0]
+    wet = p["moisture_wb_mean"] > 0
+    print(f"{len(c)} outputs to t = {c['time_s'][-1]:g} s")
+    print(f"particle temperature: max |coupled - prescribed| = {np.max(np.abs(dT)):.3f} K "
+          f"(at t = {c['time_s'][np.argmax(np.abs(dT))]:g} s; allowed {T_TOL_K} K)")
+    print(f"moisture (wet basis): max |coupled - prescribed| = {np.max(np.abs(dX)):.2e} "
+          f"= {np.max(np.abs(dX)) / x0:.2%} of the initial {x0:.4f} (allowed {MOISTURE_TOL:.1%}); "
+          f"mean difference while wet {np.mean(dX[wet]):+.2e}")
+    print(f"final moisture: coupled {c['moisture_wb_mean'][-1]:.3e}, prescribed {p['moisture_wb_mean'][-1]:.3e}; "
+          f"final temperature: coupled {c['T_mean_K'][-1]:.3f} K, prescribed {p['T_mean_K'][-1]:.3f} K")
+    problems = []
+    if np.max(np.abs(dT)) > T_TOL_K:
+        problems.append("temperature outside the coupling error")
+    if np.max(np.abs(dX)) > MOISTURE_TOL * x0:
+        problems.append("moisture outside the coupling error")
+    if np.mean(dX[wet]) < 0:
+        problems.append("the coupled particle dries faster than in the uncooled, drier prescribed gas")
+    for p_ in problems:
+        print("FAIL:", p_)
+    return 1 if problems else 0
+
+
+def outputs(work):
+    out = work / "coupled"
+    problems = []
+    n = len(summary(out / "summary.csv"))
+    problems += check_xdmf.problems(out / "run.xmf", ["gas", "particles"], min_times=n)
+    for h5 in ("particles.h5", "fields.h5", "run_particles.h5"):
+        if found := harness.h5_problems(out / h5):
+            problems.append(found)
+    with open(out / "ledger_summary.csv", newline="") as f:
+        ledger = list(csv.DictReader(f))
+    for r in ledger:
+        print(f"ledger {r['quantity']:6s} {r['link']:40s} relative {float(r['relative']):.1e} {r['status']}")
+    if len([r for r in ledger if r["status"] == "ok"]) != 11:
+        problems.append("the cross-process ledger does not close on all 11 links")
+    for png in ("drying.png", "probes.png", "zones.png"):
+        if not (out / png).exists() or (out / png).stat().st_size < 10000:
+            problems.append(f"{png} missing")
+    for p_ in problems:
+        print("FAIL:", p_)
+    return 1 if problems else 0
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("build", type=pathlib.Path)
+    parser.add_argument("work", type=pathlib.Path)
+    parser.add_argument("step", choices=("run", "prescribed", "compare", "outputs"))
+    args = parser.parse_args()
+    build, work = args.build.resolve(), args.work.resolve()
+    sys.exit({"run": lambda: run(build, work), "prescribed": lambda: prescribed(build, work),
+              "compare": lambda: compare(work), "outputs": lambda: outputs(work)}[args.step]())
+
+
+if __name__ == "__main__":
+    main()
