@@ -89,6 +89,7 @@ class Process:
         self.proc = subprocess.Popen(command + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                      bufsize=1, start_new_session=True, preexec_fn=_stop_when_parent_dies)
         self.last_error = ""
+        self.signalled = False  # the runner sent it a signal (stop after another's failure, Ctrl-C)
         self.ended_at = None
         self.code = None
         self.pump = threading.Thread(target=self._pump, daemon=True)
@@ -120,6 +121,7 @@ class Process:
 
     def signal(self, sig):
         if self.running():
+            self.signalled = True
             try:
                 self.proc.send_signal(sig)
             except ProcessLookupError:
@@ -265,7 +267,7 @@ def supervise(processes, monitor=None, grace_s=3.0):
     failed = [p for p in processes if codes[p.name] != 0]
     # The root cause ended first; a process that only reports its peer's failure (bridge status) or
     # was stopped by the runner comes after one that failed on its own.
-    root = min(failed, key=lambda p: (p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
+    root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
     return Outcome(bool(interrupted), codes, root, processes)
 
 
@@ -276,8 +278,8 @@ def report_failure(outcome, out):
         fail(f"stopped on request; outputs up to the last window are in {out} (logs: {logs})", 130)
     root = outcome.root
     others = [p for p in outcome.processes if p is not root]
-    then = "".join(f"; {p.label} then {'stopped' if p.code == 0 else 'exited'} ({p.cause()})" for p in others
-                   if p.code != 0)
+    then = "".join(f"; {p.label} " + ("was then stopped by the runner" if p.signalled and p.code < 0 else
+                                      f"then exited ({p.cause()})") for p in others if p.code != 0)
     code = root.code if 0 < root.code < 128 else 1
     fail(f"{root.label} failed: {root.cause()}{then} (logs: {logs})", code)
 
@@ -307,7 +309,7 @@ def after_coupled(out, outcome):
     failed run was not checked)."""
     try:
         path, frames, notes = run_xdmf.write(out)
-        say(f"{path.name}: gas and particles at {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))
+        say(f"{path.name}: {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))
     except (FileNotFoundError, OSError, KeyError) as e:
         say(f"no run.xmf: {e}")
     code, message = coupled_ledger.run(out)

@@ -16,6 +16,7 @@ add_test(NAME coupled.single_particle.run COMMAND ${sp} run)
 add_test(NAME coupled.single_particle.prescribed COMMAND ${sp} prescribed)
 add_test(NAME coupled.single_particle.vs_prescribed COMMAND ${sp} compare)
 add_test(NAME coupled.single_particle.outputs COMMAND ${sp} outputs)
+add_test(NAME coupled.single_particle.parallel_in_transit COMMAND ${sp} parallel)
 set_tests_properties(coupled.single_particle.run PROPERTIES FIXTURES_SETUP coupled_spc)
 set_tests_properties(coupled.single_particle.prescribed PROPERTIES FIXTURES_SETUP coupled_sp)
 set_tests_properties(coupled.single_particle.vs_prescribed PROPERTIES FIXTURES_REQUIRED "coupled_spc;coupled_sp")
@@ -33,6 +34,6 @@ add_test(NAME coupled.by_hand_tcp COMMAND /usr/bin/python3 ${coupled_dir}/by_han
                                           ${coupled_work}/by_hand_tcp)
 
 set_tests_properties(coupled.single_particle.run coupled.single_particle.prescribed coupled.single_particle.vs_prescribed
-                     coupled.single_particle.outputs coupled.runner.kill-fluid coupled.runner.kill-particles
+                     coupled.single_particle.outputs coupled.single_particle.parallel_in_transit coupled.runner.kill-fluid coupled.runner.kill-particles
                      coupled.runner.interrupt coupled.by_hand_tcp
                      PROPERTIES LABELS integration ENVIRONMENT "${coupled_env}")

@@ -5,6 +5,9 @@
   prescribed   run cases/single_particle/scene.toml with kiln-particles alone into WORK/prescribed
   compare      the coupled particle's moisture and temperature curves against the prescribed-gas run
   outputs      run.xmf against its HDF5 files, the cross-process ledger, the plots, the probes
+  parallel     the parallel scheme stopped at 100 s, while the particle still dries: the last
+               window's sources are still in transit (sent with the next WINDOW, which never
+               comes), and the books across both processes must close with them counted
 
 The oracle: the same particle, same models and integrator, in a gas held at the inlet state
 (373.15 K, 1 % relative humidity, 0.5 m/s). In the coupled run the particle sits in a 30 mm cell of
@@ -22,11 +25,12 @@ within 1.2 % of the initial wet-basis moisture, and the coupled particle never a
 on average (it must dry slower, not faster). The bounds hold only because the box gas barely
 changes: this is not a tolerance for arbitrary coupled scenes.
 
-Usage: single_particle.py BUILD_DIR WORK_DIR {run,prescribed,compare,outputs}
+Usage: single_particle.py BUILD_DIR WORK_DIR {run,prescribed,compare,outputs,parallel}
 """
 import argparse
 import csv
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -45,11 +49,16 @@ def summary(path):
 
 
 def run(build, work):
+    """The runner must finish, and show its progress (simulated time, windows/s, time left)."""
     out = harness.fresh(work / "coupled")
-    code, stderr, wall = harness.run_runner(build, harness.COUPLED_SCENE, out)
+    code, stderr, wall = harness.run_runner(build, harness.COUPLED_SCENE, out, "--progress-s", "0.5")
     print(stderr[-3000:])
     print(f"coupled run: status {code}, {wall:.1f} s")
-    return 0 if code == 0 else 1
+    progress = [line for line in stderr.splitlines()
+                if re.match(r"kiln: t = [0-9.e+]+ s of 400 s \(.*%\), [0-9.e+]+ windows/s, .* s left; fluid at t = ", line)]
+    if not progress:
+        print("FAIL: no progress line from the runner")
+    return 0 if code == 0 and progress else 1
 
 
 def prescribed(build, work):
@@ -109,15 +118,43 @@ def outputs(work):
     return 1 if problems else 0
 
 
+def parallel(build, work):
+    out = harness.fresh(work / "parallel")
+    scene = harness.long_scene(out / "scene_parallel.toml", end_time_s=100.0)
+    text = scene.read_text()
+    if '\nscheme = "serial"\n' not in text:
+        sys.exit("the scene has no serial scheme line to change")
+    scene.write_text(text.replace('\nscheme = "serial"\n', '\nscheme = "parallel"\n'))
+    code, stderr, _ = harness.run_runner(build, scene, out / "run")
+    print("\n".join(line for line in stderr.splitlines() if line.startswith("kiln:")))
+    if code != 0:
+        print(stderr[-3000:])
+        return 1
+    with open(out / "run" / "ledger.csv", newline="") as f:
+        last = list(csv.DictReader(f))[-1]
+    transit = float(last["vapour_released_kg"]) - float(last["vapour_sent_kg"])
+    print(f"vapour in transit at the end: {transit:.3e} kg of {float(last['vapour_released_kg']):.3e} kg released")
+    if not transit > 0:
+        print("FAIL: nothing in transit: the parallel scheme's lag is not exercised")
+        return 1
+    with open(out / "run" / "ledger_summary.csv", newline="") as f:
+        statuses = {r["link"]: r["status"] for r in csv.DictReader(f) if r["quantity"] != "mass"}
+    if set(statuses.values()) != {"ok"}:
+        print(f"FAIL: {statuses}")
+        return 1
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", type=pathlib.Path)
     parser.add_argument("work", type=pathlib.Path)
-    parser.add_argument("step", choices=("run", "prescribed", "compare", "outputs"))
+    parser.add_argument("step", choices=("run", "prescribed", "compare", "outputs", "parallel"))
     args = parser.parse_args()
     build, work = args.build.resolve(), args.work.resolve()
     sys.exit({"run": lambda: run(build, work), "prescribed": lambda: prescribed(build, work),
-              "compare": lambda: compare(work), "outputs": lambda: outputs(work)}[args.step]())
+              "compare": lambda: compare(work), "outputs": lambda: outputs(work),
+              "parallel": lambda: parallel(build, work)}[args.step]())
 
 
 if __name__ == "__main__":
