@@ -18,6 +18,7 @@
 #include "coupling/exchange.hpp"
 #include "kiln/bridge/fluid_peer.hpp"
 #include "kiln/bridge/scene_settings.hpp"
+#include "kiln/log/phase_clock.hpp"
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "output/field_writer.hpp"
@@ -122,8 +123,13 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   log::Progress progress(end_time, "fluid");
   long windows = 0, steps = 0;
   bool stopped = false;
+  // Wall time by phase (logged at the end as "timing: ..."): bridge = waiting for the controller's
+  // WINDOW and sources and sending the gas; fluid = applying the sources and advancing the gas.
+  enum Phase : std::size_t { kFluid, kBridge, kOutput };
+  log::PhaseClock clock({"fluid", "bridge", "output"});
   try {
     while (const auto w = peer.next_window()) {
+      clock.lap(kBridge);
       if (stop_requested()) {
         stopped = true;
         peer.abort(fmt::format("kiln-fluid was stopped (Ctrl-C or SIGTERM) after {} windows at t = {:.6g} s", windows,
@@ -136,20 +142,26 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
                                      w->index, w->t, solver.time()));
       bridge::Outbox gas = peer.outbox(bridge::Outbox::Init::none);
       coupling::write_gas_fields(solver, gas);
+      clock.lap(kFluid);
       peer.send(std::move(gas));
       const bridge::Fields sources = peer.receive();
+      clock.lap(kBridge);
       const auto got = coupling::apply_sources(solver, sources, w->dT, windows == 0);
       if (windows == 0) outputs.initial(solver, received);
       received.all += got.all;
       received.solid_cells += got.solid_cells;
       window_t = w->t;
       window_dT = w->dT;
+      if (windows == 0) clock.lap(kOutput);
       const AdvanceReport rep = solver.advance(w->t, w->dT);
+      clock.lap(kFluid);
       ++windows;
       steps += rep.steps;
       outputs.window(windows, w->dT, rep, solver, received);
       progress.update(solver.time(), windows);
+      clock.lap(kOutput);
     }
+    clock.lap(kBridge);
   } catch (const bridge::BridgeError&) {
     throw;  // the controller failed or left: it knows (or the bridge told it); nothing to add
   } catch (const std::exception& e) {
@@ -158,6 +170,8 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   }
   outputs.finish(solver);
   progress.finish(solver.time(), windows);
+  clock.lap(kOutput);
+  spdlog::info("{}", clock.summary(solver.time()));
   const double worst = coupling::CoupledBalance::worst_relative_imbalance(solver, received);
   spdlog::info("{} {} windows to t = {:.6g} s, {} fluid steps; gas books close to {:.2e} relative; heat {:.6g} J, "
                "vapour {:.6g} kg received; results in {}",

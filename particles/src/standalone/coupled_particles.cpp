@@ -1,9 +1,13 @@
 #include "standalone/coupled_particles.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <random>
+#include <sstream>
 
+#include "dem/restart.hpp"
 #include "standalone/particle_batch.hpp"
 
 namespace kiln::particles {
@@ -15,11 +19,68 @@ Vec3 vec3(const Params& p, std::string_view key) {
   return {v[0], v[1], v[2]};
 }
 
-// [particles] positions_m = [x1, y1, z1, x2, ...], or region_min_m / region_max_m with placement
-// "random" (uniform, seeded by [particles] seed) or "lattice" (the most cubic grid of at least
-// `count` points filling the box, first `count` points in x-fastest order).
-std::vector<Vec3> fixed_positions(const Params& p, std::size_t count) {
+// positions_file: the particle centres of a DEM restart file (.h5, e.g. a bed settled by a `dem`
+// run) or of a text file with one "x,y,z" (or "x y z") line per particle (.csv; lines starting with
+// '#' and a non-numeric header line are skipped). The file must hold exactly `count` particles.
+std::vector<Vec3> positions_from_file(const Params& p, const std::filesystem::path& scene_dir, std::size_t count) {
+  std::filesystem::path file = p.string("positions_file");
+  if (file.is_relative()) file = scene_dir / file;
   std::vector<Vec3> x;
+  if (file.extension() == ".h5") {
+    dem::RestartExtras extras;
+    dem::DemSystem::State s;
+    try {
+      s = dem::read_restart(file, extras);
+    } catch (const std::exception& e) {
+      p.fail("positions_file", fmt::format("cannot read the DEM restart file {}: {}", file.string(), e.what()));
+    }
+    // slot order is the DEM's internal order; the external order (insertion order) is ext[slot]
+    x.resize(s.particles.size());
+    for (std::size_t k = 0; k < s.particles.size(); ++k) {
+      const auto e = static_cast<std::size_t>(s.particles.ext.empty() ? static_cast<std::int32_t>(k) : s.particles.ext[k]);
+      if (e >= x.size()) p.fail("positions_file", fmt::format("{}: corrupt particle order", file.string()));
+      x[e] = s.particles.position(k);
+    }
+  } else {
+    std::ifstream in(file);
+    if (!in) p.fail("positions_file", fmt::format("cannot open {}", file.string()));
+    std::string line;
+    bool first = true;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      for (char& c : line)
+        if (c == ',' || c == ';' || c == '\t') c = ' ';
+      std::istringstream ls(line);
+      Vec3 v;
+      if (!(ls >> v.x >> v.y >> v.z)) {
+        if (first) {  // a header line
+          first = false;
+          continue;
+        }
+        p.fail("positions_file", fmt::format("{}: line {} is not three numbers x, y, z", file.string(), x.size() + 2));
+      }
+      first = false;
+      x.push_back(v);
+    }
+  }
+  if (x.size() != count)
+    p.fail("positions_file", fmt::format("{} holds {} particles but [particles] count = {}", file.string(), x.size(), count));
+  for (const auto& v : x)
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      p.fail("positions_file", fmt::format("{}: a position is not finite", file.string()));
+  return x;
+}
+
+// [particles] positions_m = [x1, y1, z1, x2, ...], positions_file, or region_min_m / region_max_m
+// with placement "random" (uniform, seeded by [particles] seed) or "lattice" (the most cubic grid of
+// at least `count` points filling the box, first `count` points in x-fastest order).
+std::vector<Vec3> fixed_positions(const Params& p, const std::filesystem::path& scene_dir, std::size_t count) {
+  std::vector<Vec3> x;
+  if (p.has("positions_file")) {
+    if (p.has("positions_m") || p.has("region_min_m"))
+      p.fail("positions_file", "give one of positions_m, positions_file or region_min_m/region_max_m");
+    return positions_from_file(p, scene_dir, count);
+  }
   if (p.has("positions_m")) {
     if (p.has("region_min_m")) p.fail("positions_m", "give positions_m or region_min_m/region_max_m, not both");
     const auto v = p.numbers("positions_m", Range::any(), 3 * count);
@@ -28,7 +89,7 @@ std::vector<Vec3> fixed_positions(const Params& p, std::size_t count) {
   }
   if (!p.has("region_min_m"))
     p.fail("positions_m", "a coupled run without [dem] places its particles: give positions_m = [x, y, z, ...] "
-                          "(3 x count numbers) or region_min_m and region_max_m");
+                          "(3 x count numbers), positions_file or region_min_m and region_max_m");
   const Vec3 lo = vec3(p, "region_min_m"), hi = vec3(p, "region_max_m");
   if (!(hi.x >= lo.x && hi.y >= lo.y && hi.z >= lo.z)) p.fail("region_max_m", "must not be below region_min_m");
   const std::string placement = p.choice_or("placement", "random", {"random", "lattice"});
@@ -86,7 +147,7 @@ CoupledParticles CoupledParticles::from_scene(const SceneFile& scene) {
   if (thermal_models || scene.has("material")) c.thermal.emplace(scene);
   const auto specs = particle_specs_from_scene(scene, c.thermal && c.thermal->has_drying());
   const auto table = scene.table("particles");
-  c.fixed_ = fixed_positions(table, specs.size());
+  c.fixed_ = fixed_positions(table, scene.directory(), specs.size());
   for (const auto& s : specs) {
     if (!c.thermal) {
       c.fixed_diameter_.push_back(s.diameter_m);

@@ -20,6 +20,7 @@
 #include "drag/drag_law.hpp"
 #include "kiln/bridge/controller.hpp"
 #include "kiln/bridge/scene_settings.hpp"
+#include "kiln/log/phase_clock.hpp"
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "standalone/coupled_books.hpp"
@@ -237,6 +238,10 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       pending->outbox.set("solid_volume_fraction", coupling::solid_fraction(*locator, x, d));
   }
   log::Progress progress(run.end_time_s, "coupled");
+  // Wall time by phase (logged at the end as "timing: ..."): bridge = sending, receiving and waiting
+  // for the fluid; coupling = locating particles, sampling the gas, drag and the source fields.
+  enum Phase : std::size_t { kDem, kDrying, kCoupling, kBridge, kOutput };
+  log::PhaseClock clock({"dem", "drying", "coupling", "bridge", "output"});
   const long windows = run.windows();
   // Ctrl-C / SIGTERM (the runner passes Ctrl-C to the controller only): end after this window with
   // its outputs and GOODBYE, which ends the fluid cleanly. A fluid stopped by a signal of its own
@@ -249,21 +254,26 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     const double dT = std::min(run.window_s, run.end_time_s - t);
     const long n_steps = particles.dem ? dem_steps_per_window(scene, dT, dt_dem) : 1;
     const double dt = particles.dem ? dt_dem : dT;
+    clock.lap(kOutput);
     controller.begin_window({static_cast<std::uint64_t>(w), t, dT, 0});
     if (parallel) {
       controller.send(std::move(pending->outbox));
       if (w > 0) books.add_sent(pending->sent, pending->exchanged);
     }
     const bridge::Fields gas = controller.receive();
+    clock.lap(kBridge);
     const auto gas_cells = coupling::gas_on_cells(gas);
     particles.gather(x, v, d);
     wc.begin_window(gas_cells, x, d, n_steps);
+    clock.lap(kCoupling);
     for (long k = 0; k < n_steps; ++k) {
       particles.insert(t + static_cast<double>(k) * dt, dt, added);
       if (check_step) (*check_step)();
       particles.gather(x, v, d);
       force.resize(x.size());
+      clock.lap(kDem);
       wc.substep(x, v, d, dt, force);
+      clock.lap(kCoupling);
       if (!particles.dem) continue;
       if (k == 0) check_drag_step(particles, wc, dt);
       auto& sys = *particles.dem->system;
@@ -271,14 +281,17 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       sys.step();
       outlets::remove_departed(sys, particles.dem->outlets, view, remove);
       if (k % 64 == 63) controller.progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
+      clock.lap(kDem);
     }
     if (thermal) {
       std::vector<double> contact_heat;
       if (particles.dem && particles.dem->system->has_contact_heat()) contact_heat = particles.dem->system->take_heat_W(dT);
       samples.assign(thermal->size(), GasSample{});
       if (gas_thermal) wc.gas_samples(samples);
+      clock.lap(kCoupling);
       thermal->advance(t, dT, gas_thermal ? std::span<const GasSample>(samples) : std::span<const GasSample>{},
                        contact_heat);
+      clock.lap(kDrying);
       if (gas_thermal) wc.add_exchange(thermal->exchange());
       particles.sync_dem();
       for (double m : thermal->exchange().vapour_released_kg) evaporated += m;
@@ -287,11 +300,13 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     books.add_window(wc.totals(), thermal);
     bridge::Outbox out = controller.outbox();
     const auto sent = coupling::write_sources(wc, dT, gas_cells.velocity, out);
+    clock.lap(kCoupling);
     if (parallel) {
       pending = Pending{std::move(out), sent, wc.totals()};
     } else {
       controller.send(std::move(out));
       books.add_sent(sent, wc.totals());
+      clock.lap(kBridge);
     }
     particles.gather(x, v, d);
     if (thermal) books.add_zone_vapour(x, *thermal);
@@ -310,8 +325,11 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       break;
     }
   }
+  clock.lap(kOutput);
   controller.finish();
+  clock.lap(kBridge);
   progress.finish(stopped_at.value_or(run.end_time_s), done);
+  spdlog::info("{}", clock.summary(run.end_time_s));
   if (locator->outside_count() > 0)
     spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",
                  locator->outside_count());

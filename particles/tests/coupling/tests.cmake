@@ -1,7 +1,8 @@
 list(APPEND PARTICLES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/cell_locator_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/window_coupling_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/coupling_settings_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/coupling_settings_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fixed_positions_test.cpp)
 
 # Coupled runs against an in-process fluid peer (threads, ipc sockets, a forked peer that dies).
 kiln_add_tests(particles_coupled_tests SOURCES ${CMAKE_CURRENT_LIST_DIR}/coupled_run_test.cpp
