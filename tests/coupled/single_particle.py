@@ -31,6 +31,7 @@ import argparse
 import csv
 import pathlib
 import re
+import shutil
 import subprocess
 import sys
 
@@ -96,6 +97,49 @@ def compare(work):
     return 1 if problems else 0
 
 
+PARAVIEW_SCRIPT = """
+import sys
+from paraview.simple import XDMFReader, Xdmf3ReaderS, UpdatePipeline
+from paraview import servermanager as sm
+for name, make in (("xdmf2", lambda f: XDMFReader(FileNames=[f])), ("xdmf3", lambda f: Xdmf3ReaderS(FileName=[f]))):
+    r = make(sys.argv[1])
+    UpdatePipeline(time=float(sys.argv[2]), proxy=r)
+    it = sm.Fetch(r).NewIterator()
+    it.InitTraversal()
+    while not it.IsDoneWithTraversal():
+        b = it.GetCurrentDataObject()
+        t, g = b.GetPointData().GetArray("temperature_K"), b.GetCellData().GetArray("gas_temperature")
+        if t is not None:
+            print(name, "particle", b.GetNumberOfCells(), repr(t.GetValue(0)))
+        if g is not None:
+            print(name, "gas", b.GetNumberOfCells())
+        it.GoToNextItem()
+"""
+
+
+def paraview_check(out, t_s=100.0):
+    """ParaView (when installed) reads run.xmf with both its XDMF readers: at t = 100 s the particle's
+    temperature must be the one summary.csv holds (written by another path of the particle side)."""
+    if not shutil.which("pvpython"):
+        print("pvpython not installed: ParaView check skipped")
+        return []
+    s = summary(out / "summary.csv")
+    want = float(s["T_mean_K"][np.argmin(np.abs(s["time_s"] - t_s))])
+    script = out.parent / "read_run_xmf.py"
+    script.write_text(PARAVIEW_SCRIPT)
+    run = subprocess.run(["pvpython", "--force-offscreen-rendering", str(script), str(out / "run.xmf"), str(t_s)],
+                         capture_output=True, text=True, timeout=120)
+    print(run.stdout.strip())
+    problems = []
+    for reader in ("xdmf2", "xdmf3"):
+        got = [line.split() for line in run.stdout.splitlines() if line.startswith(f"{reader} particle 1 ")]
+        if not got or abs(float(got[0][3]) - want) > 1e-6 * want:
+            problems.append(f"ParaView's {reader} reader does not show the particle at {want} K at t = {t_s} s")
+        if f"{reader} gas 45" not in run.stdout:
+            problems.append(f"ParaView's {reader} reader does not show the 45 gas cells")
+    return problems
+
+
 def outputs(work):
     out = work / "coupled"
     problems = []
@@ -110,6 +154,7 @@ def outputs(work):
         print(f"ledger {r['quantity']:6s} {r['link']:40s} relative {float(r['relative']):.1e} {r['status']}")
     if len([r for r in ledger if r["status"] == "ok"]) != 11:
         problems.append("the cross-process ledger does not close on all 11 links")
+    problems += paraview_check(out)
     for png in ("drying.png", "probes.png", "zones.png"):
         if not (out / png).exists() or (out / png).stat().st_size < 10000:
             problems.append(f"{png} missing")

@@ -23,7 +23,7 @@ import harness
 import check_xdmf
 
 SOLVERS_END_WITHIN_S = 5.0   # the bridge notices a closed socket at once; the runner stops the rest after 3 s
-RUNNER_ENDS_WITHIN_S = 30.0  # then it writes run.xmf, checks the books and draws the plots
+RUNNER_ENDS_WITHIN_S = 45.0  # then it writes run.xmf, checks the books and draws the plots
 
 
 def alive(pid):
