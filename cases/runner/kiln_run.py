@@ -63,11 +63,15 @@ def read_scene(scene):
     return mode, data
 
 
+try:
+    _PRCTL = ctypes.CDLL(None).prctl  # loaded here: the forked child must not dlopen (other threads run)
+except (OSError, AttributeError):
+    _PRCTL = None
+
+
 def _stop_when_parent_dies():
-    try:
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
+    if _PRCTL is not None:
+        _PRCTL(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
 
 
 def is_progress_line(line):
