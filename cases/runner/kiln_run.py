@@ -36,7 +36,10 @@ import coupled_ledger  # noqa: E402
 import run_xdmf  # noqa: E402
 
 # One script per figure family, drawn when its input exists: (script, input file, output).
-PLOT_SCRIPTS = (("drying_curves.py", "summary.csv"), ("gas_probes.py", "probes.csv"), ("zone_curves.py", "zones.csv"))
+PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
+                ("zone_curves.py", "zones.csv", "zones.png"))
+STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", "ledger_summary.csv", "run.xmf",
+         "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
 BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
 
 
@@ -303,7 +306,7 @@ def fluid_command(build, scene, data):
 def plot(out):
     """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates)."""
     jobs = [subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out)], stdout=subprocess.DEVNULL)
-            for script, needs in PLOT_SCRIPTS if (out / needs).exists()]
+            for script, needs, _ in PLOT_SCRIPTS if (out / needs).exists()]
     for job in jobs:
         job.wait()
 
@@ -357,7 +360,8 @@ def main():
     run = data.get("run", {})
     started = time.monotonic()
     out.mkdir(parents=True, exist_ok=True)
-    for stale in ("ledger.csv", "summary.csv", "balance.csv"):  # progress must not read a previous run's books
+    # A previous run's files in the folder must not feed this run's progress, books, index or plots.
+    for stale in STALE:
         (out / stale).unlink(missing_ok=True)
     coupled = mode == "coupled"
     argv = common + ["--out", str(out)]
