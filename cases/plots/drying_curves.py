@@ -45,7 +45,9 @@ def plot(run_dir, title):
     mark_periods(a1, s)
     a1.legend(loc="upper right", fontsize=8)
     shade(a2, t, s["T_mean_K"], s["T_std_K"], "tab:red", "mean particle T")
-    a2.plot(t, s["gas_temperature_K"], color="k", linestyle="--", label="gas T")
+    # In a coupled run the gas columns are the gas of the window before each row: none at t = 0.
+    gas = slice(1, None) if figure.scene_mode(run_dir) == "coupled" else slice(None)
+    a2.plot(t[gas], s["gas_temperature_K"][gas], color="k", linestyle="--", label="gas T")
     a2.set_ylabel("temperature [K]")
     a2.legend(loc="lower right", fontsize=8)
     a3.plot(t, s["drying_rate_kg_per_s"] * 1e6, color="tab:green", label="drying rate")

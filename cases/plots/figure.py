@@ -2,6 +2,7 @@
 `SCRIPT RUN_DIR [--title TEXT]` (the runner calls each script so after a run)."""
 import argparse
 import pathlib
+import tomllib
 
 
 def save(fig, run_dir, name, title):
@@ -19,3 +20,16 @@ def main(doc, plot):
     parser.add_argument("--title", default="")
     args = parser.parse_args()
     print(plot(args.run_dir, args.title))
+
+
+def scene(run_dir):
+    """The scene as run (RUN_DIR/scene.toml, copied there by kiln-particles), or {} when it is not there."""
+    try:
+        with open(run_dir / "scene.toml", "rb") as f:
+            return tomllib.load(f)
+    except (OSError, tomllib.TOMLDecodeError):
+        return {}
+
+
+def scene_mode(run_dir):
+    return scene(run_dir).get("run", {}).get("mode")

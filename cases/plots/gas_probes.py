@@ -6,7 +6,6 @@ Two panels share the time axis: gas temperature and water-vapour mass fraction a
 particle side copied it there). Usage: gas_probes.py RUN_DIR [--title TEXT]
 """
 import re
-import tomllib
 
 import matplotlib
 
@@ -18,12 +17,7 @@ import figure  # noqa: E402
 
 
 def probe_positions(run_dir):
-    try:
-        with open(run_dir / "scene.toml", "rb") as f:
-            scene = tomllib.load(f)
-        return [p.get("position_m") for p in scene.get("fluid", {}).get("output", {}).get("probe", [])]
-    except (OSError, tomllib.TOMLDecodeError):
-        return []
+    return [p.get("position_m") for p in figure.scene(run_dir).get("fluid", {}).get("output", {}).get("probe", [])]
 
 
 def plot(run_dir, title):
