@@ -216,7 +216,7 @@ class Cells:
         self.s = (np.arange(n) + 0.5) * dz  # distance of the cell centres from the inlet
         self.centres = cfg.inlet_centre[None, :] + self.s[:, None] * self.direction[None, :]
         if cfg.width is None:  # a pipe: a cloud of centroids on the axis, flow order
-            self.layout = CellCloud(self.centres, np.full(n, cfg.area_m2))
+            self.layout = CellCloud(self.centres, np.full(n, cfg.area_m2 * dz))  # cell volumes, m3
             self.order = np.arange(n)
         else:  # a rectangular column: a block of n cells along the axis, one across
             others = [a for a in range(3) if a != cfg.axis]

@@ -160,6 +160,17 @@ temperature_K = 400.0
         self.assertAlmostEqual(cfg.settings.density_kg_m3, 101325 * 0.0289647 / (8.314462618 * 400.0))
         self.assertTrue(cfg.endpoint.endswith("/out/kiln-bridge.sock"))
 
+    def test_a_pipe_is_a_cloud_of_cell_volumes_that_fill_the_pipe(self):
+        # the particle side divides every source by these volumes (m3): they must add up to A L
+        scene = self.SCENE.replace("width_m = 0.1\ndepth_m = 0.05", "diameter_m = 0.02")
+        cfg, pf = self.config(scene)
+        cells = pf.Cells(cfg)
+        volumes = cells.layout.volumes
+        self.assertEqual(len(volumes), 8)
+        self.assertAlmostEqual(float(np.sum(volumes)), math.pi * 0.02 ** 2 / 4 * 2.0, delta=1e-15)
+        self.assertAlmostEqual(float(volumes[0]), math.pi * 0.02 ** 2 / 4 * 2.0 / 8, delta=1e-16)
+        self.assertAlmostEqual(float(cells.centres[0][1]), -0.125)  # axis -y, 8 cells of 0.25 m from y = 0
+
     def test_an_unknown_key_names_the_table_and_the_key(self):
         import plug_flow
         with self.assertRaisesRegex(plug_flow.SceneError, r"\[fluid.plug_flow.inlet\] temperatur_K: unknown key"):
