@@ -90,7 +90,10 @@ void DemSystem::set_external_force(std::size_t i, const Vec3& f) {
   const std::size_t s = slot(i);
   p_.ex[s] = f.x; p_.ey[s] = f.y; p_.ez[s] = f.z;
 }
-void DemSystem::set_temperature(std::size_t i, double temperature_K) { p_.temperature[slot(i)] = temperature_K; }
+void DemSystem::set_temperature(std::size_t i, double temperature_K) {
+  p_.temperature[slot(i)] = temperature_K;
+  temperatures_set_ = true;
+}
 
 void DemSystem::step() {
   const double dt = settings_.time_step_s, h = 0.5 * dt;

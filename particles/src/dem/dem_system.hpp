@@ -84,6 +84,9 @@ class DemSystem {
 
   // Contact heat (all zero without a [contact_heat] model).
   [[nodiscard]] bool has_contact_heat() const noexcept { return heat_ != nullptr; }
+  /// True when the temperatures mean something: contact heat changes them, or a thermal core has
+  /// set them (set_temperature, e.g. every window of a coupled run). Snapshots then carry them.
+  [[nodiscard]] bool has_temperatures() const noexcept { return heat_ != nullptr || temperatures_set_; }
   /// Heat received by each particle since the last call, divided by `window_s` (W, external order);
   /// resets the accumulators.
   std::vector<double> take_heat_W(double window_s);
@@ -147,6 +150,7 @@ class DemSystem {
   double skin_ = 0;
   std::int64_t steps_ = 0, rebuilds_ = 0, next_id_ = 0;
   bool needs_rebuild_ = true, forces_ready_ = false;
+  bool temperatures_set_ = false;  // set_temperature was called (has_temperatures)
 };
 
 }  // namespace kiln::particles::dem

@@ -37,7 +37,7 @@ void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField
   g.write("id", id, {n});
   f.vectors = {"velocity_m_per_s", "angular_velocity_rad_per_s"};
   f.scalars = {"radius_m", "id"};
-  if (dem.has_contact_heat() || !extra.empty()) {
+  if (dem.has_temperatures() || !extra.empty()) {
     g.write("temperature_K", temperature, {n}, "K");
     f.scalars.push_back("temperature_K");
   }
