@@ -53,6 +53,13 @@ def moisture_curve(out):
 
 
 def run(build, scene, out, threads):
+    """Runs the scene into `out` (a finished run already there is reused: delete it to repeat)."""
+    out = pathlib.Path(out)
+    try:
+        if (out / "summary.csv").exists():
+            return timing(out / "particles.log"), timing(out / "fluid.log")
+    except (SystemExit, OSError):
+        pass
     env = dict(os.environ, OMP_WAIT_POLICY="passive")
     argv = ["/usr/bin/python3", str(RUNNER), "--build", str(build), str(scene), "--out", str(out)]
     if threads:
@@ -66,6 +73,21 @@ def run(build, scene, out, threads):
 
 class RunFailed(Exception):
     pass
+
+
+def report_full(p, f):
+    """Wall time per simulated second, shares, and the 240 s projections (measured wall time, and the
+    CPU-time bound on 2 idle cores: each process has one, the slower one sets the pace)."""
+    per_s = p["wall_per_simulated_s"]
+    sim = p["simulated_s"]
+    cpu_p = p.get("cpu_s", float("nan")) / sim
+    cpu_f = f.get("cpu_s", float("nan")) / sim
+    print(f"  {per_s:.3f} s wall per simulated s; particles: dem {p['dem_pct']:.1f} %, drying {p['drying_pct']:.1f} %, "
+          f"coupling {p['coupling_pct']:.1f} %, bridge+wait {p['bridge_pct']:.1f} %, output {p['output_pct']:.1f} %; "
+          f"fluid: fluid {f['fluid_pct']:.1f} %, bridge+wait {f['bridge_pct']:.1f} %")
+    print(f"  CPU time per simulated s: particles {cpu_p:.3f} s, fluid {cpu_f:.3f} s")
+    print(f"  projected wall time of 240 s simulated: {240 * per_s / 3600:.2f} h as measured (this load); "
+          f"{240 * max(cpu_p, cpu_f) / 3600:.2f} h on 2 idle cores (the slower process's CPU time)")
 
 
 def median(xs):
@@ -93,7 +115,7 @@ def main():
 
     # reference: serial scheme, finest interval, once
     ref_dir = out / f"reference_serial_w{o.reference_window:g}"
-    ref_scene = make_variant(o.scene, ref_dir.with_suffix(".toml"), end_time=o.end_time, scheme="serial",
+    ref_scene = make_variant(o.scene, out / f"{ref_dir.name}.toml", end_time=o.end_time, scheme="serial",
                              window=o.reference_window)
     if not (ref_dir / "summary.csv").exists():
         print(f"reference: serial, window {o.reference_window:g} s", flush=True)
@@ -123,28 +145,27 @@ def main():
     print()
     print(f"scene {pathlib.Path(o.scene).name}, {o.end_time:g} s simulated, median of {o.repeats} runs; reference: serial, "
           f"window {o.reference_window:g} s")
-    print("| scheme | window [s] | wall per simulated s [s] | particles: dem / drying / coupling / bridge+wait / output [%] "
+    print("| scheme | window [s] | wall per simulated s [s] | CPU per simulated s, particles / fluid [s] "
+          "| particles: dem / drying / coupling / bridge+wait / output [%] "
           "| fluid: fluid / bridge+wait [%] | max abs diff of mean moisture (wb) |")
-    print("|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|")
     for scheme, w, ps, fs, errs in rows:
         if not ps:
-            print(f"| {scheme} | {w:g} | failed (see the log above) | | | |")
+            print(f"| {scheme} | {w:g} | failed (see the log above) | | | | |")
             continue
         m = lambda key, src=ps: median([x[key] for x in src])
-        print(f"| {scheme} | {w:g} | {m('wall_per_simulated_s'):.3f} | {m('dem_pct'):.1f} / {m('drying_pct'):.1f} / "
+        cpu = lambda src: median([x.get("cpu_s", float("nan")) / x["simulated_s"] for x in src])
+        print(f"| {scheme} | {w:g} | {m('wall_per_simulated_s'):.3f} | {cpu(ps):.3f} / {cpu(fs):.3f} | "
+              f"{m('dem_pct'):.1f} / {m('drying_pct'):.1f} / "
               f"{m('coupling_pct'):.1f} / {m('bridge_pct'):.1f} / {m('output_pct'):.1f} | "
               f"{m('fluid_pct', fs):.1f} / {m('bridge_pct', fs):.1f} | {median(errs):.2e} |")
 
     if o.full_end_time > 0:
         d = out / f"full_parallel_{o.full_end_time:g}s"
-        scene = make_variant(o.full_scene, d.with_suffix(".toml"), end_time=o.full_end_time, scheme="parallel")
+        scene = make_variant(o.full_scene, out / f"{d.name}.toml", end_time=o.full_end_time, scheme="parallel")
         print(f"\nfull-size scene, parallel, {o.full_end_time:g} s simulated:", flush=True)
         p, f = run(o.build, scene, d, o.threads)
-        per_s = p["wall_per_simulated_s"]
-        print(f"  {per_s:.3f} s wall per simulated s; particles: dem {p['dem_pct']:.1f} %, drying {p['drying_pct']:.1f} %, "
-              f"coupling {p['coupling_pct']:.1f} %, bridge+wait {p['bridge_pct']:.1f} %, output {p['output_pct']:.1f} %; "
-              f"fluid: fluid {f['fluid_pct']:.1f} %, bridge+wait {f['bridge_pct']:.1f} %")
-        print(f"  projected wall time of 240 s simulated: {240 * per_s / 3600:.2f} h")
+        report_full(p, f)
     load1 = os.getloadavg()
     print(f"\nload average after: {load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f}")
 

@@ -25,7 +25,9 @@ TEST(PhaseClock, LapsBookTheTimeSinceThePreviousLapToTheNamedPhase) {
   EXPECT_DOUBLE_EQ(c.total_s(), c.seconds(0) + c.seconds(1));
   const std::string s = c.summary(2.0);
   EXPECT_EQ(s.rfind("timing: wall_s=", 0), 0u) << s;
-  for (const char* key : {" simulated_s=2 ", " wall_per_simulated_s=", " a_s=", " a_pct=", " b_s=", " b_pct="})
+  // sleeping costs no CPU time: cpu_s stays well below the 40 ms slept
+  EXPECT_LT(c.cpu_s(), 0.030);
+  for (const char* key : {" simulated_s=2 ", " wall_per_simulated_s=", " cpu_s=", " a_s=", " a_pct=", " b_s=", " b_pct="})
     EXPECT_NE(s.find(key), std::string::npos) << key << " in " << s;
   c.restart();
   EXPECT_EQ(c.total_s(), 0.0);
