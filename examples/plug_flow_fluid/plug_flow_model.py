@@ -247,7 +247,9 @@ BALANCE_COLUMNS = [
     "mass_in_kg", "mass_out_kg", "mass_source_kg", "mass_stored_kg", "mass_imbalance_kg",
     "energy_in_J", "energy_out_J", "energy_wall_J", "energy_source_J", "energy_stored_J", "energy_imbalance_J",
     "vapour_in_kg", "vapour_out_kg", "vapour_source_kg", "vapour_stored_kg", "vapour_imbalance_kg",
-    "solid_volume_time_received_m3s", "heat_received_J", "vapour_received_kg", "vapour_enthalpy_received_J"]
+    "solid_volume_time_received_m3s", "heat_received_J", "vapour_received_kg", "vapour_enthalpy_received_J",
+    "heat_in_solid_cells_J", "vapour_in_solid_cells_kg"]  # a plug flow has no solid cells: always 0
+RECEIVED = BALANCE_COLUMNS[-6:-2]
 
 
 def balance_row(model, window_s, steps):
@@ -256,4 +258,6 @@ def balance_row(model, window_s, steps):
     row = [model.windows, model.time, window_s, steps]
     for q, wall in ((b.mass, False), (b.energy, True), (b.vapour, False)):
         row += [q.inflow, q.outflow] + ([q.wall] if wall else []) + [q.source, q.stored, q.imbalance()]
-    return row + [b.received[c] for c in BALANCE_COLUMNS[-4:]]
+    # the last two columns are kiln-fluid's sources that fell into solid cells, so that the runner's
+    # cross-process ledger (cases/runner/coupled_ledger.py) reads this balance.csv like kiln-fluid's
+    return row + [b.received[c] for c in RECEIVED] + [0.0, 0.0]

@@ -61,6 +61,21 @@ class Books(unittest.TestCase):
         self.assertAlmostEqual(b.mass.source, b.vapour.source, delta=1e-18)
 
 
+class BalanceFile(unittest.TestCase):
+    def test_balance_rows_carry_the_columns_the_runner_ledger_reads(self):
+        sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "cases" / "runner"))
+        import coupled_ledger
+        from plug_flow_model import BALANCE_COLUMNS, balance_row
+        m = pipe(cells=5)
+        m.set_initial_solid_fraction(np.full(5, 0.1))
+        m.advance(0.01, phi=np.full(5, 0.1), q=np.full(5, -2e3))
+        row = dict(zip(BALANCE_COLUMNS, balance_row(m, 0.01, 1)))
+        self.assertEqual(len(row), len(balance_row(m, 0.01, 1)))
+        self.assertFalse([c for c in coupled_ledger.REQUIRED_FLUID if c not in row])
+        self.assertAlmostEqual(row["heat_received_J"], -2e3 * 5 * m.V * 0.01, delta=1e-12)
+        self.assertEqual(row["heat_in_solid_cells_J"], 0.0)
+
+
 class SteadyStates(unittest.TestCase):
     def test_uniform_heat_sink_outlet_temperature_is_the_energy_balance(self):
         # m c_p (T_out - T_in) = q A L for a uniform volumetric heat source q (here a sink)
