@@ -9,7 +9,7 @@ Checks (tolerances and why: cases/pneumatic_pipe/README.md, "Oracle"):
   1. particle temperature rise T_p - T_p0 and gas temperature drop T_g0 - T_g in every bin between
      0.2 m and 1.8 m within 8 % of the oracle's rise/drop plus 0.05 K;
   2. the distance in which T_g - T_p falls to half its inlet value is within 0.15 m of the oracle's,
-     and shorter for 1 mm than for 3 mm pellets (by the oracle: 0.3 m against 1.1 m).
+     and shorter for 1 mm than for 3 mm pellets (by the oracle: 0.46 m against 1.07 m).
 
     check_pipe_oracle.py --build BUILD --out DIR [--reuse]
 """
