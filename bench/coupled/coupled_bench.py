@@ -91,6 +91,8 @@ def report_full(p, f):
 
 
 def median(xs):
+    """Median of the finite values (runs of an older build have no cpu_s)."""
+    xs = [x for x in xs if x == x]
     return statistics.median(xs) if xs else float("nan")
 
 
