@@ -55,8 +55,9 @@ def main():
         run_dir = out / scene.removesuffix(".toml")
         if not (a.reuse and (run_dir / "particles.h5").exists()):
             started = time.monotonic()
+            # one thread: a few thousand particles gain nothing from a second one on a shared machine
             code = subprocess.run(["/usr/bin/python3", str(ROOT / "cases" / "runner" / "kiln_run.py"), "--build", a.build,
-                                   str(CASE / scene), "--out", str(run_dir), "--threads", "2"]).returncode
+                                   str(CASE / scene), "--out", str(run_dir), "--threads", "1"]).returncode
             print(f"{scene}: runner exit {code} after {time.monotonic() - started:.0f} s")
             if code != 0:
                 print(f"FAIL: {scene} did not run (exit {code})")
