@@ -282,7 +282,7 @@ def plot(sc, rows, summary, png):
     ax[0].set_ylim(0, 1.6 * W)
     ax[0].set_xlabel("superficial velocity U [m/s]")
     ax[0].set_ylabel("bed pressure drop [Pa]")
-    ax[0].legend(fontsize=7)
+    ax[0].legend(fontsize=7, loc="upper left")
     ax[1].plot(u, [r["dPdz_bed_Pa_m"] for r in rows], "o", ms=4, label="kiln: between the in-bed taps")
     ax[1].plot(u, [r["ergun_dPdz_Pa_m"] for r in rows], "-", label="Ergun at the measured voidage there")
     wg = (1 - pk["eps_slab"]) * (sc["rho_p"] - sc["rho_g"]) * sc["g"]

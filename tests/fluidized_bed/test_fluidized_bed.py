@@ -31,7 +31,7 @@ sys.path.insert(0, str(ROOT / "cases" / "fluidized_bed"))
 import analyse  # noqa: E402
 
 # Tolerances (README.md, "Oracles and tolerances" says why)
-ERGUN_TOL = 0.06
+ERGUN_TOL = 0.05
 WEIGHT_TOL = 0.10
 DRAG_TOL = 0.02
 
