@@ -100,6 +100,10 @@ def checks(p, f, f0):
     dS_v = f["vapour_stored_kg"] - f0["vapour_stored_kg"]
     dS_e = f["energy_stored_J"] - f0["energy_stored_J"]
     dS_m = f["mass_stored_kg"] - f0["mass_stored_kg"]
+    # A stored change is the difference of two holdings: its round-off scales with the holdings
+    # (a gas at a constant 350 K holds a large enthalpy relative to 298.15 K whose change is 0).
+    held_v = (f["vapour_stored_kg"], f0["vapour_stored_kg"])
+    held_e = (f["energy_stored_J"], f0["energy_stored_J"])
     transit_v = p["vapour_released_kg"] - p["vapour_sent_kg"]
     transit_q = -p["heat_from_gas_J"] - p["heat_to_gas_sent_J"]
     transit_h = p["vapour_enthalpy_J"] - p["vapour_enthalpy_sent_J"]
@@ -112,11 +116,11 @@ def checks(p, f, f0):
          "vapour_received_kg - vapour_in_solid_cells_kg", f["vapour_received_kg"] - f["vapour_in_solid_cells_kg"],
          True, [f["vapour_received_kg"], f["vapour_in_solid_cells_kg"]]),
         ("water", "gas books", "vapour stored change + out - in", dS_v + f["vapour_out_kg"] - f["vapour_in_kg"],
-         "vapour_source_kg", f["vapour_source_kg"], True, [dS_v, f["vapour_out_kg"], f["vapour_in_kg"]]),
+         "vapour_source_kg", f["vapour_source_kg"], True, [dS_v, f["vapour_out_kg"], f["vapour_in_kg"], *held_v]),
         ("water", "whole system", "water lost by the particles", p["water_lost_kg"],
          "gas stored change + net outflow + in transit + into solid cells",
          dS_v + f["vapour_out_kg"] - f["vapour_in_kg"] + transit_v + f["vapour_in_solid_cells_kg"], True,
-         [dS_v, f["vapour_out_kg"], f["vapour_in_kg"], transit_v]),
+         [dS_v, f["vapour_out_kg"], f["vapour_in_kg"], transit_v, *held_v]),
         ("energy", "particles' books", "particle_enthalpy_change_J", p["particle_enthalpy_change_J"],
          "heat_from_gas_J + external_heat_J - vapour_enthalpy_J",
          p["heat_from_gas_J"] + p["external_heat_J"] - p["vapour_enthalpy_J"], True,
@@ -131,16 +135,16 @@ def checks(p, f, f0):
          [f["heat_received_J"], f["vapour_enthalpy_received_J"], f["heat_in_solid_cells_J"]]),
         ("energy", "gas books", "energy stored change + out - in - wall",
          dS_e + f["energy_out_J"] - f["energy_in_J"] - f["energy_wall_J"], "energy_source_J", f["energy_source_J"],
-         True, [dS_e, f["energy_out_J"], f["energy_in_J"], f["energy_wall_J"]]),
+         True, [dS_e, f["energy_out_J"], f["energy_in_J"], f["energy_wall_J"], *held_e]),
         ("energy", "whole system", "particle enthalpy change + gas stored change", p["particle_enthalpy_change_J"] + dS_e,
          "gas in - out + wall + external heat - in transit - into solid cells",
          f["energy_in_J"] - f["energy_out_J"] + f["energy_wall_J"] + p["external_heat_J"] - transit_q - transit_h
          - f["heat_in_solid_cells_J"], True,
          [p["particle_enthalpy_change_J"], dS_e, f["energy_in_J"], f["energy_out_J"], f["energy_wall_J"],
-          p["external_heat_J"], transit_q, transit_h]),
+          p["external_heat_J"], transit_q, transit_h, *held_e]),
         ("mass", "gas books (pressure-solver tolerance; not enforced)", "mass stored change + out - in",
          dS_m + f["mass_out_kg"] - f["mass_in_kg"], "mass_source_kg", f["mass_source_kg"], False,
-         [dS_m, f["mass_out_kg"], f["mass_in_kg"]]),
+         [dS_m, f["mass_out_kg"], f["mass_in_kg"], f["mass_stored_kg"], f0["mass_stored_kg"]]),
     ]
     return out, {"vapour_kg": transit_v, "heat_J": transit_q, "vapour_enthalpy_J": transit_h}
 

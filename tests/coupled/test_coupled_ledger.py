@@ -120,6 +120,28 @@ class LedgerCheck(unittest.TestCase):
         # 0.01 J in 116 kJ of boundary flow: 9e-8 relative, above 1e-8
         self.leak(lambda p, f: f.update(energy_stored_J=f["energy_stored_J"] + 0.01), "energy leaks at gas books")
 
+    def still_gas(self, drift_J):
+        """No energy exchange at all (a scene without heat transfer): the gas holds 5e4 J relative to
+        298.15 K and every flow is zero; the store changes only by drift_J."""
+        p, fluid = books()
+        for k in ("particle_enthalpy_change_J", "heat_from_gas_J", "external_heat_J", "vapour_enthalpy_J",
+                  "heat_to_gas_sent_J", "vapour_enthalpy_sent_J"):
+            p[k] = 0.0
+        for f in fluid:
+            f.update(energy_in_J=0.0, energy_out_J=0.0, energy_wall_J=0.0, energy_source_J=0.0, heat_received_J=0.0,
+                     vapour_enthalpy_received_J=0.0, energy_stored_J=5.0e4)
+        fluid[-1]["energy_stored_J"] += drift_J
+        return self.run_books(p, fluid)
+
+    def test_round_off_in_a_still_gas_store_is_not_a_leak(self):
+        code, message, _ = self.still_gas(2e-11)  # 4e-16 of the holding: round-off of a sum over cells
+        self.assertEqual(code, 0, message)
+
+    def test_drift_of_a_still_gas_store_is_a_leak(self):
+        code, message, _ = self.still_gas(1e-3)  # 2e-8 of the holding
+        self.assertEqual(code, coupled_ledger.EXIT_LEAK, message)
+        self.assertIn("energy leaks at gas books", message)
+
     def test_gas_mass_is_reported_not_enforced(self):
         p, fluid = books()
         fluid[-1]["mass_stored_kg"] += 1e-6
