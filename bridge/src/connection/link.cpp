@@ -33,6 +33,7 @@ constexpr const char* zap_address = "inproc://zeromq.zap.01";
 constexpr int linger_ms = 1000;
 constexpr int max_receives_per_turn = 64;
 constexpr double service_interval_s = 0.1;  // the I/O thread drains the socket at least this often
+constexpr std::size_t copy_payload_below = 4096;  // smaller payloads are copied into the frame, not lent
 
 int ms(double seconds) { return static_cast<int>(std::lround(seconds * 1000.0)); }
 
@@ -48,9 +49,11 @@ wire::Payload hold(zmq::message_t&& m) {
 
 void release_payload(void*, void* hint) noexcept { delete static_cast<std::shared_ptr<const void>*>(hint); }
 
-/// A zero-copy frame over the payload; libzmq calls release_payload when it is done with it.
+/// A zero-copy frame over the payload; libzmq calls release_payload when it is done with it. A small
+/// payload is copied instead: lending it costs two allocations and a release from libzmq's thread.
 zmq::message_t frame_of(const wire::Payload& p) {
   if (p.empty()) return zmq::message_t();
+  if (p.size() < copy_payload_below) return zmq::message_t(p.bytes.data(), p.size());
   auto* hint = new std::shared_ptr<const void>(p.owner);
   return zmq::message_t(const_cast<std::byte*>(p.bytes.data()), p.size(), release_payload, hint);
 }
@@ -123,6 +126,8 @@ struct Link::Impl {
   Clock::time_point next_retry = Clock::now();
   std::unique_ptr<trace::Recorder> recorder;
   std::vector<std::array<std::uint8_t, 32>> allowed_keys;
+  std::vector<zmq::message_t> rx_parts;  // receive()'s frames, reused
+  bool delivered = false;                // deliver() ran since drain_until_event() began
 
   // ---- Guarded by m (taken after sock_m, never before): what the solver thread reads.
   mutable std::mutex m;
@@ -350,6 +355,7 @@ struct Link::Impl {
         monitor_events();
         if (zap) answer_zap();
         timers();
+        drain();  // a STATUS sent by timers() may have taken the socket's ZMQ_FD signal for new data
         due = next_due();
       }
       // Not the socket itself: data wakes only the solver thread (in next()); this thread services
@@ -400,6 +406,7 @@ struct Link::Impl {
   }
 
   void deliver(LinkEvent e) {
+    delivered = true;
     {
       std::lock_guard lock(m);
       inbox.push_back(std::move(e));
@@ -410,50 +417,58 @@ struct Link::Impl {
 
   // ---- sending (caller holds sock_m) -------------------------------------------------------------
 
+  enum class Sent { yes, again, dropped };
+
+  /// Hands one message to libzmq (zero-copy for large payloads). `again`: the peer's queue is full
+  /// (retry later); `dropped`: it will never go (failure recorded).
+  Sent send_one(bool to_peer, const std::string& routing_id, wire::Header& header_in, const wire::Payload& payload) {
+    const bool session = to_peer && (s.role == Role::fluid || adopted);
+    const bool numbered = session && header_in.type != wire::MessageType::status;
+    header_in.sequence = session ? (numbered ? out_seq + 1 : out_seq) : 1;
+    header_in.payload_bytes = static_cast<std::uint32_t>(payload.size());
+    const auto header = wire::encode(header_in);
+    const auto flags = zmq::send_flags::dontwait;
+    try {
+      const std::string& rid = to_peer ? peer_rid : routing_id;
+      // ROUTER: EAGAIN (peer's queue full) can only come at the routing id; DEALER: at the header.
+      if (s.role == Role::controller && !sock->send(zmq::buffer(rid), flags | zmq::send_flags::sndmore)) {
+        next_retry = Clock::now() + std::chrono::milliseconds(2);
+        if (!on_io_thread()) wake();
+        return Sent::again;
+      }
+      zmq::message_t hm(header.data(), header.size());
+      const bool more = !payload.empty();
+      if (!sock->send(hm, more ? flags | zmq::send_flags::sndmore : flags)) {
+        next_retry = Clock::now() + std::chrono::milliseconds(2);
+        if (!on_io_thread()) wake();
+        return Sent::again;
+      }
+      if (more) {
+        zmq::message_t pm = frame_of(payload);
+        (void)sock->send(pm, flags);
+      }
+    } catch (const zmq::error_t& e) {
+      if (e.num() != EHOSTUNREACH) {
+        fail_locked(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
+      } else if (session && !is_closing()) {
+        drain();
+        if (!has_failed())
+          fail_locked(ErrorCode::peer_lost, "the connection closed: the process exited or was killed", false);
+      }
+      return Sent::dropped;
+    }
+    if (numbered) ++out_seq;
+    if (session) after_sent(header_in);
+    if (recorder) recorder->record(trace::Direction::sent, session, header, payload.bytes);
+    last_sent = Clock::now();
+    return Sent::yes;
+  }
+
   void send_pending() {
     if (sockets_closed) return;
     while (!pending.empty()) {
       Outgoing& o = pending.front();
-      const bool session = o.to_peer && (s.role == Role::fluid || adopted);
-      const bool numbered = session && o.header.type != wire::MessageType::status;
-      o.header.sequence = session ? (numbered ? out_seq + 1 : out_seq) : 1;
-      o.header.payload_bytes = static_cast<std::uint32_t>(o.payload.size());
-      const auto header = wire::encode(o.header);
-      const auto flags = zmq::send_flags::dontwait;
-      try {
-        const std::string& rid = o.to_peer ? peer_rid : o.routing_id;
-        // ROUTER: EAGAIN (peer's queue full) can only come at the routing id; DEALER: at the header.
-        if (s.role == Role::controller && !sock->send(zmq::buffer(rid), flags | zmq::send_flags::sndmore)) {
-          next_retry = Clock::now() + std::chrono::milliseconds(2);
-          if (!on_io_thread()) wake();
-          return;
-        }
-        zmq::message_t hm(header.data(), header.size());
-        const bool more = !o.payload.empty();
-        if (!sock->send(hm, more ? flags | zmq::send_flags::sndmore : flags)) {
-          next_retry = Clock::now() + std::chrono::milliseconds(2);
-          if (!on_io_thread()) wake();
-          return;
-        }
-        if (more) {
-          zmq::message_t pm = frame_of(o.payload);
-          (void)sock->send(pm, flags);
-        }
-      } catch (const zmq::error_t& e) {
-        if (e.num() != EHOSTUNREACH) {
-          fail_locked(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
-        } else if (session && !is_closing()) {
-          drain();
-          if (!has_failed())
-            fail_locked(ErrorCode::peer_lost, "the connection closed: the process exited or was killed", false);
-        }
-        pop_sent();
-        continue;
-      }
-      if (numbered) ++out_seq;
-      if (session) after_sent(o.header);
-      if (recorder) recorder->record(trace::Direction::sent, session, header, o.payload.bytes);
-      last_sent = Clock::now();
+      if (send_one(o.to_peer, o.routing_id, o.header, o.payload) == Sent::again) return;
       pop_sent();
     }
   }
@@ -484,10 +499,24 @@ struct Link::Impl {
     }
   }
 
-  /// Up to max_receives_per_turn messages; true when the socket had no more (EAGAIN).
-  bool receive() {
+  /// Reads until a message gives the solver an event (true) or the socket is empty (false: EAGAIN,
+  /// so waiting on ZMQ_FD is safe). Saves the EAGAIN receive (a poll in libzmq) when data is there.
+  bool drain_until_event() {
+    if (sockets_closed) return false;
+    delivered = false;
+    while (!receive(true)) {
+      if (delivered) return true;
+    }
+    return delivered;
+  }
+
+  /// Up to max_receives_per_turn messages; true when the socket had no more (EAGAIN). With
+  /// `until_event`, also stops (false) as soon as a message produced an event for the solver.
+  bool receive(bool until_event = false) {
     for (int turn = 0; turn < max_receives_per_turn; ++turn) {
-      std::vector<zmq::message_t> parts;
+      if (until_event && delivered) return false;
+      auto& parts = rx_parts;  // reused: no allocation per message
+      parts.clear();
       zmq::message_t first;
       if (!sock->recv(first, zmq::recv_flags::dontwait)) return true;
       bool more = first.more();
@@ -712,15 +741,10 @@ struct Link::Impl {
 
   // ---- solver-thread entry points --------------------------------------------------------------------
 
-  /// Queues `batch` and hands it to libzmq right away (zero-copy), from the calling thread.
-  void submit(std::deque<Outgoing> batch) {
-    {
-      std::lock_guard lock(m);
-      for (const auto& o : batch)
-        if (o.counted) ++unflushed;
-    }
+  /// Hands `batch` to libzmq right away from the calling thread; what the peer's full queue does not
+  /// take yet is queued (pending) for the I/O thread to retry.
+  void submit(std::vector<std::pair<wire::Header, wire::Payload>>& batch, bool to_peer, const std::string& routing_id) {
     std::lock_guard sl(sock_m);
-    for (auto& o : batch) pending.push_back(std::move(o));
     if (sockets_closed) {
       std::lock_guard lock(m);
       unflushed = 0;  // nothing will ever be sent; do not let flush() wait for it
@@ -728,6 +752,16 @@ struct Link::Impl {
       cv.notify_all();
       return;
     }
+    std::size_t i = 0;
+    if (pending.empty())  // keep the order: nothing may overtake what is queued
+      for (; i < batch.size(); ++i)
+        if (send_one(to_peer, routing_id, batch[i].first, batch[i].second) == Sent::again) break;
+    if (i == batch.size()) return;
+    {
+      std::lock_guard lock(m);
+      unflushed += batch.size() - i;
+    }
+    for (; i < batch.size(); ++i) pending.push_back({to_peer, routing_id, batch[i].first, std::move(batch[i].second), true});
     // No drain here: the solver thread drains in next(), and while it computes the I/O thread does
     // at its next timer (a send may have consumed the socket's ZMQ_FD signal).
     send_pending();
@@ -750,7 +784,7 @@ struct Link::Impl {
       {
         std::lock_guard sl(sock_m);
         if (sockets_closed) return std::nullopt;  // closed: nothing will come any more
-        drain();
+        if (drain_until_event()) continue;        // else the socket is empty: ZMQ_FD will signal
       }
       {
         std::lock_guard lock(m);
@@ -772,21 +806,17 @@ Link::~Link() = default;
 const std::string& Link::endpoint() const noexcept { return impl_->endpoint; }
 
 void Link::send(wire::Header h, wire::Payload payload) {
-  std::deque<Outgoing> batch;
-  batch.push_back({true, "", h, std::move(payload), true});
-  impl_->submit(std::move(batch));
+  std::vector<std::pair<wire::Header, wire::Payload>> batch;
+  batch.emplace_back(h, std::move(payload));
+  impl_->submit(batch, true, {});
 }
 
-void Link::send(std::vector<std::pair<wire::Header, wire::Payload>> messages) {
-  std::deque<Outgoing> batch;
-  for (auto& [h, p] : messages) batch.push_back({true, "", h, std::move(p), true});
-  impl_->submit(std::move(batch));
-}
+void Link::send(std::vector<std::pair<wire::Header, wire::Payload>> messages) { impl_->submit(messages, true, {}); }
 
 void Link::send_to(std::string routing_id, wire::Header h, wire::Payload payload) {
-  std::deque<Outgoing> batch;
-  batch.push_back({false, std::move(routing_id), h, std::move(payload), true});
-  impl_->submit(std::move(batch));
+  std::vector<std::pair<wire::Header, wire::Payload>> batch;
+  batch.emplace_back(h, std::move(payload));
+  impl_->submit(batch, false, routing_id);
 }
 
 void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,

@@ -10,7 +10,8 @@
 //    on whichever thread reads it, so a bad message is answered with ABORT even while the solver
 //    computes),
 //  - exit after exit_grace_s when the solver thread does not pick a failure up.
-// Sends are zero-copy: a Payload's owner stays alive until libzmq releases the frame.
+// Sends are zero-copy for payloads of 4 KiB and more (a Payload's owner stays alive until libzmq
+// releases the frame); smaller payloads are copied into the frame, which is cheaper than lending.
 #include <chrono>
 #include <filesystem>
 #include <memory>

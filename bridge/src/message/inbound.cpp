@@ -31,35 +31,36 @@ detail::FieldChunk as_doubles(const Payload& p, std::uint64_t offset) {
 }  // namespace
 
 std::uint64_t ChunkSequence::accept(const Header& h) {
-  if (complete_) bad_array(fmt::format("{}: chunk {} after the last chunk", name_, h.chunk_index));
+  auto name = [this] { return name_(); };
+  if (complete_) bad_array(fmt::format("{}: chunk {} after the last chunk", name(), h.chunk_index));
   if (h.total != total_)
-    bad_array(fmt::format("{}: wrong array length: {} values announced, the schema expects {}", name_, h.total, total_));
+    bad_array(fmt::format("{}: wrong array length: {} values announced, the schema expects {}", name(), h.total, total_));
   if (next_index_ == 0) {
     if (h.chunk_count == 0 || h.chunk_count > std::max<std::uint64_t>(total_, 1))
-      bad_array(fmt::format("{}: chunk count {} for {} values", name_, h.chunk_count, total_));
+      bad_array(fmt::format("{}: chunk count {} for {} values", name(), h.chunk_count, total_));
     count_ = h.chunk_count;
   } else if (h.chunk_count != count_) {
-    bad_array(fmt::format("{}: chunk count changed from {} to {}", name_, count_, h.chunk_count));
+    bad_array(fmt::format("{}: chunk count changed from {} to {}", name(), count_, h.chunk_count));
   }
   if (h.chunk_index != next_index_)
-    bad_array(fmt::format("{}: chunk {} where chunk {} was due (chunks come in order)", name_, h.chunk_index, next_index_));
+    bad_array(fmt::format("{}: chunk {} where chunk {} was due (chunks come in order)", name(), h.chunk_index, next_index_));
   if (h.offset != next_offset_)
-    bad_array(fmt::format("{}: chunk {} starts at value {}, expected {}", name_, h.chunk_index, h.offset, next_offset_));
+    bad_array(fmt::format("{}: chunk {} starts at value {}, expected {}", name(), h.chunk_index, h.offset, next_offset_));
   if (h.payload_bytes % element_bytes_ != 0)
-    bad_array(fmt::format("{}: chunk of {} bytes is not a whole number of {}-byte values", name_, h.payload_bytes,
+    bad_array(fmt::format("{}: chunk of {} bytes is not a whole number of {}-byte values", name(), h.payload_bytes,
                           element_bytes_));
   const std::uint64_t n = h.payload_bytes / element_bytes_;
-  if (n == 0 && total_ != 0) bad_array(fmt::format("{}: empty chunk {}", name_, h.chunk_index));
+  if (n == 0 && total_ != 0) bad_array(fmt::format("{}: empty chunk {}", name(), h.chunk_index));
   if (n > total_ - next_offset_)
-    bad_array(fmt::format("{}: chunk {} ends at value {}, beyond the array's {} values", name_, h.chunk_index,
+    bad_array(fmt::format("{}: chunk {} ends at value {}, beyond the array's {} values", name(), h.chunk_index,
                           next_offset_ + n, total_));
   next_offset_ += n;
   ++next_index_;
   const bool last = next_index_ == count_;
   if (last && next_offset_ != total_)
-    bad_array(fmt::format("{}: wrong array length: the last chunk ends at value {} of {}", name_, next_offset_, total_));
+    bad_array(fmt::format("{}: wrong array length: the last chunk ends at value {} of {}", name(), next_offset_, total_));
   if (!last && next_offset_ == total_)
-    bad_array(fmt::format("{}: all {} values arrived after chunk {} of {}", name_, total_, next_index_, count_));
+    bad_array(fmt::format("{}: all {} values arrived after chunk {} of {}", name(), total_, next_index_, count_));
   complete_ = last;
   return n;
 }
@@ -150,8 +151,9 @@ std::optional<InboundEvent> Inbound::accept_field(const Header& h, const Payload
                           specs[field_].name));
   const FieldSpec& spec = specs[field_];
   if (!field_chunks_)
-    field_chunks_.emplace(fmt::format("field '{}' ({} cells x {})", spec.name, cells_.cells, spec.components),
-                          cells_.cells * spec.components, sizeof(double));
+    field_chunks_.emplace([spec = &spec, cells = cells_.cells] {
+      return fmt::format("field '{}' ({} cells x {})", spec->name, cells, spec->components);
+    }, cells_.cells * spec.components, sizeof(double));
   field_chunks_->accept(h);
   if (!payload.empty()) chunks_.push_back(as_doubles(payload, h.offset));
   if (!field_chunks_->complete()) return std::nullopt;
@@ -173,7 +175,8 @@ std::optional<InboundEvent> Inbound::accept_cells(const Header& h, const Payload
   const std::size_t element = block ? 1 : sizeof(double);
   const std::uint64_t total = (block || h.array == 2) ? cells_.cells : 3 * cells_.cells;
   if (!cell_chunks_) {
-    cell_chunks_.emplace(fmt::format("cell array {} ({} cells)", h.array, cells_.cells), total, element);
+    cell_chunks_.emplace([array = h.array, cells = cells_.cells] { return fmt::format("cell array {} ({} cells)", array, cells); },
+                         total, element);
     cell_bytes_.clear();
     cell_bytes_.reserve(total * element);  // total was checked against max_cells in HELLO
   }

@@ -3,7 +3,9 @@
 // sequence numbers, and the chunk-by-chunk check of every array against the schema. Everything is
 // checked before a byte is copied. Violations throw BridgeError; complete units come out as events.
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <string>
 #include <variant>
 
 #include "kiln/bridge/cells.hpp"
@@ -38,14 +40,15 @@ using InboundEvent = std::variant<CellsReceived, WindowOpened, FieldsReceived, P
 /// Checks one array arriving in chunks (PROTOCOL.md section 3.2).
 class ChunkSequence {
  public:
-  ChunkSequence(std::string name, std::uint64_t total, std::size_t element_bytes)
+  /// `name` names the array in error messages; it is called only when a chunk is refused.
+  ChunkSequence(std::function<std::string()> name, std::uint64_t total, std::size_t element_bytes)
       : name_(std::move(name)), total_(total), element_bytes_(element_bytes) {}
   /// Validates the chunk's header; returns the number of elements it carries.
   std::uint64_t accept(const Header& h);
   [[nodiscard]] bool complete() const noexcept { return complete_; }
 
  private:
-  std::string name_;
+  std::function<std::string()> name_;
   std::uint64_t total_;
   std::size_t element_bytes_;
   std::uint64_t next_offset_ = 0;

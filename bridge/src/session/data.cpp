@@ -53,15 +53,21 @@ const Field& Fields::operator[](std::string_view name) const {
   no_such_field(name, names, fmt::format("the fields received for window {}", window_.index));
 }
 
+const std::vector<FieldSpec>& Outbox::fields() const noexcept {
+  static const std::vector<FieldSpec> none;
+  return specs_ ? *specs_ : none;
+}
+
 bool Outbox::has(std::string_view name) const noexcept {
-  return std::ranges::any_of(specs_, [&](const FieldSpec& f) { return f.name == name; });
+  return std::ranges::any_of(fields(), [&](const FieldSpec& f) { return f.name == name; });
 }
 
 std::span<double> Outbox::operator[](std::string_view name) {
-  for (std::size_t i = 0; i < specs_.size(); ++i)
-    if (specs_[i].name == name) return {buffers_[i].get(), sizes_[i]};
+  const auto& specs = fields();
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (specs[i].name == name) return {buffers_[i].get(), sizes_[i]};
   std::vector<std::string_view> names;
-  for (const auto& f : specs_) names.push_back(f.name);
+  for (const auto& f : specs) names.push_back(f.name);
   no_such_field(name, names, "this outbox");
 }
 

@@ -49,10 +49,13 @@ void SessionCore::require_connected(std::string_view call) const {
 
 Outbox SessionCore::outbox(Outbox::Init init) {
   require_connected("outbox");
+  if (!outbox_specs) outbox_specs = std::make_shared<const std::vector<FieldSpec>>(writes());
   Outbox o;
-  o.specs_ = writes();
+  o.specs_ = outbox_specs;
   o.items_ = static_cast<std::size_t>(cells);
-  for (const auto& f : o.specs_) {
+  o.buffers_.reserve(o.specs_->size());
+  o.sizes_.reserve(o.specs_->size());
+  for (const auto& f : *o.specs_) {
     const std::size_t n = o.items_ * f.components;
     auto buffer = pool->get(n);
     if (init == Outbox::Init::zero) std::fill_n(buffer.get(), n, 0.0);
@@ -92,12 +95,13 @@ void SessionCore::send(Outbox&& out) {
   require_connected("send");
   if (!window) throw std::logic_error("bridge: send() before a window is open");
   if (sent) throw std::logic_error(fmt::format("bridge: send() twice in window {}", window->index));
-  if (out.specs_ != writes() || out.items_ != cells)
+  if (!out.specs_ || out.specs_ != outbox_specs || out.items_ != cells)
     throw std::logic_error("bridge: send() with an outbox that was not made by this session's outbox()");
   link->check();
   Batch batch;
   if (staged_window) batch.emplace_back(*std::exchange(staged_window, std::nullopt), wire::Payload{});
-  for (std::size_t f = 0; f < out.specs_.size(); ++f) {
+  batch.reserve(1 + out.specs_->size());
+  for (std::size_t f = 0; f < out.specs_->size(); ++f) {
     wire::Header h = window_header(wire::MessageType::field, *window);
     h.array = static_cast<std::uint32_t>(f);
     const auto& buffer = out.buffers_[f];
@@ -124,8 +128,7 @@ Fields SessionCore::receive() {
     return Fields(*window, {});
   }
   link->set_state(wire::PeerState::waiting, window->index);
-  auto e = await(fmt::format("fields for window {}", window->index), schema.liveness.stall_timeout_s,
-                 ErrorCode::stall_timeout);
+  auto e = await("fields for window", schema.liveness.stall_timeout_s, ErrorCode::stall_timeout, window->index);
   link->set_state(wire::PeerState::computing, window->index);
   auto* f = std::get_if<wire::FieldsReceived>(&e);
   if (!f) fail(ErrorCode::internal, "the peer's fields did not come next");
@@ -150,12 +153,14 @@ RawFrames SessionCore::await_handshake(Clock::time_point deadline, const std::st
   }
 }
 
-wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, ErrorCode code) {
+wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, ErrorCode code,
+                                      std::optional<std::uint64_t> window_index) {
   const auto deadline = deadline_in(timeout_s);
   for (;;) {
     auto e = link->next(deadline);
     if (!e) {
-      fail(code, fmt::format("no {} within {} s {}{}", what, timeout_s, peer_state_note(),
+      fail(code, fmt::format("no {}{} within {} s {}{}", what, window_index ? fmt::format(" {}", *window_index) : std::string(),
+                             timeout_s, peer_state_note(),
                              code == ErrorCode::stall_timeout ? "; raise stall_timeout_s if its windows take longer" : ""));
     }
     if (auto* ev = std::get_if<wire::InboundEvent>(&*e)) return std::move(*ev);

@@ -26,6 +26,7 @@ struct SessionCore {
   std::uint64_t cells = 0;
   std::size_t chunk_bytes = default_max_frame_bytes;  // min of both sides' max_frame_bytes
   std::shared_ptr<BufferPool> pool = BufferPool::create();
+  std::shared_ptr<const std::vector<FieldSpec>> outbox_specs;  // writes(), shared by every Outbox
   bool connected = false;
   bool finished = false;
 
@@ -52,8 +53,10 @@ struct SessionCore {
   /// Waits for the first message from a peer before the handshake. At the deadline throws
   /// connect_timeout naming `who`, with `missing` and the last connection note.
   RawFrames await_handshake(Clock::time_point deadline, const std::string& who, const std::string& missing);
-  /// Waits for the next session event. At the deadline: tells the peer (ABORT) and throws `code`.
-  wire::InboundEvent await(std::string_view what, double timeout_s, ErrorCode code);
+  /// Waits for the next session event. At the deadline: tells the peer (ABORT) and throws `code`,
+  /// naming `what` (followed by ` window` when given; formatted only then, not on every call).
+  wire::InboundEvent await(std::string_view what, double timeout_s, ErrorCode code,
+                           std::optional<std::uint64_t> window_index = std::nullopt);
   /// Throws a failure of this side (and ABORTs the peer).
   [[noreturn]] void fail(ErrorCode code, const std::string& cause);
   void abort(std::string_view reason, ErrorCode code) noexcept;

@@ -1,6 +1,7 @@
 #pragma once
 // Field arrays in and out of a window. Received fields are views on the received frames (no copy);
-// outgoing fields live in pooled buffers that libzmq sends without copying and hands back when done.
+// outgoing fields live in pooled buffers that libzmq sends without copying and hands back when done
+// (chunks below 4 KiB are copied into the frame: lending them would cost more than the copy).
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -62,7 +63,8 @@ class Fields {
 };
 
 /// Arrays this side sends in one window, one per negotiated field, sized from the schema.
-/// Fill them, then pass the outbox to send(); the bridge sends the buffers without copying.
+/// Fill them, then pass the outbox to send(); the bridge sends the buffers without copying (small
+/// chunks are copied).
 class Outbox {
  public:
   enum class Init { zero, none };  // none: the caller overwrites every value (saves a pass)
@@ -77,12 +79,12 @@ class Outbox {
   [[nodiscard]] std::span<double> operator[](std::string_view name);
   /// Copies `values` into the field (size checked).
   void set(std::string_view name, std::span<const double> values);
-  [[nodiscard]] const std::vector<FieldSpec>& fields() const noexcept { return specs_; }
+  [[nodiscard]] const std::vector<FieldSpec>& fields() const noexcept;
   [[nodiscard]] std::size_t items() const noexcept { return items_; }
 
  private:
   friend struct detail::SessionCore;
-  std::vector<FieldSpec> specs_;
+  std::shared_ptr<const std::vector<FieldSpec>> specs_;  // the session's list (shared, not copied per window)
   std::vector<std::shared_ptr<double[]>> buffers_;
   std::vector<std::size_t> sizes_;
   std::size_t items_ = 0;
