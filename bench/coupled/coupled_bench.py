@@ -153,7 +153,7 @@ def main():
     print("|---|---|---|---|---|---|---|")
     for scheme, w, ps, fs, errs in rows:
         if not ps:
-            print(f"| {scheme} | {w:g} | failed (see the log above) | | | | |")
+            print(f"| {scheme} | {w:g} | failed (see the run log above) | | | | |")
             continue
         m = lambda key, src=ps: median([x[key] for x in src])
         cpu = lambda src: median([x.get("cpu_s", float("nan")) / x["simulated_s"] for x in src])
