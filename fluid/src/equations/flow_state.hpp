@@ -6,6 +6,7 @@
 // along +d). Cell values: pressure p relative to the reference pressure, temperature, vapour mass
 // fraction, gas volume fraction eps, and the gas properties per cell.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -58,5 +59,16 @@ struct FlowState {
     std::fill(eps_old.begin(), eps_old.end(), 1.0);
   }
 };
+
+/// Velocity change per unit pressure gradient on a face (m3 s/kg) with the drag treated implicitly:
+/// tau = eps / (rho eps / dt + beta), from face averages of cells f - sd and f. The projection
+/// corrects with it and the outlet's zero-gradient row adds the inner face's share back with it;
+/// the two must agree for the outlet pressure to sit on the face.
+inline double face_pressure_response(const FlowState& s, std::size_t f, std::size_t sd, double dt) {
+  const double eps = 0.5 * (s.eps[f] + s.eps[f - sd]);
+  const double rho = 0.5 * (s.rho[f] + s.rho[f - sd]);
+  const double beta = 0.5 * (s.beta[f] + s.beta[f - sd]);
+  return eps / (rho * eps / dt + beta);
+}
 
 }  // namespace kiln::fluid

@@ -1,5 +1,4 @@
 #include "equations/momentum.hpp"
-#include "equations/face_kinds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +8,8 @@
 
 namespace kiln::fluid {
 
-MomentumPredictor::MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings,
-                                     double reference_pressure_Pa)
-    : grid_(grid), bc_(boundaries), settings_(settings), p_ref_(reference_pressure_Pa) {
+MomentumPredictor::MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings)
+    : grid_(grid), bc_(boundaries), settings_(settings) {
   system_.resize(grid.layout());
   em_.assign(grid.layout().size, 0.0);
 }
@@ -43,10 +41,8 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
           // face gradient, (p_b - p_P)/(h/2), on this face. Without it the pressure of the last
           // cell equals the outlet's and the gradient there is half the bed's.
           const std::size_t P = lo ? f : f - sd;  // the boundary cell
-          const double eps = s.eps[P], rho = s.rho[P];
-          const double tau = eps / (rho * eps / dt + s.beta[P]);
           const double grad_inner = lo ? (s.p[P + sd] - s.p[P]) / h[d] : (s.p[P] - s.p[P - sd]) / h[d];
-          row.b = tau * grad_inner;
+          row.b = face_pressure_response(s, f, sd, dt) * grad_inner;
           return;
         }
         if (kind[f] != FaceKind::unknown) return;

@@ -34,9 +34,7 @@ struct MomentumSettings {
 
 class MomentumPredictor {
  public:
-  /// `reference_pressure_Pa` is the pressure the solved (relative) pressure is measured from.
-  MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings,
-                    double reference_pressure_Pa);
+  MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings);
   /// Replaces state.u[d] by the predicted velocities u* for every direction; `u_old` holds u^n.
   /// Returns the worst solver report over the directions.
   /// Gravity acts through (rho - rho_ref) g: the pressure solved for is p - rho_ref g.(x - origin)
@@ -54,7 +52,6 @@ class MomentumPredictor {
   const Grid& grid_;
   const Boundaries& bc_;
   MomentumSettings settings_;
-  double p_ref_;
   Stencil7 system_;
   std::vector<double> em_;  // eps * mu_eff per cell
 };

@@ -81,8 +81,7 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
       }
       const double eps = 0.5 * (s.eps[f] + s.eps[f - sd]);
       const double rho = 0.5 * (s.rho[f] + s.rho[f - sd]);
-      const double beta = 0.5 * (s.beta[f] + s.beta[f - sd]);
-      const double tau = eps / (rho * eps / dt + beta);
+      const double tau = face_pressure_response(s, f, sd, dt);
       tau_[d][f] = tau;
       if (kind == FaceKind::unknown) {
         K[d][f] = rho * eps * tau * A / h[d];

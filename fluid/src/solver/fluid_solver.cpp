@@ -59,7 +59,7 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
   if (settings_.vapour && settings_.vapour_mass_source_in_continuity && closed_)
     spdlog::info("fluid: closed domain (no pressure outlet): vapour sources change the vapour mass fraction but "
                  "not the gas volume (constant density)");
-  momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum, gas_->pressure());
+  momentum_ = std::make_unique<MomentumPredictor>(grid_, bc_, settings_.momentum);
   projection_ = std::make_unique<Projection>(grid_, bc_, settings_.pressure, gas_->pressure());
   scalars_ = std::make_unique<ScalarTransport>(grid_, bc_, limiter_named(settings_.scalar_limiter));
   gamma_.assign(l.size, 0.0);
