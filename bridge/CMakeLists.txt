@@ -6,6 +6,7 @@ add_library(kiln_bridge STATIC
   src/message/cells.cpp
   src/message/wire.cpp
   src/message/header.cpp
+  src/message/packed.cpp
   src/message/bodies.cpp
   src/message/inbound.cpp
   src/message/schema.cpp

@@ -14,12 +14,13 @@
 // medians of the trials and the ratio of the medians.
 //
 // Small-message round trip: one bridge window in the parallel scheme with one cell and one field
-// each way against a raw ping-pong of the same bytes. On the wire the bridge sends, to the fluid,
-// WINDOW (one 80-byte header frame) and FIELD (80-byte header frame + 8-byte payload frame) as two
-// ZeroMQ messages, and back FIELD (80 + 8, one message of two frames): 3 messages, 5 frames (plus
-// the ROUTER's routing-id frames). The raw side sends the same bytes, 168 B out and 88 B back, as
-// one zero-copy frame each way: 2 messages, 2 frames. The bridge's extra messages and frames are
-// part of what it costs (protocol version 1 has no way to put them into one). Many short trials
+// each way against a raw ping-pong of the same bytes. In protocol version 1 the bridge sends, to the
+// fluid, WINDOW (one 80-byte header frame) and FIELD (80-byte header frame + 8-byte payload frame) as
+// two ZeroMQ messages, and back FIELD (80 + 8, one message of two frames): 3 messages, 5 frames (plus
+// the ROUTER's routing-id frames). Version 2 packs them (PROTOCOL.md section 3.4): WINDOW + FIELD in
+// one 168-byte frame out, FIELD in one 88-byte frame back. The raw side sends the same bytes, 168 B
+// out and 88 B back, as one zero-copy frame each way: 2 messages, 2 frames. `--protocol 1 2` runs
+// both versions in turn. Many short trials
 // (--rt-trials pairs of --rt-per-trial round trips) alternate raw and bridge, and which of them goes
 // first; the ratio is the median over the pairs of bridge/raw, so a change of the machine's load
 // between trials cancels out. CPU is the CPU time of both processes (every thread: the caller,

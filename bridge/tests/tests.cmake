@@ -17,6 +17,7 @@ target_compile_options(bridge_toy_fluid_c PRIVATE -Wall -Wextra -Wpedantic $<$<B
 kiln_add_tests(bridge_tests
   SOURCES
     ${BRIDGE_TEST_DIR}/message/header_test.cpp
+    ${BRIDGE_TEST_DIR}/message/packed_test.cpp
     ${BRIDGE_TEST_DIR}/message/bodies_test.cpp
     ${BRIDGE_TEST_DIR}/message/inbound_test.cpp
     ${BRIDGE_TEST_DIR}/message/schema_test.cpp

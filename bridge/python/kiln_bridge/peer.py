@@ -33,6 +33,8 @@ from .errors import BridgeError, ErrorCode
 from .wire import Header, MessageType, PeerState, Role, Scheme
 
 _wake_ids = itertools.count()
+_PACK_BELOW = 4096        # payloads below this many bytes go into packed frames (version 2)
+_PACK_MAX_MESSAGES = 15   # so a packed frame stays below 64 KiB
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,12 @@ class Fields(dict):
     def __init__(self, window, arrays):
         super().__init__(arrays)
         self.window = window
+
+
+@dataclass(frozen=True)
+class _View:
+    """A record's payload in a packed frame, shaped like a received zmq.Frame (.buffer)."""
+    buffer: memoryview
 
 
 class _Inbound:
@@ -211,6 +219,7 @@ class FluidPeer:
         self._pending = collections.deque()
         self._inbound = None
         self._adopted = False
+        self._version = 1  # negotiated: every message after WELCOME carries it
         self._seq = 0
         self._last_sent = self._last_heard = time.monotonic()
         self._thread = threading.Thread(target=self._run, name="kiln-bridge-io", daemon=True)
@@ -283,7 +292,7 @@ class FluidPeer:
         self._writes = list(writes)
         self._chunk_bytes = min(self.max_frame_bytes, welcome.max_frame_bytes) // 8 * 8
         with self._lock:
-            self._adopt = (_Inbound(self.schema, self._cells), welcome.liveness)
+            self._adopt = (_Inbound(self.schema, self._cells), welcome.liveness, welcome.version)
         self._wake()
         for array, element, data in cells.arrays():
             self._send_array(Header(MessageType.CELLS, array=array), data, element)
@@ -498,7 +507,7 @@ class FluidPeer:
                 self._outgoing.clear()
                 adopt, self._adopt = self._adopt, None
             if adopt is not None:
-                self._inbound, self._live = adopt
+                self._inbound, self._live, self._version = adopt
                 self._adopted = True
                 self._last_heard = time.monotonic()
             self._pending.extend(fresh)
@@ -520,28 +529,45 @@ class FluidPeer:
                 self._monitor_events()
             self._timers()
 
+    def _packs(self, payload):
+        """Small messages after WELCOME travel in packed frames from version 2 on (section 3.4)."""
+        return self._adopted and self._version >= wire.FIRST_PACKING_VERSION and len(payload) < _PACK_BELOW
+
+    def _stamp(self, header, payload, seq):
+        numbered = header.type != MessageType.STATUS
+        header.sequence = seq + 1 if numbered else seq
+        header.payload_bytes = len(payload)
+        if self._adopted:
+            header.version = self._version
+        return header.sequence
+
     def _send_pending(self):
         while self._pending:
-            header, payload = self._pending[0]
-            numbered = header.type != MessageType.STATUS
-            header.sequence = self._seq + 1 if numbered else self._seq
-            header.payload_bytes = len(payload)
+            run = 0
+            while run < len(self._pending) and self._packs(self._pending[run][1]) and run < _PACK_MAX_MESSAGES:
+                run += 1
+            messages = [self._pending[i] for i in range(max(run, 1))]
+            seq = self._seq
+            for header, payload in messages:
+                seq = self._stamp(header, payload, seq)
             try:
-                if len(payload):
-                    self._sock.send(header.encode(), zmq.SNDMORE | zmq.NOBLOCK)
-                    self._sock.send(payload, copy=False)
+                if run:
+                    self._sock.send(wire.pack(messages), zmq.NOBLOCK)
+                elif len(messages[0][1]):
+                    self._sock.send(messages[0][0].encode(), zmq.SNDMORE | zmq.NOBLOCK)
+                    self._sock.send(messages[0][1], copy=False)
                 else:
-                    self._sock.send(header.encode(), zmq.NOBLOCK)
+                    self._sock.send(messages[0][0].encode(), zmq.NOBLOCK)
             except zmq.Again:
                 return False
-            if numbered:
-                self._seq += 1
+            self._seq = seq
             self._last_sent = time.monotonic()
-            self._pending.popleft()
-            if header.type != MessageType.STATUS:
-                with self._lock:
-                    self._unflushed -= 1
-                    self._lock.notify_all()
+            for header, _ in messages:
+                self._pending.popleft()
+                if header.type != MessageType.STATUS:
+                    with self._lock:
+                        self._unflushed -= 1
+                        self._lock.notify_all()
         return True
 
     def _receive(self):
@@ -558,27 +584,36 @@ class FluidPeer:
                 if self._failure is not None:
                     continue
             try:
-                if not 1 <= len(frames) <= 2:
-                    wire.malformed(f"message of {len(frames)} frames (a header and at most one payload)")
-                payload = frames[1] if len(frames) == 2 else None
-                h = wire.decode_header(frames[0].bytes, len(payload.buffer) if payload is not None else None,
-                                       self.max_frame_bytes, self.version_min, self.version_max)
-                event = self._inbound.accept(h, payload)
+                for header, payload in self._messages_of(frames):
+                    if self._failure is not None:  # an ABORT earlier in a packed frame ended the session
+                        break
+                    h = wire.decode_header(header, len(payload.buffer) if payload is not None else None,
+                                           self.max_frame_bytes, self.version_min, self.version_max)
+                    self._on_event(self._inbound.accept(h, payload))
             except BridgeError as e:
                 self._io_fail(e.code, f"sent a message that breaks the protocol: {e.cause}", True)
-                continue
-            if event is None:
-                continue
-            if event[0] == "status":
-                self._peer_status = (event[1], time.monotonic())
-            elif event[0] == "abort":
-                _, _, code, reason = event[1]
-                self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code.text()}]", False)
-            else:
-                if event[0] == "goodbye":
-                    with self._lock:
-                        self._closing = True
-                self._events.put(event)
+
+    def _messages_of(self, frames):
+        """[(header bytes, payload with .buffer or None)]: one message, or the records of a packed frame."""
+        if self._version >= wire.FIRST_PACKING_VERSION and len(frames) == 1 and wire.is_packed(frames[0].buffer):
+            return [(h, _View(p) if len(p) else None) for h, p in wire.unpack(frames[0].buffer)]
+        if not 1 <= len(frames) <= 2:
+            wire.malformed(f"message of {len(frames)} frames (a header and at most one payload)")
+        return [(frames[0].bytes, frames[1] if len(frames) == 2 else None)]
+
+    def _on_event(self, event):
+        if event is None:
+            return
+        if event[0] == "status":
+            self._peer_status = (event[1], time.monotonic())
+        elif event[0] == "abort":
+            _, _, code, reason = event[1]
+            self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code.text()}]", False)
+        else:
+            if event[0] == "goodbye":
+                with self._lock:
+                    self._closing = True
+            self._events.put(event)
 
     def _monitor_events(self):
         while True:

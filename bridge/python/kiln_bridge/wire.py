@@ -1,4 +1,4 @@
-"""Byte layouts of the kiln bridge protocol, version 1 (bridge/PROTOCOL.md sections 3 and 4).
+"""Byte layouts of the kiln bridge protocol, versions 1 and 2 (bridge/PROTOCOL.md sections 3 and 4).
 
 Pure Python (struct + numpy). Every decoder checks sizes and counts before it allocates or copies
 and raises BridgeError(ErrorCode.MALFORMED_MESSAGE, ...) on anything that does not fit.
@@ -15,7 +15,9 @@ HEADER = struct.Struct("<IHHQQIIddQQIIII")
 HEADER_BYTES = HEADER.size  # 80
 MAX_STRING_BYTES = 4096
 PROTOCOL_VERSION_MIN = 1
-PROTOCOL_VERSION_MAX = 1
+PROTOCOL_VERSION_MAX = 2
+FLAG_PACKED = 0x1  # a record of a packed frame (version 2, PROTOCOL.md section 3.4)
+FIRST_PACKING_VERSION = 2
 
 
 class MessageType(IntEnum):
@@ -105,8 +107,9 @@ def decode_header(frame, payload_size, max_frame_bytes, version_min=1, version_m
     name = h.type.name
     if h.type == MessageType.VERDICT:
         raise BridgeError(ErrorCode.UNSUPPORTED, "", "VERDICT (implicit scheme) is reserved and not part of protocol version 1")
-    if h.flags:
-        malformed(f"{name} with flags 0x{h.flags:x}: no flag is defined in version 1")
+    if h.flags:  # PACKED arrives here cleared (unpack); in any other place it is an error
+        malformed(f"{name} with flags 0x{h.flags:x}: the only flag, PACKED (0x1), belongs to the records of a "
+                  "packed frame in protocol version 2 and later")
     if not (math.isfinite(h.t) and math.isfinite(h.dT)):
         malformed(f"{name} with non-finite t = {h.t} or dT = {h.dT}")
     if h.payload_bytes > max_frame_bytes:
@@ -122,6 +125,56 @@ def decode_header(frame, payload_size, max_frame_bytes, version_min=1, version_m
         malformed(f"{name} {'truncated' if payload_size < h.payload_bytes else 'oversized'} frame: header announces "
                   f"{h.payload_bytes} payload bytes, frame has {payload_size}")
     return h
+
+
+def packed_record_bytes(payload_bytes):
+    """Bytes one record takes in a packed frame: header, payload, zero padding to a multiple of 8."""
+    return (HEADER_BYTES + payload_bytes + 7) // 8 * 8
+
+
+def is_packed(frame):
+    return len(frame) >= HEADER_BYTES and struct.unpack_from("<I", frame, 76)[0] & FLAG_PACKED != 0
+
+
+def pack(messages):
+    """One packed frame (bytes) from [(Header, payload bytes-like)]: headers complete (sequence,
+    version, payload_bytes); PACKED is set here."""
+    out = bytearray(sum(packed_record_bytes(len(p)) for _, p in messages))
+    at = 0
+    for h, p in messages:
+        HEADER.pack_into(out, at, MAGIC, h.version, h.type, h.sequence, h.window, h.iteration, h.array, h.t, h.dT,
+                         h.total, h.offset, h.chunk_index, h.chunk_count, h.payload_bytes, h.flags | FLAG_PACKED)
+        out[at + HEADER_BYTES:at + HEADER_BYTES + len(p)] = p
+        at += packed_record_bytes(len(p))
+    return bytes(out)
+
+
+def unpack(frame):
+    """[(header bytes with PACKED cleared, payload memoryview)] of a packed frame, after checking its
+    record structure (the headers' other fields are checked by decode_header)."""
+    view = memoryview(frame)
+    out, at, i = [], 0, 0
+    while at < len(view):
+        rest = len(view) - at
+        if rest < HEADER_BYTES:
+            malformed(f"packed frame: record {i} at byte {at} has {rest} bytes, less than a header")
+        magic, = struct.unpack_from("<I", view, at)
+        payload_bytes, flags = struct.unpack_from("<II", view, at + 72)
+        if magic != MAGIC:
+            malformed(f"packed frame: record {i} at byte {at} has a bad magic")
+        if not flags & FLAG_PACKED:
+            malformed(f"packed frame: record {i} at byte {at} lacks the PACKED flag")
+        if packed_record_bytes(payload_bytes) > rest:
+            malformed(f"packed frame: record {i} announces {payload_bytes} payload bytes, the frame has "
+                      f"{rest - HEADER_BYTES} left")
+        header = bytearray(view[at:at + HEADER_BYTES])
+        struct.pack_into("<I", header, 76, flags & ~FLAG_PACKED)
+        out.append((bytes(header), view[at + HEADER_BYTES:at + HEADER_BYTES + payload_bytes]))
+        at += packed_record_bytes(payload_bytes)
+        i += 1
+    if not out:
+        malformed("packed frame: empty frame")
+    return out
 
 
 class Writer:

@@ -22,6 +22,7 @@
 #include <zmq.hpp>
 
 #include "connection/endpoint.hpp"
+#include "message/packed.hpp"
 #include "trace/recorder.hpp"
 
 namespace kiln::bridge::detail {
@@ -34,6 +35,7 @@ constexpr int linger_ms = 1000;
 constexpr int max_receives_per_turn = 64;
 constexpr double service_interval_s = 0.1;  // the I/O thread drains the socket at least this often
 constexpr std::size_t copy_payload_below = 4096;  // smaller payloads are copied into the frame, not lent
+constexpr std::size_t packed_frame_max = 65536;    // a packed frame (version 2) holds at most this many bytes
 
 int ms(double seconds) { return static_cast<int>(std::lround(seconds * 1000.0)); }
 
@@ -91,6 +93,7 @@ struct Adoption {
   PeerInfo peer;
   std::optional<wire::Inbound::Config> validation;
   Liveness liveness;
+  std::uint16_t version;
   std::optional<Outgoing> first;
 };
 
@@ -115,6 +118,7 @@ struct Link::Impl {
   bool sockets_closed = false;
   std::deque<Outgoing> pending;
   bool adopted = false;
+  std::uint16_t version = 1;  // negotiated; every message after the handshake carries it
   std::string peer_rid;
   int peer_fd = -1;
   std::map<std::string, int> fd_of;  // connection of each peer seen before adoption
@@ -384,6 +388,7 @@ struct Link::Impl {
     if (auto it = fd_of.find(peer_rid); it != fd_of.end()) peer_fd = it->second;
     fd_of.clear();
     live = a.liveness;
+    version = a.version;
     if (a.validation) inbound.emplace(std::move(*a.validation));
     last_heard = last_sent = Clock::now();
     if (a.first) pending.push_back(std::move(*a.first));
@@ -419,34 +424,30 @@ struct Link::Impl {
 
   enum class Sent { yes, again, dropped };
 
-  /// Hands one message to libzmq (zero-copy for large payloads). `again`: the peer's queue is full
-  /// (retry later); `dropped`: it will never go (failure recorded).
-  Sent send_one(bool to_peer, const std::string& routing_id, wire::Header& header_in, const wire::Payload& payload) {
-    const bool session = to_peer && (s.role == Role::fluid || adopted);
-    const bool numbered = session && header_in.type != wire::MessageType::status;
-    header_in.sequence = session ? (numbered ? out_seq + 1 : out_seq) : 1;
-    header_in.payload_bytes = static_cast<std::uint32_t>(payload.size());
-    const auto header = wire::encode(header_in);
+  /// Session messages from now on go in packed frames when they are small (version 2, section 3.4).
+  /// WELCOME never does: its layout is frozen so that any fluid can read it.
+  bool packs(bool to_peer, const wire::Header& h, const wire::Payload& p) const noexcept {
+    return to_peer && adopted && version >= wire::first_packing_version && h.type != wire::MessageType::welcome &&
+           p.size() < copy_payload_below;
+  }
+
+  /// Puts the routing id (ROUTER) and `frames` on the wire as one message. `again`: the peer's queue
+  /// is full (retry later); `dropped`: it will never go (failure recorded).
+  Sent transmit(bool session, const std::string& rid, std::span<zmq::message_t> frames) {
     const auto flags = zmq::send_flags::dontwait;
     try {
-      const std::string& rid = to_peer ? peer_rid : routing_id;
-      // ROUTER: EAGAIN (peer's queue full) can only come at the routing id; DEALER: at the header.
-      if (s.role == Role::controller && !sock->send(zmq::buffer(rid), flags | zmq::send_flags::sndmore)) {
+      // ROUTER: EAGAIN (peer's queue full) can only come at the routing id; DEALER: at the first frame.
+      const bool first_ok = s.role == Role::controller
+                                ? sock->send(zmq::buffer(rid), flags | zmq::send_flags::sndmore).has_value()
+                                : sock->send(frames[0], frames.size() > 1 ? flags | zmq::send_flags::sndmore : flags)
+                                      .has_value();
+      if (!first_ok) {
         next_retry = Clock::now() + std::chrono::milliseconds(2);
         if (!on_io_thread()) wake();
         return Sent::again;
       }
-      zmq::message_t hm(header.data(), header.size());
-      const bool more = !payload.empty();
-      if (!sock->send(hm, more ? flags | zmq::send_flags::sndmore : flags)) {
-        next_retry = Clock::now() + std::chrono::milliseconds(2);
-        if (!on_io_thread()) wake();
-        return Sent::again;
-      }
-      if (more) {
-        zmq::message_t pm = frame_of(payload);
-        (void)sock->send(pm, flags);
-      }
+      for (std::size_t i = s.role == Role::controller ? 0 : 1; i < frames.size(); ++i)
+        (void)sock->send(frames[i], i + 1 < frames.size() ? flags | zmq::send_flags::sndmore : flags);
     } catch (const zmq::error_t& e) {
       if (e.num() != EHOSTUNREACH) {
         fail_locked(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
@@ -457,11 +458,72 @@ struct Link::Impl {
       }
       return Sent::dropped;
     }
-    if (numbered) ++out_seq;
-    if (session) after_sent(header_in);
-    if (recorder) recorder->record(trace::Direction::sent, session, header, payload.bytes);
-    last_sent = Clock::now();
     return Sent::yes;
+  }
+
+  /// Numbers the header (its version too once adopted). Returns whether it counts (not STATUS).
+  bool stamp(bool session, wire::Header& h, std::uint64_t& seq, std::size_t payload_bytes) const noexcept {
+    const bool numbered = session && h.type != wire::MessageType::status;
+    h.sequence = session ? (numbered ? seq + 1 : seq) : 1;
+    if (numbered) ++seq;
+    if (adopted && session) h.version = version;
+    h.payload_bytes = static_cast<std::uint32_t>(payload_bytes);
+    return numbered;
+  }
+
+  /// What follows a message that went out: the receiving state, the trace, the STATUS timer.
+  void sent(bool session, const wire::Header& h, const wire::Payload& payload) {
+    if (session) after_sent(h);
+    if (recorder) recorder->record(trace::Direction::sent, session, wire::encode(h), payload.bytes);
+    last_sent = Clock::now();
+  }
+
+  /// Hands one message to libzmq (zero-copy for large payloads, packed when small in version 2).
+  Sent send_one(bool to_peer, const std::string& routing_id, wire::Header& header_in, const wire::Payload& payload) {
+    if (packs(to_peer, header_in, payload)) {
+      std::pair<wire::Header, wire::Payload> one{header_in, payload};
+      const Sent r = send_packed({&one, 1});
+      header_in = one.first;
+      return r;
+    }
+    const bool session = to_peer && (s.role == Role::fluid || adopted);
+    std::uint64_t seq = out_seq;
+    stamp(session, header_in, seq, payload.size());
+    const auto header = wire::encode(header_in);
+    std::array<zmq::message_t, 2> frames{zmq::message_t(header.data(), header.size()), frame_of(payload)};
+    const Sent r = transmit(session, to_peer ? peer_rid : routing_id, std::span(frames.data(), payload.empty() ? 1 : 2));
+    if (r != Sent::yes) return r;
+    out_seq = seq;
+    sent(session, header_in, payload);
+    return r;
+  }
+
+  /// Hands consecutive small session messages to libzmq as one packed frame (all or none).
+  Sent send_packed(std::span<std::pair<wire::Header, wire::Payload>> messages) {
+    std::uint64_t seq = out_seq;
+    std::size_t bytes = 0;
+    for (auto& [h, p] : messages) {
+      stamp(true, h, seq, p.size());
+      bytes += wire::packed_record_bytes(p.size());
+    }
+    zmq::message_t frame(bytes);
+    wire::pack_into(messages, {static_cast<std::byte*>(frame.data()), bytes});
+    const Sent r = transmit(true, peer_rid, {&frame, 1});
+    if (r != Sent::yes) return r;
+    out_seq = seq;
+    for (const auto& [h, p] : messages) sent(true, h, p);
+    return r;
+  }
+
+  /// How many messages from `first` on go into one packed frame (0: batch[first] is not packable).
+  std::size_t packable_run(const std::vector<std::pair<wire::Header, wire::Payload>>& batch, std::size_t first,
+                           bool to_peer) const noexcept {
+    std::size_t n = 0, bytes = 0;
+    for (std::size_t i = first; i < batch.size() && packs(to_peer, batch[i].first, batch[i].second); ++i, ++n) {
+      bytes += wire::packed_record_bytes(batch[i].second.size());
+      if (bytes > packed_frame_max) break;
+    }
+    return n;
   }
 
   void send_pending() {
@@ -537,19 +599,47 @@ struct Link::Impl {
       std::vector<wire::Payload> frames;
       for (std::size_t i = begin; i < parts.size(); ++i) frames.push_back(hold(std::move(parts[i])));
       const bool from_session_peer = s.role == Role::fluid ? adopted : (adopted && rid == peer_rid);
-      if (recorder && !frames.empty())
-        recorder->record(trace::Direction::received, from_session_peer || !adopted, frames[0].bytes,
-                         frames.size() > 1 ? frames[1].bytes : std::span<const std::byte>());
-      if (from_session_peer) {
-        from_peer(frames);
-      } else if (adopted) {
-        from_stranger(rid, frames);
-      } else {
-        if (s.role == Role::controller && fd >= 0) fd_of[rid] = fd;
-        deliver(RawFrames{rid, std::move(frames)});
-      }
+      if (from_session_peer && version >= wire::first_packing_version && frames.size() == 1 &&
+          wire::is_packed(frames[0].bytes))
+        from_peer_packed(frames[0]);
+      else
+        route(rid, fd, from_session_peer, std::move(frames));
     }
     return false;
+  }
+
+  /// One message (the frames after the routing id): to the trace, then to whoever judges it.
+  void route(const std::string& rid, int fd, bool from_session_peer, std::vector<wire::Payload> frames) {
+    if (recorder && !frames.empty())
+      recorder->record(trace::Direction::received, from_session_peer || !adopted, frames[0].bytes,
+                       frames.size() > 1 ? frames[1].bytes : std::span<const std::byte>());
+    if (from_session_peer) {
+      from_peer(frames);
+    } else if (adopted) {
+      from_stranger(rid, frames);
+    } else {
+      if (s.role == Role::controller && fd >= 0) fd_of[rid] = fd;
+      deliver(RawFrames{rid, std::move(frames)});
+    }
+  }
+
+  /// A packed frame from the session peer: each record goes on as the message it stands for (header
+  /// with PACKED cleared, payload a view into the frame), so the trace and the checks see no packing.
+  void from_peer_packed(const wire::Payload& frame) {
+    auto headers = std::make_shared<std::vector<std::byte>>();
+    std::vector<wire::UnpackedMessage> messages;
+    try {
+      messages = wire::unpack(frame.bytes, *headers);
+    } catch (const BridgeError& e) {
+      last_heard = Clock::now();
+      if (!has_failed()) fail_locked(e.code(), fmt::format("sent a message that breaks the protocol: {}", e.cause()), true);
+      return;
+    }
+    for (const auto& message : messages) {
+      std::vector<wire::Payload> logical{wire::Payload{message.header, headers}};
+      if (!message.payload.empty()) logical.push_back(wire::Payload{message.payload, frame.owner});
+      route(peer_rid, -1, true, std::move(logical));
+    }
   }
 
   void from_stranger(const std::string& rid, const std::vector<wire::Payload>& frames) {
@@ -753,9 +843,13 @@ struct Link::Impl {
       return;
     }
     std::size_t i = 0;
-    if (pending.empty())  // keep the order: nothing may overtake what is queued
-      for (; i < batch.size(); ++i)
-        if (send_one(to_peer, routing_id, batch[i].first, batch[i].second) == Sent::again) break;
+    while (pending.empty() && i < batch.size()) {  // keep the order: nothing may overtake what is queued
+      const std::size_t run = packable_run(batch, i, to_peer);
+      const Sent r = run > 0 ? send_packed(std::span(batch).subspan(i, run))
+                             : send_one(to_peer, routing_id, batch[i].first, batch[i].second);
+      if (r == Sent::again) break;
+      i += std::max<std::size_t>(run, 1);
+    }
     if (i == batch.size()) return;
     {
       std::lock_guard lock(m);
@@ -820,20 +914,20 @@ void Link::send_to(std::string routing_id, wire::Header h, wire::Payload payload
 }
 
 void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
-                 Liveness liveness) {
+                 Liveness liveness, std::uint16_t version) {
   std::lock_guard sl(impl_->sock_m);
-  impl_->adopt_now(Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness, {}});
+  impl_->adopt_now(Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness, version, {}});
   impl_->drain();
 }
 
 void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
-                 Liveness liveness, wire::Header first, wire::Payload first_payload) {
+                 Liveness liveness, std::uint16_t version, wire::Header first, wire::Payload first_payload) {
   {
     std::lock_guard lock(impl_->m);
     ++impl_->unflushed;
   }
   std::lock_guard sl(impl_->sock_m);
-  impl_->adopt_now(Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness,
+  impl_->adopt_now(Adoption{std::move(routing_id), std::move(peer), std::move(validation), liveness, version,
                             Outgoing{true, "", first, std::move(first_payload), true}});
   impl_->drain();
 }

@@ -11,7 +11,8 @@
 //    computes),
 //  - exit after exit_grace_s when the solver thread does not pick a failure up.
 // Sends are zero-copy for payloads of 4 KiB and more (a Payload's owner stays alive until libzmq
-// releases the frame); smaller payloads are copied into the frame, which is cheaper than lending.
+// releases the frame); smaller payloads are copied into the frame, which is cheaper than lending,
+// and from protocol version 2 on, consecutive small messages share one packed frame.
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -76,13 +77,14 @@ class Link {
   void send_to(std::string routing_id, wire::Header h, wire::Payload payload = {});
 
   /// Makes `routing_id` the session peer: from now on its messages are checked with `validation`
-  /// (nullopt: passed on raw, for the replay peer), STATUS is sent and liveness is watched with
-  /// the session's `liveness`.
+  /// (nullopt: passed on raw, for the replay peer), STATUS is sent, liveness is watched with the
+  /// session's `liveness`, and messages carry the negotiated `version` (2 and later: small ones
+  /// travel in packed frames, PROTOCOL.md section 3.4).
   void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
-             Liveness liveness);
+             Liveness liveness, std::uint16_t version);
   /// adopt(), and `first` (WELCOME) is the first message the peer gets: no STATUS can come before it.
   void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
-             Liveness liveness, wire::Header first, wire::Payload first_payload);
+             Liveness liveness, std::uint16_t version, wire::Header first, wire::Payload first_payload);
 
   /// The next event, or nullopt at the deadline. Throws the pending failure.
   std::optional<LinkEvent> next(Clock::time_point deadline);

@@ -102,7 +102,10 @@ Header decode_header(std::span<const std::byte> frame, std::optional<std::size_t
   h.flags = get<std::uint32_t>(frame, 76);
   if (h.type == MessageType::verdict)
     throw BridgeError(ErrorCode::unsupported, "", "VERDICT (implicit scheme) is reserved and not part of protocol version 1");
-  if (h.flags != 0) malformed(fmt::format("{} with flags 0x{:x}: no flag is defined in version 1", to_string(h.type), h.flags));
+  // PACKED (0x1) is valid only inside a packed frame, whose records reach this check with it cleared.
+  if (h.flags != 0)
+    malformed(fmt::format("{} with flags 0x{:x}: the only flag, PACKED (0x1), belongs to the records of a packed frame "
+                          "in protocol version 2 and later", to_string(h.type), h.flags));
   if (!std::isfinite(h.t) || !std::isfinite(h.dT))
     malformed(fmt::format("{} with non-finite t = {} or dT = {}", to_string(h.type), h.t, h.dT));
   if (h.payload_bytes > max_frame_bytes)

@@ -42,7 +42,7 @@ struct Header {
   std::uint32_t chunk_index = 0;
   std::uint32_t chunk_count = 0;
   std::uint32_t payload_bytes = 0;  // size of the payload frame (0: no payload frame)
-  std::uint32_t flags = 0;          // must be 0 in version 1
+  std::uint32_t flags = 0;          // 0; PACKED (0x1) only in a packed frame's records (message/packed.hpp)
   friend bool operator==(const Header&, const Header&) = default;
 };
 

@@ -120,7 +120,7 @@ struct Controller::Impl {
     wh.type = wire::MessageType::welcome;
     wh.version = version;
     core.link->adopt(raw.routing_id, peer, wire::Inbound::Config{Role::controller, schema, hello.cells, 2},
-                     settings.liveness, wh, wire::Payload::own(wire::encode(w)));
+                     settings.liveness, version, wh, wire::Payload::own(wire::encode(w)));
   }
 };
 

@@ -206,7 +206,7 @@ ReplayReport replay(const ReplaySettings& s) {
       return report;
     }
     link.adopt(rid, PeerInfo{Role::fluid, hello.code_name, hello.code_version, hello.host, hello.pid}, std::nullopt,
-               s.liveness, answer.header, own(answer.payload));
+               s.liveness, wire::decode_welcome(answer.payload).version, answer.header, own(answer.payload));
     ++report.sent;
   } else {
     link.send(steps[0].header, own(steps[0].payload));
@@ -217,7 +217,8 @@ ReplayReport replay(const ReplaySettings& s) {
       return report;
     }
     const auto w = wire::decode_welcome(steps[1].payload);
-    link.adopt("", PeerInfo{Role::controller, w.code_name, w.code_version, w.host, w.pid}, std::nullopt, s.liveness);
+    link.adopt("", PeerInfo{Role::controller, w.code_name, w.code_version, w.host, w.pid}, std::nullopt, s.liveness,
+               w.version);
   }
   for (i = 2; i < steps.size(); ++i) {
     const Step& st = steps[i];

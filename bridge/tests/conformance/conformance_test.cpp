@@ -1,6 +1,8 @@
 // Conformance: the C++ controller against the C++ fluid peer, the C API fluid and the pure-Python
 // client, over ipc and tcp, serial and parallel, with the toy exchange whose result is exact
 // (peers/toy_exchange.hpp). Chunking is exercised by 4 KiB frames (a field of 1920 values is 4 chunks).
+// Both protocol versions: 2 (the default; small messages and the last short chunk of each field travel
+// in packed frames, full 4 KiB chunks as header + payload frames) and 1 (the fluid offers only 1).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -20,12 +22,14 @@ struct Case {
   Peer peer;
   bool tcp;
   Scheme scheme;
+  std::uint16_t version = protocol_version_max;  // the highest version the fluid offers
 };
 
 std::string name_of(const ::testing::TestParamInfo<Case>& info) {
   const auto& c = info.param;
   const char* peer = c.peer == Peer::cpp ? "CppFluid" : c.peer == Peer::c_api ? "CFluid" : "PythonFluid";
-  return std::string(peer) + (c.tcp ? "_Tcp_" : "_Ipc_") + (c.scheme == Scheme::serial ? "Serial" : "Parallel");
+  return std::string(peer) + (c.tcp ? "_Tcp_" : "_Ipc_") + (c.scheme == Scheme::serial ? "Serial" : "Parallel") +
+         (c.version == protocol_version_max ? "" : "_V" + std::to_string(c.version));
 }
 
 ControllerSettings test_settings(const TempDir& dir, bool tcp, Scheme scheme) {
@@ -40,16 +44,19 @@ ControllerSettings test_settings(const TempDir& dir, bool tcp, Scheme scheme) {
   return s;
 }
 
-Child start_fluid(Peer peer, const std::string& endpoint, const TempDir& dir) {
+Child start_fluid(Peer peer, std::uint16_t version, const std::string& endpoint, const TempDir& dir) {
   const std::string result = (dir.path() / "T.bin").string();
   const auto log = dir.path() / "fluid.log";
+  const std::string v = std::to_string(version);
   switch (peer) {
     case Peer::cpp:
-      return Child({testing::toy_fluid_exe(), "--endpoint", endpoint, "--result", result, "--max-frame", "4096"}, log);
+      return Child({testing::toy_fluid_exe(), "--endpoint", endpoint, "--result", result, "--max-frame", "4096",
+                    "--version-max", v},
+                   log);
     case Peer::c_api: return Child({testing::toy_fluid_c_exe(), endpoint, result}, log);
     case Peer::python:
       return Child({testing::python(), testing::python_toy_fluid(), "--endpoint", endpoint, "--result", result,
-                    "--max-frame", "4096"},
+                    "--max-frame", "4096", "--version", "1", v},
                    log, {testing::python_path()});
   }
   throw std::logic_error("peer");
@@ -74,8 +81,9 @@ TEST_P(ToyExchange, ResultIsExact) {
   const Case c = GetParam();
   TempDir dir;
   Controller bridge(test_settings(dir, c.tcp, c.scheme));
-  Child fluid = start_fluid(c.peer, bridge.endpoint(), dir);
+  Child fluid = start_fluid(c.peer, c.version, bridge.endpoint(), dir);
   bridge.accept(toy::controller_offer());
+  EXPECT_EQ(bridge.schema().version, c.version);
   EXPECT_EQ(std::get<CartesianBlock>(bridge.cells()), toy::block());
   // Exactly what the readers need: no gas_pressure (written, unread), no vapour_source (optional, unwritten).
   EXPECT_EQ(names(bridge.schema().fluid_writes), (std::vector<std::string>{"gas_temperature", "gas_velocity"}));
@@ -98,7 +106,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Peer::cpp, true, Scheme::serial}, Case{Peer::cpp, true, Scheme::parallel},
                       Case{Peer::python, false, Scheme::serial}, Case{Peer::python, false, Scheme::parallel},
                       Case{Peer::python, true, Scheme::serial}, Case{Peer::python, true, Scheme::parallel},
-                      Case{Peer::c_api, false, Scheme::serial}, Case{Peer::c_api, true, Scheme::parallel}),
+                      Case{Peer::c_api, false, Scheme::serial}, Case{Peer::c_api, true, Scheme::parallel},
+                      Case{Peer::cpp, false, Scheme::serial, 1}, Case{Peer::cpp, true, Scheme::parallel, 1},
+                      Case{Peer::python, false, Scheme::parallel, 1}, Case{Peer::python, true, Scheme::serial, 1}),
     name_of);
 
 }  // namespace

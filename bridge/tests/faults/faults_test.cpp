@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "kiln/bridge/error.hpp"
+#include "kiln/bridge/settings.hpp"
 #include "support/expect_exit.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
@@ -65,7 +66,7 @@ TEST(Faults, WrongProtocolVersionIsRejectedOnBothSides) {
   TempDir dir;
   auto c = controller(dir);
   auto f = cpp_fluid(dir, {"--fault", "version"});
-  expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid", "speaks 7..9", "1..1"});
+  expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid", "speaks 7..9", "1.." + std::to_string(protocol_version_max)});
   expect_clean_failure(f, ErrorCode::version_mismatch, {"controller", "rejected this fluid", "7..9"});
 }
 
@@ -80,7 +81,7 @@ TEST(Faults, WrongProtocolVersionFromARawPeer) {
 TEST(Faults, WrongVersionPythonClientIsRejected) {
   TempDir dir;
   auto c = controller(dir);
-  auto f = python_fluid(dir, {"--version", "2", "3"});
+  auto f = python_fluid(dir, {"--version", "7", "9"});
   expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid-py"});
   expect_clean_failure(f, ErrorCode::version_mismatch, {"rejected this fluid"});
 }

@@ -7,6 +7,7 @@
 #include "message/bodies.hpp"
 #include "message/header.hpp"
 #include "message/inbound.hpp"
+#include "message/packed.hpp"
 
 namespace kiln::bridge::fuzz {
 
@@ -68,6 +69,9 @@ void decode_everything(const std::uint8_t* data, std::size_t size) {
   (void)wire::peek_prefix(rest);
 
   const Role side = (flags & 8) ? Role::fluid : Role::controller;
+  // bit 4: a version-2 session, where a one-frame message with PACKED set is a packed frame
+  const bool packed_session = (flags & 16) != 0;
+  const std::uint16_t version_max = packed_session ? 2 : 1;
   wire::Inbound inbound(wire::Inbound::Config{side, schema(), cells(flags & 4), 2});
   std::uint64_t sequence = 2;
   std::size_t pos = 0;
@@ -90,20 +94,30 @@ void decode_everything(const std::uint8_t* data, std::size_t size) {
         std::memcpy(f[0].data() + 72, &n, 4);
       }
     }
-    const std::optional<std::size_t> payload_size = f.size() > 1 ? std::optional(f[1].size()) : std::nullopt;
+    // One message as the session sees it: decode, then the state machine.
+    auto feed = [&](std::span<const std::byte> head, std::optional<std::span<const std::byte>> payload) {
+      const auto h = wire::decode_header(head, payload ? std::optional(payload->size()) : std::nullopt, 1 << 16, 1,
+                                         version_max);
+      if (h.type != wire::MessageType::status) ++sequence;
+      // On the controller side a WINDOW stands for "the controller opened this window".
+      if (side == Role::controller && h.type == wire::MessageType::window) {
+        inbound.sent_window(Window{h.window, h.t, h.dT, 0});
+        return;
+      }
+      if (side == Role::controller && h.type == wire::MessageType::goodbye) inbound.sent_goodbye();
+      const auto owned = payload ? wire::Payload::own({payload->begin(), payload->end()}) : wire::Payload{};
+      if (auto e = inbound.accept(h, owned)) touch(*e);
+    };
     bool stop = false;
     quietly([&] {
       try {
-        const auto h = wire::decode_header(f[0], payload_size, 1 << 16, 1, 1);
-        if (h.type != wire::MessageType::status) ++sequence;
-        // On the controller side a WINDOW stands for "the controller opened this window".
-        if (side == Role::controller && h.type == wire::MessageType::window) {
-          inbound.sent_window(Window{h.window, h.t, h.dT, 0});
-          return;
+        if (packed_session && f.size() == 1 && wire::is_packed(f[0])) {
+          std::vector<std::byte> heads;
+          for (const auto& m : wire::unpack(f[0], heads))
+            feed(m.header, m.payload.empty() ? std::nullopt : std::optional(m.payload));
+        } else {
+          feed(f[0], f.size() > 1 ? std::optional(std::span<const std::byte>(f[1])) : std::nullopt);
         }
-        if (side == Role::controller && h.type == wire::MessageType::goodbye) inbound.sent_goodbye();
-        const auto payload = f.size() > 1 ? wire::Payload::own(f[1]) : wire::Payload{};
-        if (auto e = inbound.accept(h, payload)) touch(*e);
       } catch (const BridgeError&) {
         stop = true;  // a real side stops at the first violation
         throw;

@@ -66,6 +66,31 @@ seeds["bad_magic"] = bytes([0]) + record(b"\x00" * 80)
 seeds["truncated_header"] = bytes([2]) + record(Header(T.WINDOW, dT=1).encode()[:40])
 seeds["payload_mismatch"] = bytes([1]) + record(Header(T.CELLS, total=4, chunk_count=1, payload_bytes=8).encode(), bytes(4))
 seeds["sequence_gap"] = bytes([2]) + msg(Header(T.CELLS, sequence=9, array=0, total=4, chunk_count=1), bytes(4))
+# Version 2, fluid side (flags 24: packed session, sequences and sizes as given): each window's WINDOW and
+# fields in one packed frame, a STATUS packed alone, then a packed frame whose last record is cut short.
+seq = 2
+def packed(*messages):
+    global seq
+    out = []
+    for h, p in messages:
+        h.version, h.payload_bytes = 2, len(p)
+        h.sequence = seq - 1 if h.type == T.STATUS else seq
+        seq += h.type != T.STATUS
+        out.append((h, p))
+    return wire.pack(out)
+s = b""
+for k in range(2):
+    s += record(packed((Header(T.WINDOW, window=k, t=0.5 * k, dT=0.5), b""),
+                       (Header(T.FIELD, window=k, t=0.5 * k, dT=0.5, array=0, total=4, chunk_count=1), doubles(4)),
+                       (Header(T.FIELD, window=k, t=0.5 * k, dT=0.5, array=1, total=12, chunk_count=1), doubles(12))))
+    s += record(packed((Header(T.STATUS), wire.encode_status(2, k, 0.5))))
+seeds["fluid_packed_two_windows"] = bytes([24]) + s
+cut = packed((Header(T.WINDOW, window=2, t=1.0, dT=0.5), b""),
+             (Header(T.FIELD, window=2, t=1.0, dT=0.5, array=0, total=4, chunk_count=1), doubles(4)))
+seeds["fluid_packed_truncated"] = bytes([24]) + s + record(cut[:-8])
+unflagged = bytearray(cut)
+unflagged[76] = 0
+seeds["fluid_packed_missing_flag"] = bytes([24]) + record(bytes(unflagged))
 # Bodies on their own (flags 0): the whole input after the flags byte goes to every body decoder.
 block = CartesianBlock((0, 0, 0), (0.5, 0.5, 0.5), (2, 2, 1))
 seeds["hello_body"] = bytes([0]) + wire.encode_hello(

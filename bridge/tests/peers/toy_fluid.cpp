@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--fault", fault, "version | require-missing | abort | stall | wrong-result")
       ->check(CLI::IsMember({"", "version", "require-missing", "abort", "stall", "wrong-result"}));
   app.add_option("--fault-window", fault_window);
+  app.add_option("--version-max", s.version_max, "offer protocol versions up to this one");
   CLI11_PARSE(app, argc, argv);
   if (!curve_public.empty()) s.curve = CurveKeyPair{curve_public, curve_secret};
   if (fault == "version") s.version_min = 7, s.version_max = 9;

@@ -9,7 +9,7 @@ import sys
 
 import numpy as np
 
-from kiln_bridge import BridgeError, CartesianBlock, FluidPeer, catalogue
+from kiln_bridge import PROTOCOL_VERSION_MAX, PROTOCOL_VERSION_MIN, BridgeError, CartesianBlock, FluidPeer, catalogue
 
 NX, NY, NZ = 16, 12, 10
 CELLS = NX * NY * NZ
@@ -22,7 +22,8 @@ def main():
     ap.add_argument("--max-frame", type=int, default=4 << 20)
     ap.add_argument("--connect-timeout", type=float, default=20.0)
     ap.add_argument("--exit-grace", type=float, default=5.0)
-    ap.add_argument("--version", type=int, nargs=2, default=(1, 1), help="offer this protocol version range")
+    ap.add_argument("--version", type=int, nargs=2, default=(PROTOCOL_VERSION_MIN, PROTOCOL_VERSION_MAX),
+                    help="offer this protocol version range")
     ap.add_argument("--require", action="append", default=[], help="also require this catalogue field")
     ap.add_argument("--stall-in-window", type=int, default=-1, help="stop calling the bridge in this window")
     args = ap.parse_args()

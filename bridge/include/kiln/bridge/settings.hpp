@@ -14,7 +14,7 @@ namespace kiln::bridge {
 
 /// Protocol versions this library speaks (PROTOCOL.md section 2).
 inline constexpr std::uint16_t protocol_version_min = 1;
-inline constexpr std::uint16_t protocol_version_max = 1;
+inline constexpr std::uint16_t protocol_version_max = 2;  // 2: packed frames (section 3.4)
 
 /// Coupling schemes (PROTOCOL.md section 7). Value 3 is reserved for the implicit scheme.
 enum class Scheme : std::uint8_t { serial = 1, parallel = 2 };
