@@ -12,6 +12,10 @@ add_library(kiln_bridge STATIC
   src/message/schema.cpp
   src/connection/endpoint.cpp
   src/connection/link.cpp
+  src/connection/link_sockets.cpp
+  src/connection/link_send.cpp
+  src/connection/link_receive.cpp
+  src/connection/link_liveness.cpp
   src/session/buffer_pool.cpp
   src/session/data.cpp
   src/session/peer_info.cpp
