@@ -12,7 +12,7 @@ runs="${1:-1000000}"
 out="${KILN_FUZZ_DIR:-$root/build-fuzz}"
 cxx="$(command -v clang++-14 || command -v clang++)"
 mkdir -p "$out"
-sources=("$root"/bridge/src/message/{error,fields,cells,wire,header,bodies,inbound}.cpp
+sources=("$root"/bridge/src/message/{error,fields,cells,wire,header,packed,bodies,inbound}.cpp
          "$root"/bridge/src/session/data.cpp "$here/fuzz_decoder.cpp" "$here/decoder_fuzz.cpp")
 if [ ! -x "$out/bridge_decoder_fuzz" ] || [ -n "$(find "${sources[@]}" "$root/bridge/include" "$root/bridge/src/message" -newer "$out/bridge_decoder_fuzz" 2>/dev/null | head -1)" ]; then
   echo "run_fuzz: building $out/bridge_decoder_fuzz with $cxx" >&2
