@@ -1,5 +1,7 @@
 #include "coupling/exchange_fields.hpp"
 
+#include <algorithm>
+
 namespace kiln::particles::coupling {
 
 bridge::FieldOffer particle_offer(const ModelNeeds& n) {
@@ -39,6 +41,10 @@ SentTotals write_sources(const WindowCoupling& wc, double dT, std::span<const do
   auto put = [&](std::string_view name, const std::vector<double>& sum, std::size_t comps, double* total) {
     const auto field = sink(name);
     if (field.empty()) return;
+    if (sum.empty()) {  // nothing deposited (e.g. no particles yet): the cells receive zero
+      std::fill(field.begin(), field.end(), 0.0);
+      return;
+    }
     for (std::size_t c = 0; c < nc; ++c) {
       const double v = cells.volume(c) * dT;
       for (std::size_t k = 0; k < comps; ++k) {

@@ -44,8 +44,9 @@ void WindowCoupling::begin_window(const GasOnCells& gas, std::span<const Vec3> x
   zero(sums_.beta_time, drag_.law ? nc : 0);
   zero(sums_.beta_u_time, drag_.law ? 3 * nc : 0);
   zero(sums_.heat_J, nc);
-  zero(sums_.vapour_kg, nc);
-  zero(sums_.vapour_enthalpy_J, nc);
+  // The vapour sums are sized by add_exchange, only when the particles exchange vapour (drying).
+  sums_.vapour_kg.clear();
+  sums_.vapour_enthalpy_J.clear();
   totals_ = {};
   slip_sum_.assign(n, 0.0);
   slip_steps_.assign(n, 0);
@@ -165,6 +166,11 @@ void WindowCoupling::add_exchange(const WindowExchange& e) {
     }
   };
   spread(e.heat_from_gas_J, -1.0, sums_.heat_J, totals_.heat_from_gas_J, totals_.heat_scale_J);
+  if (e.vapour_released_kg.empty()) return;  // no drying model: no vapour to spread
+  if (sums_.vapour_kg.empty()) {
+    zero(sums_.vapour_kg, cells_.cells());
+    zero(sums_.vapour_enthalpy_J, cells_.cells());
+  }
   spread(e.vapour_released_kg, 1.0, sums_.vapour_kg, totals_.vapour_kg, totals_.vapour_scale_kg);
   spread(e.vapour_enthalpy_J, 1.0, sums_.vapour_enthalpy_J, totals_.vapour_enthalpy_J, totals_.vapour_enthalpy_scale_J);
 }

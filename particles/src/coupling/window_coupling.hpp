@@ -49,7 +49,7 @@ struct CellSums {
   std::vector<double> beta_time;      // sum w beta dt [kg]
   std::vector<double> beta_u_time;    // sum w beta u_p dt [kg m/s], 3 per cell
   std::vector<double> heat_J;         // heat into the gas, - sum w q_gas
-  std::vector<double> vapour_kg;      // sum w m_vap
+  std::vector<double> vapour_kg;      // sum w m_vap; empty when no particle exchanged vapour (no drying)
   std::vector<double> vapour_enthalpy_J;
 };
 

@@ -217,6 +217,7 @@ bool ThermalBatch::on_root(std::size_t p, std::size_t which, int direction, doub
 }
 
 bool ThermalBatch::end_of_window(std::span<double> y) {
+  if (!layout_.drying) return false;  // no dry flags without a drying model
   const std::size_t s = layout_.states();
   bool changed = false;
   for (std::size_t p = 0; p < count_; ++p) {

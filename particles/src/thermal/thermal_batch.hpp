@@ -62,7 +62,9 @@ class ThermalBatch final : public OdeBatch {
   void absolute_tolerances(std::span<double> atol) const override;
   void constraints(std::span<double> c) const override;
 
-  /// Dry-out threshold of a particle [kg]: below it the remaining water evaporates at once.
+  /// Dry-out threshold of a particle [kg]: below it the remaining water evaporates at once. With a
+  /// drying model only: the moisture constants and dry flags are empty without one, so every reader
+  /// of them here runs only with layout_.drying (or roots, which exist only then).
   [[nodiscard]] double dry_threshold_kg(std::size_t particle) const;
   [[nodiscard]] std::size_t regime_switches() const noexcept { return regime_switches_; }
 

@@ -13,13 +13,32 @@
 
 namespace kiln::particles {
 
+namespace {
+
+using C = ParticleConstants;
+
+// The constants a particle keeps: the moisture ones only with a drying model.
+std::vector<NamedColumn<C>> constant_columns(const StateLayout& layout) {
+  std::vector<NamedColumn<C>> c{{"dry_mass_kg", &C::dry_mass_kg}, {"diameter_m", &C::diameter_m}};
+  if (layout.drying)
+    c.insert(c.end(), {{"critical_moisture_kg", &C::critical_moisture_kg}, {"moisture_scale_kg", &C::moisture_scale_kg}});
+  return c;
+}
+
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.size() * sizeof(T);
+}
+
+}  // namespace
+
 struct ThermalCore::Impl {
   ThermalModels models;
   StateLayout layout;
   ParticleConstants constants;
   WindowConstants window;
   std::vector<double> state;  // particles x layout.states()
-  std::vector<std::uint8_t> dry;  // per particle: dried out (see DryingPoint::dry)
+  std::vector<std::uint8_t> dry;  // per particle: dried out (see DryingPoint::dry); drying only
   std::vector<std::unique_ptr<BatchIntegrator>> integrators;
   std::vector<char> batch_changed;
   WindowExchange exchange;
@@ -54,9 +73,34 @@ struct ThermalCore::Impl {
     if (layout.drying) moisture.resize(n);
     for (std::size_t i = 0; i < n; ++i) refresh_view(i);
   }
+  void append_moisture_constants(double moisture, double dry_mass) {
+    const double critical = models.material.critical_moisture_dry_basis * dry_mass;
+    constants.critical_moisture_kg.push_back(critical);
+    constants.moisture_scale_kg.push_back(std::max({moisture, critical, 1e-3 * dry_mass}));
+    dry.push_back(moisture <= 0.0 ? 1 : 0);
+  }
   void integrate_batches(double t, double dt);
   void record_exchange(std::span<const double> start_state, double dt);
+  [[nodiscard]] std::vector<ThermalCore::HeldArray> arrays() const;
 };
+
+std::vector<ThermalCore::HeldArray> ThermalCore::Impl::arrays() const {
+  std::vector<HeldArray> out;
+  auto add = [&out](std::string name, std::size_t bytes) {
+    if (bytes > 0) out.push_back({std::move(name), bytes});
+  };
+  for (const auto& [name, column] : constant_columns(layout)) add(std::string(name), bytes_of(constants.*column));
+  add("dried_out", bytes_of(dry));
+  add("state", bytes_of(state));
+  add("temperature_K", bytes_of(temperature));
+  add("moisture_kg", bytes_of(moisture));
+  for (const auto& [name, column] : window_columns(models)) add("window." + std::string(name), bytes_of(window.*column));
+  add("exchange.heat_from_gas_J", bytes_of(exchange.heat_from_gas_J));
+  add("exchange.external_heat_J", bytes_of(exchange.external_heat_J));
+  add("exchange.vapour_released_kg", bytes_of(exchange.vapour_released_kg));
+  add("exchange.vapour_enthalpy_J", bytes_of(exchange.vapour_enthalpy_J));
+  return out;
+}
 
 void ThermalCore::Impl::integrate_batches(double t, double dt) {
   const std::size_t n = size(), B = models.batch_size;
@@ -124,12 +168,9 @@ void ThermalCore::append(const ParticleSpec& spec) {
         "a particle of {:.4g} m with moisture {:.4g} kg/kg (dry basis) holds {:.4g} kg of water, more than its pores "
         "take ({:.4g} kg at [material] porosity = {:.3g}); lower the moisture or raise the porosity",
         spec.diameter_m, spec.moisture_dry_basis, moisture, pore_water, mat.porosity));
-  const double critical = mat.critical_moisture_dry_basis * dry_mass;
   im.constants.dry_mass_kg.push_back(dry_mass);
   im.constants.diameter_m.push_back(spec.diameter_m);
-  im.constants.critical_moisture_kg.push_back(critical);
-  im.constants.moisture_scale_kg.push_back(std::max({moisture, critical, 1e-3 * dry_mass}));
-  im.dry.push_back(moisture <= 0.0 ? 1 : 0);
+  if (im.layout.drying) im.append_moisture_constants(moisture, dry_mass);
   const double H = enthalpy_at(spec.temperature_K, dry_mass, moisture, mat.solid_heat_capacity_J_per_kgK);
   im.state.insert(im.state.end(), im.states(), 0.0);
   double* b = im.block(im.size() - 1);
@@ -146,13 +187,15 @@ void ThermalCore::swap_remove(std::size_t i) {
   const std::size_t last = im.size() - 1;
   if (i > last) throw std::out_of_range("ThermalCore::swap_remove: no such particle");
   std::copy(im.block(last), im.block(last) + im.states(), im.block(i));
-  for (auto* v : {&im.constants.dry_mass_kg, &im.constants.diameter_m, &im.constants.critical_moisture_kg,
-                  &im.constants.moisture_scale_kg}) {
-    (*v)[i] = (*v)[last];
-    v->pop_back();
+  for (const auto& [name, column] : constant_columns(im.layout)) {
+    auto& v = im.constants.*column;
+    v[i] = v[last];
+    v.pop_back();
   }
-  im.dry[i] = im.dry[last];
-  im.dry.pop_back();
+  if (im.layout.drying) {
+    im.dry[i] = im.dry[last];
+    im.dry.pop_back();
+  }
   im.state.resize(last * im.states());
   im.mark_changed(i);
   im.mark_changed(last);
@@ -195,6 +238,15 @@ Regime ThermalCore::regime(std::size_t i) const {
   if (!im.layout.drying || im.dry[i] || m <= 0.0) return Regime::dry;
   if (im.models.drying->has_falling_rate() && m < im.constants.critical_moisture_kg[i]) return Regime::receding_core;
   return Regime::wet_surface;
+}
+
+std::vector<ThermalCore::HeldArray> ThermalCore::arrays() const { return impl_->arrays(); }
+
+double ThermalCore::bytes_per_particle() const {
+  if (size() == 0) return 0.0;
+  std::size_t total = 0;
+  for (const auto& a : arrays()) total += a.bytes;
+  return static_cast<double>(total) / static_cast<double>(size());
 }
 
 IntegrationStats ThermalCore::integration_stats() const {

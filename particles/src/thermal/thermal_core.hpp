@@ -76,6 +76,17 @@ class ThermalCore {
   [[nodiscard]] bool has_gas_heat_transfer() const;
   /// Enthalpy of particle i [J] relative to 298.15 K (liquid water and solid); for ledgers.
   [[nodiscard]] double enthalpy_J(std::size_t i) const;
+  /// A per-particle array the core holds, for memory reports: name ("window." and "exchange."
+  /// prefixes for the per-window ones, sized by the last advance) and its size in bytes.
+  struct HeldArray {
+    std::string name;
+    std::size_t bytes = 0;
+  };
+  /// Every non-empty per-particle array; only those of the models the scene built (a heat-only core
+  /// holds no moisture or vapour array).
+  [[nodiscard]] std::vector<HeldArray> arrays() const;
+  /// Sum of arrays() per particle [bytes] (0 without particles).
+  [[nodiscard]] double bytes_per_particle() const;
   /// Work counters of every integrator so far (steps, right-hand sides, restarts...).
   [[nodiscard]] IntegrationStats integration_stats() const;
 

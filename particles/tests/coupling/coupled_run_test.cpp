@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "kiln/bridge/error.hpp"
+#include "kiln/io/hdf5.hpp"
 #include "standalone/run_modes.hpp"
 #include "support/uniform_gas_peer.hpp"
 
@@ -242,12 +243,27 @@ TEST(CoupledRun, OnlyTheFieldsTheModelsNeedAreExchanged) {
   const std::string base = std::string("[run]\nmode = \"coupled\"\nend_time_s = 2.0\nwindow_s = 1.0\n") + kCoupling +
                            "[particles]\ncount = 4\ndiameter_m = 2e-3\ntemperature_K = 300.0\n"
                            "region_min_m = [0.002, 0.002, 0.002]\nregion_max_m = [0.018, 0.018, 0.018]\n";
-  {  // heating without drying: no vapour field either way
+  // The per-particle series of the fixed particles: temperature always, moisture only with drying.
+  auto series_has = [](const Folder& f, const std::string& run, const std::string& dataset) {
+    return h5::File::open_read(f.dir / run / "particles.h5").root().open_group("series").has(dataset);
+  };
+  {  // heating without drying: no vapour field either way, no moisture in the outputs
     Folder f;
     const auto [code, peer] = run_against_peer(f, base + kThermal, "heat", cells, UniformGas{});
     ASSERT_EQ(code, 0) << peer.error;
     EXPECT_EQ(names(peer.schema.controller_writes), (V{"solid_volume_fraction", "heat_source"}));
     EXPECT_EQ(names(peer.schema.fluid_writes), (V{"gas_velocity", "gas_temperature", "gas_pressure"}));
+    EXPECT_TRUE(series_has(f, "heat", "temperature_K"));
+    for (const char* d : {"moisture_kg", "moisture_wet_basis", "regime"}) EXPECT_FALSE(series_has(f, "heat", d)) << d;
+  }
+  {  // the same particles drying: the vapour fields and the moisture series appear
+    Folder f;
+    const auto [code, peer] =
+        run_against_peer(f, base + "moisture_dry_basis = 0.2\n" + kThermal + kDrying, "dry", cells, UniformGas{});
+    ASSERT_EQ(code, 0) << peer.error;
+    EXPECT_EQ(names(peer.schema.controller_writes),
+              (V{"solid_volume_fraction", "heat_source", "vapour_source", "vapour_enthalpy_source"}));
+    for (const char* d : {"moisture_kg", "moisture_wet_basis", "regime"}) EXPECT_TRUE(series_has(f, "dry", d)) << d;
   }
   {  // a fixed bed with drag only: no thermal field, no temperature read
     Folder f;

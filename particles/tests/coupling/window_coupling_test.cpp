@@ -3,6 +3,7 @@
 // insertions and removals; the gas seen by each particle is the same-weight interpolation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -117,6 +118,36 @@ TEST(WindowCoupling, EverythingExchangedReachesTheCellsExactly) {
   double phi_total = 0;
   for (double phi : fields["solid_volume_fraction"]) phi_total += phi * 64e-9 * dT;
   EXPECT_NEAR(phi_total / p.volume_time, 1.0, 1e-13);
+}
+
+// A heat-only exchange (no vapour arrays, as a core without [drying] has) keeps no vapour sums on
+// the cells; a drying exchange in the next window sizes them again.
+TEST(WindowCoupling, AHeatOnlyExchangeKeepsNoVapourSumsOnTheCells) {
+  Bed bed;
+  const auto loc = make_locator(bed.cells);
+  WindowCoupling wc(*loc, {}, 2);
+  const std::vector<Vec3> x{{0.001, 0.001, 0.001}, {0.003, 0.002, 0.003}}, v(2);
+  const std::vector<double> d{1e-3, 1e-3};
+  std::vector<Vec3> f(2);
+  auto window = [&](const WindowExchange& e) {
+    wc.begin_window(bed.gas(), x, d, 1);
+    wc.substep(x, v, d, 1e-3, f);
+    wc.add_exchange(e);
+  };
+  window({{1e-3, 2e-3}, {0.0, 0.0}, {}, {}});
+  EXPECT_TRUE(wc.sums().vapour_kg.empty());
+  EXPECT_TRUE(wc.sums().vapour_enthalpy_J.empty());
+  EXPECT_EQ(wc.sums().heat_J.size(), loc->cells());
+  // A sink that takes vapour anyway gets zeros, not stale or missing values.
+  std::vector<double> vapour(loc->cells(), 7.0);
+  const auto sent = write_sources(wc, 1e-3, {}, [&](std::string_view n) {
+    return n == "vapour_source" ? std::span<double>(vapour) : std::span<double>{};
+  });
+  EXPECT_EQ(sent.vapour_kg, 0.0);
+  EXPECT_EQ(*std::ranges::max_element(vapour), 0.0);
+  window({{1e-3, 2e-3}, {0.0, 0.0}, {1e-7, 3e-7}, {0.26, 0.78}});
+  EXPECT_EQ(wc.sums().vapour_kg.size(), loc->cells());
+  EXPECT_NEAR(wc.totals().vapour_kg, 4e-7, 1e-20);
 }
 
 TEST(WindowCoupling, GasSampleIsTheSameWeightInterpolationAndSlipIsAveraged) {

@@ -26,21 +26,16 @@ struct HeatingRun {
     models = ThermalModels::from_scene(testing::drying_scene(o));
     constants.dry_mass_kg = {dry_mass};
     constants.diameter_m = {3e-3};
-    constants.critical_moisture_kg = {0};
-    constants.moisture_scale_kg = {0};
+    // Only the heat arrays, as a heat-only core holds them: the moisture and mass-transfer ones
+    // stay empty, so a read of them on this path would fail here.
     window.gas_temperature_K = {Tg};
     window.heat_conductance_W_per_K = {hA};
     window.external_heat_W = {0};
-    for (auto* v : {&window.pressure_Pa, &window.log_gas_air_pressure, &window.film_conductance_kg_per_s,
-                    &window.vapour_diffusivity_m2_per_s, &window.reynolds_per_m, &window.prandtl, &window.schmidt,
-                    &window.porosity, &window.gas_conductivity, &window.film_temperature_K})
-      v->assign(1, 0.0);
   }
   // Largest |T - T_exact| over windows of `window` s up to 30 s.
   double max_error(double window_s = 1.0) {
     auto integrator = models.integrator->make();
-    std::vector<std::uint8_t> dry{0};
-    ThermalBatch batch(models, constants, window, dry, 0, 1, models.integrator->relative_tolerance());
+    ThermalBatch batch(models, constants, window, {}, 0, 1, models.integrator->relative_tolerance());
     std::vector<double> y{enthalpy_at(T0, dry_mass, 0, cp), 0.0};
     double worst = 0;
     for (double t = 0; t < 30 - 1e-9; t += window_s) {
