@@ -8,6 +8,7 @@
 // ABORT (or with GOODBYE when the controller stops too); the output files are complete either way.
 #include "coupling/coupled_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
@@ -113,6 +114,10 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   const auto& schema = peer.schema();
   spdlog::info("attached to {}; particles -> fluid [{}], fluid -> particles [{}]", peer.peer().describe(),
                names(schema.controller_writes), names(schema.fluid_writes));
+  // No particle sends vapour (a heat-only scene): the vapour equation has nothing to carry.
+  if (solver.solves_vapour() && !solver.settings().vapour_given &&
+      std::ranges::none_of(schema.controller_writes, [](const auto& f) { return f.name == "vapour_source"; }))
+    solver.stop_vapour_transport();
 
   double window_t = 0.0, window_dT = 1.0;
   solver.on_step([&](const StepRecord&) {

@@ -19,7 +19,8 @@ class GasModel {
   [[nodiscard]] virtual double pressure() const = 0;
   /// True when transport properties depend on temperature (then evaluate() runs every step).
   [[nodiscard]] virtual bool temperature_dependent() const = 0;
-  /// Viscosity [Pa s], conductivity [W/(m K)] and vapour diffusivity [m^2/s] at each temperature.
+  /// Viscosity [Pa s], conductivity [W/(m K)] and vapour diffusivity [m^2/s] at each temperature;
+  /// `diffusivity` is empty when the solver transports no vapour (then none is computed).
   virtual void evaluate(std::span<const double> temperature_K, std::span<double> viscosity,
                         std::span<double> conductivity, std::span<double> diffusivity) const = 0;
 };

@@ -22,7 +22,7 @@ void ConstantGas::evaluate(std::span<const double>, std::span<double> mu, std::s
                            std::span<double> D) const {
   std::fill(mu.begin(), mu.end(), mu_);
   std::fill(k.begin(), k.end(), k_);
-  std::fill(D.begin(), D.end(), D_);
+  std::fill(D.begin(), D.end(), D_);  // empty D: no vapour equation, nothing to fill
 }
 
 HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa", 101325.0, Range::positive())) {
@@ -40,7 +40,7 @@ void HumidAirGas::evaluate(std::span<const double> T, std::span<double> mu, std:
   for (std::size_t i = 0; i < T.size(); ++i) {
     mu[i] = air::viscosity(T[i]);
     k[i] = air::conductivity(T[i]);
-    D[i] = law_->diffusivity(T[i], pressure_);
+    if (!D.empty()) D[i] = law_->diffusivity(T[i], pressure_);  // empty: no vapour equation
   }
 }
 

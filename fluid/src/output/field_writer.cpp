@@ -18,6 +18,8 @@ FieldWriter::FieldWriter(const std::filesystem::path& dir, const CartesianBlock&
 }
 
 void FieldWriter::write(const FluidSolver& solver) {
+  // Readers can tell a transported vapour field from one held at its initial value.
+  if (times_.empty()) file_.root().set_attribute("vapour_solved", std::int64_t{solver.solves_vapour() ? 1 : 0});
   const auto name = fmt::format("step_{:06d}", times_.size());
   const auto g = file_.root().create_group(name);
   g.set_attribute("time_s", solver.time());

@@ -55,6 +55,7 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
     turbulence_ = select<TurbulenceModel>(turbulence_models(), "turbulence", *t);
   for (int d = 0; d < 3 && closed_; ++d)
     closed_ = std::find(state_.face[d].begin(), state_.face[d].end(), FaceKind::outlet) == state_.face[d].end();
+  if (!settings_.vapour) release_vapour_arrays();
   mass_source_on_ = settings_.vapour && settings_.vapour_mass_source_in_continuity && !closed_;
   if (settings_.vapour && settings_.vapour_mass_source_in_continuity && closed_)
     spdlog::info("fluid: closed domain (no pressure outlet): vapour sources change the vapour mass fraction but "
@@ -64,7 +65,7 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
   scalars_ = std::make_unique<ScalarTransport>(grid_, bc_, limiter_named(settings_.scalar_limiter));
   gamma_.assign(l.size, 0.0);
   scalar_source_.assign(l.size, 0.0);
-  mass_source_.assign(l.size, 0.0);
+  mass_source_.assign(mass_source_on_ ? l.size : 0, 0.0);
   eps_window_start_.assign(l.size, 1.0);
   eps_window_end_.assign(l.size, 1.0);
   set_particle_sources(prescribed_.view());
@@ -111,7 +112,7 @@ void FluidSolver::set_particle_source(std::string_view name, std::span<const dou
   } else if (name == "heat_source") {
     scatter(state_.heat_source, 0);
   } else if (name == "vapour_source") {
-    scatter(state_.vapour_source, 0);
+    if (settings_.vapour) scatter(state_.vapour_source, 0);  // without the vapour equation it has no use
   } else {
     scatter(state_.vapour_enthalpy_source, 0);
   }
@@ -126,7 +127,7 @@ void FluidSolver::set_particle_sources(const ParticleSources& s) {
   set_particle_source("vapour_enthalpy_source", s.vapour_enthalpy_source);
   const auto periodic = bc_.periodic_directions();
   for (auto* v : {&state_.beta, &state_.heat_source, &state_.vapour_source, &state_.vapour_enthalpy_source})
-    fill_ghosts(grid_.layout(), periodic, *v, GhostRule::copy_nearest);
+    if (!v->empty()) fill_ghosts(grid_.layout(), periodic, *v, GhostRule::copy_nearest);
   for (auto& v : state_.drag_explicit) fill_ghosts(grid_.layout(), periodic, v, GhostRule::copy_nearest);
 }
 
@@ -139,6 +140,22 @@ void FluidSolver::set_initial_solid_fraction(std::span<const double> phi) {
   state_.eps = eps_window_end_;
   state_.eps_old = eps_window_end_;
   state_changed();
+}
+
+void FluidSolver::release_vapour_arrays() {
+  state_.vapour_source = {};
+  state_.diffusivity = {};
+  mass_source_ = {};
+}
+
+void FluidSolver::stop_vapour_transport() {
+  if (time_ != 0.0 || totals_.dt_s != 0.0)
+    throw FluidError("the vapour equation can only be switched off before the first step");
+  settings_.vapour = false;
+  mass_source_on_ = false;
+  release_vapour_arrays();
+  spdlog::info("fluid: no vapour_source is exchanged: the vapour mass fraction is not solved (it keeps its initial "
+               "value; set [fluid] vapour = true to transport it anyway)");
 }
 
 void FluidSolver::state_changed() {
@@ -166,9 +183,9 @@ void FluidSolver::update_properties() {
   {
     const auto r = active_planes(l);
     const std::size_t n = r.end - r.begin;
+    const auto diffusivity = settings_.vapour ? std::span<double>(state_.diffusivity).subspan(r.begin, n) : std::span<double>{};
     gas_->evaluate(std::span<const double>(state_.T).subspan(r.begin, n), std::span<double>(state_.mu).subspan(r.begin, n),
-                   std::span<double>(state_.conductivity).subspan(r.begin, n),
-                   std::span<double>(state_.diffusivity).subspan(r.begin, n));
+                   std::span<double>(state_.conductivity).subspan(r.begin, n), diffusivity);
   }
   const auto r = active_planes(l);
   std::copy(state_.mu.begin() + static_cast<std::ptrdiff_t>(r.begin), state_.mu.begin() + static_cast<std::ptrdiff_t>(r.end),

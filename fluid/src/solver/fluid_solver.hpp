@@ -92,6 +92,12 @@ class FluidSolver {
   [[nodiscard]] const Grid& grid() const { return grid_; }
   [[nodiscard]] const Boundaries& boundaries() const { return bc_; }
   [[nodiscard]] const FluidSettings& settings() const { return settings_; }
+  /// Whether the vapour mass fraction is transported; without it the vapour source, diffusivity and
+  /// continuity source arrays are not allocated and Y keeps its initial field.
+  [[nodiscard]] bool solves_vapour() const noexcept { return settings_.vapour; }
+  /// Before the first step: no vapour equation from now on (the coupled run when no vapour_source is
+  /// exchanged and [fluid] vapour is not set).
+  void stop_vapour_transport();
   [[nodiscard]] const GasModel& gas() const { return *gas_; }
   [[nodiscard]] FlowState& state() { return state_; }
   [[nodiscard]] const FlowState& state() const { return state_; }
@@ -105,6 +111,7 @@ class FluidSolver {
   double choose_dt(double remaining);
   double courant(double dt) const;
   void update_properties();
+  void release_vapour_arrays();
   StepRecord storage() const;
   void check_state(const StepRecord& r) const;
 

@@ -12,6 +12,7 @@ FluidSettings read_settings(const Params& fluid, double gas_pressure_Pa) {
   const auto g = fluid.numbers_or("gravity_m_s2", {0, 0, 0}, Range::any(), 3);
   for (int d = 0; d < 3; ++d) s.gravity_m_s2[d] = g[static_cast<std::size_t>(d)];
   s.energy = fluid.boolean_or("energy", true);
+  s.vapour_given = fluid.has("vapour");
   s.vapour = fluid.boolean_or("vapour", true);
   s.vapour_mass_source_in_continuity = fluid.boolean_or("vapour_mass_source_in_continuity", true);
 

@@ -22,6 +22,7 @@ struct FluidSettings {
   std::array<double, 3> gravity_m_s2{};
   bool energy = true;
   bool vapour = true;
+  bool vapour_given = false;  // [fluid] vapour set in the scene; else a coupled run solves it only when exchanged
   bool vapour_mass_source_in_continuity = true;
   std::array<double, 3> initial_velocity_m_s{};
   double initial_temperature_K = 293.15;

@@ -77,6 +77,7 @@ void expect_linear_rise(std::string_view scheme) {
   EXPECT_NEAR(b.at(last, "energy_imbalance_J"), 0.0, 1e-10 * (heat + enthalpy));
   EXPECT_NEAR(b.at(last, "vapour_imbalance_kg"), 0.0, 1e-10 * vapour);
   EXPECT_EQ(b.at(last, "time_s"), 0.5);
+  EXPECT_EQ(h5::File::open_read(box.dir.path() / "fields.h5").root().int_attribute("vapour_solved"), 1);
 
   // snapshots at t = 0, 0.2, 0.4 and the last state 0.5
   auto f = h5::File::open_read(box.dir.path() / "fields.h5");
@@ -106,6 +107,8 @@ TEST(CoupledRun, HeatOnlySceneExchangesNoVapourField) {
   EXPECT_EQ(b.at(2, "vapour_received_kg"), 0.0);
   EXPECT_NEAR(b.at(2, "vapour_stored_kg"), b.at(0, "vapour_stored_kg"), 1e-18);
   EXPECT_NEAR(b.at(2, "heat_received_J"), q * V_box * 0.2, 1e-12);
+  // ... and the fluid solved no vapour equation for it (with drying it does: expect_linear_rise).
+  EXPECT_EQ(h5::File::open_read(box.dir.path() / "fields.h5").root().int_attribute("vapour_solved"), 0);
 }
 
 // A 0.5 m column of 20 cells, inlet at the bottom, outlet at the top, no walls (symmetry sides),

@@ -118,5 +118,32 @@ z_max = { type = "symmetry" }
   EXPECT_NEAR(t.mass.imbalance(init.mass.stored) / t.mass.in, 0.0, 1e-6);
 }
 
+// Without the vapour equation (a coupled heat-only scene) the gas keeps its vapour field exactly
+// and holds none of the arrays only that equation uses; nothing else of the gas changes.
+TEST(VapourTransport, StoppedItLeavesYAsItWasAndTheRestOfTheGasUnchanged) {
+  const auto scene = SceneFile::parse(closed_box(2.0e4, 0.0, 0.0));
+  FluidSolver solved(scene), unsolved(scene);
+  unsolved.stop_vapour_transport();
+  for (FluidSolver* s : {&solved, &unsolved}) {  // a humid left half: diffusion and the stirring would mix it
+    const auto& l = s->grid().layout();
+    for_each_cell(l, [&](int i, int, int, std::ptrdiff_t p) {
+      if (i < 16) s->state().Y[static_cast<std::size_t>(p)] = 0.02;
+    });
+    s->state_changed();
+  }
+  const std::vector<double> Y0 = unsolved.state().Y;
+  solved.advance(0.0, 1.0);
+  unsolved.advance(0.0, 1.0);
+  EXPECT_TRUE(solved.solves_vapour());
+  EXPECT_FALSE(unsolved.solves_vapour());
+  EXPECT_NE(solved.state().Y, Y0);
+  EXPECT_EQ(unsolved.state().Y, Y0);
+  EXPECT_TRUE(unsolved.state().diffusivity.empty());
+  EXPECT_TRUE(unsolved.state().vapour_source.empty());
+  EXPECT_EQ(solved.state().T, unsolved.state().T);
+  EXPECT_EQ(solved.state().p, unsolved.state().p);
+  EXPECT_THROW(unsolved.stop_vapour_transport(), FluidError);  // only before the first step
+}
+
 }  // namespace
 }  // namespace kiln::fluid
