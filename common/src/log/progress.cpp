@@ -1,5 +1,6 @@
 #include "kiln/log/progress.hpp"
 
+#include <algorithm>
 #include <spdlog/spdlog.h>
 
 namespace kiln::log {
@@ -26,7 +27,7 @@ void Progress::report(double t_s, long windows) {
   last_ = std::chrono::steady_clock::now();
   const double wall = seconds_between(start_, last_);
   const double fraction = end_time_s_ > 0 ? t_s / end_time_s_ : 1.0;
-  const double left = fraction > 0 ? wall * (1.0 - fraction) / fraction : 0.0;
+  const double left = fraction > 0 ? std::max(0.0, wall * (1.0 - fraction) / fraction) : 0.0;  // no "-0.0 s" at the end
   spdlog::info("{}: t = {:.6g} s of {:.6g} s ({:.1f} %), {:.3g} windows/s, {:.1f} s elapsed, about {:.1f} s left",
                what_, t_s, end_time_s_, 100.0 * fraction, wall > 0 ? static_cast<double>(windows) / wall : 0.0, wall,
                left);

@@ -14,6 +14,8 @@
 #include "dem/dem_scene.hpp"
 #include "dem/restart.hpp"
 #include "dem/snapshot_writer.hpp"
+#include "kiln/log/progress.hpp"
+#include "kiln/log/stop_request.hpp"
 #include "standalone/dem_step_check.hpp"
 #include "standalone/run_modes.hpp"
 #include "standalone/run_output.hpp"
@@ -147,8 +149,14 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   const long windows_per_output = run.windows_per_output();
   const long windows_per_restart =
       d.restart_interval_s > 0 ? std::max(1L, std::lround(d.restart_interval_s / run.window_s)) : 0;
+  auto save_restart = [&] {
+    dem::write_restart(options.output_dir / "restart.h5", sys.state(), restart_extras(d));
+    sys.request_rebuild();  // so that a run restarted here continues identically
+  };
   const long first = std::lround(sys.time() / run.window_s);
   if (first == 0) write_outputs();
+  log::Progress progress(run.end_time_s, "dem");
+  install_stop_handlers();
   for (long w = first; w < run.windows(); ++w) {
     const double t_window = w * run.window_s;
     for (long k = 0; k < steps_per_window; ++k) {
@@ -158,12 +166,18 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
       outlets::remove_departed(sys, d.outlets, view, remove);
     }
     thermal.end_window(d, t_window, run.window_s);
-    if ((w + 1) % windows_per_output == 0 || w + 1 == run.windows()) write_outputs();
-    if (windows_per_restart > 0 && (w + 1) % windows_per_restart == 0) {
-      dem::write_restart(options.output_dir / "restart.h5", sys.state(), restart_extras(d));
-      sys.request_rebuild();  // so that a run restarted here continues identically
+    // Ctrl-C / SIGTERM: finish this window, then leave complete outputs and a restart file behind.
+    const bool stopping = stop_requested();
+    if ((w + 1) % windows_per_output == 0 || w + 1 == run.windows() || stopping) write_outputs();
+    if ((windows_per_restart > 0 && (w + 1) % windows_per_restart == 0) || stopping) save_restart();
+    progress.update(sys.time(), w + 1 - first);
+    if (stopping) {
+      spdlog::warn("stopped on request at t = {:.6g} s; the snapshots and dem_summary.csv hold every output up to "
+                   "here{}", sys.time(), thermal.core ? "" : ", and restart.h5 continues the run ([dem] restart_from)");
+      return stopped_exit_status;
     }
   }
+  progress.finish(sys.time(), run.windows() - first);
   for (const auto& o : d.outlets)
     spdlog::info("{}: {} particles, {:.6g} kg left (water {:.6g} kg, mean temperature {:.5g} K)", o.label, o.count,
                  o.mass_kg, o.water_kg, o.mass_kg > 0 ? o.temperature_mass_sum / o.mass_kg : 0.0);

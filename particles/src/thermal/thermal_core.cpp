@@ -73,11 +73,11 @@ struct ThermalCore::Impl {
     if (layout.drying) moisture.resize(n);
     for (std::size_t i = 0; i < n; ++i) refresh_view(i);
   }
-  void append_moisture_constants(double moisture, double dry_mass) {
+  void append_moisture_constants(double water_kg, double dry_mass) {
     const double critical = models.material.critical_moisture_dry_basis * dry_mass;
     constants.critical_moisture_kg.push_back(critical);
-    constants.moisture_scale_kg.push_back(std::max({moisture, critical, 1e-3 * dry_mass}));
-    dry.push_back(moisture <= 0.0 ? 1 : 0);
+    constants.moisture_scale_kg.push_back(std::max({water_kg, critical, 1e-3 * dry_mass}));
+    dry.push_back(water_kg <= 0.0 ? 1 : 0);
   }
   void integrate_batches(double t, double dt);
   void record_exchange(std::span<const double> start_state, double dt);
