@@ -137,7 +137,7 @@ class DemSystem {
   ParticleArrays p_;
   std::vector<std::int32_t> slot_of_ext_;
   std::vector<std::int32_t> build_slot_;  // slot at the last rebuild of each current slot (-1: new)
-  std::vector<double> x0_, y0_, z0_;      // positions at the last rebuild
+  Array<double> x0_, y0_, z0_;            // positions at the last rebuild
   CellGrid grid_;
   PairList pairs_, old_pairs_;
   WallList wall_list_, old_wall_list_;

@@ -14,7 +14,7 @@ namespace kiln::particles::dem {
 /// it touched. No atomics, so each sum has a fixed order for a fixed thread count.
 struct ForceBuffers {
   struct Buffer {
-    std::vector<double> fx, fy, fz, tx, ty, tz;
+    Array<double> fx, fy, fz, tx, ty, tz;
     std::int64_t lo = 0, hi = -1;  // slots written in the last loop (inclusive)
   };
   int threads = 1;

@@ -43,7 +43,7 @@ std::int64_t CellGrid::cell_of(double x, double y, double z) const noexcept {
 
 std::vector<std::int32_t> CellGrid::sort(const ParticleArrays& p, const Domain& domain, double min_cell) {
   const std::size_t np = p.size();
-  const std::vector<double>* coord[3] = {&p.x, &p.y, &p.z};
+  const Array<double>* coord[3] = {&p.x, &p.y, &p.z};
   double lo[3], extent[3];
   for (int d = 0; d < 3; ++d) {
     periodic_[d] = domain.periodic[d];
@@ -138,7 +138,7 @@ void CellGrid::build_pairs(const ParticleArrays& p, const Domain& domain, double
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::int64_t c = 0; c < ncell; ++c) visit(c, [&](std::int32_t i, std::int32_t, std::uint8_t) { ++count[i + 1]; });
   for (std::size_t s = 0; s < np; ++s) count[s + 1] += count[s];
-  out.offset = count;
+  out.offset.assign(count.begin(), count.end());
   const auto total = static_cast<std::size_t>(count[np]);
   out.partner.resize(total);
   out.image.resize(total);

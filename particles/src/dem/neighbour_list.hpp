@@ -18,14 +18,14 @@ namespace kiln::particles::dem {
 
 /// Half list of particle pairs in CSR form over owner slots, with per-pair history.
 struct PairList {
-  std::vector<std::int32_t> offset{0};  // owner s has pairs [offset[s], offset[s+1])
-  std::vector<std::int32_t> partner;
-  std::vector<std::uint8_t> image;      // periodic image of the partner (Domain::image_code)
+  Array<std::int32_t> offset{0};  // owner s has pairs [offset[s], offset[s+1])
+  Array<std::int32_t> partner;
+  Array<std::uint8_t> image;      // periodic image of the partner (Domain::image_code)
   /// `stride` doubles per pair. The first three are the tangential spring of the owner relative to
   /// the partner (a vector that changes sign when the pair is seen from the other side).
-  std::vector<double> history;
+  Array<double> history;
   /// Elastic normal force of each pair in this step [N]; filled only when contact heat needs it.
-  std::vector<double> normal_force;
+  Array<double> normal_force;
   bool keep_normal_force = false;
   int stride = 3;
 
@@ -35,11 +35,11 @@ struct PairList {
 
 /// Candidate particle-wall contacts (elements of walls within reach), CSR over slots, with history.
 struct WallList {
-  std::vector<std::int32_t> offset{0};
-  std::vector<std::int16_t> wall;
-  std::vector<std::int32_t> element;
-  std::vector<double> history;
-  std::vector<double> normal_force;  // elastic normal force of each contact in this step [N]
+  Array<std::int32_t> offset{0};
+  Array<std::int16_t> wall;
+  Array<std::int32_t> element;
+  Array<double> history;
+  Array<double> normal_force;  // elastic normal force of each contact in this step [N]
   bool keep_normal_force = false;
   int stride = 3;
 

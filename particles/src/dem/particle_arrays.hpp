@@ -8,25 +8,26 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/coloured_array.hpp"
 #include "dem/vec3.hpp"
 
 namespace kiln::particles::dem {
 
 struct ParticleArrays {
-  std::vector<double> x, y, z;     // position [m]
-  std::vector<double> vx, vy, vz;  // velocity [m/s]
-  std::vector<double> wx, wy, wz;  // angular velocity [rad/s]
-  std::vector<double> fx, fy, fz;  // force of this step [N]
-  std::vector<double> tx, ty, tz;  // torque of this step [N m]
-  std::vector<double> ex, ey, ez;  // external (fluid) force held over a coupling window [N]
-  std::vector<double> radius;      // [m]
-  std::vector<double> mass;        // [kg]
-  std::vector<double> inv_mass;    // 1/mass [1/kg]
-  std::vector<double> inv_inertia; // 1/(2/5 m r^2) [1/(kg m^2)]
-  std::vector<double> temperature; // [K], used by contact heat only
-  std::vector<double> heat_J;      // contact and wall heat received since the window began [J]
-  std::vector<std::int64_t> id;    // persistent particle id (never reused)
-  std::vector<std::int32_t> ext;   // external index of each slot
+  Array<double> x, y, z;     // position [m]
+  Array<double> vx, vy, vz;  // velocity [m/s]
+  Array<double> wx, wy, wz;  // angular velocity [rad/s]
+  Array<double> fx, fy, fz;  // force of this step [N]
+  Array<double> tx, ty, tz;  // torque of this step [N m]
+  Array<double> ex, ey, ez;  // external (fluid) force held over a coupling window [N]
+  Array<double> radius;      // [m]
+  Array<double> mass;        // [kg]
+  Array<double> inv_mass;    // 1/mass [1/kg]
+  Array<double> inv_inertia; // 1/(2/5 m r^2) [1/(kg m^2)]
+  Array<double> temperature; // [K], used by contact heat only
+  Array<double> heat_J;      // contact and wall heat received since the window began [J]
+  Array<std::int64_t> id;    // persistent particle id (never reused)
+  Array<std::int32_t> ext;   // external index of each slot
 
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
   [[nodiscard]] Vec3 position(std::size_t s) const noexcept { return {x[s], y[s], z[s]}; }

@@ -19,26 +19,35 @@ auto double_arrays(A& a) {
       {"temperature", &a.temperature}, {"heat_J", &a.heat_J}};
 }
 
-template <class T>
-std::vector<std::int64_t> widen(const std::vector<T>& v) {
+template <class V>
+std::vector<std::int64_t> widen(const V& v) {
   return {v.begin(), v.end()};
 }
-template <class T>
-std::vector<T> narrow(const std::vector<std::int64_t>& v) {
-  std::vector<T> out(v.size());
-  for (std::size_t k = 0; k < v.size(); ++k) out[k] = static_cast<T>(v[k]);
+// `V` is the DEM's Array<T> or a std::vector<T>.
+template <class V>
+V narrow(const std::vector<std::int64_t>& v) {
+  V out(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = static_cast<typename V::value_type>(v[k]);
   return out;
 }
 
-// Empty arrays are left out (and read back as empty).
+// Empty arrays are left out (and read back as empty). HDF5 takes std::vector, the DEM holds Array.
 void put(const h5::Group& g, const std::string& name, const std::vector<double>& v) {
   if (!v.empty()) g.write(name, v, {v.size()});
 }
 void put(const h5::Group& g, const std::string& name, const std::vector<std::int64_t>& v) {
   if (!v.empty()) g.write(name, v, {v.size()});
 }
+template <class T>
+void put(const h5::Group& g, const std::string& name, const Array<T>& v) {
+  put(g, name, std::vector<T>(v.begin(), v.end()));
+}
 std::vector<double> get_doubles(const h5::Group& g, const std::string& name) {
   return g.has(name) ? g.read_doubles(name) : std::vector<double>{};
+}
+Array<double> get_array(const h5::Group& g, const std::string& name) {
+  const auto v = get_doubles(g, name);
+  return {v.begin(), v.end()};
 }
 std::vector<std::int64_t> get_ints(const h5::Group& g, const std::string& name) {
   return g.has(name) ? g.read_ints(name) : std::vector<std::int64_t>{};
@@ -114,26 +123,26 @@ DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& 
   s.next_id = root.int_attribute("next_id");
   s.skin_m = root.double_attribute("skin_m");
   const auto p = root.open_group("particles");
-  for (const auto& [name, v] : double_arrays(s.particles)) *v = get_doubles(p, name);
-  s.particles.id = get_ints(p, "id");
-  s.particles.ext = narrow<std::int32_t>(get_ints(p, "ext"));
-  s.build_slot = narrow<std::int32_t>(get_ints(p, "build_slot"));
+  for (const auto& [name, v] : double_arrays(s.particles)) *v = get_array(p, name);
+  s.particles.id = narrow<Array<std::int64_t>>(get_ints(p, "id"));
+  s.particles.ext = narrow<Array<std::int32_t>>(get_ints(p, "ext"));
+  s.build_slot = narrow<std::vector<std::int32_t>>(get_ints(p, "build_slot"));
   const auto pl = root.open_group("pairs");
   s.pairs.stride = static_cast<int>(pl.int_attribute("stride"));
   s.pairs.keep_normal_force = pl.int_attribute("keep_normal_force") != 0;
-  s.pairs.offset = narrow<std::int32_t>(get_ints(pl, "offset"));
-  s.pairs.partner = narrow<std::int32_t>(get_ints(pl, "partner"));
-  s.pairs.image = narrow<std::uint8_t>(get_ints(pl, "image"));
-  s.pairs.history = get_doubles(pl, "history");
-  s.pairs.normal_force = get_doubles(pl, "normal_force");
+  s.pairs.offset = narrow<Array<std::int32_t>>(get_ints(pl, "offset"));
+  s.pairs.partner = narrow<Array<std::int32_t>>(get_ints(pl, "partner"));
+  s.pairs.image = narrow<Array<std::uint8_t>>(get_ints(pl, "image"));
+  s.pairs.history = get_array(pl, "history");
+  s.pairs.normal_force = get_array(pl, "normal_force");
   const auto wl = root.open_group("walls");
   s.wall_list.stride = static_cast<int>(wl.int_attribute("stride"));
   s.wall_list.keep_normal_force = wl.int_attribute("keep_normal_force") != 0;
-  s.wall_list.offset = narrow<std::int32_t>(get_ints(wl, "offset"));
-  s.wall_list.wall = narrow<std::int16_t>(get_ints(wl, "wall"));
-  s.wall_list.element = narrow<std::int32_t>(get_ints(wl, "element"));
-  s.wall_list.history = get_doubles(wl, "history");
-  s.wall_list.normal_force = get_doubles(wl, "normal_force");
+  s.wall_list.offset = narrow<Array<std::int32_t>>(get_ints(wl, "offset"));
+  s.wall_list.wall = narrow<Array<std::int16_t>>(get_ints(wl, "wall"));
+  s.wall_list.element = narrow<Array<std::int32_t>>(get_ints(wl, "element"));
+  s.wall_list.history = get_array(wl, "history");
+  s.wall_list.normal_force = get_array(wl, "normal_force");
   s.wall_heat_out_J = get_doubles(wl, "heat_out_J");
   extras = {};
   const auto t = root.open_group("text");

@@ -1,5 +1,6 @@
 # DEM engine: particle arrays, neighbour grid and Verlet lists, integrator, output and restart.
 target_sources(kiln_particles PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/coloured_array.cpp
   ${CMAKE_CURRENT_LIST_DIR}/particle_arrays.cpp
   ${CMAKE_CURRENT_LIST_DIR}/neighbour_list.cpp
   ${CMAKE_CURRENT_LIST_DIR}/force_context.cpp
