@@ -38,6 +38,7 @@ if(KILN_BUILD_TESTS)
     tests/equations/cavity_test.cpp
     tests/equations/channel_flow_test.cpp
     tests/equations/scalar_transport_test.cpp
+    tests/equations/turbulent_diffusion_test.cpp
     tests/sources/packed_bed_test.cpp
     tests/solver/balance_test.cpp
     tests/solver/extremes_test.cpp

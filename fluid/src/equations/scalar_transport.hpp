@@ -1,9 +1,10 @@
 #pragma once
 // Bounded transport of a gas scalar in conservative form,
 //   d(m phi)/dt + sum_f F_f phi_f = sum_f Gamma_f A_f (phi_nb - phi_P)/h + V S,   m = rho eps V,
-// for the gas energy (phi = T - T_ref, Gamma = eps k/c_p, S = (q + q_vap)/c_p; zhou-2025 eq. 6,
+// for the gas energy (phi = T - T_ref, Gamma = eps k_eff/c_p, S = (q + q_vap)/c_p; zhou-2025 eq. 6,
 // vertical-powder-dryer eq. 20, Li-Mason eq. 35-37 without the kinetic part) and the vapour mass
-// fraction (phi = Y, Gamma = eps rho D, S = vapour source; zhou-2025 eq. 7).
+// fraction (phi = Y, Gamma = eps rho D_eff, S = vapour source; zhou-2025 eq. 7); k_eff and D_eff
+// include the turbulent parts when there is a turbulence closure (turbulence/turbulence_model.hpp).
 //
 // Explicit TVD (flux-limited) fluxes with Heun's two-stage SSP Runge-Kutta, sub-cycled inside the
 // flow step so that dt_sub (sum_f |F_f| + sum_f Gamma_f A/h) <= 0.9 m for every cell: each stage is

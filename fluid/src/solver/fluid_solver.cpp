@@ -205,6 +205,34 @@ void FluidSolver::update_properties() {
   }
 }
 
+// gamma_ = eps k_eff / c_p of the energy equation (phi = T - T_ref). With a turbulence closure
+// k_eff = k + c_p mu_t / Pr_t (Reynolds analogy, turbulence/turbulence_model.hpp), mu_t = mu_eff - mu.
+void FluidSolver::set_energy_diffusion(IndexRange planes, double cp) {
+  if (!turbulence_) {
+    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp;
+    return;
+  }
+  const double pr_t = turbulence_->turbulent_prandtl();
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    const double mu_t = state_.mu_eff[p] - state_.mu[p];
+    gamma_[p] = state_.eps[p] * (state_.conductivity[p] + cp * mu_t / pr_t) / cp;
+  }
+}
+
+// gamma_ = eps rho D_eff of the vapour equation; with a turbulence closure
+// rho D_eff = rho D + mu_t / Sc_t (Reynolds analogy for mass, turbulence/turbulence_model.hpp).
+void FluidSolver::set_vapour_diffusion(IndexRange planes) {
+  if (!turbulence_) {
+    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.rho[p] * state_.diffusivity[p];
+    return;
+  }
+  const double sc_t = turbulence_->turbulent_schmidt();
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    const double mu_t = state_.mu_eff[p] - state_.mu[p];
+    gamma_[p] = state_.eps[p] * (state_.rho[p] * state_.diffusivity[p] + mu_t / sc_t);
+  }
+}
+
 StepRecord FluidSolver::storage() const {
   StepRecord r;
   const double V = grid_.cell_volume();
@@ -345,8 +373,8 @@ void FluidSolver::step(double dt, double fraction_end) {
 
   const double cp = gas_->heat_capacity();
   if (settings_.energy) {
+    set_energy_diffusion(planes, cp);
     for (std::size_t p = planes.begin; p < planes.end; ++p) {
-      gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp;
       scalar_source_[p] = (state_.heat_source[p] + state_.vapour_enthalpy_source[p]) / cp;
       state_.T[p] -= T_ref;
     }
@@ -357,7 +385,7 @@ void FluidSolver::step(double dt, double fraction_end) {
     r.scalar_substeps = e.substeps;
   }
   if (settings_.vapour) {
-    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.rho[p] * state_.diffusivity[p];
+    set_vapour_diffusion(planes);
     const ScalarLedger v =
         scalars_->advance(state_, {ScalarEquation::Quantity::vapour, &state_.Y, &gamma_, &state_.vapour_source, 0.0}, dt);
     r.vapour = {v.in, v.out, v.wall, v.source, 0.0};

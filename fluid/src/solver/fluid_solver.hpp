@@ -111,6 +111,8 @@ class FluidSolver {
   double choose_dt(double remaining);
   double courant(double dt) const;
   void update_properties();
+  void set_energy_diffusion(IndexRange planes, double cp);
+  void set_vapour_diffusion(IndexRange planes);
   void release_vapour_arrays();
   StepRecord storage() const;
   void check_state(const StepRecord& r) const;

@@ -3,6 +3,12 @@
 // table the flow is laminar and nothing is built. A k-epsilon model would be one more row in
 // turbulence_models(): it would keep k and epsilon on the cell layout, advance them with the
 // ScalarTransport machinery in advance_turbulence() and return mu_t = rho C_mu k^2/epsilon.
+//
+// Every closure also carries heat and vapour by the Reynolds analogy (gradient-diffusion
+// hypothesis; Launder & Spalding 1974, eq. 2.1-2.3 with sigma_h = Pr_t): the solver diffuses T
+// with k_eff = k + c_p mu_t / Pr_t and Y with rho D_eff = rho D + mu_t / Sc_t, where
+// mu_t = mu_eff - mu of the cell. The defaults Pr_t = 0.85 and Sc_t = 0.7 are Fluent's (theory
+// guide, "turbulent heat transport" and "mass diffusion in turbulent flows").
 #include <memory>
 #include <span>
 
@@ -13,9 +19,21 @@ namespace kiln::fluid {
 
 class TurbulenceModel {
  public:
+  /// Reads turbulent_prandtl and turbulent_schmidt, common to every closure.
+  explicit TurbulenceModel(const Params& p)
+      : prandtl_(p.number_or("turbulent_prandtl", 0.85, Range::positive())),
+        schmidt_(p.number_or("turbulent_schmidt", 0.7, Range::positive())) {}
   virtual ~TurbulenceModel() = default;
   /// Adds the eddy viscosity [Pa s] of each cell to mu_eff (which holds the molecular value).
   virtual void add_eddy_viscosity(const FlowState& state, std::vector<double>& mu_eff) const = 0;
+  /// Pr_t = c_p mu_t / k_t: the eddy viscosity's share that carries heat.
+  [[nodiscard]] double turbulent_prandtl() const { return prandtl_; }
+  /// Sc_t = mu_t / (rho D_t): the eddy viscosity's share that carries vapour.
+  [[nodiscard]] double turbulent_schmidt() const { return schmidt_; }
+
+ private:
+  double prandtl_;
+  double schmidt_;
 };
 
 /// A constant effective (turbulent) viscosity everywhere: the simplest closure, used by dryer
@@ -23,7 +41,7 @@ class TurbulenceModel {
 class ConstantEddyViscosity final : public TurbulenceModel {
  public:
   explicit ConstantEddyViscosity(const Params& p)
-      : mu_t_(p.number("eddy_viscosity_Pa_s", Range::non_negative())) {}
+      : TurbulenceModel(p), mu_t_(p.number("eddy_viscosity_Pa_s", Range::non_negative())) {}
   void add_eddy_viscosity(const FlowState&, std::vector<double>& mu_eff) const override {
     for (auto& m : mu_eff) m += mu_t_;
   }

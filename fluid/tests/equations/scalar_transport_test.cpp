@@ -40,16 +40,10 @@ conductivity_W_mK = {k}
 vapour_diffusivity_m2_s = {a}
 [fluid.time]
 time_step_s = {dt}
-[fluid.boundaries]
-x_min = {{ type = "periodic" }}
-x_max = {{ type = "periodic" }}
-y_min = {{ type = "symmetry" }}
-y_max = {{ type = "symmetry" }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-)",
+{bc})",
                      fmt::arg("U", U), fmt::arg("T0", T0), fmt::arg("Y0", Y0), fmt::arg("n", n),
-                     fmt::arg("k", a * 1000.0), fmt::arg("a", a), fmt::arg("dt", 0.5 / n));
+                     fmt::arg("k", a * 1000.0), fmt::arg("a", a), fmt::arg("dt", 0.5 / n),
+                     fmt::arg("bc", testing::periodic_x_line_boundaries));
 }
 
 struct Errors {

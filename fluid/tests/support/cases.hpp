@@ -19,6 +19,16 @@ inline std::string read_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
+/// [fluid.boundaries] of a one-dimensional periodic line along x (one cell across in y and z).
+inline constexpr const char* periodic_x_line_boundaries = R"([fluid.boundaries]
+x_min = { type = "periodic" }
+x_max = { type = "periodic" }
+y_min = { type = "symmetry" }
+y_max = { type = "symmetry" }
+z_min = { type = "symmetry" }
+z_max = { type = "symmetry" }
+)";
+
 /// Lid-driven cavity: unit square, lid speed 1, density 1, viscosity 1/Re; pseudo-2-D (one z layer).
 inline std::string cavity_scene(int n, double re, double courant, double time_step = 0.0) {
   return fmt::format(R"(
