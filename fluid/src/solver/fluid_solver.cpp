@@ -187,9 +187,9 @@ void FluidSolver::update_properties() {
     gas_->evaluate(std::span<const double>(state_.T).subspan(r.begin, n), std::span<double>(state_.mu).subspan(r.begin, n),
                    std::span<double>(state_.conductivity).subspan(r.begin, n), diffusivity);
   }
-  const auto r = active_planes(l);
-  std::copy(state_.mu.begin() + static_cast<std::ptrdiff_t>(r.begin), state_.mu.begin() + static_cast<std::ptrdiff_t>(r.end),
-            state_.mu_eff.begin() + static_cast<std::ptrdiff_t>(r.begin));
+  // The whole array, ghost planes too: the closure adds mu_t everywhere, so a partial copy would let
+  // the ghost planes' mu_eff grow by mu_t every step.
+  std::copy(state_.mu.begin(), state_.mu.end(), state_.mu_eff.begin());
   if (turbulence_) turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
   if (prescribed_.bed_drag) {
     for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <span>
+#include <utility>
 
 #include "support/cases.hpp"
 
@@ -106,6 +107,16 @@ TEST(TurbulentDiffusion, LaminarSceneKeepsTheMolecularDiffusivities) {
   const double wk = 2 * std::numbers::pi / L;
   EXPECT_NEAR(got.T / (k_mol / (rho * cp) * wk * wk), 1.0, 1.5e-3);
   EXPECT_NEAR(got.Y / (D_mol * wk * wk), 1.0, 1.5e-3);
+}
+
+// mu_eff = mu + mu_t in every cell of the padded arrays, ghost planes included, after many steps (the
+// ghost planes once gained mu_t on every step because only the active planes were reset).
+TEST(TurbulentDiffusion, EffectiveViscosityIsMolecularPlusEddyEverywhere) {
+  FluidSolver s(SceneFile::parse(scene(eddy_table(0.85, 0.7))));
+  s.advance(0.0, t_end);
+  const auto& st = std::as_const(s).state();
+  ASSERT_EQ(st.mu_eff.size(), st.mu.size());
+  for (std::size_t p = 0; p < st.mu.size(); ++p) ASSERT_NEAR(st.mu_eff[p] - st.mu[p], mu_t, 1e-15) << "cell " << p;
 }
 
 TEST(TurbulentDiffusion, NonPositivePrandtlOrSchmidtIsASceneError) {
