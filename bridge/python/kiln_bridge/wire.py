@@ -5,7 +5,7 @@ and raises BridgeError(ErrorCode.MALFORMED_MESSAGE, ...) on anything that does n
 """
 import math
 import struct
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import IntEnum
 
 from .errors import BridgeError, ErrorCode
@@ -142,8 +142,7 @@ def pack(messages):
     out = bytearray(sum(packed_record_bytes(len(p)) for _, p in messages))
     at = 0
     for h, p in messages:
-        HEADER.pack_into(out, at, MAGIC, h.version, h.type, h.sequence, h.window, h.iteration, h.array, h.t, h.dT,
-                         h.total, h.offset, h.chunk_index, h.chunk_count, h.payload_bytes, h.flags | FLAG_PACKED)
+        out[at:at + HEADER_BYTES] = replace(h, flags=h.flags | FLAG_PACKED).encode()
         out[at + HEADER_BYTES:at + HEADER_BYTES + len(p)] = p
         at += packed_record_bytes(len(p))
     return bytes(out)

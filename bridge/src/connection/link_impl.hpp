@@ -158,8 +158,9 @@ struct Link::Impl {
   /// is full (retry later); `dropped`: it will never go (failure recorded).
   Sent transmit(bool session, const std::string& rid, std::span<zmq::message_t> frames);
 
-  /// Numbers the header (its version too once adopted). Returns whether it counts (not STATUS).
-  bool stamp(bool session, wire::Header& h, std::uint64_t& seq, std::size_t payload_bytes) const noexcept;
+  /// Numbers the header from `seq` (advancing it unless STATUS), sets its version once adopted and
+  /// its payload size; the caller commits `seq` to out_seq only when the message went out.
+  void stamp(bool session, wire::Header& h, std::uint64_t& seq, std::size_t payload_bytes) const noexcept;
 
   /// What follows a message that went out: the receiving state, the trace, the STATUS timer.
   void sent(bool session, const wire::Header& h, const wire::Payload& payload);

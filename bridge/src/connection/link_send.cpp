@@ -59,13 +59,12 @@ Link::Impl::Sent Link::Impl::transmit(bool session, const std::string& rid, std:
   return Sent::yes;
 }
 
-bool Link::Impl::stamp(bool session, wire::Header& h, std::uint64_t& seq, std::size_t payload_bytes) const noexcept {
+void Link::Impl::stamp(bool session, wire::Header& h, std::uint64_t& seq, std::size_t payload_bytes) const noexcept {
   const bool numbered = session && h.type != wire::MessageType::status;
   h.sequence = session ? (numbered ? seq + 1 : seq) : 1;
   if (numbered) ++seq;
   if (adopted && session) h.version = version;
   h.payload_bytes = static_cast<std::uint32_t>(payload_bytes);
-  return numbered;
 }
 
 void Link::Impl::sent(bool session, const wire::Header& h, const wire::Payload& payload) {
