@@ -23,11 +23,15 @@ void Progress::update(double t_s, long windows) {
 
 void Progress::finish(double t_s, long windows) { report(t_s, windows); }
 
+void Progress::continues_from(double t_s) { start_time_s_ = t_s; }
+
 void Progress::report(double t_s, long windows) {
   last_ = std::chrono::steady_clock::now();
   const double wall = seconds_between(start_, last_);
   const double fraction = end_time_s_ > 0 ? t_s / end_time_s_ : 1.0;
-  const double left = fraction > 0 ? std::max(0.0, wall * (1.0 - fraction) / fraction) : 0.0;  // no "-0.0 s" at the end
+  // The rate of this process (a continued run started at start_time_s_), never "-0.0 s" at the end.
+  const double done_s = t_s - start_time_s_;
+  const double left = done_s > 0 ? std::max(0.0, wall * (end_time_s_ - t_s) / done_s) : 0.0;
   spdlog::info("{}: t = {:.6g} s of {:.6g} s ({:.1f} %), {:.3g} windows/s, {:.1f} s elapsed, about {:.1f} s left",
                what_, t_s, end_time_s_, 100.0 * fraction, wall > 0 ? static_cast<double>(windows) / wall : 0.0, wall,
                left);

@@ -156,6 +156,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   const long first = std::lround(sys.time() / run.window_s);
   if (first == 0) write_outputs();
   log::Progress progress(run.end_time_s, "dem");
+  progress.continues_from(sys.time());
   install_stop_handlers();
   for (long w = first; w < run.windows(); ++w) {
     const double t_window = w * run.window_s;

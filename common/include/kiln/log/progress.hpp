@@ -12,6 +12,9 @@ class Progress {
   /// Reports that simulated time t_s was reached after `windows` windows.
   void update(double t_s, long windows);
   void finish(double t_s, long windows);
+  /// A run continued from a restart at simulated time t_s: the time left is estimated from the
+  /// progress since then.
+  void continues_from(double t_s);
   [[nodiscard]] double elapsed_s() const;
 
  private:
@@ -19,6 +22,7 @@ class Progress {
   double end_time_s_;
   std::string what_;
   double interval_s_;
+  double start_time_s_ = 0.0;  // s, simulated time this process started from
   std::chrono::steady_clock::time_point start_, last_;
 };
 
