@@ -12,6 +12,7 @@ add_library(kiln_common STATIC
   src/properties/vapour_diffusivity.cpp
   src/io/hdf5.cpp
   src/io/csv_writer.cpp
+  src/io/restart_io.cpp
   src/log/logging.cpp
   src/log/progress.cpp
   src/log/stop_request.cpp)

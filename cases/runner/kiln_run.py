@@ -2,7 +2,7 @@
 """Runs a kiln scene: launches the solver processes, supervises them, keeps their logs, draws plots.
 
 Usage (normally through ./kiln run / ./kiln check):
-    kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S]
+    kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S] [--continue]
 
 The scene's [run] mode decides which processes run:
     prescribed_gas, dem   kiln-particles alone
@@ -11,7 +11,9 @@ Logs of each process go to the terminal and to DIR/<process>.log. Every few seco
 prints the simulated time, windows per second and the time left (read from the books the
 processes flush each window, so it works at any --log-level). When a process fails the others are
 stopped and the runner exits non-zero with one line naming the process that failed first and why.
-Ctrl-C stops every process at its next window with complete output files (exit status 130).
+Ctrl-C stops every process at its next window with complete output files (exit status 130); a
+coupled run then leaves restart files in DIR, and --continue carries it on from there in the same
+folder, appending to its outputs (continue_run.py).
 
 After a coupled run the runner also writes DIR/run.xmf (gas and particles together for ParaView,
 run_xdmf.py), checks the conservation ledger across both processes (DIR/ledger_summary.csv,
@@ -32,14 +34,16 @@ import tomllib
 HERE = pathlib.Path(__file__).resolve().parent
 PLOTS = HERE.parent / "plots"
 sys.path.insert(0, str(HERE))
+import continue_run  # noqa: E402
 import coupled_ledger  # noqa: E402
 import run_xdmf  # noqa: E402
 
 # One script per figure family, drawn when its input exists: (script, input file, output).
 PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
                 ("zone_curves.py", "zones.csv", "zones.png"))
-STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", "ledger_summary.csv", "run.xmf",
-         "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
+REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
+STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
+         continue_run.FLUID_RESTART) + REBUILT
 BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
 
 
@@ -86,10 +90,12 @@ class Process:
     """A solver process whose output is copied to its log file and (less its progress lines) to the
     terminal; records when it ended and the last error line it printed."""
 
-    def __init__(self, name, command, args, log_path):
+    def __init__(self, name, command, args, log_path, append=False):
         self.name = name
         self.label = pathlib.Path(command[-1]).name  # kiln-fluid, plug_flow.py, ...
-        self.log = open(log_path, "w", encoding="utf-8")
+        self.log = open(log_path, "a" if append else "w", encoding="utf-8")  # a continued run keeps the first's log
+        if append:
+            self.log.write(f"---- kiln: continued with {' '.join(args)}\n")
         # Own session: a Ctrl-C in the terminal reaches the runner only, which passes it to the
         # controller (see supervise). The parent-death signal stops a process at its next window
         # if the runner itself is killed.
@@ -152,8 +158,9 @@ class ProgressMonitor:
     """Shows progress from the books each process flushes after every window: the last row's time_s
     of the controller's ledger.csv (summary.csv for DEM runs) and of the fluid's balance.csv."""
 
-    def __init__(self, out, end_time_s, window_s, interval_s, with_fluid):
+    def __init__(self, out, end_time_s, window_s, interval_s, with_fluid, start_s=0.0):
         self.out, self.end, self.window = out, end_time_s, window_s
+        self.start_s = start_s  # a continued run: its rates count from here
         self.interval = interval_s
         self.with_fluid = with_fluid
         self.started = time.monotonic()
@@ -198,8 +205,9 @@ class ProgressMonitor:
         elapsed = now - self.started
         self.history = [(w, s) for (w, s) in self.history if now - w < 30.0] + [(now, t)]
         w0, t0 = self.history[0]
-        rate = (t - t0) / (now - w0) if now - w0 > 0.5 and t > t0 else (t / elapsed if elapsed > 0 else 0.0)
-        windows = t / self.window if self.window else 0.0
+        done = t - self.start_s
+        rate = (t - t0) / (now - w0) if now - w0 > 0.5 and t > t0 else (done / elapsed if elapsed > 0 else 0.0)
+        windows = done / self.window if self.window else 0.0
         left = f"about {(self.end - t) / rate:.0f} s left" if rate > 0 else "time left unknown"
         text = (f"t = {t:.6g} s of {self.end:.6g} s ({100.0 * t / self.end:.1f} %), "
                 f"{windows / elapsed if elapsed > 0 else 0.0:.3g} windows/s, {elapsed:.0f} s elapsed, {left}")
@@ -258,7 +266,8 @@ def supervise(processes, monitor=None, grace_s=3.0):
     previous = {s: signal.signal(s, on_sigint) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
         while any(p.running() for p in processes):
-            failed = [p for p in processes if not p.running() and p.code != 0]
+            # (a controller that stopped on request, status 130, ends the fluid with GOODBYE: not a failure)
+            failed = [p for p in processes if not p.running() and p.code != 0 and (p is not processes[0] or p.code != 130)]
             if failed and not interrupted:
                 stop([p for p in processes if p.running()], grace_s)
                 break
@@ -271,6 +280,9 @@ def supervise(processes, monitor=None, grace_s=3.0):
         for s, handler in previous.items():
             signal.signal(s, handler)
     codes = {p.name: p.finish() for p in processes}
+    # The controller stopped on request of its own ([run] stop_after_windows): as Ctrl-C would.
+    if codes[processes[0].name] == 130 and all(c in (0, 130) for c in codes.values()):
+        interrupted.append(True)
     failed = [p for p in processes if codes[p.name] != 0]
     # The root cause ended first; a process that only reports its peer's failure (bridge status) or
     # was stopped by the runner comes after one that failed on its own.
@@ -334,6 +346,19 @@ def after_coupled(out, outcome):
     return coupled_ledger.EXIT_LEAK
 
 
+def continue_point(out, scene, data):
+    """Where both processes continue (refusing with one line when they cannot); trims the outputs."""
+    if data.get("run", {}).get("mode") != "coupled" or data.get("coupling", {}).get("fluid", "kiln-fluid") != "kiln-fluid":
+        fail(f"{scene}: --continue continues coupled runs of kiln-particles and kiln-fluid only", 2)
+    try:
+        point = continue_run.continue_point(out)
+    except continue_run.CannotContinue as e:
+        fail(f"cannot continue: {e}", 2)
+    continue_run.trim_outputs(out, point)
+    say(f"continuing {out} from window {point['particles'][0]} at t = {point['particles'][1]:.6g} s")
+    return point
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", type=pathlib.Path, required=True)
@@ -342,6 +367,8 @@ def main():
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--check", action="store_true", help="validate the scene, run nothing")
     parser.add_argument("--progress-s", type=float, default=5.0, help="wall seconds between progress lines")
+    parser.add_argument("--continue", dest="resume", action="store_true",
+                        help="continue the stopped coupled run in --out from its restart files")
     args = parser.parse_args()
 
     scene = args.scene.resolve()
@@ -360,17 +387,21 @@ def main():
     run = data.get("run", {})
     started = time.monotonic()
     out.mkdir(parents=True, exist_ok=True)
-    # A previous run's files in the folder must not feed this run's progress, books, index or plots.
-    for stale in STALE:
-        (out / stale).unlink(missing_ok=True)
     coupled = mode == "coupled"
+    point = continue_point(out, scene, data) if args.resume else None
+    # A previous run's files in the folder must not feed this run's progress, books, index or plots
+    # (a continued run keeps those it appends to, from which the rows it writes again were dropped).
+    for stale in REBUILT if point else STALE:
+        (out / stale).unlink(missing_ok=True)
     argv = common + ["--out", str(out)]
+    extra = {side: continue_run.restart_args(out, side) if point else [] for side in ("particles", "fluid")}
     # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
-    processes = [Process("particles", [str(particles)], argv, out / "particles.log")]
+    processes = [Process("particles", [str(particles)], argv + extra["particles"], out / "particles.log", bool(point))]
     if coupled:
-        processes.append(Process("fluid", fluid_command(build, scene, data), argv, out / "fluid.log"))
+        processes.append(Process("fluid", fluid_command(build, scene, data), argv + extra["fluid"], out / "fluid.log",
+                                 bool(point)))
     monitor = ProgressMonitor(out, float(run.get("end_time_s", 0.0)) or 1.0, float(run.get("window_s", 0.0)),
-                              args.progress_s, coupled)
+                              args.progress_s, coupled, point["particles"][1] if point else 0.0)
     outcome = supervise(processes, monitor)
     ledger_code = after_coupled(out, outcome) if coupled else 0
     plot(out)

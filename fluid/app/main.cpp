@@ -40,6 +40,11 @@ int main(int argc, char** argv) {
       ->default_str("out");
   app.add_option("--threads,-t", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--check", options.check_only, "validate the scene and build the solver, run nothing (no connection)");
+  app.add_option("--continue-from", options.continue_from,
+                 "coupled runs: continue from this fluid_restart.h5 (written when a run stops, or every [run] "
+                 "restart_interval_s), appending to the outputs in --out; the controller continues from its "
+                 "particles_restart.h5 of the same window")
+      ->check(CLI::ExistingFile);
   app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app.set_version_flag("--version", fmt::format("kiln-fluid {}", KILN_VERSION));

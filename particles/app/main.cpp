@@ -44,6 +44,11 @@ int main(int argc, char** argv) {
   app.add_option("--out,-o", options.output_dir, "output folder (created if missing)")->default_str("out");
   app.add_option("--threads,-t", options.threads, "OpenMP threads (0: all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--check", options.check_only, "validate the scene and build its models, run nothing");
+  app.add_option("--continue-from", options.continue_from,
+                 "coupled runs: continue from this particles_restart.h5 (written when a run stops on request, or "
+                 "every [run] restart_interval_s), appending to the outputs in --out; the fluid continues from its "
+                 "fluid_restart.h5 of the same window")
+      ->check(CLI::ExistingFile);
   app.add_flag("--list-models", list_models, "print every selectable model with its reference and parameters");
   app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));

@@ -22,6 +22,11 @@ set_tests_properties(coupled.single_particle.prescribed PROPERTIES FIXTURES_SETU
 set_tests_properties(coupled.single_particle.vs_prescribed PROPERTIES FIXTURES_REQUIRED "coupled_spc;coupled_sp")
 set_tests_properties(coupled.single_particle.outputs PROPERTIES FIXTURES_REQUIRED coupled_spc)
 
+# Hot dry air through a deep wet bed leaves at its adiabatic-saturation temperature (first law, IAPWS-95).
+add_test(NAME coupled.adiabatic_saturation
+         COMMAND /usr/bin/python3 ${coupled_dir}/adiabatic_saturation/check.py ${CMAKE_BINARY_DIR} ${coupled_work})
+set_tests_properties(coupled.adiabatic_saturation PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT "${coupled_env}")
+
 # A run ended half-way: each process killed, and Ctrl-C.
 foreach(case kill-fluid kill-particles interrupt)
   add_test(NAME coupled.runner.${case}
@@ -37,3 +42,11 @@ set_tests_properties(coupled.single_particle.run coupled.single_particle.prescri
                      coupled.single_particle.outputs coupled.single_particle.parallel_in_transit coupled.runner.kill-fluid coupled.runner.kill-particles
                      coupled.runner.interrupt coupled.by_hand_tcp
                      PROPERTIES LABELS integration ENVIRONMENT "${coupled_env}")
+
+# A coupled run stopped half-way and continued in its folder (--continue) against an uninterrupted one.
+foreach(case serial parallel mismatch)
+  add_test(NAME coupled.runner.continue_${case}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_continue.py ${CMAKE_BINARY_DIR} ${coupled_work}/continue ${case})
+  set_tests_properties(coupled.runner.continue_${case} PROPERTIES LABELS integration TIMEOUT 180
+                       ENVIRONMENT "${coupled_env}")
+endforeach()

@@ -101,6 +101,32 @@ TEST(InProcess, OneWayCouplingExchangesNothingBack) {
   EXPECT_EQ(fluid.get(), 2);
 }
 
+// A continued run opens its first window at the index it stopped at (PROTOCOL.md section 7): both
+// peers take it, and GOODBYE counts on from there.
+TEST(InProcess, FirstWindowMayHaveAnyIndex) {
+  TempDir dir;
+  Controller c(controller_settings(dir));
+  auto fluid = std::async(std::launch::async, [&] {
+    FluidPeer f(fluid_settings(dir));
+    f.connect({catalogue_fields({"gas_velocity"}), {}}, make_block({0, 0, 0}, {1, 1, 1}, {2, 1, 1}));
+    std::vector<std::uint64_t> seen;
+    while (auto w = f.next_window()) {
+      seen.push_back(w->index);
+      f.send(f.outbox());
+      (void)f.receive();
+    }
+    return seen;
+  });
+  c.accept({{}, catalogue_reads({"gas_velocity"})});
+  for (std::uint64_t k = 17; k < 20; ++k) {
+    c.begin_window({k, static_cast<double>(k), 1.0, 0});
+    (void)c.receive();
+    c.send(c.outbox());
+  }
+  c.finish();
+  EXPECT_EQ(fluid.get(), (std::vector<std::uint64_t>{17, 18, 19}));
+}
+
 TEST(InProcess, ParticleLocatedFieldsAreReservedInVersion1) {
   TempDir dir;
   Controller c(controller_settings(dir));

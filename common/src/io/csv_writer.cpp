@@ -5,9 +5,13 @@
 
 namespace kiln {
 
-CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits)
-    : out_(path), columns_(std::move(columns)), digits_(significant_digits) {
+CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits,
+                     bool append)
+    : columns_(std::move(columns)), digits_(significant_digits) {
+  const bool header = !append || !std::filesystem::exists(path) || std::filesystem::file_size(path) == 0;
+  out_.open(path, append ? std::ios::app : std::ios::trunc);
   if (!out_) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+  if (!header) return;
   for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];
   out_ << '\n' << std::flush;
 }

@@ -137,6 +137,18 @@ GrowingTable::GrowingTable(const Group& parent, const std::string& name, std::si
   }
 }
 
+GrowingTable GrowingTable::open(const Group& parent, const std::string& name) {
+  GrowingTable t;
+  t.dataset_ = Handle(check(H5Dopen2(parent.id(), name.c_str(), H5P_DEFAULT), fmt::format("open '{}'", name)), H5Dclose);
+  Handle space(check(H5Dget_space(t.dataset_.get()), "H5Dget_space"), H5Sclose);
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 2) throw std::runtime_error(fmt::format("'{}' is not a table", name));
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  t.rows_ = dims[0];
+  t.columns_ = dims[1];
+  return t;
+}
+
 void GrowingTable::append(std::span<const double> row) {
   if (row.size() != columns_)
     throw std::invalid_argument(fmt::format("GrowingTable: row of {} values, table has {} columns", row.size(), columns_));
@@ -184,6 +196,18 @@ Group Group::open_group(const std::string& name) const {
 }
 
 bool Group::has(const std::string& name) const { return H5Lexists(id(), name.c_str(), H5P_DEFAULT) > 0; }
+
+bool Group::has_attribute(const std::string& name) const { return H5Aexists(id(), name.c_str()) > 0; }
+
+std::vector<std::string> Group::children() const {
+  std::vector<std::string> names;
+  auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  check_status(H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), "H5Literate");
+  return names;
+}
 
 void Group::write(const std::string& name, std::span<const double> data, std::vector<std::size_t> shape,
                   std::string_view unit) const {
@@ -275,6 +299,11 @@ File File::create(const std::filesystem::path& path) {
 
 File File::open_read(const std::filesystem::path& path) {
   return File(Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), fmt::format("open '{}'", path.string())),
+                     H5Fclose));
+}
+
+File File::open_write(const std::filesystem::path& path) {
+  return File(Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), fmt::format("open '{}'", path.string())),
                      H5Fclose));
 }
 

@@ -6,8 +6,8 @@
 
 namespace kiln::fluid::coupling {
 
-CoupledBalance::CoupledBalance(const std::filesystem::path& file)
-    : csv_(file, {coupled_balance_columns.begin(), coupled_balance_columns.end()}, 17) {}
+CoupledBalance::CoupledBalance(const std::filesystem::path& file, bool append)
+    : csv_(file, {coupled_balance_columns.begin(), coupled_balance_columns.end()}, 17, append) {}
 
 void CoupledBalance::write(long windows, double window_s, const AdvanceReport& last, const FluidSolver& solver,
                            const ReceivedSources& received) {

@@ -25,7 +25,8 @@ inline constexpr std::array<std::string_view, 27> coupled_balance_columns{
 
 class CoupledBalance {
  public:
-  explicit CoupledBalance(const std::filesystem::path& file);
+  /// `append`: a continued run adds its rows.
+  explicit CoupledBalance(const std::filesystem::path& file, bool append = false);
   /// After `windows` windows (0: the initial row); `window_s`, `steps`, `max_courant` of the last one.
   void write(long windows, double window_s, const AdvanceReport& last, const FluidSolver& solver,
              const ReceivedSources& received);

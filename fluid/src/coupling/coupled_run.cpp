@@ -14,6 +14,7 @@
 #include <memory>
 #include <spdlog/spdlog.h>
 #include <string>
+#include <utility>
 
 #include "coupling/coupled_balance.hpp"
 #include "coupling/exchange.hpp"
@@ -27,6 +28,31 @@
 namespace kiln::fluid {
 
 namespace {
+
+constexpr std::string_view fluid_restart_format = "kiln coupled fluid restart 1";
+
+std::vector<double> values(const coupling::SourceTotals& s) {
+  return {s.volume_time_m3s, s.heat_J, s.vapour_kg, s.vapour_enthalpy_J};
+}
+coupling::SourceTotals totals(const std::vector<double>& v) { return {v[0], v[1], v[2], v[3]}; }
+
+coupling::ReceivedSources received_from(const restart::Arrays& books) {
+  return {totals(restart::take(books, "received", 4)), totals(restart::take(books, "received_in_solid_cells", 4))};
+}
+
+// DIR/fluid_restart.h5: the solver's state, the received totals behind balance.csv and the snapshot
+// bookkeeping at a window boundary (the controller writes particles_restart.h5 at the same one).
+void write_fluid_restart(const std::filesystem::path& file, const restart::WindowPoint& at, const FluidSolver& solver,
+                         const coupling::ReceivedSources& received, const std::vector<double>& outputs) {
+  restart::write_file(file, fluid_restart_format, at, [&](const h5::Group& root) {
+    root.set_attribute("regular_output_s", outputs.at(1));
+    restart::write_arrays(root.create_group("solver"), solver.restart_state());
+    restart::write_arrays(root.create_group("books"), {{"received", values(received.all)},
+                                                       {"received_in_solid_cells", values(received.solid_cells)},
+                                                       {"outputs", outputs}});
+  });
+  spdlog::info("fluid_restart.h5: window {} at t = {:.6g} s", at.window, at.time_s);
+}
 
 std::string names(const std::vector<bridge::FieldSpec>& fields) {
   std::string out;
@@ -43,10 +69,18 @@ std::string read_names(const std::vector<bridge::FieldRead>& reads) {
 // Field snapshots at the output interval, probes and balance rows every window.
 class CoupledOutputs {
  public:
-  CoupledOutputs(const RunOptions& o, const FluidSolver& solver, const OutputSettings& s)
-      : fields_(o.output_dir, solver.cells()), balance_(o.output_dir / "balance.csv"), interval_(s.interval_s),
-        next_(s.interval_s) {
-    if (!s.probes.empty()) probes_ = std::make_unique<ProbeWriter>(o.output_dir / "probes.csv", s.probes, solver);
+  /// `append`: a continued run adds to the files of the run it continues (then continue_at()).
+  CoupledOutputs(const RunOptions& o, const FluidSolver& solver, const OutputSettings& s, bool append)
+      : fields_(o.output_dir, solver.cells(), append), balance_(o.output_dir / "balance.csv", append),
+        interval_(s.interval_s), next_(s.interval_s) {
+    if (!s.probes.empty())
+      probes_ = std::make_unique<ProbeWriter>(o.output_dir / "probes.csv", s.probes, solver, append);
+  }
+  /// The snapshot bookkeeping, for restart files: next snapshot time and last snapshot time.
+  [[nodiscard]] std::vector<double> saved() const { return {next_, last_}; }
+  void continue_at(const std::vector<double>& saved) {
+    next_ = saved.at(0);
+    last_ = saved.at(1);
   }
   void initial(const FluidSolver& solver, const coupling::ReceivedSources& none) {
     balance_.write(0, 0.0, {}, solver, none);
@@ -86,8 +120,10 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   const double end_time = run.number("end_time_s", Range::positive());  // for the progress line
   // The controller chooses the windows; the field snapshots follow the particles' output times
   // ([run] output_interval_s, unless [fluid.output] interval_s says otherwise), so that the runner's
-  // run.xmf shows gas and particles of the same instant.
-  (void)run.has("window_s");
+  // run.xmf shows gas and particles of the same instant. Restart files are written at the windows
+  // the controller writes its own at ([run] restart_interval_s); stop_after_windows is the controller's.
+  const long windows_per_restart = restart::windows_per_restart(run, run.number("window_s", Range::positive()));
+  (void)run.has("stop_after_windows");
   const double output_interval = run.number_or("output_interval_s", end_time / 10.0, Range::positive());
   const auto fluid = scene.table("fluid");
   if (fluid.has("prescribed"))
@@ -108,14 +144,30 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   }
 
   std::filesystem::create_directories(options.output_dir);
-  CoupledOutputs outputs(options, solver, output);
+  restart::WindowPoint start;
+  coupling::ReceivedSources received;
+  std::vector<double> restored_outputs;
+  if (!options.continue_from.empty()) {
+    const auto f = restart::open_file(options.continue_from, fluid_restart_format, start);
+    solver.restore(restart::read_arrays(f.root().open_group("solver")));
+    const auto books = restart::read_arrays(f.root().open_group("books"));
+    received = received_from(books);
+    restored_outputs = restart::take(books, "outputs", 2);
+    if (std::abs(solver.time() - start.time_s) > 1e-12 * std::max(1.0, start.time_s))
+      throw FluidError(fmt::format("{}: the solver state is at t = {:.9g} s, the file at {:.9g} s",
+                                   options.continue_from.string(), solver.time(), start.time_s));
+    spdlog::info("continuing from {}: window {} at t = {:.6g} s", options.continue_from.string(), start.window,
+                 start.time_s);
+  }
+  CoupledOutputs outputs(options, solver, output, !options.continue_from.empty());
+  if (!restored_outputs.empty()) outputs.continue_at(restored_outputs);
   bridge::FluidPeer peer(coupling.fluid("kiln-fluid", KILN_VERSION));
   peer.connect(offer, coupling::announced_cells(solver.cells()));
   const auto& schema = peer.schema();
   spdlog::info("attached to {}; particles -> fluid [{}], fluid -> particles [{}]", peer.peer().describe(),
                names(schema.controller_writes), names(schema.fluid_writes));
   // No particle sends vapour (a heat-only scene): the vapour equation has nothing to carry.
-  if (solver.solves_vapour() && !solver.settings().vapour_given &&
+  if (options.continue_from.empty() && solver.solves_vapour() && !solver.settings().vapour_given &&
       std::ranges::none_of(schema.controller_writes, [](const auto& f) { return f.name == "vapour_source"; }))
     solver.stop_vapour_transport();
 
@@ -124,9 +176,13 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     peer.check();  // a lost or aborting controller ends a long window at once, not at its end
     peer.progress((solver.time() - window_t) / window_dT);
   });
-  coupling::ReceivedSources received;
   log::Progress progress(end_time, "fluid");
-  long windows = 0, steps = 0;
+  progress.continues_from(solver.time());
+  long windows = start.window, steps = 0;
+  auto save_restart = [&] {
+    write_fluid_restart(options.output_dir / "fluid_restart.h5", {windows, solver.time()}, solver, received,
+                        outputs.saved());
+  };
   bool stopped = false;
   // Wall time by phase (logged at the end as "timing: ..."): bridge = waiting for the controller's
   // WINDOW and sources and sending the gas; fluid = applying the sources and advancing the gas.
@@ -137,10 +193,15 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       clock.lap(kBridge);
       if (stop_requested()) {
         stopped = true;
+        save_restart();
         peer.abort(fmt::format("kiln-fluid was stopped (Ctrl-C or SIGTERM) after {} windows at t = {:.6g} s", windows,
                                solver.time()));
         break;
       }
+      if (!options.continue_from.empty() && std::cmp_not_equal(w->index, windows))
+        throw FluidError(fmt::format("the controller opened window {}, but this fluid continues from window {} of {} "
+                                     "(the two restart files are of different windows)",
+                                     w->index, windows, options.continue_from.string()));
       if (std::abs(w->t - solver.time()) > 1e-9 * std::max(1.0, std::abs(w->t)))
         throw FluidError(fmt::format("the controller opened window {} at t = {:.9g} s, but the fluid is at t = {:.9g} s "
                                      "(a coupled fluid starts at 0 and follows the windows without gaps)",
@@ -163,7 +224,8 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       ++windows;
       steps += rep.steps;
       outputs.window(windows, w->dT, rep, solver, received);
-      progress.update(solver.time(), windows);
+      if (windows_per_restart > 0 && windows % windows_per_restart == 0) save_restart();
+      progress.update(solver.time(), windows - start.window);
       clock.lap(kOutput);
     }
     clock.lap(kBridge);
@@ -173,8 +235,10 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     peer.abort(fmt::format("kiln-fluid: {}", e.what()));
     throw;
   }
+  // The controller said GOODBYE before the end (it was stopped): this side stands where it does.
+  if (!stopped && solver.time() < end_time * (1.0 - 1e-12)) save_restart();
   outputs.finish(solver);
-  progress.finish(solver.time(), windows);
+  progress.finish(solver.time(), windows - start.window);
   clock.lap(kOutput);
   spdlog::info("{}", clock.summary(solver.time()));
   const double worst = coupling::CoupledBalance::worst_relative_imbalance(solver, received);

@@ -5,8 +5,17 @@
 
 namespace kiln::fluid {
 
-FieldWriter::FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block)
-    : dir_(dir), block_(block), file_(h5::File::create(dir / "fields.h5")) {
+FieldWriter::FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block, bool append)
+    : dir_(dir), block_(block),
+      file_(append ? h5::File::open_write(dir / "fields.h5") : h5::File::create(dir / "fields.h5")) {
+  if (append) {
+    for (const auto& name : file_.root().children())
+      if (name.starts_with("step_")) {
+        groups_.push_back(name);
+        times_.push_back(file_.root().open_group(name).double_attribute("time_s"));
+      }
+    return;
+  }
   const auto g = file_.root().create_group("grid");
   g.write("origin_m", block.origin_m, {3}, "m");
   g.write("spacing_m", block.spacing_m, {3}, "m");
@@ -19,8 +28,9 @@ FieldWriter::FieldWriter(const std::filesystem::path& dir, const CartesianBlock&
 
 void FieldWriter::write(const FluidSolver& solver) {
   // Readers can tell a transported vapour field from one held at its initial value.
-  if (times_.empty()) file_.root().set_attribute("vapour_solved", std::int64_t{solver.solves_vapour() ? 1 : 0});
-  const auto name = fmt::format("step_{:06d}", times_.size());
+  if (times_.empty() && !file_.root().has_attribute("vapour_solved"))
+    file_.root().set_attribute("vapour_solved", std::int64_t{solver.solves_vapour() ? 1 : 0});
+  const auto name = fmt::format("step_{:06d}", groups_.empty() ? 0 : std::stoul(groups_.back().substr(5)) + 1);
   const auto g = file_.root().create_group(name);
   g.set_attribute("time_s", solver.time());
   const auto& n = block_.counts;
@@ -39,6 +49,7 @@ void FieldWriter::write(const FluidSolver& solver) {
   g.write("gas_volume_fraction", eps, shape, "1");
   file_.flush();
   times_.push_back(solver.time());
+  groups_.push_back(name);
   write_xdmf();
 }
 
@@ -48,7 +59,7 @@ void FieldWriter::write_xdmf() const {
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t s = 0; s < times_.size(); ++s) {
-    const auto group = fmt::format("step_{:06d}", s);
+    const auto& group = groups_[s];
     x << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", group, times_[s]);
     x << fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", n[2] + 1, n[1] + 1, n[0] + 1);
     x << "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
@@ -73,13 +84,13 @@ void FieldWriter::write_xdmf() const {
 }
 
 ProbeWriter::ProbeWriter(const std::filesystem::path& file, std::vector<std::array<double, 3>> points,
-                         const FluidSolver& solver) {
+                         const FluidSolver& solver, bool append) {
   std::vector<std::string> cols{"time_s"};
   for (std::size_t i = 0; i < points.size(); ++i) {
     cells_.push_back(solver.cell_at(points[i]));
     for (const char* q : {"ux_m_s", "uy_m_s", "uz_m_s", "p_Pa", "T_K", "Y"}) cols.push_back(fmt::format("p{}_{}", i, q));
   }
-  csv_ = std::make_unique<CsvWriter>(file, cols);
+  csv_ = std::make_unique<CsvWriter>(file, cols, 10, append);
 }
 
 void ProbeWriter::write(const FluidSolver& solver) {

@@ -14,8 +14,9 @@ namespace kiln::fluid {
 
 class FieldWriter {
  public:
-  /// Creates DIR/fields.h5 and DIR/fields.xmf.
-  FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block);
+  /// Creates DIR/fields.h5 and DIR/fields.xmf; with `append` (a continued run) opens the existing
+  /// file and numbers its snapshots on from the last one there.
+  FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block, bool append = false);
   /// Appends one snapshot of every gas field plus the gas volume fraction.
   void write(const FluidSolver& solver);
   [[nodiscard]] int snapshots() const { return static_cast<int>(times_.size()); }
@@ -26,12 +27,14 @@ class FieldWriter {
   CartesianBlock block_;
   h5::File file_;
   std::vector<double> times_;
+  std::vector<std::string> groups_;
 };
 
 /// One CSV row per call: time, then u_x u_y u_z p T Y at each probe's nearest cell.
 class ProbeWriter {
  public:
-  ProbeWriter(const std::filesystem::path& file, std::vector<std::array<double, 3>> points, const FluidSolver& solver);
+  ProbeWriter(const std::filesystem::path& file, std::vector<std::array<double, 3>> points, const FluidSolver& solver,
+              bool append = false);
   void write(const FluidSolver& solver);
 
  private:

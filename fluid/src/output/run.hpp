@@ -11,6 +11,7 @@ struct RunOptions {
   std::filesystem::path scene_file;
   std::filesystem::path output_dir = "out";
   bool check_only = false;
+  std::filesystem::path continue_from;  // coupled: fluid_restart.h5 to continue from (empty: start at 0)
 };
 
 /// Builds everything, rejects unknown keys; with check_only stops there. Returns the exit code.

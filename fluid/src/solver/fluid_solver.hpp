@@ -20,6 +20,7 @@
 #include "equations/flow_state.hpp"
 #include "gas_properties/gas_model.hpp"
 #include "grid/grid.hpp"
+#include "kiln/io/restart_io.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "solver/balance.hpp"
 #include "solver/settings.hpp"
@@ -103,10 +104,16 @@ class FluidSolver {
   [[nodiscard]] const FlowState& state() const { return state_; }
   /// Call after editing state() by hand (initial fields in tests): refreshes ghosts, fluxes, storage.
   void state_changed();
+  /// Everything the solver carries from one step to the next (the fields, the previous velocities
+  /// and time step, the window's gas volume fractions, time and books), by name, for restart files.
+  /// restore() takes what restart_state() gave (of the same scene) and continues bit for bit.
+  [[nodiscard]] restart::Arrays restart_state() const;
+  void restore(const restart::Arrays& saved);
   /// Absolute pressure at a point's cell, and other point probes (nearest cell).
   [[nodiscard]] std::size_t cell_at(const std::array<double, 3>& x_m) const;
 
  private:
+  std::vector<std::pair<std::string, std::vector<double>*>> restart_arrays();
   void step(double dt, double window_fraction_end);
   double choose_dt(double remaining);
   double courant(double dt) const;

@@ -330,10 +330,14 @@ DemSystem::State DemSystem::state() const {
   s.wall_heat_out_J = wall_heat_out_J_;
   s.build_slot = build_slot_;
   s.skin_m = skin_;
+  s.x0 = x0_;
+  s.y0 = y0_;
+  s.z0 = z0_;
+  s.needs_rebuild = needs_rebuild_;
   return s;
 }
 
-void DemSystem::restore(State s) {
+void DemSystem::restore(State s, bool keep_lists) {
   p_ = std::move(s.particles);
   pairs_ = std::move(s.pairs);
   wall_list_ = std::move(s.wall_list);
@@ -350,6 +354,14 @@ void DemSystem::restore(State s) {
   buffers_.resize(threads_, p_.size());
   needs_rebuild_ = true;  // the continuing run rebuilds at the same step (restart points force one)
   forces_ready_ = true;   // the forces of the last step came with the state
+  if (keep_lists && s.x0.size() == p_.size() && s.y0.size() == p_.size() && s.z0.size() == p_.size()) {
+    x0_ = std::move(s.x0);
+    y0_ = std::move(s.y0);
+    z0_ = std::move(s.z0);
+    needs_rebuild_ = s.needs_rebuild;
+    wall_geometry_.assign(wall_list_.size(), WallContactPoint{});
+    buffers_.balance(pairs_);  // as the last rebuild left it: the list is the same
+  }
 }
 
 }  // namespace kiln::particles::dem

@@ -117,9 +117,14 @@ class DemSystem {
     std::vector<double> wall_heat_out_J;
     std::vector<std::int32_t> build_slot;
     double skin_m = 0;
+    Array<double> x0, y0, z0;  // positions at the last rebuild (what the skin check measures from)
+    bool needs_rebuild = true;
   };
   [[nodiscard]] State state() const;
-  void restore(State s);
+  /// With `keep_lists` (a coupled run continued at a window boundary) the lists and their skin
+  /// reference carry on as they were, so the run continues exactly as an uninterrupted one; without
+  /// (the dem mode's restart points, which rebuild in the writing run too) the lists are rebuilt.
+  void restore(State s, bool keep_lists = false);
 
  private:
   void rebuild();

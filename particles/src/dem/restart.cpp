@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
-#include "kiln/io/hdf5.hpp"
+#include <fmt/format.h>
+
+#include "dem/dem_scene.hpp"
+#include "kiln/io/restart_io.hpp"
 
 namespace kiln::particles::dem {
 
@@ -53,30 +56,25 @@ std::vector<std::int64_t> get_ints(const h5::Group& g, const std::string& name) 
   return g.has(name) ? g.read_ints(name) : std::vector<std::int64_t>{};
 }
 
-std::string join_keys(const auto& map) {
-  std::string keys;
-  for (const auto& [k, v] : map) keys += (keys.empty() ? "" : "\n") + k;
-  return keys;
-}
-std::vector<std::string> split_keys(const std::string& keys) {
-  std::vector<std::string> out;
-  std::size_t a = 0;
-  while (a < keys.size()) {
-    const auto b = std::min(keys.find('\n', a), keys.size());
-    out.push_back(keys.substr(a, b - a));
-    a = b + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 void write_restart(const std::filesystem::path& file, const DemSystem::State& s, const RestartExtras& extras) {
   const auto tmp = std::filesystem::path(file.string() + ".tmp");
   {
     auto f = h5::File::create(tmp);
-    const auto& root = f.root();
-    root.set_attribute("format", std::string_view{"kiln dem restart 1"});
+    f.root().set_attribute("format", std::string_view{"kiln dem restart 1"});
+    write_state(f.root(), s, extras);
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& extras) {
+  auto f = h5::File::open_read(file);
+  return read_state(f.root(), extras);
+}
+
+void write_state(const h5::Group& root, const DemSystem::State& s, const RestartExtras& extras) {
+  {
     root.set_attribute("time_s", s.time);
     root.set_attribute("steps", s.steps);
     root.set_attribute("next_id", s.next_id);
@@ -87,6 +85,10 @@ void write_restart(const std::filesystem::path& file, const DemSystem::State& s,
     put(p, "id", s.particles.id);
     put(p, "ext", widen(s.particles.ext));
     put(p, "build_slot", widen(s.build_slot));
+    put(p, "x0", s.x0);
+    put(p, "y0", s.y0);
+    put(p, "z0", s.z0);
+    p.set_attribute("needs_rebuild", static_cast<std::int64_t>(s.needs_rebuild));
     const auto pl = root.create_group("pairs");
     pl.set_attribute("stride", static_cast<std::int64_t>(s.pairs.stride));
     pl.set_attribute("keep_normal_force", static_cast<std::int64_t>(s.pairs.keep_normal_force));
@@ -105,18 +107,17 @@ void write_restart(const std::filesystem::path& file, const DemSystem::State& s,
     put(wl, "normal_force", s.wall_list.normal_force);
     put(wl, "heat_out_J", s.wall_heat_out_J);
     const auto t = root.create_group("text");
-    t.set_attribute("keys", std::string_view{join_keys(extras.text)});
-    for (const auto& [k, v] : extras.text) t.set_attribute(k, std::string_view{v});
-    const auto nums = root.create_group("numbers");
-    nums.set_attribute("keys", std::string_view{join_keys(extras.numbers)});
-    for (const auto& [k, v] : extras.numbers) put(nums, k, v);
+    std::string keys;
+    for (const auto& [k, v] : extras.text) {
+      keys += (keys.empty() ? "" : "\n") + k;
+      t.set_attribute(k, std::string_view{v});
+    }
+    t.set_attribute("keys", std::string_view{keys});
+    restart::write_arrays(root.create_group("numbers"), extras.numbers);
   }
-  std::filesystem::rename(tmp, file);
 }
 
-DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& extras) {
-  auto f = h5::File::open_read(file);
-  const auto& root = f.root();
+DemSystem::State read_state(const h5::Group& root, RestartExtras& extras) {
   DemSystem::State s;
   s.time = root.double_attribute("time_s");
   s.steps = root.int_attribute("steps");
@@ -127,6 +128,10 @@ DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& 
   s.particles.id = narrow<Array<std::int64_t>>(get_ints(p, "id"));
   s.particles.ext = narrow<Array<std::int32_t>>(get_ints(p, "ext"));
   s.build_slot = narrow<std::vector<std::int32_t>>(get_ints(p, "build_slot"));
+  s.x0 = get_array(p, "x0");
+  s.y0 = get_array(p, "y0");
+  s.z0 = get_array(p, "z0");
+  s.needs_rebuild = !p.has_attribute("needs_rebuild") || p.int_attribute("needs_rebuild") != 0;
   const auto pl = root.open_group("pairs");
   s.pairs.stride = static_cast<int>(pl.int_attribute("stride"));
   s.pairs.keep_normal_force = pl.int_attribute("keep_normal_force") != 0;
@@ -146,10 +151,39 @@ DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& 
   s.wall_heat_out_J = get_doubles(wl, "heat_out_J");
   extras = {};
   const auto t = root.open_group("text");
-  for (const auto& k : split_keys(t.string_attribute("keys"))) extras.text[k] = t.string_attribute(k);
-  const auto nums = root.open_group("numbers");
-  for (const auto& k : split_keys(nums.string_attribute("keys"))) extras.numbers[k] = get_doubles(nums, k);
+  const auto text_keys = restart::read_arrays(t);  // the same "keys" attribute, no datasets: empty arrays
+  for (const auto& [k, unused] : text_keys) extras.text[k] = t.string_attribute(k);
+  extras.numbers = restart::read_arrays(root.open_group("numbers"));
   return s;
+}
+
+RestartExtras scene_extras(const DemScene& d) {
+  RestartExtras x;
+  for (std::size_t k = 0; k < d.inserters.size(); ++k)
+    x.text[fmt::format("insertion_{}", k + 1)] = d.inserters[k]->random_state();
+  for (std::size_t k = 0; k < d.outlets.size(); ++k) {
+    const auto& o = d.outlets[k];
+    x.numbers[fmt::format("outlet_{}", k + 1)] = {static_cast<double>(o.count), o.mass_kg, o.water_kg, o.enthalpy_J,
+                                                  o.temperature_mass_sum};
+  }
+  return x;
+}
+
+void apply_scene_extras(DemScene& d, const RestartExtras& x) {
+  for (std::size_t k = 0; k < d.inserters.size(); ++k) {
+    const auto it = x.text.find(fmt::format("insertion_{}", k + 1));
+    if (it != x.text.end()) d.inserters[k]->set_random_state(it->second);
+  }
+  for (std::size_t k = 0; k < d.outlets.size(); ++k) {
+    const auto it = x.numbers.find(fmt::format("outlet_{}", k + 1));
+    if (it == x.numbers.end() || it->second.size() != 5) continue;
+    auto& o = d.outlets[k];
+    o.count = static_cast<std::int64_t>(it->second[0]);
+    o.mass_kg = it->second[1];
+    o.water_kg = it->second[2];
+    o.enthalpy_J = it->second[3];
+    o.temperature_mass_sum = it->second[4];
+  }
 }
 
 }  // namespace kiln::particles::dem

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem/dem_system.hpp"
+#include "kiln/io/hdf5.hpp"
 
 namespace kiln::particles::dem {
 
@@ -21,5 +22,13 @@ struct RestartExtras {
 /// Writes to `file` through a temporary file, so a crash never leaves half a restart.
 void write_restart(const std::filesystem::path& file, const DemSystem::State& state, const RestartExtras& extras);
 DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& extras);
+/// The same content in a group of another file (a coupled run's particles_restart.h5).
+void write_state(const h5::Group& root, const DemSystem::State& state, const RestartExtras& extras);
+DemSystem::State read_state(const h5::Group& root, RestartExtras& extras);
+
+struct DemScene;
+/// The scene's own books beside the DEM state: the inserters' random states and the outlet totals.
+RestartExtras scene_extras(const DemScene& d);
+void apply_scene_extras(DemScene& d, const RestartExtras& x);
 
 }  // namespace kiln::particles::dem

@@ -1,19 +1,39 @@
 #include "dem/snapshot_writer.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <fstream>
 
 namespace kiln::particles::dem {
 
-SnapshotWriter::SnapshotWriter(const std::filesystem::path& dir, const std::string& stem)
+namespace {
+const std::vector<std::string> vector_fields{"velocity_m_per_s", "angular_velocity_rad_per_s"};
+}
+
+SnapshotWriter::SnapshotWriter(const std::filesystem::path& dir, const std::string& stem, bool append)
     : h5_path_(dir / (stem + ".h5")),
       xmf_path_(dir / (stem + ".xmf")),
-      file_(h5::File::create(h5_path_)),
-      snapshots_(file_.root().create_group("snapshots")) {}
+      file_(append ? h5::File::open_write(h5_path_) : h5::File::create(h5_path_)),
+      snapshots_(append ? file_.root().open_group("snapshots") : file_.root().create_group("snapshots")) {
+  if (append) read_frames();
+}
+
+// The frames already in the file, for the XDMF index of the whole run.
+void SnapshotWriter::read_frames() {
+  for (const auto& name : snapshots_.children()) {
+    const auto g = snapshots_.open_group(name);
+    Frame f{name, g.double_attribute("time_s"), g.read_doubles("radius_m").size(), {"radius_m", "id"}, vector_fields};
+    for (const auto& field : g.children())
+      if (field != "position_m" && std::ranges::find(f.scalars, field) == f.scalars.end() &&
+          std::ranges::find(vector_fields, field) == vector_fields.end())
+        f.scalars.push_back(field);
+    frames_.push_back(std::move(f));
+  }
+}
 
 void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField>& extra) {
   Frame f;
-  f.group = fmt::format("{:06d}", frames_.size());
+  f.group = fmt::format("{:06d}", frames_.empty() ? 0 : std::stoul(frames_.back().group) + 1);
   f.time = dem.time();
   f.count = dem.size();
   const auto g = snapshots_.create_group(f.group);
@@ -35,7 +55,7 @@ void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField
   g.write("angular_velocity_rad_per_s", omega, {n, 3}, "rad/s");
   g.write("radius_m", radius, {n}, "m");
   g.write("id", id, {n});
-  f.vectors = {"velocity_m_per_s", "angular_velocity_rad_per_s"};
+  f.vectors = vector_fields;
   f.scalars = {"radius_m", "id"};
   if (dem.has_temperatures() || !extra.empty()) {
     g.write("temperature_K", temperature, {n}, "K");

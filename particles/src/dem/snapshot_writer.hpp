@@ -19,13 +19,15 @@ struct SnapshotField {
 
 class SnapshotWriter {
  public:
-  /// Creates <dir>/<stem>.h5 and <dir>/<stem>.xmf.
-  SnapshotWriter(const std::filesystem::path& dir, const std::string& stem = "particles");
+  /// Creates <dir>/<stem>.h5 and <dir>/<stem>.xmf; with `append` (a continued run) opens the
+  /// existing file and numbers its snapshots on from the last one there.
+  SnapshotWriter(const std::filesystem::path& dir, const std::string& stem = "particles", bool append = false);
   void write(const DemSystem& dem, const std::vector<SnapshotField>& extra = {});
   [[nodiscard]] std::size_t snapshots() const noexcept { return frames_.size(); }
 
  private:
   void write_xdmf() const;
+  void read_frames();
 
   struct Frame {
     std::string group;

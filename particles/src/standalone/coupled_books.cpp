@@ -43,9 +43,37 @@ void add(coupling::ParticleTotals& a, const coupling::ParticleTotals& b) {
   a.vapour_enthalpy_scale_J += b.vapour_enthalpy_scale_J;
 }
 
+// The members of the totals in one list, for saving and restoring them.
+std::vector<double*> members(coupling::ParticleTotals& a) {
+  return {&a.volume_time,  &a.drag_impulse.x, &a.drag_impulse.y,   &a.drag_impulse.z,
+          &a.drag_impulse_scale, &a.heat_from_gas_J, &a.vapour_kg, &a.vapour_enthalpy_J,
+          &a.heat_scale_J, &a.vapour_scale_kg, &a.vapour_enthalpy_scale_J};
+}
+std::vector<double*> members(coupling::SentTotals& s) {
+  return {&s.volume_time, &s.momentum_to_gas.x, &s.momentum_to_gas.y, &s.momentum_to_gas.z,
+          &s.heat_J,      &s.vapour_kg,         &s.vapour_enthalpy_J};
+}
+template <class T>
+std::vector<double> values(const T& totals) {
+  std::vector<double> v;
+  for (const double* m : members(const_cast<T&>(totals))) v.push_back(*m);
+  return v;
+}
+template <class T>
+void set_values(T& totals, const std::vector<double>& v) {
+  const auto m = members(totals);
+  for (std::size_t k = 0; k < m.size() && k < v.size(); ++k) *m[k] = v[k];
+}
+
 }  // namespace
 
-CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones)
+std::vector<double> to_values(const coupling::ParticleTotals& t) { return values(t); }
+std::vector<double> to_values(const coupling::SentTotals& t) { return values(t); }
+void from_values(const std::vector<double>& v, coupling::ParticleTotals& t) { set_values(t, v); }
+void from_values(const std::vector<double>& v, coupling::SentTotals& t) { set_values(t, v); }
+
+CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones,
+                           bool append)
     : zones_(std::move(zones)), zone_vapour_kg_(zones_.size(), 0.0) {
   if (core) thermal_.emplace(*core);
   ledger_ = std::make_unique<CsvWriter>(
@@ -58,11 +86,29 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
                                "drag_impulse_z_Ns", "momentum_sent_x_Ns", "momentum_sent_y_Ns", "momentum_sent_z_Ns",
                                "wall_heat_out_J", "outlet_particles", "outlet_mass_kg", "outlet_water_kg",
                                "outlet_enthalpy_J"},
-      17);
+      17, append);
   if (!zones_.empty()) {
-    zones_csv_ = std::make_unique<std::ofstream>(dir / "zones.csv");
-    *zones_csv_ << "time_s,zone,particles,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s\n";
+    const auto file = dir / "zones.csv";
+    const bool header = !append || !std::filesystem::exists(file) || std::filesystem::file_size(file) == 0;
+    zones_csv_ = std::make_unique<std::ofstream>(file, append ? std::ios::app : std::ios::trunc);
+    if (header)
+      *zones_csv_ << "time_s,zone,particles,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s\n";
   }
+}
+
+restart::Arrays CoupledBooks::saved() const {
+  restart::Arrays a{{"exchanged", values(exchanged_)}, {"delivered", values(delivered_)}, {"sent", values(sent_)},
+                    {"zone_vapour_kg", zone_vapour_kg_}};
+  if (thermal_) a["thermal_ledger"] = thermal_->saved();
+  return a;
+}
+
+void CoupledBooks::restore(const restart::Arrays& a) {
+  set_values(exchanged_, restart::take(a, "exchanged", members(exchanged_).size()));
+  set_values(delivered_, restart::take(a, "delivered", members(delivered_).size()));
+  set_values(sent_, restart::take(a, "sent", members(sent_).size()));
+  zone_vapour_kg_ = restart::take(a, "zone_vapour_kg", zones_.size());
+  if (thermal_) thermal_->restore(restart::take(a, "thermal_ledger", thermal_->saved().size()));
 }
 
 void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core) {

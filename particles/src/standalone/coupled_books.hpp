@@ -13,6 +13,7 @@
 
 #include "coupling/exchange_fields.hpp"
 #include "kiln/io/csv_writer.hpp"
+#include "kiln/io/restart_io.hpp"
 #include "standalone/coupled_particles.hpp"
 #include "standalone/thermal_ledger.hpp"
 
@@ -23,9 +24,16 @@ struct OutletTotals {
   double count = 0, mass_kg = 0, water_kg = 0, enthalpy_J = 0;
 };
 
+/// The totals as a list of numbers and back (restart files).
+[[nodiscard]] std::vector<double> to_values(const coupling::ParticleTotals& t);
+[[nodiscard]] std::vector<double> to_values(const coupling::SentTotals& t);
+void from_values(const std::vector<double>& v, coupling::ParticleTotals& t);
+void from_values(const std::vector<double>& v, coupling::SentTotals& t);
+
 class CoupledBooks {
  public:
-  CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones);
+  /// `append`: a continued run adds its rows to ledger.csv and zones.csv (then restore() the totals).
+  CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones, bool append = false);
 
   [[nodiscard]] ThermalLedger* thermal() noexcept { return thermal_ ? &*thermal_ : nullptr; }
   /// The window just computed: what the particles exchanged (and, with a thermal core, the thermal books).
@@ -41,6 +49,10 @@ class CoupledBooks {
   /// "" when every book closes to `tolerance` relative, else which term leaks and by how much.
   [[nodiscard]] std::string verdict(const ThermalCore* core, double tolerance) const;
   [[nodiscard]] std::string closure_summary(const ThermalCore* core) const;
+
+  /// Every cumulative total, for restart files, so that the books keep closing across a restart.
+  [[nodiscard]] restart::Arrays saved() const;
+  void restore(const restart::Arrays& saved);
 
  private:
   std::optional<ThermalLedger> thermal_;

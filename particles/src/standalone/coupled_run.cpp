@@ -24,6 +24,7 @@
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "standalone/coupled_books.hpp"
+#include "standalone/coupled_restart.hpp"
 #include "standalone/dem_step_check.hpp"
 #include "standalone/drying_output.hpp"
 #include "standalone/run_modes.hpp"
@@ -77,14 +78,40 @@ struct Pending {  // parallel scheme: the sources of the previous window
   coupling::ParticleTotals exchanged;
 };
 
+// Pending in a restart file: the outbox's fields ("field:NAME") and both totals.
+restart::Arrays saved(Pending& p) {
+  restart::Arrays a{{"sent", to_values(p.sent)}, {"exchanged", to_values(p.exchanged)}};
+  for (const auto& f : p.outbox.fields()) {
+    const auto v = p.outbox[f.name];
+    a["field:" + f.name] = {v.begin(), v.end()};
+  }
+  return a;
+}
+
+Pending pending_from(const restart::Arrays& a, bridge::Outbox outbox) {
+  Pending p{std::move(outbox), {}, {}};
+  from_values(restart::take(a, "sent", to_values(p.sent).size()), p.sent);
+  from_values(restart::take(a, "exchanged", to_values(p.exchanged).size()), p.exchanged);
+  for (const auto& f : p.outbox.fields()) p.outbox.set(f.name, restart::take(a, "field:" + f.name, p.outbox[f.name].size()));
+  return p;
+}
+
+// [run] stop_after_windows: a stop on request after that many windows from t = 0, as if Ctrl-C had
+// come in that window (tests stop a run at a known window with it; 0: never).
+long stop_after_windows(const SceneFile& scene) {
+  return scene.table("run").integer_or("stop_after_windows", 0, Range::non_negative());
+}
+
 class Outputs {
  public:
-  Outputs(const RunOptions& o, const CoupledParticles& p, const DryingOutputSettings& s) {
-    if (p.moving()) snapshots_.emplace(o.output_dir);
+  /// `append`: a continued run adds to the files of the run it continues.
+  Outputs(const RunOptions& o, const CoupledParticles& p, const DryingOutputSettings& s, bool append) {
+    if (p.moving()) snapshots_.emplace(o.output_dir, "particles", append);
     if (p.thermal) {
-      summary_.emplace(o.output_dir);
+      summary_.emplace(o.output_dir, append);
       if (!p.moving()) {
-        series_.emplace(o.output_dir, *p.thermal, s.particle_series, s.stride);
+        series_.emplace(o.output_dir, *p.thermal, s.particle_series, s.stride, append);
+        if (append) return;
         std::vector<Vec3> x, v;
         std::vector<double> d, xyz;
         p.gather(x, v, d);
@@ -154,9 +181,21 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     scene.root().fail("zones", "zone curves show moisture and temperature: they need a thermal model");
   const auto output_settings = DryingOutputSettings::from_scene(scene);
   const auto coupling_scene = bridge::CouplingScene::from_scene(scene, options.output_dir);
+  const long windows_per_restart = restart::windows_per_restart(scene.table("run"), run.window_s);
+  const long stop_after = stop_after_windows(scene);
   scene.check_unread(SceneTables::fluid_only());
+  std::optional<CoupledRestart> restored;
+  if (!options.continue_from.empty()) restored = read_coupled_restart(options.continue_from);
+  const long first_window = restored ? restored->at.window : 0;
+  const double t_first = static_cast<double>(first_window) * run.window_s;
+  if (restored && std::abs(restored->at.time_s - t_first) > 1e-9 * std::max(1.0, t_first))
+    throw std::runtime_error(fmt::format("{} continues window {} at t = {:.9g} s, but with [run] window_s = {:g} s "
+                                         "that window starts at {:.9g} s: window_s changed since",
+                                         options.continue_from.string(), first_window, restored->at.time_s, run.window_s,
+                                         t_first));
 
   ThermalCore* thermal = particles.thermal ? &*particles.thermal : nullptr;
+  if (restored && thermal) thermal->restore(restored->thermal);
   const coupling::ModelNeeds needs{drag.law != nullptr, drag.options.pressure_gradient_force,
                                    thermal && thermal->has_gas_heat_transfer(), thermal && thermal->has_drying()};
   const bool gas_thermal = needs.gas_heat || needs.drying;
@@ -168,7 +207,12 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     if (!particles.dem->restart_from.empty())
       scene.table("dem").fail("restart_from", "coupled runs do not restart from DEM restart files yet");
     if (options.threads > 0) particles.dem->system->set_threads(options.threads);
-    particles.insert(0.0, 0.0, [](std::size_t, std::size_t) {});
+    if (restored && restored->dem) {
+      particles.dem->system->restore(std::move(*restored->dem), true);
+      dem::apply_scene_extras(*particles.dem, restored->dem_extras);
+    } else {
+      particles.insert(0.0, 0.0, [](std::size_t, std::size_t) {});
+    }
     check_step.emplace(scene, *particles.dem->system);
     (*check_step)();
   }
@@ -195,17 +239,23 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   const auto locator = coupling::make_locator(controller.cells());
   coupling::WindowCoupling wc(*locator, drag.options);
 
-  Outputs outputs(options, particles, output_settings);
-  CoupledBooks books(options.output_dir, thermal, std::move(zones));
+  Outputs outputs(options, particles, output_settings, restored.has_value());
+  CoupledBooks books(options.output_dir, thermal, std::move(zones), restored.has_value());
   std::vector<Vec3> x, v, force;
   std::vector<double> d;
   std::vector<GasSample> samples;
   GasSample shown_gas;
   double evaporated = 0, last_output = 0;
-  outputs.write(0.0, particles, shown_gas, 0.0, 0.0);
-  if (thermal) {
-    particles.gather(x, v, d);
-    books.write_zones(0.0, x, *thermal, 0.0);
+  if (restored) {
+    books.restore(restored->books);
+    evaporated = restored->evaporated_kg;
+    last_output = restored->last_output_s;
+  } else {
+    outputs.write(0.0, particles, shown_gas, 0.0, 0.0);
+    if (thermal) {
+      particles.gather(x, v, d);
+      books.write_zones(0.0, x, *thermal, 0.0);
+    }
   }
 
   outlets::ThermalView view;
@@ -230,14 +280,37 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
 
   const bool parallel = controller.schema().scheme == bridge::Scheme::parallel;
   std::optional<Pending> pending;
-  if (parallel) {  // the first window's "previous sources": the solid fraction of the initial positions
+  restart::Arrays pending_saved;  // pending as it was before it went out (a fluid that aborts leaves it unsent)
+  if (parallel && restored) {
+    if (!restored->pending) throw std::runtime_error(fmt::format("{} holds no pending sources: it was written by a "
+                                                                 "serial run", options.continue_from.string()));
+    pending = pending_from(*restored->pending, controller.outbox());
+  } else if (parallel) {  // the first window's "previous sources": the solid fraction of the initial positions
     pending.emplace();
     pending->outbox = controller.outbox();
     particles.gather(x, v, d);
     if (pending->outbox.has("solid_volume_fraction"))
       pending->outbox.set("solid_volume_fraction", coupling::solid_fraction(*locator, x, d));
   }
+  // Where the run stands at a window boundary, for particles_restart.h5 (see coupled_restart.hpp).
+  auto save_restart = [&](long next_window, double t_at) {
+    CoupledRestart r;
+    r.at = {next_window, t_at};
+    r.regular_output_s = last_output;
+    r.evaporated_kg = evaporated;
+    r.last_output_s = last_output;
+    if (particles.dem) {
+      r.dem = particles.dem->system->state();
+      r.dem_extras = dem::scene_extras(*particles.dem);
+    }
+    if (thermal) r.thermal = thermal->saved();
+    r.books = books.saved();
+    if (parallel) r.pending = pending_saved.empty() ? saved(*pending) : pending_saved;
+    write_coupled_restart(options.output_dir / "particles_restart.h5", r);
+    spdlog::info("particles_restart.h5: window {} at t = {:.6g} s", next_window, t_at);
+  };
   log::Progress progress(run.end_time_s, "coupled");
+  progress.continues_from(t_first);
   // Wall time by phase (logged at the end as "timing: ..."): bridge = sending, receiving and waiting
   // for the fluid; coupling = locating particles, sampling the gas, drag and the source fields.
   enum Phase : std::size_t { kDem, kDrying, kCoupling, kBridge, kOutput };
@@ -249,7 +322,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   install_stop_handlers();
   std::optional<double> stopped_at;
   long done = windows;
-  for (long w = 0; w < windows; ++w) {
+  for (long w = first_window; w < windows; ++w) {
     const double t = static_cast<double>(w) * run.window_s;
     const double dT = std::min(run.window_s, run.end_time_s - t);
     const long n_steps = particles.dem ? dem_steps_per_window(scene, dT, dt_dem) : 1;
@@ -257,10 +330,19 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     clock.lap(kOutput);
     controller.begin_window({static_cast<std::uint64_t>(w), t, dT, 0});
     if (parallel) {
+      pending_saved = saved(*pending);
       controller.send(std::move(pending->outbox));
-      if (w > 0) books.add_sent(pending->sent, pending->exchanged);
     }
-    const bridge::Fields gas = controller.receive();
+    const bridge::Fields gas = [&] {
+      try {
+        return controller.receive();
+      } catch (const bridge::BridgeError& e) {
+        // A fluid stopped by its own signal aborts here, at t: both sides write their restart at t.
+        if (e.code() == bridge::ErrorCode::peer_aborted) save_restart(w, t);
+        throw;
+      }
+    }();
+    if (parallel && w > 0) books.add_sent(pending->sent, pending->exchanged);
     clock.lap(kBridge);
     const auto gas_cells = coupling::gas_on_cells(gas);
     particles.gather(x, v, d);
@@ -303,6 +385,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     clock.lap(kCoupling);
     if (parallel) {
       pending = Pending{std::move(out), sent, wc.totals()};
+      pending_saved.clear();
     } else {
       controller.send(std::move(out));
       books.add_sent(sent, wc.totals());
@@ -311,14 +394,22 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     particles.gather(x, v, d);
     if (thermal) books.add_zone_vapour(x, *thermal);
     books.write_ledger_row(t + dT, thermal, wall_heat_out(particles), outlet_totals(particles));
-    const bool stopping = stop_requested();
-    if ((w + 1) % run.windows_per_output() == 0 || w + 1 == windows || stopping) {
+    const bool stopping = stop_requested() || w + 1 == stop_after;
+    const bool regular = (w + 1) % run.windows_per_output() == 0 || w + 1 == windows;
+    // A stop between output times writes a row of its own; the restart holds the books without it,
+    // so that a continued run (which drops that row) writes the rows an uninterrupted run does.
+    if (stopping && !regular) save_restart(w + 1, t + dT);
+    if (regular || stopping) {
       outputs.write(t + dT, particles, shown_gas, evaporated, t + dT - last_output);
       if (thermal) books.write_zones(t + dT, x, *thermal, t + dT - last_output);
       evaporated = 0;
       last_output = t + dT;
     }
-    progress.update(t + dT, w + 1);
+    if ((stopping && regular) || (!stopping && windows_per_restart > 0 && (w + 1) % windows_per_restart == 0)) {
+      save_restart(w + 1, t + dT);
+      if (thermal) thermal->restart_integrators();  // so that a run continued from here integrates as this one
+    }
+    progress.update(t + dT, w + 1 - first_window);
     if (stopping) {
       stopped_at = t + dT;
       done = w + 1;
@@ -328,7 +419,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   clock.lap(kOutput);
   controller.finish();
   clock.lap(kBridge);
-  progress.finish(stopped_at.value_or(run.end_time_s), done);
+  progress.finish(stopped_at.value_or(run.end_time_s), done - first_window);
   spdlog::info("{}", clock.summary(run.end_time_s));
   if (locator->outside_count() > 0)
     spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",

@@ -60,35 +60,6 @@ void insert(DemScene& d, DemThermal& thermal, double t, double dt) {
   }
 }
 
-dem::RestartExtras restart_extras(const DemScene& d) {
-  dem::RestartExtras x;
-  for (std::size_t k = 0; k < d.inserters.size(); ++k)
-    x.text[fmt::format("insertion_{}", k + 1)] = d.inserters[k]->random_state();
-  for (std::size_t k = 0; k < d.outlets.size(); ++k) {
-    const auto& o = d.outlets[k];
-    x.numbers[fmt::format("outlet_{}", k + 1)] = {static_cast<double>(o.count), o.mass_kg, o.water_kg, o.enthalpy_J,
-                                                  o.temperature_mass_sum};
-  }
-  return x;
-}
-
-void apply_restart(DemScene& d, const dem::RestartExtras& x) {
-  for (std::size_t k = 0; k < d.inserters.size(); ++k) {
-    const auto it = x.text.find(fmt::format("insertion_{}", k + 1));
-    if (it != x.text.end()) d.inserters[k]->set_random_state(it->second);
-  }
-  for (std::size_t k = 0; k < d.outlets.size(); ++k) {
-    const auto it = x.numbers.find(fmt::format("outlet_{}", k + 1));
-    if (it == x.numbers.end() || it->second.size() != 5) continue;
-    auto& o = d.outlets[k];
-    o.count = static_cast<std::int64_t>(it->second[0]);
-    o.mass_kg = it->second[1];
-    o.water_kg = it->second[2];
-    o.enthalpy_J = it->second[3];
-    o.temperature_mass_sum = it->second[4];
-  }
-}
-
 }  // namespace
 
 int run_dem(const SceneFile& scene, const RunOptions& options) {
@@ -105,7 +76,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   if (!d.restart_from.empty()) {
     dem::RestartExtras extras;
     sys.restore(dem::read_restart(d.restart_from, extras));
-    apply_restart(d, extras);
+    dem::apply_scene_extras(d, extras);
     if (thermal.core) scene.table("dem").fail("restart_from", "restarts with contact heat need ThermalCore state, "
                                                              "which the restart file does not hold yet");
     spdlog::info("restarted from {} at t = {:.6g} s ({} particles)", d.restart_from, sys.time(), sys.size());
@@ -150,7 +121,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   const long windows_per_restart =
       d.restart_interval_s > 0 ? std::max(1L, std::lround(d.restart_interval_s / run.window_s)) : 0;
   auto save_restart = [&] {
-    dem::write_restart(options.output_dir / "restart.h5", sys.state(), restart_extras(d));
+    dem::write_restart(options.output_dir / "restart.h5", sys.state(), dem::scene_extras(d));
     sys.request_rebuild();  // so that a run restarted here continues identically
   };
   const long first = std::lround(sys.time() / run.window_s);

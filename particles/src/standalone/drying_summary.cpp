@@ -25,11 +25,12 @@ double wet_basis(const ThermalCore& core, std::size_t i) {
   return total > 0 ? m / total : 0.0;
 }
 
-DryingSummary::DryingSummary(const std::filesystem::path& dir)
+DryingSummary::DryingSummary(const std::filesystem::path& dir, bool append)
     : csv_(dir / "summary.csv",
            std::vector<std::string>{"time_s", "T_mean_K", "T_std_K", "moisture_wb_mean", "moisture_wb_std",
                                     "drying_rate_kg_per_s", "n_wet_surface", "n_receding_core", "n_dry",
-                                    "gas_temperature_K", "gas_vapour_mass_fraction"}) {}
+                                    "gas_temperature_K", "gas_vapour_mass_fraction"},
+           10, append) {}
 
 void DryingSummary::write(double t, const ThermalCore& core, const GasSample& gas, double evaporated_kg,
                           double interval) {
@@ -47,8 +48,13 @@ void DryingSummary::write(double t, const ThermalCore& core, const GasSample& ga
 }
 
 ParticleSeries::ParticleSeries(const std::filesystem::path& dir, const ThermalCore& core, bool series,
-                               std::size_t stride)
-    : file_(h5::File::create(dir / "particles.h5")), stride_(stride) {
+                               std::size_t stride, bool append)
+    : file_(append ? h5::File::open_write(dir / "particles.h5") : h5::File::create(dir / "particles.h5")),
+      stride_(stride) {
+  if (append) {
+    reopen(core);
+    return;
+  }
   const auto& root = file_.root();
   root.set_attribute("producer", std::string_view("kiln-particles " KILN_VERSION));
   time_ = std::make_unique<h5::GrowingTable>(root, "time_s", 1, "s");
@@ -72,6 +78,23 @@ ParticleSeries::ParticleSeries(const std::filesystem::path& dir, const ThermalCo
   moisture_ = std::make_unique<h5::GrowingTable>(group, "moisture_kg", tracked_, "kg");
   moisture_wb_ = std::make_unique<h5::GrowingTable>(group, "moisture_wet_basis", tracked_, "kg/kg");
   regime_ = std::make_unique<h5::GrowingTable>(group, "regime", tracked_, "0 wet surface, 1 receding core, 2 dry");
+}
+
+void ParticleSeries::reopen(const ThermalCore& core) {
+  const auto& root = file_.root();
+  auto open = [](const h5::Group& g, const char* name) {
+    return std::make_unique<h5::GrowingTable>(h5::GrowingTable::open(g, name));
+  };
+  time_ = open(root, "time_s");
+  gas_ = open(root, "gas_temperature_and_vapour");
+  if (!root.has("series")) return;
+  const auto group = root.open_group("series");
+  temperature_ = open(group, "temperature_K");
+  tracked_ = temperature_->columns();
+  if (!core.has_drying()) return;
+  moisture_ = open(group, "moisture_kg");
+  moisture_wb_ = open(group, "moisture_wet_basis");
+  regime_ = open(group, "regime");
 }
 
 void ParticleSeries::write(double t, const ThermalCore& core, const GasSample& gas) {

@@ -26,7 +26,8 @@ double wet_basis(const ThermalCore& core, std::size_t i);
 /// n_wet_surface, n_receding_core, n_dry, gas_temperature_K, gas_vapour_mass_fraction.
 class DryingSummary {
  public:
-  explicit DryingSummary(const std::filesystem::path& dir);
+  /// `append`: a continued run adds its rows.
+  explicit DryingSummary(const std::filesystem::path& dir, bool append = false);
   /// `evaporated_kg` since the previous row, over `interval_s`; `gas` is the gas shown beside the row.
   void write(double t_s, const ThermalCore& core, const GasSample& gas, double evaporated_kg, double interval_s);
 
@@ -37,13 +38,16 @@ class DryingSummary {
 /// DIR/particles.h5 time series of a population that neither grows nor shrinks.
 class ParticleSeries {
  public:
-  ParticleSeries(const std::filesystem::path& dir, const ThermalCore& core, bool series, std::size_t stride);
+  /// `append`: a continued run opens the file and adds its rows to the series.
+  ParticleSeries(const std::filesystem::path& dir, const ThermalCore& core, bool series, std::size_t stride,
+                 bool append = false);
   void write(double t_s, const ThermalCore& core, const GasSample& gas);
   /// The positions of fixed particles (x, y, z of every particle): /particles/position_m [tracked, 3],
   /// so that the run's XDMF index can place the series (cases/runner/run_xdmf.py).
   void write_positions(std::span<const double> xyz);
 
  private:
+  void reopen(const ThermalCore& core);
   h5::File file_;
   std::unique_ptr<h5::GrowingTable> time_, gas_, temperature_, moisture_, moisture_wb_, regime_;
   std::size_t stride_ = 1, tracked_ = 0;

@@ -10,6 +10,7 @@ struct RunOptions {
   std::filesystem::path output_dir;  // results go here; logs go to stderr
   int threads = 0;                   // 0: OpenMP default (all cores)
   bool check_only = false;           // validate the scene, build the models, run nothing
+  std::filesystem::path continue_from;  // coupled: particles_restart.h5 to continue from (empty: start at 0)
 };
 
 }  // namespace kiln::particles

@@ -14,4 +14,5 @@ target_sources(kiln_particles PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/dem_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/coupled_particles.cpp
   ${CMAKE_CURRENT_LIST_DIR}/coupled_books.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/coupled_restart.cpp
   ${CMAKE_CURRENT_LIST_DIR}/coupled_run.cpp)

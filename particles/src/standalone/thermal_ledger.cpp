@@ -49,6 +49,17 @@ void ThermalLedger::record_insertion(const ThermalCore& core, std::size_t i) {
   if (core.has_drying()) initial_water_kg_ += core.moisture_kg()[i];
 }
 
+std::vector<double> ThermalLedger::saved() const {
+  return {initial_enthalpy_J_, initial_water_kg_, removed_enthalpy_J_, removed_water_kg_,
+          heat_from_gas_J_,    external_heat_J_,  vapour_enthalpy_J_,  vapour_released_kg_};
+}
+
+void ThermalLedger::restore(std::span<const double> t) {
+  double* totals[] = {&initial_enthalpy_J_, &initial_water_kg_, &removed_enthalpy_J_, &removed_water_kg_,
+                      &heat_from_gas_J_,    &external_heat_J_,  &vapour_enthalpy_J_,  &vapour_released_kg_};
+  for (std::size_t k = 0; k < std::size(totals) && k < t.size(); ++k) *totals[k] = t[k];
+}
+
 LedgerClosure ThermalLedger::close(const ThermalCore& core) const {
   LedgerClosure c;
   c.energy_change_J = total_enthalpy(core) + removed_enthalpy_J_ - initial_enthalpy_J_;

@@ -2,7 +2,9 @@
 // The books of the particles' energy and water: what they hold, what they exchanged in each window
 // and what left with removed particles. close() compares the change of holdings with the sum of
 // the exchanges; the residual is what leaked.
+#include <span>
 #include <string>
+#include <vector>
 
 #include "thermal/thermal_core.hpp"
 
@@ -34,6 +36,9 @@ class ThermalLedger {
   [[nodiscard]] double external_heat_J() const noexcept { return external_heat_J_; }
   [[nodiscard]] double vapour_enthalpy_J() const noexcept { return vapour_enthalpy_J_; }
   [[nodiscard]] double vapour_released_kg() const noexcept { return vapour_released_kg_; }
+  /// Every total, for restart files (restore takes what saved gave).
+  [[nodiscard]] std::vector<double> saved() const;
+  void restore(std::span<const double> totals);
 
  private:
   double initial_enthalpy_J_ = 0, initial_water_kg_ = 0;

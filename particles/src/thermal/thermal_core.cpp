@@ -249,6 +249,28 @@ double ThermalCore::bytes_per_particle() const {
   return static_cast<double>(total) / static_cast<double>(size());
 }
 
+restart::Arrays ThermalCore::saved() const {
+  const auto& im = *impl_;
+  restart::Arrays out{{"state", im.state}, {"dried_out", {im.dry.begin(), im.dry.end()}}};
+  for (const auto& [name, column] : constant_columns(im.layout)) out[std::string(name)] = im.constants.*column;
+  return out;
+}
+
+void ThermalCore::restore(const restart::Arrays& saved) {
+  auto& im = *impl_;
+  const auto mass = saved.find("dry_mass_kg");
+  if (mass == saved.end()) throw std::runtime_error("restart file: no particle thermal state");
+  const std::size_t n = mass->second.size();
+  for (const auto& [name, column] : constant_columns(im.layout)) im.constants.*column = restart::take(saved, std::string(name), n);
+  im.state = restart::take(saved, "state", n * im.states());
+  const auto& dry = restart::take(saved, "dried_out", im.layout.drying ? n : 0);
+  im.dry.assign(dry.begin(), dry.end());
+  im.refresh_views();
+  restart_integrators();
+}
+
+void ThermalCore::restart_integrators() { std::fill(impl_->batch_changed.begin(), impl_->batch_changed.end(), 1); }
+
 IntegrationStats ThermalCore::integration_stats() const {
   IntegrationStats total = impl_->retired_stats;
   for (const auto& integrator : impl_->integrators) total += integrator->stats();

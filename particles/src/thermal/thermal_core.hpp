@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "kiln/io/restart_io.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "ode/batch_integrator.hpp"
 #include "thermal/gas_sample.hpp"
@@ -89,6 +90,15 @@ class ThermalCore {
   [[nodiscard]] double bytes_per_particle() const;
   /// Work counters of every integrator so far (steps, right-hand sides, restarts...).
   [[nodiscard]] IntegrationStats integration_stats() const;
+
+  /// What the core carries from one window to the next (per-particle states, constants, dry-out
+  /// flags), by name, for restart files. restore() replaces every particle with the saved ones; the
+  /// integrators then start afresh (CVODE's step history is not saved).
+  [[nodiscard]] restart::Arrays saved() const;
+  void restore(const restart::Arrays& saved);
+  /// The integrators start afresh at the next window: a restart point, so that a run continued
+  /// from it integrates exactly as this one does.
+  void restart_integrators();
 
  private:
   struct Impl;

@@ -12,7 +12,9 @@ namespace kiln {
 class CsvWriter {
  public:
   /// `significant_digits` per value (10 by default; 17 keeps every bit of a double, for books).
-  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits = 10);
+  /// `append`: a continued run adds its rows to the file (the header is written only if it is empty).
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits = 10,
+            bool append = false);
   void write_row(std::span<const double> values);
   [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return columns_; }
 

@@ -36,13 +36,16 @@ class Group;
 class GrowingTable {
  public:
   GrowingTable(const Group& parent, const std::string& name, std::size_t columns, std::string_view unit);
+  /// The existing table `name` of a file opened with File::open_write, to append after its rows.
+  static GrowingTable open(const Group& parent, const std::string& name);
   void append(std::span<const double> row);
   [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
   [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
 
  private:
+  GrowingTable() = default;
   Handle dataset_;
-  std::size_t columns_;
+  std::size_t columns_ = 0;
   std::size_t rows_ = 0;
 };
 
@@ -79,6 +82,8 @@ class Group {
   [[nodiscard]] Group create_group(const std::string& name) const;
   [[nodiscard]] Group open_group(const std::string& name) const;
   [[nodiscard]] bool has(const std::string& name) const;
+  /// Names of the group's members, in name order.
+  [[nodiscard]] std::vector<std::string> children() const;
 
   /// Writes a dense array of the given shape (row-major), with a "unit" attribute when not empty.
   void write(const std::string& name, std::span<const double> data, std::vector<std::size_t> shape,
@@ -96,6 +101,7 @@ class Group {
   void set_attribute(const std::string& name, std::string_view value) const;
   void set_attribute(const std::string& name, double value) const;
   void set_attribute(const std::string& name, std::int64_t value) const;
+  [[nodiscard]] bool has_attribute(const std::string& name) const;
   [[nodiscard]] std::string string_attribute(const std::string& name) const;
   [[nodiscard]] double double_attribute(const std::string& name) const;
   [[nodiscard]] std::int64_t int_attribute(const std::string& name) const;
@@ -109,6 +115,8 @@ class File {
   /// Creates (truncates) a file for writing.
   static File create(const std::filesystem::path& path);
   static File open_read(const std::filesystem::path& path);
+  /// Opens an existing file to add to it (a continued run appending to its outputs).
+  static File open_write(const std::filesystem::path& path);
   [[nodiscard]] Group& root() noexcept { return root_; }
   [[nodiscard]] const Group& root() const noexcept { return root_; }
   /// Pushes buffered data to disk so that a run that is killed later leaves a readable file.

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""A coupled run stopped half-way and continued in its folder (kiln run --continue) must give the
+results of a run that went through uninterrupted.
+
+  serial, parallel  cases/single_particle_coupled shortened to 40 windows, run three times:
+                      reference  uninterrupted, with a restart point at window 17 ([run] restart_interval_s)
+                      stopped    the same scene stopped after window 17 ([run] stop_after_windows, a
+                                 window between output times), then continued with --continue
+                      plain      uninterrupted, without restart points
+                    The continued folder's summary.csv, ledger.csv, zones.csv, balance.csv, probes.csv
+                    must equal the reference's byte for byte, particles.h5 and fields.h5 value for
+                    value, and the ledgers must close. A restart point starts CVODE's step history
+                    afresh (it is not saved), so against `plain` the results only agree to the
+                    integrator's tolerance: that difference is printed, and bounded by 1e-5 relative.
+  mismatch          restart files of different windows are refused with one line naming both.
+
+Usage: test_continue.py BUILD_DIR WORK_DIR {serial,parallel,mismatch}
+"""
+import argparse
+import pathlib
+import shutil
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import harness  # noqa: E402
+
+CSV_FILES = ("summary.csv", "ledger.csv", "zones.csv", "balance.csv", "probes.csv")
+STOP = 17
+
+
+def fail(message):
+    print(f"FAIL: {message}")
+    sys.exit(1)
+
+
+def scene(work, name, scheme, extra):
+    text = harness.long_scene(work / f"{name}.toml", 40.0).read_text()
+    text = text.replace('scheme = "serial"', f'scheme = "{scheme}"')
+    text = text.replace("[run]\n", "[run]\n" + "".join(f"{k} = {v}\n" for k, v in extra.items()), 1)
+    path = work / f"{name}.toml"
+    path.write_text(text)
+    return path
+
+
+def run(build, scene_path, out, *extra, expect=0):
+    code, stderr, seconds = harness.run_runner(build, scene_path, out, *extra)
+    print(f"{out.name}{' ' + ' '.join(extra) if extra else ''}: status {code} in {seconds:.1f} s")
+    if code != expect:
+        fail(f"{out.name}: status {code}, expected {expect}:\n{stderr}")
+    return stderr
+
+
+def h5_values(path):
+    """Every dataset of an HDF5 file by path (the producer attributes aside)."""
+    values = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda name, obj: values.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+    return values
+
+
+def compare_h5(name, a, b):
+    va, vb = h5_values(a), h5_values(b)
+    if sorted(va) != sorted(vb):
+        fail(f"{name}: datasets differ: {sorted(set(va) ^ set(vb))[:6]}")
+    for key in va:
+        if va[key].shape != vb[key].shape or not np.array_equal(va[key], vb[key], equal_nan=True):
+            fail(f"{name}: {key} differs")
+    print(f"{name}: {len(va)} datasets identical")
+
+
+def max_relative_difference(a, b):
+    """Largest difference relative to its column's largest value (the books' residual columns, which
+    are rounding noise, aside)."""
+    x = np.genfromtxt(a, delimiter=",", names=True)
+    y = np.genfromtxt(b, delimiter=",", names=True)
+    if x.shape != y.shape:
+        fail(f"{a.name}: {x.shape} rows against {y.shape}")
+    worst = 0.0
+    for name in x.dtype.names:
+        if "residual" not in name:
+            scale = max(np.abs(x[name]).max(), 1e-300)
+            worst = max(worst, float(np.abs(x[name] - y[name]).max() / scale))
+    return worst
+
+
+def continued(build, work, scheme):
+    reference = scene(work, "reference", scheme, {"restart_interval_s": float(STOP)})
+    stopped = scene(work, "stopped", scheme, {"restart_interval_s": float(STOP), "stop_after_windows": STOP})
+    plain = scene(work, "plain", scheme, {})
+    ref_out, out, plain_out = work / "reference", work / "continued", work / "plain"
+    run(build, reference, ref_out)
+    run(build, stopped, out, expect=130)
+    rows = (out / "ledger.csv").read_text().splitlines()
+    if float(rows[-1].split(",")[0]) != STOP:
+        fail(f"the stopped run's ledger ends at {rows[-1].split(',')[0]} s, expected {STOP}")
+    stopped_summary = (out / "summary.csv").read_text().splitlines()[-1].split(",")[0]
+    print(f"stopped at t = {STOP} s (last summary row at {stopped_summary} s: the stop's own row)")
+    err = run(build, stopped, out, "--continue")
+    if "continuing" not in err:
+        fail(f"the runner did not say it continues:\n{err}")
+    for name in CSV_FILES:
+        if (out / name).read_bytes() != (ref_out / name).read_bytes():
+            fail(f"{name} of the continued run differs from the uninterrupted one")
+        print(f"{name}: identical byte for byte ({len((out / name).read_text().splitlines())} lines)")
+    compare_h5("particles.h5", out / "particles.h5", ref_out / "particles.h5")
+    compare_h5("fields.h5", out / "fields.h5", ref_out / "fields.h5")
+    for name in ("particles.log", "fluid.log"):
+        if "---- kiln: continued" not in (out / name).read_text():
+            fail(f"{name} does not hold both runs")
+    ledger = (out / "ledger_summary.csv").read_text()
+    print(f"ledger_summary.csv of the continued run:\n{ledger.strip()}")
+    run(build, plain, plain_out)
+    for name in ("summary.csv", "ledger.csv"):
+        d = max_relative_difference(out / name, plain_out / name)
+        print(f"{name}: continued vs. an uninterrupted run without restart points: max relative difference {d:.2e}")
+        if d > 1e-5:
+            fail(f"{name}: the continued run is {d:.2e} away from an uninterrupted one")
+
+
+def mismatch(build, work):
+    early = scene(work, "early", "serial", {"stop_after_windows": 8})
+    late = scene(work, "late", "serial", {"stop_after_windows": STOP})
+    run(build, early, work / "early", expect=130)
+    run(build, late, work / "late", expect=130)
+    shutil.copy(work / "early" / "fluid_restart.h5", work / "late" / "fluid_restart.h5")
+    err = run(build, late, work / "late", "--continue", expect=2)
+    line = [line for line in err.splitlines() if "error:" in line]
+    if not line or "window 17" not in line[0] or "window 8" not in line[0]:
+        fail(f"no one-line refusal naming both windows:\n{err}")
+    print(f"refused: {line[0]}")
+    (work / "late" / "fluid_restart.h5").unlink()
+    err = run(build, late, work / "late", "--continue", expect=2)
+    print(f"refused: {[line for line in err.splitlines() if 'error:' in line][0]}")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("build", type=pathlib.Path)
+    parser.add_argument("work", type=pathlib.Path)
+    parser.add_argument("case", choices=("serial", "parallel", "mismatch"))
+    args = parser.parse_args()
+    work = harness.fresh(args.work / args.case)
+    if args.case == "mismatch":
+        mismatch(args.build, work)
+    else:
+        continued(args.build, work, args.case)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
