@@ -44,7 +44,7 @@ set_tests_properties(coupled.single_particle.run coupled.single_particle.prescri
                      PROPERTIES LABELS integration ENVIRONMENT "${coupled_env}")
 
 # A coupled run stopped half-way and continued in its folder (--continue) against an uninterrupted one.
-foreach(case serial parallel dem mismatch)
+foreach(case serial parallel dem signals mismatch)
   add_test(NAME coupled.runner.continue_${case}
            COMMAND /usr/bin/python3 ${coupled_dir}/test_continue.py ${CMAKE_BINARY_DIR} ${coupled_work}/continue ${case})
   set_tests_properties(coupled.runner.continue_${case} PROPERTIES LABELS integration TIMEOUT 180

@@ -15,13 +15,19 @@ results of a run that went through uninterrupted.
   dem               the same with 30 wet particles moved by the DEM instead of the fixed one (packed
                     in the box, settling onto its floor in the flow, drag both ways): the DEM state,
                     its neighbour lists and the inserter continue as well.
+  signals           the shipped scene (400 windows) stopped by Ctrl-C to the runner, and in a second
+                    folder by SIGTERM to kiln-fluid alone (it aborts at the next WINDOW: both sides
+                    write their restart at that window's start), each continued: it must end at
+                    400 s with the rows of an uninterrupted run (same times, values to 1e-3) and
+                    books that close.
   mismatch          restart files of different windows are refused with one line naming both.
 
-Usage: test_continue.py BUILD_DIR WORK_DIR {serial,parallel,dem,mismatch}
+Usage: test_continue.py BUILD_DIR WORK_DIR {serial,parallel,dem,signals,mismatch}
 """
 import argparse
 import pathlib
 import shutil
+import signal
 import sys
 
 import h5py
@@ -156,6 +162,42 @@ def continued(build, work, scheme, dem=False):
             fail(f"{name}: the continued run is {d:.2e} away from an uninterrupted one")
 
 
+def stop_and_continue(build, scene_path, out, plain_out, how):
+    runner = harness.start_runner(build.resolve(), scene_path, out)
+    if not harness.wait_for_rows(out / "ledger.csv", 30, 60, runner):
+        runner.kill()
+        fail(f"the run did not get going: {runner.communicate()[1][-2000:]}")
+    if how == "ctrl-c":
+        runner.send_signal(signal.SIGINT)
+    else:
+        harness.kill(harness.pid_of(out, "kiln-fluid"), signal.SIGTERM)
+    _, stderr = runner.communicate(timeout=90)
+    print(f"{how}: runner status {runner.returncode}")
+    if how == "ctrl-c" and runner.returncode != 130:
+        fail(f"Ctrl-C: status {runner.returncode}, expected 130:\n{stderr}")
+    err = run(build, scene_path, out, "--continue")
+    said = [line for line in err.splitlines() if "continuing" in line]
+    print(said[0] if said else "no 'continuing' line")
+    for name in ("summary.csv", "ledger.csv", "balance.csv"):
+        a = np.genfromtxt(out / name, delimiter=",", names=True)
+        b = np.genfromtxt(plain_out / name, delimiter=",", names=True)
+        if a.shape != b.shape or not np.array_equal(a["time_s"], b["time_s"]):
+            fail(f"{how}: {name} has rows at other times than an uninterrupted run's")
+    d = max_relative_difference(out / "summary.csv", plain_out / "summary.csv")
+    print(f"{how}: continued run's summary.csv vs. an uninterrupted run: max relative difference {d:.2e}")
+    if d > 1e-3:
+        fail(f"{how}: {d:.2e} away from an uninterrupted run")
+    if "ok" not in (out / "ledger_summary.csv").read_text() or ",leak" in (out / "ledger_summary.csv").read_text():
+        fail(f"{how}: the books of the continued run do not close")
+
+
+def signals(build, work):
+    scene_path = harness.long_scene(work / "scene.toml", 400.0)
+    run(build, scene_path, work / "plain")
+    stop_and_continue(build, scene_path, work / "ctrl-c", work / "plain", "ctrl-c")
+    stop_and_continue(build, scene_path, work / "fluid-sigterm", work / "plain", "fluid-sigterm")
+
+
 def mismatch(build, work):
     early = scene(work, "early", "serial", {"stop_after_windows": 8})
     late = scene(work, "late", "serial", {"stop_after_windows": STOP})
@@ -176,11 +218,13 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", type=pathlib.Path)
     parser.add_argument("work", type=pathlib.Path)
-    parser.add_argument("case", choices=("serial", "parallel", "dem", "mismatch"))
+    parser.add_argument("case", choices=("serial", "parallel", "dem", "signals", "mismatch"))
     args = parser.parse_args()
     work = harness.fresh(args.work / args.case)
     if args.case == "mismatch":
         mismatch(args.build, work)
+    elif args.case == "signals":
+        signals(args.build, work)
     else:
         continued(args.build, work, "serial" if args.case == "dem" else args.case, args.case == "dem")
     print("PASS")
