@@ -7,10 +7,13 @@ cell volume V = A dz; sources per unit cell volume, window averages from the par
 
     continuity  d(eps rho V)/dt     = F_in - F_out + S_v V                       (face mass flows F, kg/s)
     vapour      d(eps rho V Y)/dt   = F_in Y_up - F_out Y + S_v V
-    energy      d(eps rho V c_p T')/dt = c_p (F_in T'_up - F_out T') + (q + q_v) V + U P dz (T_w - T)
+    energy      d(eps rho V c_p T')/dt = c_p (F_in T'_up - F_out T') + (q + q_v - L_ref S_v) V + U P dz (T_w - T)
     momentum    0 = -eps dp/ds + f_s - beta u                                  (no gas inertia, no wall friction)
 
-with T' = T - 298.15 K (the reference of the vapour enthalpy the particles send). Within a window
+with T' = T - 298.15 K. The particles send the vapour's enthalpy q_v relative to liquid water at
+298.15 K, latent heat included (bridge/PROTOCOL.md section 5); the gas keeps that latent heat with its
+vapour, not in its temperature, so the energy equation takes q_v - L_ref S_v (L_ref = h_fg at 298.15 K)
+and the energy books count the mixture enthalpy c_p T' + L_ref Y (the same as kiln-fluid). Within a window
 eps moves linearly from its previous value to the new one, so the face flows are constant over the
 window: F_0 = rho U_in A at the inlet and F_{i+1} = F_i + S_v,i V - rho V (eps_new,i - eps_old,i)/dT.
 Vapour and energy go by explicit first-order upwind sub-steps with dt <= courant x (gas mass of the
@@ -23,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 T_REF = 298.15  # K: enthalpy reference (kiln::constants::enthalpy_reference_temperature)
+L_REF = 2441.676e3  # J/kg: latent heat of water at T_REF (IAPWS-95, Wagner & Pruss 2002)
 R_GAS = 8.314462618  # J/(mol K)
 M_AIR, M_WATER = 0.0289647, 0.018015268  # kg/mol
 
@@ -79,7 +83,7 @@ class Quantity:
 @dataclass
 class Books:
     mass: Quantity = field(default_factory=Quantity)      # kg
-    energy: Quantity = field(default_factory=Quantity)    # J, c_p (T - 298.15 K)
+    energy: Quantity = field(default_factory=Quantity)    # J, c_p (T - 298.15 K) + L_REF Y
     vapour: Quantity = field(default_factory=Quantity)    # kg
     received: dict = field(default_factory=lambda: {
         "solid_volume_time_received_m3s": 0.0, "heat_received_J": 0.0, "vapour_received_kg": 0.0,
@@ -178,9 +182,9 @@ class PlugFlow:
             T_up = np.concatenate([[Tp_in], Tp[:-1]])
             wall = UPdz * (s.wall_temperature_K - T_REF - Tp)
             Mv += dt * (F[:-1] * Y_up - F[1:] * Y + S_v * V)
-            E += dt * (cp * (F[:-1] * T_up - F[1:] * Tp) + (q + q_v) * V + wall)
+            E += dt * (cp * (F[:-1] * T_up - F[1:] * Tp) + (q + q_v - L_REF * S_v) * V + wall)
             b.vapour.outflow += dt * F[-1] * Y[-1]
-            b.energy.outflow += dt * cp * F[-1] * Tp[-1]
+            b.energy.outflow += dt * F[-1] * (cp * Tp[-1] + L_REF * Y[-1])
             wall_total += dt * wall.sum()
             M = rho * V * (eps_old + (eps_new - eps_old) * (k + 1) / steps)
             Y, Tp = Mv / M, E / (M * cp)
@@ -195,7 +199,7 @@ class PlugFlow:
         b.mass.source += float(S_v.sum()) * V * dT
         b.vapour.inflow += self.m_in * Y_in * dT
         b.vapour.source += float(S_v.sum()) * V * dT
-        b.energy.inflow += self.m_in * cp * Tp_in * dT
+        b.energy.inflow += self.m_in * (cp * Tp_in + L_REF * Y_in) * dT
         b.energy.source += float((q + q_v).sum()) * V * dT
         b.energy.wall += wall_total
         r = b.received
@@ -225,7 +229,7 @@ class PlugFlow:
         b = self.books
         b.mass.stored = float(M.sum())
         b.vapour.stored = float((M * self.Y).sum())
-        b.energy.stored = float((M * self.s.heat_capacity_J_kgK * (self.T - T_REF)).sum())
+        b.energy.stored = float((M * (self.s.heat_capacity_J_kgK * (self.T - T_REF) + L_REF * self.Y)).sum())
 
     def _restart_books(self):
         self.books = Books()

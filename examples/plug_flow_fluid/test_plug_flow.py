@@ -98,6 +98,26 @@ class SteadyStates(unittest.TestCase):
         self.assertAlmostEqual(m.Y[-1], expected, delta=1e-12)
         self.assertAlmostEqual(m.F[-1], M_DOT + added, delta=1e-15)
 
+    def test_evaporation_cools_the_gas_by_the_latent_heat(self):
+        # Particles at 298.15 K evaporate S (kg/(m3 s)) taking the latent heat from the gas: they send
+        # q = -S h_fg (heat from the gas) and q_v = +S h_fg (the vapour's enthalpy relative to liquid
+        # water at 298.15 K, PROTOCOL.md section 5). First law for the stream: the vapour joins at
+        # 298.15 K and the gas gives up the latent heat, (m_in + m_v) c_p T'_out = m_in c_p T'_in - m_v h_fg.
+        S, h_fg = 2e-3, 2441.676e3  # IAPWS-95 at 298.15 K
+        m = run_to_steady(pipe(), lambda m: dict(phi=np.full(m.s.cells, 0.2), q=np.full(m.s.cells, -S * h_fg),
+                                                S_v=np.full(m.s.cells, S), q_v=np.full(m.s.cells, S * h_fg)))
+        m_v = S * A * L
+        expected = 298.15 + (M_DOT * (420.0 - 298.15) - m_v * h_fg / CP) / (M_DOT + m_v)
+        print(f"evaporation: outlet {m.T[-1]:.9f} K, first law {expected:.9f} K (inlet 420 K)")
+        self.assertAlmostEqual(m.T[-1], expected, delta=1e-6 * (420.0 - expected))
+        self.assertLess(m.T[-1], 420.0 - 0.9 * m_v * h_fg / (M_DOT * CP))  # the gas did cool by it
+
+    def test_vapour_at_the_reference_temperature_leaves_the_gas_temperature(self):
+        S, h_fg = 2e-3, 2441.676e3
+        m = run_to_steady(pipe(inlet_temperature_K=298.15),
+                          lambda m: dict(phi=np.full(m.s.cells, 0.2), S_v=np.full(m.s.cells, S), q_v=np.full(m.s.cells, S * h_fg)))
+        self.assertLess(np.abs(m.T - 298.15).max(), 1e-9)
+
     def test_relaxation_to_the_particle_temperature_converges_to_the_exponential(self):
         # q = -H (T - T_p): dT/ds = -H A (T - T_p) / (m c_p), so T_out = T_p + (T_in - T_p) exp(-H A L/(m c_p)).
         # First-order upwind: the error halves when the cells double.

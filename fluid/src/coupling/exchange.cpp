@@ -15,7 +15,8 @@ bridge::FieldOffer fluid_offer(const FluidSettings& s) {
   read("drag_coefficient", bridge::Need::optional);
   read("drag_momentum_explicit", bridge::Need::optional);
   if (s.energy) read("heat_source", bridge::Need::optional);
-  if (s.vapour) read("vapour_source", bridge::Need::optional);
+  // the energy equation needs it too: it takes the latent heat out of vapour_enthalpy_source
+  if (s.vapour || s.energy) read("vapour_source", bridge::Need::optional);
   if (s.energy) read("vapour_enthalpy_source", bridge::Need::optional);
   return offer;
 }

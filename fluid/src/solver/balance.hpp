@@ -1,7 +1,9 @@
 #pragma once
 // The conservation ledger of the gas: per step, what came in and went out through the boundaries,
-// what the sources added, and what is stored at the end. Energy is sensible enthalpy
-// c_p (T - T_ref) with T_ref = 298.15 K (kiln::constants::enthalpy_reference_temperature).
+// what the sources added, and what is stored at the end. Energy is the mixture enthalpy
+// c_p (T - T_ref) + Y L(T_ref) with T_ref = 298.15 K (kiln::constants::enthalpy_reference_temperature):
+// sensible heat plus the latent heat the vapour carries, the reference of the particles' vapour
+// enthalpy (liquid water at T_ref). Without the vapour equation, the sensible part only.
 #include <array>
 #include <string_view>
 

@@ -10,13 +10,26 @@
 #include "equations/projection.hpp"
 #include "equations/scalar_transport.hpp"
 #include "grid/ghosts.hpp"
+#include "kiln/properties/water.hpp"
 #include "kiln/units/constants.hpp"
 
 namespace kiln::fluid {
 
 namespace {
 constexpr double T_ref = constants::enthalpy_reference_temperature;
+
+// The particles send the vapour's enthalpy relative to liquid water at T_ref (bridge/PROTOCOL.md
+// section 5: c_l (T_p - T_ref) + L(T_p)), so it holds the latent heat. The gas keeps that latent
+// heat with its vapour, not in its temperature: the mixture enthalpy is c_p (T - T_ref) + Y L(T_ref)
+// (Bird, Stewart & Lightfoot, Transport Phenomena, 2nd ed., eq. 19.3-4 with the enthalpy of each
+// species from a common reference), and the vapour equation carries the Y L(T_ref) part. The energy
+// equation, whose variable is the sensible part, therefore takes vapour_enthalpy_source minus
+// L(T_ref) vapour_source: only what the vapour brings above its own latent heat at T_ref.
+double latent_heat_at_reference() {
+  static const double L = water::latent_heat(T_ref);
+  return L;
 }
+}  // namespace
 
 std::span<const double> GasFields::field(std::string_view name) const {
   const std::span<const double> all[] = {gas_velocity, gas_pressure_gradient, gas_temperature, vapour_mass_fraction,
@@ -112,7 +125,10 @@ void FluidSolver::set_particle_source(std::string_view name, std::span<const dou
   } else if (name == "heat_source") {
     scatter(state_.heat_source, 0);
   } else if (name == "vapour_source") {
-    if (settings_.vapour) scatter(state_.vapour_source, 0);  // without the vapour equation it has no use
+    // The vapour equation needs it, and the energy equation its latent heat (latent_heat_at_reference).
+    if (!settings_.vapour && !(settings_.energy && !values.empty())) return;
+    if (state_.vapour_source.empty()) state_.vapour_source.assign(l.size, 0.0);
+    scatter(state_.vapour_source, 0);
   } else {
     scatter(state_.vapour_enthalpy_source, 0);
   }
@@ -238,12 +254,14 @@ StepRecord FluidSolver::storage() const {
   const double V = grid_.cell_volume();
   const double cp = gas_->heat_capacity();
   double m = 0.0, e = 0.0, v = 0.0;
+  const bool latent = settings_.energy && settings_.vapour;  // the energy books hold the vapour's latent heat
+  const double L = latent_heat_at_reference();
   for_each_cell(grid_.layout(), [&](int, int, int, std::ptrdiff_t pp) {
     if (grid_.is_solid(pp)) return;
     const auto p = static_cast<std::size_t>(pp);
     const double mass = state_.rho[p] * state_.eps[p] * V;
     m += mass;
-    e += mass * cp * (state_.T[p] - T_ref);
+    e += mass * (cp * (state_.T[p] - T_ref) + (latent ? L * state_.Y[p] : 0.0));
     v += mass * state_.Y[p];
   });
   r.mass.stored = m;
@@ -251,6 +269,29 @@ StepRecord FluidSolver::storage() const {
   r.vapour.stored = v;
   r.time_s = time_;
   return r;
+}
+
+// The energy books count the mixture enthalpy c_p (T - T_ref) + Y L(T_ref) (latent_heat_at_reference),
+// so that they add up to what the particles sent: the vapour's fluxes and source, times L(T_ref),
+// join the sensible ones. Without the vapour equation the evaporated vapour is not kept: its latent
+// heat is booked as a source that leaves the gas at once (energy out).
+void FluidSolver::add_latent_heat_to_energy_books(StepRecord& r, double dt) const {
+  const double L = latent_heat_at_reference();
+  if (settings_.vapour) {
+    r.energy.in += L * r.vapour.in;
+    r.energy.out += L * r.vapour.out;
+    r.energy.wall += L * r.vapour.wall;
+    r.energy.source += L * r.vapour.source;
+    return;
+  }
+  if (state_.vapour_source.empty()) return;
+  const double V = grid_.cell_volume();
+  double vapour_kg = 0.0;
+  for_each_cell(grid_.layout(), [&](int, int, int, std::ptrdiff_t p) {
+    if (!grid_.is_solid(p)) vapour_kg += state_.vapour_source[static_cast<std::size_t>(p)] * V * dt;
+  });
+  r.energy.source += L * vapour_kg;
+  r.energy.out += L * vapour_kg;
 }
 
 double FluidSolver::courant(double dt) const {
@@ -374,8 +415,11 @@ void FluidSolver::step(double dt, double fraction_end) {
   const double cp = gas_->heat_capacity();
   if (settings_.energy) {
     set_energy_diffusion(planes, cp);
+    const bool latent = !state_.vapour_source.empty();
+    const double L = latent_heat_at_reference();
     for (std::size_t p = planes.begin; p < planes.end; ++p) {
-      scalar_source_[p] = (state_.heat_source[p] + state_.vapour_enthalpy_source[p]) / cp;
+      const double sensible_vapour = state_.vapour_enthalpy_source[p] - (latent ? L * state_.vapour_source[p] : 0.0);
+      scalar_source_[p] = (state_.heat_source[p] + sensible_vapour) / cp;
       state_.T[p] -= T_ref;
     }
     const ScalarLedger e =
@@ -391,6 +435,7 @@ void FluidSolver::step(double dt, double fraction_end) {
     r.vapour = {v.in, v.out, v.wall, v.source, 0.0};
     r.scalar_substeps = std::max(r.scalar_substeps, v.substeps);
   }
+  if (settings_.energy) add_latent_heat_to_energy_books(r, dt);
   time_ += dt;
   const StepRecord stored = storage();
   r.time_s = time_;

@@ -122,6 +122,7 @@ class FluidSolver {
   void set_vapour_diffusion(IndexRange planes);
   void release_vapour_arrays();
   StepRecord storage() const;
+  void add_latent_heat_to_energy_books(StepRecord& r, double dt) const;
   void check_state(const StepRecord& r) const;
 
   FluidSettings settings_;

@@ -22,10 +22,10 @@ TEST(FluidOffer, ReadsOnlyTheSourcesOfTheEquationsItSolves) {
   EXPECT_EQ(read_names(coupling::fluid_offer(s)),
             (std::vector<std::string>{"solid_volume_fraction", "drag_coefficient", "drag_momentum_explicit", "heat_source",
                                       "vapour_source", "vapour_enthalpy_source"}));
-  s.vapour = false;
+  s.vapour = false;  // vapour_source still: the energy equation takes the vapour's latent heat out of its enthalpy
   EXPECT_EQ(read_names(coupling::fluid_offer(s)),
             (std::vector<std::string>{"solid_volume_fraction", "drag_coefficient", "drag_momentum_explicit", "heat_source",
-                                      "vapour_enthalpy_source"}));
+                                      "vapour_source", "vapour_enthalpy_source"}));
   s.energy = false;
   const auto o = coupling::fluid_offer(s);
   EXPECT_EQ(read_names(o), (std::vector<std::string>{"solid_volume_fraction", "drag_coefficient", "drag_momentum_explicit"}));

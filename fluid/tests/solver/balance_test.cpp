@@ -118,6 +118,101 @@ z_max = { type = "symmetry" }
   EXPECT_NEAR(t.mass.imbalance(init.mass.stored) / t.mass.in, 0.0, 1e-6);
 }
 
+// Evaporated water brings its latent heat with it as vapour, and the gas keeps it there: vapour
+// that enters at the gas's own temperature does not heat the gas (first law for adiabatic mixing).
+// The enthalpy the particles send is relative to liquid water at 298.15 K (PROTOCOL.md section 5).
+// Oracle values: IAPWS-95 (Wagner & Pruss 2002, via python3-iapws), h_fg(298.15 K) = 2441.676 kJ/kg;
+// saturated vapour at 350 K minus liquid at 298.15 K: 2532.898 kJ/kg.
+std::string humid_box(double T, double vapour, double vapour_enthalpy, const char* x_min, const char* x_max) {
+  return fmt::format(R"(
+[fluid]
+[fluid.initial]
+temperature_K = {T}
+vapour_mass_fraction = 0.01
+[fluid.grid]
+size_m = [0.1, 0.1, 0.00625]
+cells = [16, 16, 1]
+[fluid.gas]
+model = "constant"
+density_kg_m3 = 1.0
+viscosity_Pa_s = 2.0e-5
+conductivity_W_mK = 0.03
+heat_capacity_J_kgK = 1010.0
+vapour_diffusivity_m2_s = 3.0e-5
+[fluid.prescribed]
+[[fluid.prescribed.region]]
+shape = "box"
+min_m = [0.0, 0.0, -1.0]
+max_m = [0.1, 0.1, 1.0]
+vapour_source_kg_m3_s = {sv}
+vapour_enthalpy_source_W_m3 = {qv}
+[fluid.boundaries]
+x_min = {x_min}
+x_max = {x_max}
+y_min = {{ type = "symmetry" }}
+y_max = {{ type = "symmetry" }}
+z_min = {{ type = "symmetry" }}
+z_max = {{ type = "symmetry" }}
+)",
+                     fmt::arg("T", T), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy), fmt::arg("x_min", x_min),
+                     fmt::arg("x_max", x_max));
+}
+
+double max_temperature_change(const FluidSolver& s, double T0) {
+  double worst = 0.0;
+  for_each_cell(s.grid().layout(), [&](int, int, int, std::ptrdiff_t p) {
+    worst = std::max(worst, std::abs(s.state().T[static_cast<std::size_t>(p)] - T0));
+  });
+  return worst;
+}
+
+TEST(GasEnergy, VapourAtTheReferenceTemperatureLeavesTheGasTemperatureUnchanged) {
+  const double sv = 1e-3, h_fg = 2441.676e3;  // kg/(m3 s); J/kg, IAPWS-95 at 298.15 K
+  FluidSolver s(SceneFile::parse(humid_box(298.15, sv, sv * h_fg, R"({ type = "symmetry" })", R"({ type = "symmetry" })")));
+  s.advance(0.0, 1.0);
+  // had the latent heat gone into the temperature: sv h_fg / (rho c_p) = 2.4 K in this second
+  const double latent_rise = sv * h_fg / (1.0 * 1010.0);
+  EXPECT_LT(max_temperature_change(s, 298.15), 1e-3 * latent_rise);
+  // the vapour is there, and the energy books hold its enthalpy: stored change = source = sv h_fg V t
+  const double volume = 0.1 * 0.1 * 0.00625;
+  EXPECT_NEAR((s.totals().vapour.stored - s.initial().vapour.stored) / (sv * volume), 1.0, 1e-9);
+  EXPECT_NEAR((s.totals().energy.stored - s.initial().energy.stored) / (sv * h_fg * volume), 1.0, 1e-9);
+}
+
+TEST(GasEnergy, WithoutTheVapourEquationTheLatentHeatLeavesWithTheVapourAndTheBooksClose) {
+  const double sv = 1e-3, h_fg = 2441.676e3;
+  std::string text = humid_box(298.15, sv, sv * h_fg, R"({ type = "symmetry" })", R"({ type = "symmetry" })");
+  text.replace(text.find("[fluid]\n"), 8, "[fluid]\nvapour = false\n");
+  FluidSolver s(SceneFile::parse(text));
+  ASSERT_FALSE(s.solves_vapour());
+  s.advance(0.0, 1.0);
+  EXPECT_LT(max_temperature_change(s, 298.15), 1e-3 * sv * h_fg / 1010.0);
+  const auto& t = s.totals();
+  const double volume = 0.1 * 0.1 * 0.00625;
+  EXPECT_NEAR(t.energy.source / (sv * h_fg * volume), 1.0, 1e-9);  // what the particles sent
+  // gone with the untracked vapour: L(298.15 K) of kiln::water (Clausius-Clapeyron on its saturation
+  // curve) is 2441.89 kJ/kg, 9e-5 above IAPWS-95's
+  EXPECT_NEAR(t.energy.out / (sv * h_fg * volume), 1.0, 2e-4);
+  EXPECT_NEAR(t.energy.imbalance(s.initial().energy.stored), 0.0, 1e-9 * sv * h_fg * volume);
+}
+
+TEST(GasEnergy, VapourAtTheGasTemperatureHeatsAFlowingGasOnlyByItsLargerHeatCapacity) {
+  // 350 K gas through the box; saturated vapour of 350 K enters everywhere. The vapour's sensible
+  // enthalpy above 298.15 K (h_v(350 K) - h_fg(298.15 K) = 91.2 kJ/kg, as vapour of c_p ~ 1.76 kJ/(kg K))
+  // exceeds the gas's c_p (T - 298.15 K) = 52.4 kJ/kg, so the gas warms a little, by
+  // sv (91.2 - 52.4) kJ/kg per unit volume: 1.6 % of the latent heat's 2.5 MJ/kg.
+  const double sv = 1e-3, h_v = 2532.898e3, h_fg_ref = 2441.676e3;
+  const char* inlet = R"({ type = "inlet", normal_velocity_m_s = 0.05, temperature_K = 350.0, vapour_mass_fraction = 0.01 })";
+  FluidSolver s(SceneFile::parse(humid_box(350.0, sv, sv * h_v, inlet, R"({ type = "outlet" })")));
+  s.advance(0.0, 1.0);
+  const double latent_rise = sv * h_v / (1.0 * 1010.0);  // the whole vapour enthalpy as temperature
+  const double sensible_excess = sv * (h_v - h_fg_ref - 1010.0 * (350.0 - 298.15)) / 1010.0;  // K/s
+  const double dT = max_temperature_change(s, 350.0);
+  EXPECT_GT(dT, 0.0);
+  EXPECT_LT(dT, 1.2 * sensible_excess);
+  EXPECT_LT(dT, 0.02 * latent_rise);
+}
+
 // Without the vapour equation (a coupled heat-only scene) the gas keeps its vapour field exactly
 // and holds none of the arrays only that equation uses; nothing else of the gas changes.
 TEST(VapourTransport, StoppedItLeavesYAsItWasAndTheRestOfTheGasUnchanged) {
