@@ -20,9 +20,11 @@ mixing in the particle's cell, upwind outflow):
   gas cooled by          dT_gas = Q / (m c_p) <= 0.35 K, 0.5 % of the 67 K wet-bulb depression
   gas humidified by      dY = (Q / 2.4e6 J/kg) / m <= 1.5e-4, 0.6 % of the 0.026 surface-gas difference
 So the coupled particle dries up to ~0.6 % slower, and its temperature differs by less than
-dT_gas. Tolerances (twice the bounds): particle temperature within 0.7 K at every output, moisture
-within 1.2 % of the initial wet-basis moisture, and the coupled particle never ahead of the oracle
-on average (it must dry slower, not faster). The bounds hold only because the box gas barely
+dT_gas, plus what being up to 0.6 % late does where its temperature changes fast (the final heating
+after dry-out, ~0.8 K/s): |dT/dt| x 0.6 % of t. Tolerances (twice the bounds): particle temperature
+within 0.7 K + |dT/dt| x 1.2 % of t at every output, moisture within 1.2 % of the initial wet-basis
+moisture, and the coupled particle never ahead of the oracle on average (it must dry slower, not
+faster). The bounds hold only because the box gas barely
 changes: this is not a tolerance for arbitrary coupled scenes.
 
 Usage: single_particle.py BUILD_DIR WORK_DIR {run,prescribed,compare,outputs,parallel}
@@ -42,6 +44,7 @@ import harness
 
 ROOT = harness.ROOT
 T_TOL_K = 0.7
+LATE_TOL = 0.012  # of the elapsed time: how late the coupled particle may be
 MOISTURE_TOL = 0.012  # of the initial wet-basis moisture
 
 
@@ -74,19 +77,23 @@ def compare(work):
     if c.shape != p.shape or not np.allclose(c["time_s"], p["time_s"]):
         sys.exit(f"output times differ: {c.shape} vs {p.shape}")
     dT = c["T_mean_K"] - p["T_mean_K"]
+    # the gas cooling, plus being late by up to 1.2 % of t where the temperature changes fast
+    allowed_dT = T_TOL_K + np.abs(np.gradient(p["T_mean_K"], p["time_s"])) * LATE_TOL * p["time_s"]
     dX = c["moisture_wb_mean"] - p["moisture_wb_mean"]
     x0 = p["moisture_wb_mean"][0]
     wet = p["moisture_wb_mean"] > 0
     print(f"{len(c)} outputs to t = {c['time_s'][-1]:g} s")
+    worst = int(np.argmax(np.abs(dT) / allowed_dT))
     print(f"particle temperature: max |coupled - prescribed| = {np.max(np.abs(dT)):.3f} K "
-          f"(at t = {c['time_s'][np.argmax(np.abs(dT))]:g} s; allowed {T_TOL_K} K)")
+          f"(at t = {c['time_s'][np.argmax(np.abs(dT))]:g} s); closest to its bound at t = {c['time_s'][worst]:g} s: "
+          f"{abs(dT[worst]):.3f} K of {allowed_dT[worst]:.3f} K allowed")
     print(f"moisture (wet basis): max |coupled - prescribed| = {np.max(np.abs(dX)):.2e} "
           f"= {np.max(np.abs(dX)) / x0:.2%} of the initial {x0:.4f} (allowed {MOISTURE_TOL:.1%}); "
           f"mean difference while wet {np.mean(dX[wet]):+.2e}")
     print(f"final moisture: coupled {c['moisture_wb_mean'][-1]:.3e}, prescribed {p['moisture_wb_mean'][-1]:.3e}; "
           f"final temperature: coupled {c['T_mean_K'][-1]:.3f} K, prescribed {p['T_mean_K'][-1]:.3f} K")
     problems = []
-    if np.max(np.abs(dT)) > T_TOL_K:
+    if np.any(np.abs(dT) > allowed_dT):
         problems.append("temperature outside the coupling error")
     if np.max(np.abs(dX)) > MOISTURE_TOL * x0:
         problems.append("moisture outside the coupling error")
