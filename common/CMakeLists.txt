@@ -29,6 +29,7 @@ if(KILN_BUILD_TESTS)
       tests/properties/air_test.cpp
       tests/properties/humid_air_test.cpp
       tests/io/hdf5_test.cpp
+      tests/io/restart_io_test.cpp
       tests/log/phase_clock_test.cpp
     LIBS kiln::common)
   target_include_directories(common_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -9,8 +9,6 @@ boundary; trim_outputs() drops the rows and snapshots the continued run will wri
     output time of each side's restart file, which drops the extra row a stop between output times
     writes, so that the continued run's files read as those of an uninterrupted run.
 """
-import pathlib
-
 import h5py
 
 PARTICLES_RESTART = "particles_restart.h5"

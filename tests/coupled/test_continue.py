@@ -11,7 +11,8 @@ results of a run that went through uninterrupted.
                     must equal the reference's byte for byte, particles.h5 and fields.h5 value for
                     value, and the ledgers must close. A restart point starts CVODE's step history
                     afresh (it is not saved), so against `plain` the results only agree to the
-                    integrator's tolerance: that difference is printed (and bounded by 1e-3 relative).
+                    integrator's tolerance (further with the DEM, whose paths part chaotically):
+                    the difference is printed, and bounded by 1e-2 relative.
   dem               the same with 30 wet particles moved by the DEM instead of the fixed one (packed
                     in the box, settling onto its floor in the flow, drag both ways): the DEM state,
                     its neighbour lists and the inserter continue as well.
@@ -25,6 +26,7 @@ results of a run that went through uninterrupted.
 Usage: test_continue.py BUILD_DIR WORK_DIR {serial,parallel,dem,signals,mismatch}
 """
 import argparse
+import csv
 import pathlib
 import shutil
 import signal
@@ -128,6 +130,17 @@ def max_relative_difference(a, b):
     return worst
 
 
+def check_books(out):
+    """Every link of the cross-process ledger over the whole continued run closes to 1e-8."""
+    with open(out / "ledger_summary.csv") as f:
+        rows = list(csv.DictReader(f))
+    bad = [r for r in rows if r["status"] not in ("ok", "info")]
+    if not rows or bad:
+        fail(f"the books of the continued run do not close: {bad or 'no ledger_summary.csv rows'}")
+    worst = max(float(r["relative"]) for r in rows if r["status"] == "ok")
+    print(f"ledger_summary.csv: {len(rows)} links close, worst {worst:.1e} relative (tolerance 1e-8)")
+
+
 def continued(build, work, scheme, dem=False):
     reference = scene(work, "reference", scheme, {"restart_interval_s": float(STOP)}, dem)
     stopped = scene(work, "stopped", scheme, {"restart_interval_s": float(STOP), "stop_after_windows": STOP}, dem)
@@ -152,13 +165,12 @@ def continued(build, work, scheme, dem=False):
     for name in ("particles.log", "fluid.log"):
         if "---- kiln: continued" not in (out / name).read_text():
             fail(f"{name} does not hold both runs")
-    ledger = (out / "ledger_summary.csv").read_text()
-    print(f"ledger_summary.csv of the continued run:\n{ledger.strip()}")
+    check_books(out)
     run(build, plain, plain_out)
     for name in ("summary.csv", "ledger.csv"):
         d = max_relative_difference(out / name, plain_out / name)
         print(f"{name}: continued vs. an uninterrupted run without restart points: max relative difference {d:.2e}")
-        if d > 1e-3:
+        if d > 1e-2:
             fail(f"{name}: the continued run is {d:.2e} away from an uninterrupted one")
 
 
@@ -187,8 +199,7 @@ def stop_and_continue(build, scene_path, out, plain_out, how):
     print(f"{how}: continued run's summary.csv vs. an uninterrupted run: max relative difference {d:.2e}")
     if d > 1e-3:
         fail(f"{how}: {d:.2e} away from an uninterrupted run")
-    if "ok" not in (out / "ledger_summary.csv").read_text() or ",leak" in (out / "ledger_summary.csv").read_text():
-        fail(f"{how}: the books of the continued run do not close")
+    check_books(out)
 
 
 def signals(build, work):

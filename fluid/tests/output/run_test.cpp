@@ -19,7 +19,7 @@ std::filesystem::path source_dir() {
 
 TEST(StandaloneRun, ExampleScenesValidate) {
   for (const char* name : {"cavity_re100.toml", "silo_slot.toml"}) {
-    RunOptions o{source_dir() / name, std::filesystem::temp_directory_path() / "kiln_fluid_check", true};
+    RunOptions o{source_dir() / name, std::filesystem::temp_directory_path() / "kiln_fluid_check", true, {}};
     EXPECT_EQ(run_prescribed(SceneFile::load(o.scene_file), o), 0) << name;
   }
 }
@@ -31,7 +31,7 @@ TEST(StandaloneRun, ShortRunWritesFieldsXdmfProbesAndBalance) {
   std::string text = testing::read_text(source_dir() / "silo_slot.toml");
   text.replace(text.find("end_time_s = 2.0"), 16, "end_time_s = 0.02");
   text.replace(text.find("interval_s = 0.5"), 16, "interval_s = 0.01");
-  RunOptions o{"silo_slot.toml", out, false};
+  RunOptions o{"silo_slot.toml", out, false, {}};
   ASSERT_EQ(run_prescribed(SceneFile::parse(text, "silo_slot.toml"), o), 0);
   auto f = h5::File::open_read(out / "fields.h5");
   std::vector<std::size_t> shape;

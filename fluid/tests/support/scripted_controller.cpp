@@ -91,7 +91,7 @@ std::filesystem::path write_scene(const std::filesystem::path& dir, const std::s
 }
 
 FluidThread::FluidThread(const std::filesystem::path& scene, const std::filesystem::path& out)
-    : options_{scene, out, false} {
+    : options_{scene, out, false, {}} {
   thread_ = std::thread([this] {
     try {
       code_ = run_coupled(SceneFile::load(options_.scene_file), options_);

@@ -4,6 +4,9 @@
 // and numeric records for the outlet books. A run restarted from such a file continues bit for bit
 // as the original did, because the original rebuilds its lists right after writing it (see
 // DemSystem::request_rebuild) and the restarted run rebuilds at the same step from the same state.
+// The file also holds the lists' skin reference (positions at the last rebuild), so that a coupled
+// run continued at a window boundary keeps its lists instead (DemSystem::restore with keep_lists)
+// and continues as the uninterrupted run, without a restart point of its own.
 #include <filesystem>
 #include <map>
 #include <string>

@@ -23,6 +23,7 @@ void SnapshotWriter::read_frames() {
   for (const auto& name : snapshots_.children()) {
     const auto g = snapshots_.open_group(name);
     Frame f{name, g.double_attribute("time_s"), g.read_doubles("radius_m").size(), {"radius_m", "id"}, vector_fields};
+    if (g.has("temperature_K")) f.scalars.push_back("temperature_K");  // then the extra fields, in name order
     for (const auto& field : g.children())
       if (field != "position_m" && std::ranges::find(f.scalars, field) == f.scalars.end() &&
           std::ranges::find(vector_fields, field) == vector_fields.end())

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "dem/restart.hpp"
 #include "standalone/particle_batch.hpp"
@@ -196,6 +197,19 @@ void CoupledParticles::insert(double t, double dt, const std::function<void(std:
       }
     added(a.front(), a.size());
   }
+}
+
+std::vector<double> CoupledParticles::fixed_xyz() const {
+  std::vector<double> xyz;
+  for (const Vec3& x : fixed_) xyz.insert(xyz.end(), {x.x, x.y, x.z});
+  return xyz;
+}
+
+void CoupledParticles::restore_fixed(const std::vector<double>& xyz) {
+  if (xyz.size() != 3 * fixed_.size())
+    throw std::runtime_error(fmt::format("the restart file holds {} fixed particles, the scene places {}",
+                                         xyz.size() / 3, fixed_.size()));
+  for (std::size_t i = 0; i < fixed_.size(); ++i) fixed_[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
 }
 
 void CoupledParticles::sync_dem() {

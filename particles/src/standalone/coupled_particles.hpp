@@ -41,6 +41,10 @@ class CoupledParticles {
   void insert(double t, double dt, const std::function<void(std::size_t, std::size_t)>& added);
   /// Hands the thermal state (temperature, mass, diameter) back to the DEM after a window.
   void sync_dem();
+  /// Positions of particles without DEM (x, y, z of each; empty with DEM), for restart files;
+  /// restore_fixed() takes them back (they must be as many as the scene places).
+  [[nodiscard]] std::vector<double> fixed_xyz() const;
+  void restore_fixed(const std::vector<double>& xyz);
 
   std::optional<dem::DemScene> dem;
   std::optional<ThermalCore> thermal;

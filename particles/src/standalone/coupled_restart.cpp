@@ -9,6 +9,7 @@ void write_coupled_restart(const std::filesystem::path& file, const CoupledResta
     root.set_attribute("last_output_s", r.last_output_s);
     if (r.dem) dem::write_state(root.create_group("dem"), *r.dem, r.dem_extras);
     restart::write_arrays(root.create_group("thermal"), r.thermal);
+    restart::write_arrays(root.create_group("fixed"), {{"position_m", r.fixed_xyz}});
     restart::write_arrays(root.create_group("books"), r.books);
     if (r.pending) restart::write_arrays(root.create_group("pending"), *r.pending);
   });
@@ -23,6 +24,7 @@ CoupledRestart read_coupled_restart(const std::filesystem::path& file) {
   r.last_output_s = root.double_attribute("last_output_s");
   if (root.has("dem")) r.dem = dem::read_state(root.open_group("dem"), r.dem_extras);
   r.thermal = restart::read_arrays(root.open_group("thermal"));
+  r.fixed_xyz = restart::read_arrays(root.open_group("fixed")).at("position_m");
   r.books = restart::read_arrays(root.open_group("books"));
   if (root.has("pending")) r.pending = restart::read_arrays(root.open_group("pending"));
   return r;

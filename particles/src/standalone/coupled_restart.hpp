@@ -2,7 +2,7 @@
 // DIR/particles_restart.h5: where the particle side of a coupled run stood at a window boundary
 // (a stop on request, a stop of the fluid, or every [run] restart_interval_s), so that
 // `kiln-particles SCENE --continue-from DIR/particles_restart.h5` continues it there. It holds the
-// DEM state (dem/restart.hpp, lists kept), the thermal core, the books behind ledger.csv and the
+// DEM state (dem/restart.hpp, lists kept) or the positions of fixed particles, the thermal core, the books behind ledger.csv and the
 // end-of-run verdict, the output bookkeeping and, in the parallel scheme, the sources of the last
 // window that go out with the next WINDOW. kiln-fluid writes fluid_restart.h5 at the same window.
 #include <filesystem>
@@ -22,6 +22,7 @@ struct CoupledRestart {
   double last_output_s = 0;
   std::optional<dem::DemSystem::State> dem;
   dem::RestartExtras dem_extras;
+  std::vector<double> fixed_xyz;  // particles without DEM: x, y, z of each
   restart::Arrays thermal, books;
   std::optional<restart::Arrays> pending;  // parallel: outbox fields, "sent:" and "exchanged:" totals
 };

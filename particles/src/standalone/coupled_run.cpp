@@ -195,6 +195,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
                                          t_first));
 
   ThermalCore* thermal = particles.thermal ? &*particles.thermal : nullptr;
+  if (restored && !particles.dem) particles.restore_fixed(restored->fixed_xyz);
   if (restored && thermal) thermal->restore(restored->thermal);
   const coupling::ModelNeeds needs{drag.law != nullptr, drag.options.pressure_gradient_force,
                                    thermal && thermal->has_gas_heat_transfer(), thermal && thermal->has_drying()};
@@ -205,7 +206,8 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   std::optional<DemStepCheck> check_step;
   if (particles.dem) {
     if (!particles.dem->restart_from.empty())
-      scene.table("dem").fail("restart_from", "coupled runs do not restart from DEM restart files yet");
+      scene.table("dem").fail("restart_from", "a coupled run continues from its own particles_restart.h5 "
+                                                "and fluid_restart.h5: ./kiln run SCENE --out DIR --continue");
     if (options.threads > 0) particles.dem->system->set_threads(options.threads);
     if (restored && restored->dem) {
       particles.dem->system->restore(std::move(*restored->dem), true);
@@ -303,6 +305,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       r.dem = particles.dem->system->state();
       r.dem_extras = dem::scene_extras(*particles.dem);
     }
+    r.fixed_xyz = particles.fixed_xyz();
     if (thermal) r.thermal = thermal->saved();
     r.books = books.saved();
     if (parallel) r.pending = pending_saved.empty() ? saved(*pending) : pending_saved;

@@ -71,7 +71,7 @@ struct Folder {
   ~Folder() { fs::remove_all(dir); }
   [[nodiscard]] RunOptions options(const std::string& scene, const std::string& name) const {
     std::ofstream(dir / (name + ".toml")) << scene;
-    return {dir / (name + ".toml"), dir / name, 1, false};
+    return {dir / (name + ".toml"), dir / name, 1, false, {}};
   }
   [[nodiscard]] std::string endpoint(const std::string& name) const { return "ipc://" + (dir / name / "kiln-bridge.sock").string(); }
 };

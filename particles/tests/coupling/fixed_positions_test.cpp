@@ -105,7 +105,7 @@ count = 120
 diameter_m = 0.003
 region = {shape = "box", min_m = [0, 0, 0], max_m = [0.03, 0.03, 0.04]}
 )";
-  RunOptions o{dem_scene, dir / "dem", 1, false};
+  RunOptions o{dem_scene, dir / "dem", 1, false, {}};
   ASSERT_EQ(run_dem(SceneFile::load(dem_scene), o), 0);
   ASSERT_TRUE(fs::exists(dir / "dem" / "restart.h5"));
   // the oracle: the last snapshot of the same run (t = 0.05 s), by particle id

@@ -66,7 +66,7 @@ TEST(DemRunMode, RunsAndARestartedRunEndsInTheSameState) {
   std::filesystem::create_directories(dir);
   const auto scene_a = dir / "a.toml";
   std::ofstream(scene_a) << kScene;
-  RunOptions a{scene_a, dir / "a", 1, false};
+  RunOptions a{scene_a, dir / "a", 1, false, {}};
   ASSERT_EQ(run_dem(SceneFile::load(scene_a), a), 0);
   ASSERT_TRUE(std::filesystem::exists(dir / "a" / "particles.xmf"));
   ASSERT_TRUE(std::filesystem::exists(dir / "a" / "restart.h5"));  // last written at t = 0.06
@@ -80,10 +80,10 @@ TEST(DemRunMode, RunsAndARestartedRunEndsInTheSameState) {
   std::string mid = kScene;
   mid.replace(mid.find("end_time_s = 0.06"), 17, "end_time_s = 0.03");
   std::ofstream(scene_mid) << mid;
-  RunOptions m{scene_mid, dir / "mid", 1, false};
+  RunOptions m{scene_mid, dir / "mid", 1, false, {}};
   ASSERT_EQ(run_dem(SceneFile::load(scene_mid), m), 0);
   std::filesystem::copy_file(dir / "mid" / "restart.h5", dir / "mid.h5");
-  RunOptions b{scene_b, dir / "b", 1, false};
+  RunOptions b{scene_b, dir / "b", 1, false, {}};
   ASSERT_EQ(run_dem(SceneFile::load(scene_b), b), 0);
   double ta = 0, tb = 0;
   const auto pa = last_positions(dir / "a" / "particles.h5", ta);
@@ -103,7 +103,7 @@ TEST(DemRunMode, RefusesATimeStepAboveTheCriticalFraction) {
   text.replace(text.find("time_step_s = 2e-5"), 18, "time_step_s = 1e-4");  // 41% of the Rayleigh step
   const auto scene = dir / "s.toml";
   std::ofstream(scene) << text;
-  RunOptions o{scene, dir / "out", 1, true};
+  RunOptions o{scene, dir / "out", 1, true, {}};
   try {
     run_dem(SceneFile::load(scene), o);
     ADD_FAILURE() << "a step above the limit was accepted";
