@@ -122,7 +122,9 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   // ([run] output_interval_s, unless [fluid.output] interval_s says otherwise), so that the runner's
   // run.xmf shows gas and particles of the same instant. Restart files are written at the windows
   // the controller writes its own at ([run] restart_interval_s); stop_after_windows is the controller's.
-  const long windows_per_restart = restart::windows_per_restart(run, run.number("window_s", Range::positive()));
+  const long windows_per_restart =
+      run.has("restart_interval_s") ? restart::windows_per_restart(run, run.number("window_s", Range::positive())) : 0;
+  (void)run.has("window_s");
   (void)run.has("stop_after_windows");
   const double output_interval = run.number_or("output_interval_s", end_time / 10.0, Range::positive());
   const auto fluid = scene.table("fluid");
