@@ -283,9 +283,13 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   const bool parallel = controller.schema().scheme == bridge::Scheme::parallel;
   std::optional<Pending> pending;
   restart::Arrays pending_saved;  // pending as it was before it went out (a fluid that aborts leaves it unsent)
+  if (restored && !parallel && restored->pending)
+    throw std::runtime_error(fmt::format("{} was written by a parallel run: continue it with [coupling] scheme = "
+                                         "\"parallel\"", options.continue_from.string()));
   if (parallel && restored) {
-    if (!restored->pending) throw std::runtime_error(fmt::format("{} holds no pending sources: it was written by a "
-                                                                 "serial run", options.continue_from.string()));
+    if (!restored->pending)
+      throw std::runtime_error(fmt::format("{} was written by a serial run: continue it with [coupling] scheme = "
+                                           "\"serial\"", options.continue_from.string()));
     pending = pending_from(*restored->pending, controller.outbox());
   } else if (parallel) {  // the first window's "previous sources": the solid fraction of the initial positions
     pending.emplace();
