@@ -7,6 +7,7 @@
 
 #include "kiln/bridge/scene_settings.hpp"
 #include "kiln/io/hdf5.hpp"
+#include "kiln/properties/water.hpp"
 #include "support/process.hpp"
 #include "support/scripted_controller.hpp"
 
@@ -19,7 +20,8 @@ using testing::fill;
 using testing::read_csv;
 
 constexpr double rho = 1.2, cp = 1006.0, V_box = 1e-3;  // kg/m3, J/(kg K), m3
-constexpr double phi = 0.4, q = 6000.0, q_v = 1200.0, S_v = 0.003;  // 1, W/m3, W/m3, kg/(m3 s)
+// q_v: vapour of 2.5 MJ/kg (relative to liquid water at 298.15 K, as the particles send it)
+constexpr double phi = 0.4, q = 6000.0, S_v = 0.003, q_v = 2.5e6 * S_v;  // 1, W/m3, kg/(m3 s), W/m3
 
 struct Box {
   TempDir dir;
@@ -38,8 +40,10 @@ void uniform_heat_and_vapour(int k, const bridge::Fields*, bridge::Outbox& out) 
   fill(out, "vapour_enthalpy_source", initial_estimate ? 0.0 : q_v);
 }
 
-// Oracle: still gas, uniform sources: d(eps rho c_p T)/dt = q + q_v and d(eps rho Y)/dt = S_v, so
-// T and Y rise linearly; the stored energy and vapour rise by exactly the integrated sources.
+// Oracle: still gas, uniform sources: d(eps rho c_p T)/dt = q + q_v - L(298.15 K) S_v (the vapour
+// keeps its latent heat, docs/fluid.md) and d(eps rho Y)/dt = S_v, so T and Y rise linearly; the
+// stored energy (with the vapour's latent heat) and vapour rise by exactly the integrated sources.
+// kiln::water::latent_heat itself is checked against IAPWS-95 in the property and GasEnergy tests.
 void expect_linear_rise(std::string_view scheme) {
   Box box(scheme);
   auto controller = box.controller();
@@ -47,10 +51,11 @@ void expect_linear_rise(std::string_view scheme) {
   controller.accept(testing::particle_like_offer(false, true, true));
   const int lag = scheme == "parallel" ? 1 : 0;
   const double dT = 0.1, eps = 1.0 - phi;
+  const double sensible = q + q_v - water::latent_heat(298.15) * S_v;  // W/m3 into the temperature
   double worst_T = 0, worst_Y = 0;
   testing::Script s{5, dT, uniform_heat_and_vapour, [&](int k, const bridge::Fields& gas) {
                       const double t_applied = std::max(0, k - lag) * dT;
-                      const double T = 300.0 + (q + q_v) * t_applied / (eps * rho * cp);
+                      const double T = 300.0 + sensible * t_applied / (eps * rho * cp);
                       const double Y = 0.01 + S_v * t_applied / (eps * rho);
                       for (double v : gas["gas_temperature"].values()) worst_T = std::max(worst_T, std::abs(v - T));
                       for (double v : gas["vapour_mass_fraction"].values()) worst_Y = std::max(worst_Y, std::abs(v - Y));
@@ -82,7 +87,7 @@ void expect_linear_rise(std::string_view scheme) {
   // snapshots at t = 0, 0.2, 0.4 and the last state 0.5
   auto f = h5::File::open_read(box.dir.path() / "fields.h5");
   const auto T = f.root().open_group("step_000003").read_doubles("gas_temperature");
-  EXPECT_NEAR(T[0], 300.0 + (q + q_v) * t_applied / (eps * rho * cp), 1e-9);
+  EXPECT_NEAR(T[0], 300.0 + sensible * t_applied / (eps * rho * cp), 1e-9);
   const auto e = f.root().open_group("step_000000").read_doubles("gas_volume_fraction");
   EXPECT_NEAR(e[0], eps, 1e-15);
 }
