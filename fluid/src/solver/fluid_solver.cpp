@@ -492,15 +492,17 @@ void FluidSolver::check_state(const StepRecord& r) const {
 
 namespace {
 
-std::vector<double*> members(StepRecord& r) {
-  std::vector<double*> m{&r.time_s, &r.dt_s, &r.courant, &r.continuity_error};
+// The record's numbers in one list (pointers to const for a const record).
+template <class Record>
+auto members(Record& r) {
+  std::vector<decltype(&r.time_s)> m{&r.time_s, &r.dt_s, &r.courant, &r.continuity_error};
   for (auto* q : {&r.mass, &r.energy, &r.vapour}) m.insert(m.end(), {&q->in, &q->out, &q->wall, &q->source, &q->stored});
   return m;
 }
 
 std::vector<double> record_values(const StepRecord& r) {
   std::vector<double> v;
-  for (const double* m : members(const_cast<StepRecord&>(r))) v.push_back(*m);
+  for (const double* m : members(r)) v.push_back(*m);
   v.insert(v.end(), {static_cast<double>(r.momentum_iterations), static_cast<double>(r.pressure_iterations),
                      static_cast<double>(r.scalar_substeps)});
   return v;
@@ -516,29 +518,31 @@ void set_record(StepRecord& r, const std::vector<double>& v) {
 
 }  // namespace
 
-// Every double array carried between steps, with its name in the restart file.
-std::vector<std::pair<std::string, std::vector<double>*>> FluidSolver::restart_arrays() {
-  auto& s = state_;
-  std::vector<std::pair<std::string, std::vector<double>*>> a{
+// Every double array carried between steps, with its name in the restart file; Self is FluidSolver
+// or const FluidSolver (then the arrays are const).
+template <class Self>
+auto FluidSolver::restart_arrays(Self& self) {
+  auto& s = self.state_;
+  std::vector<std::pair<std::string, decltype(&s.p)>> a{
       {"p", &s.p}, {"T", &s.T}, {"Y", &s.Y}, {"eps", &s.eps}, {"eps_old", &s.eps_old}, {"rho", &s.rho}, {"mu", &s.mu},
       {"mu_eff", &s.mu_eff}, {"conductivity", &s.conductivity}, {"diffusivity", &s.diffusivity}, {"beta", &s.beta},
       {"heat_source", &s.heat_source}, {"vapour_source", &s.vapour_source},
-      {"vapour_enthalpy_source", &s.vapour_enthalpy_source}, {"eps_window_start", &eps_window_start_},
-      {"eps_window_end", &eps_window_end_}, {"gamma", &gamma_}, {"scalar_source", &scalar_source_},
-      {"mass_source", &mass_source_}};
+      {"vapour_enthalpy_source", &s.vapour_enthalpy_source}, {"eps_window_start", &self.eps_window_start_},
+      {"eps_window_end", &self.eps_window_end_}, {"gamma", &self.gamma_}, {"scalar_source", &self.scalar_source_},
+      {"mass_source", &self.mass_source_}};
   for (int d = 0; d < 3; ++d) {
     const auto i = static_cast<std::size_t>(d);
     a.emplace_back(fmt::format("u{}", d), &s.u[i]);
     a.emplace_back(fmt::format("flux{}", d), &s.flux[i]);
     a.emplace_back(fmt::format("drag_explicit{}", d), &s.drag_explicit[i]);
-    a.emplace_back(fmt::format("u_old{}", d), &u_old_[i]);
+    a.emplace_back(fmt::format("u_old{}", d), &self.u_old_[i]);
   }
   return a;
 }
 
 restart::Arrays FluidSolver::restart_state() const {
   restart::Arrays out;
-  for (const auto& [name, v] : const_cast<FluidSolver*>(this)->restart_arrays()) out[name] = *v;
+  for (const auto& [name, v] : restart_arrays(*this)) out[name] = *v;
   for (int d = 0; d < 3; ++d) {
     const auto& f = state_.face[static_cast<std::size_t>(d)];
     auto& kinds = out[fmt::format("face{}", d)];
@@ -558,7 +562,7 @@ void FluidSolver::restore(const restart::Arrays& saved) {
   settings_.vapour = scalars[2] != 0.0;
   mass_source_on_ = scalars[3] != 0.0;
   const std::size_t size = grid_.layout().size;
-  for (const auto& [name, v] : restart_arrays()) {  // empty: an array the run does not use (no vapour)
+  for (const auto& [name, v] : restart_arrays(*this)) {  // empty: an array the run does not use (no vapour)
     const auto it = saved.find(name);
     *v = restart::take(saved, name, it != saved.end() && it->second.empty() ? 0 : size);
   }

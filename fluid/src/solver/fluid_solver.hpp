@@ -113,7 +113,8 @@ class FluidSolver {
   [[nodiscard]] std::size_t cell_at(const std::array<double, 3>& x_m) const;
 
  private:
-  std::vector<std::pair<std::string, std::vector<double>*>> restart_arrays();
+  template <class Self>
+  static auto restart_arrays(Self& self);
   void step(double dt, double window_fraction_end);
   double choose_dt(double remaining);
   double courant(double dt) const;

@@ -80,8 +80,7 @@ void write_state(const h5::Group& root, const DemSystem::State& s, const Restart
     root.set_attribute("next_id", s.next_id);
     root.set_attribute("skin_m", s.skin_m);
     const auto p = root.create_group("particles");
-    auto& a = const_cast<ParticleArrays&>(s.particles);
-    for (const auto& [name, v] : double_arrays(a)) put(p, name, *v);
+    for (const auto& [name, v] : double_arrays(s.particles)) put(p, name, *v);
     put(p, "id", s.particles.id);
     put(p, "ext", widen(s.particles.ext));
     put(p, "build_slot", widen(s.build_slot));

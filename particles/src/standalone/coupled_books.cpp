@@ -1,7 +1,9 @@
 #include "standalone/coupled_books.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <concepts>
 #include <fmt/format.h>
 
 #include "standalone/drying_summary.hpp"
@@ -43,20 +45,25 @@ void add(coupling::ParticleTotals& a, const coupling::ParticleTotals& b) {
   a.vapour_enthalpy_scale_J += b.vapour_enthalpy_scale_J;
 }
 
-// The members of the totals in one list, for saving and restoring them.
-std::vector<double*> members(coupling::ParticleTotals& a) {
-  return {&a.volume_time,  &a.drag_impulse.x, &a.drag_impulse.y,   &a.drag_impulse.z,
-          &a.drag_impulse_scale, &a.heat_from_gas_J, &a.vapour_kg, &a.vapour_enthalpy_J,
-          &a.heat_scale_J, &a.vapour_scale_kg, &a.vapour_enthalpy_scale_J};
+// The members of the totals in one list, for saving and restoring them (pointers to const for
+// const totals).
+template <class T>
+  requires std::same_as<std::remove_const_t<T>, coupling::ParticleTotals>
+auto members(T& a) {
+  return std::array{&a.volume_time,  &a.drag_impulse.x, &a.drag_impulse.y,   &a.drag_impulse.z,
+                    &a.drag_impulse_scale, &a.heat_from_gas_J, &a.vapour_kg, &a.vapour_enthalpy_J,
+                    &a.heat_scale_J, &a.vapour_scale_kg, &a.vapour_enthalpy_scale_J};
 }
-std::vector<double*> members(coupling::SentTotals& s) {
-  return {&s.volume_time, &s.momentum_to_gas.x, &s.momentum_to_gas.y, &s.momentum_to_gas.z,
-          &s.heat_J,      &s.vapour_kg,         &s.vapour_enthalpy_J};
+template <class T>
+  requires std::same_as<std::remove_const_t<T>, coupling::SentTotals>
+auto members(T& s) {
+  return std::array{&s.volume_time, &s.momentum_to_gas.x, &s.momentum_to_gas.y, &s.momentum_to_gas.z,
+                    &s.heat_J,      &s.vapour_kg,         &s.vapour_enthalpy_J};
 }
 template <class T>
 std::vector<double> values(const T& totals) {
   std::vector<double> v;
-  for (const double* m : members(const_cast<T&>(totals))) v.push_back(*m);
+  for (const double* m : members(totals)) v.push_back(*m);
   return v;
 }
 template <class T>

@@ -170,279 +170,412 @@ double wall_heat_out(const CoupledParticles& p) {
   return q;
 }
 
-}  // namespace
+[[noreturn]] void refuse_other_scheme(const std::filesystem::path& restart_file, std::string_view written_by) {
+  throw std::runtime_error(fmt::format("{} was written by a {} run: continue it with [coupling] scheme = \"{}\"",
+                                       restart_file.string(), written_by, written_by));
+}
 
-int run_coupled(const SceneFile& scene, const RunOptions& options) {
-  const auto run = RunSettings::from_scene(scene);
-  CoupledParticles particles = CoupledParticles::from_scene(scene);
-  auto drag = drag_from_scene(scene);
-  auto zones = zones_from_scene(scene);
-  if (!zones.empty() && !particles.thermal)
-    scene.root().fail("zones", "zone curves show moisture and temperature: they need a thermal model");
-  const auto output_settings = DryingOutputSettings::from_scene(scene);
-  const auto coupling_scene = bridge::CouplingScene::from_scene(scene, options.output_dir);
-  const long windows_per_restart = restart::windows_per_restart(scene.table("run"), run.window_s);
-  const long stop_after = stop_after_windows(scene);
-  scene.check_unread(SceneTables::fluid_only());
-  std::optional<CoupledRestart> restored;
-  if (!options.continue_from.empty()) restored = read_coupled_restart(options.continue_from);
-  const long first_window = restored ? restored->at.window : 0;
-  const double t_first = static_cast<double>(first_window) * run.window_s;
-  if (restored && std::abs(restored->at.time_s - t_first) > 1e-9 * std::max(1.0, t_first))
-    throw std::runtime_error(fmt::format("{} continues window {} at t = {:.9g} s, but with [run] window_s = {:g} s "
-                                         "that window starts at {:.9g} s: window_s changed since",
-                                         options.continue_from.string(), first_window, restored->at.time_s, run.window_s,
-                                         t_first));
+// One coupled run, from the scene to the verdict of the books. The constructor reads the scene and
+// any restart file (all before the fluid attaches, so that --check needs no fluid); execute()
+// attaches the fluid and runs the windows, each as receive, advance (DEM, then the thermal core),
+// send, and close (ledger row, outputs, restart points, stop).
+class CoupledRun {
+ public:
+  CoupledRun(const SceneFile& scene, const RunOptions& options);
+  /// Logs the particles, windows and exchanged fields; returns false for --check (nothing to run).
+  bool log_plan() const;
+  /// The exit status: 0, 3 when the books do not close, stopped_exit_status on a stop on request.
+  int execute();
 
-  ThermalCore* thermal = particles.thermal ? &*particles.thermal : nullptr;
-  if (restored && !particles.dem) particles.restore_fixed(restored->fixed_xyz);
-  if (restored && thermal) thermal->restore(restored->thermal);
-  const coupling::ModelNeeds needs{drag.law != nullptr, drag.options.pressure_gradient_force,
-                                   thermal && thermal->has_gas_heat_transfer(), thermal && thermal->has_drying()};
-  const bool gas_thermal = needs.gas_heat || needs.drying;
-  const auto offer = coupling::particle_offer(needs);
-  const double dt_dem = particles.dem ? particles.dem->system->settings().time_step_s : run.window_s;
-  const long steps = particles.dem ? dem_steps_per_window(scene, run.window_s, dt_dem) : 1;
-  std::optional<DemStepCheck> check_step;
-  if (particles.dem) {
-    if (!particles.dem->restart_from.empty())
-      scene.table("dem").fail("restart_from", "a coupled run continues from its own particles_restart.h5 "
-                                                "and fluid_restart.h5: ./kiln run SCENE --out DIR --continue");
-    if (options.threads > 0) particles.dem->system->set_threads(options.threads);
-    if (restored && restored->dem) {
-      particles.dem->system->restore(std::move(*restored->dem), true);
-      dem::apply_scene_extras(*particles.dem, restored->dem_extras);
-    } else {
-      particles.insert(0.0, 0.0, [](std::size_t, std::size_t) {});
-    }
-    check_step.emplace(scene, *particles.dem->system);
-    (*check_step)();
-  }
-  spdlog::info("coupled: {} particles, {} windows of {:.4g} s, {} sub-steps each; offers writes [{}], reads [{}]",
-               particles.size(), run.windows(), run.window_s, steps, field_list(offer.writes), [&] {
-                 std::vector<bridge::FieldSpec> r;
-                 for (const auto& f : offer.reads) r.push_back(f.field);
-                 return field_list(r);
-               }());
-  if (options.check_only) {
-    spdlog::info("scene is valid: {}", options.scene_file.string());
-    return 0;
-  }
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  prepare_output_dir(options);
+ private:
+  // before the fluid attaches
+  void check_continued_window() const;
+  void start_particles();
+  // after it attaches
+  void attach();
+  void start_books();
+  void start_pending();
+  // one window
+  bool run_window(long w);  // true: stop after it
+  [[nodiscard]] double window_end(long w) const;  // s
+  bridge::Fields receive_gas(long w, double t);
+  void advance_dem(double t, long n_steps, double dt);
+  void advance_thermal(double t, double dT);
+  void send_sources(double dT, std::span<const double> gas_velocity);
+  bool close_window(long w, double t, double dT);
+  void save_restart(long next_window, double t_at);
+  void remove_particle(std::size_t i);
+  void particles_added(std::size_t first, std::size_t count);
+  int finish();
 
-  bridge::Controller controller(coupling_scene.controller("kiln-particles", KILN_VERSION));
-  spdlog::info("waiting for the fluid on {} ({} scheme)", controller.endpoint(),
-               coupling_scene.scheme == bridge::Scheme::serial ? "serial" : "parallel");
-  controller.accept(offer);
-  spdlog::info("fluid attached: {}; exchanged: particles -> fluid [{}], fluid -> particles [{}]",
-               controller.peer().describe(), field_list(controller.schema().controller_writes),
-               field_list(controller.schema().fluid_writes));
-  const auto locator = coupling::make_locator(controller.cells());
-  coupling::WindowCoupling wc(*locator, drag.options);
-
-  Outputs outputs(options, particles, output_settings, restored.has_value());
-  CoupledBooks books(options.output_dir, thermal, std::move(zones), restored.has_value());
-  std::vector<Vec3> x, v, force;
-  std::vector<double> d;
-  std::vector<GasSample> samples;
-  GasSample shown_gas;
-  double evaporated = 0, last_output = 0;
-  if (restored) {
-    books.restore(restored->books);
-    evaporated = restored->evaporated_kg;
-    last_output = restored->last_output_s;
-  } else {
-    outputs.write(0.0, particles, shown_gas, 0.0, 0.0);
-    if (thermal) {
-      particles.gather(x, v, d);
-      books.write_zones(0.0, x, *thermal, 0.0);
-    }
-  }
-
-  outlets::ThermalView view;
-  if (thermal) {
-    view.temperature_K = [&](std::size_t i) { return thermal->temperature_K()[i]; };
-    view.enthalpy_J = [&](std::size_t i) { return thermal->enthalpy_J(i); };
-    if (thermal->has_drying()) view.water_kg = [&](std::size_t i) { return thermal->moisture_kg()[i]; };
-  }
-  auto remove = [&](std::size_t i) {
-    if (thermal) {
-      books.thermal()->record_removal(*thermal, i);
-      thermal->swap_remove(i);
-    }
-    particles.dem->system->swap_remove(i);
-    wc.swap_remove(i);
-  };
-  auto added = [&](std::size_t first, std::size_t count) {
-    wc.append(count);
-    if (thermal)
-      for (std::size_t i = first; i < first + count; ++i) books.thermal()->record_insertion(*thermal, i);
-  };
-
-  const bool parallel = controller.schema().scheme == bridge::Scheme::parallel;
-  std::optional<Pending> pending;
-  restart::Arrays pending_saved;  // pending as it was before it went out (a fluid that aborts leaves it unsent)
-  if (restored && !parallel && restored->pending)
-    throw std::runtime_error(fmt::format("{} was written by a parallel run: continue it with [coupling] scheme = "
-                                         "\"parallel\"", options.continue_from.string()));
-  if (parallel && restored) {
-    if (!restored->pending)
-      throw std::runtime_error(fmt::format("{} was written by a serial run: continue it with [coupling] scheme = "
-                                           "\"serial\"", options.continue_from.string()));
-    pending = pending_from(*restored->pending, controller.outbox());
-  } else if (parallel) {  // the first window's "previous sources": the solid fraction of the initial positions
-    pending.emplace();
-    pending->outbox = controller.outbox();
-    particles.gather(x, v, d);
-    if (pending->outbox.has("solid_volume_fraction"))
-      pending->outbox.set("solid_volume_fraction", coupling::solid_fraction(*locator, x, d));
-  }
-  // Where the run stands at a window boundary, for particles_restart.h5 (see coupled_restart.hpp).
-  auto save_restart = [&](long next_window, double t_at) {
-    CoupledRestart r;
-    r.at = {next_window, t_at};
-    r.regular_output_s = last_output;
-    r.evaporated_kg = evaporated;
-    r.last_output_s = last_output;
-    if (particles.dem) {
-      r.dem = particles.dem->system->state();
-      r.dem_extras = dem::scene_extras(*particles.dem);
-    }
-    r.fixed_xyz = particles.fixed_xyz();
-    if (thermal) r.thermal = thermal->saved();
-    r.books = books.saved();
-    if (parallel) r.pending = pending_saved.empty() ? saved(*pending) : pending_saved;
-    write_coupled_restart(options.output_dir / "particles_restart.h5", r);
-    spdlog::info("particles_restart.h5: window {} at t = {:.6g} s", next_window, t_at);
-  };
-  log::Progress progress(run.end_time_s, "coupled");
-  progress.continues_from(t_first);
   // Wall time by phase (logged at the end as "timing: ..."): bridge = sending, receiving and waiting
   // for the fluid; coupling = locating particles, sampling the gas, drag and the source fields.
   enum Phase : std::size_t { kDem, kDrying, kCoupling, kBridge, kOutput };
-  log::PhaseClock clock({"dem", "drying", "coupling", "bridge", "output"});
-  const long windows = run.windows();
+
+  const SceneFile& scene_;
+  const RunOptions& options_;
+  RunSettings run_;
+  CoupledParticles particles_;
+  ThermalCore* thermal_;
+  DragSetup drag_;
+  std::vector<Zone> zones_;
+  DryingOutputSettings output_settings_;
+  bridge::CouplingScene coupling_scene_;
+  long windows_per_restart_, stop_after_;
+  std::optional<CoupledRestart> restored_;
+  long first_window_ = 0;
+  coupling::ModelNeeds needs_;
+  bool gas_thermal_;
+  bridge::FieldOffer offer_;
+  double dt_dem_;
+  std::optional<DemStepCheck> check_step_;
+  outlets::ThermalView view_;
+
+  std::optional<bridge::Controller> controller_;
+  std::unique_ptr<coupling::CellLocator> locator_;
+  std::optional<coupling::WindowCoupling> wc_;
+  std::optional<Outputs> outputs_;
+  std::optional<CoupledBooks> books_;
+  bool parallel_ = false;
+  std::optional<Pending> pending_;
+  restart::Arrays pending_saved_;  // pending as it was before it went out (a fluid that aborts leaves it unsent)
+
+  std::vector<Vec3> x_, v_, force_;
+  std::vector<double> d_;
+  std::vector<GasSample> samples_;
+  GasSample shown_gas_;
+  double evaporated_ = 0, last_output_ = 0;
+  log::PhaseClock clock_{{"dem", "drying", "coupling", "bridge", "output"}};
+};
+
+CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
+    : scene_(scene),
+      options_(options),
+      run_(RunSettings::from_scene(scene)),
+      particles_(CoupledParticles::from_scene(scene)),
+      thermal_(particles_.thermal ? &*particles_.thermal : nullptr),
+      drag_(drag_from_scene(scene)),
+      zones_(zones_from_scene(scene)),
+      output_settings_(DryingOutputSettings::from_scene(scene)),
+      coupling_scene_(bridge::CouplingScene::from_scene(scene, options.output_dir)),
+      windows_per_restart_(restart::windows_per_restart(scene.table("run"), run_.window_s)),
+      stop_after_(stop_after_windows(scene)),
+      needs_{drag_.law != nullptr, drag_.options.pressure_gradient_force,
+             thermal_ && thermal_->has_gas_heat_transfer(), thermal_ && thermal_->has_drying()},
+      gas_thermal_(needs_.gas_heat || needs_.drying),
+      offer_(coupling::particle_offer(needs_)),
+      dt_dem_(particles_.dem ? particles_.dem->system->settings().time_step_s : run_.window_s) {
+  if (!zones_.empty() && !thermal_)
+    scene.root().fail("zones", "zone curves show moisture and temperature: they need a thermal model");
+  scene.check_unread(SceneTables::fluid_only());
+  if (!options.continue_from.empty()) {
+    restored_ = read_coupled_restart(options.continue_from);
+    first_window_ = restored_->at.window;
+    check_continued_window();
+  }
+  if (restored_ && !particles_.dem) particles_.restore_fixed(restored_->fixed_xyz);
+  if (restored_ && thermal_) thermal_->restore(restored_->thermal);
+  if (particles_.dem) start_particles();
+  if (thermal_) {
+    view_.temperature_K = [this](std::size_t i) { return thermal_->temperature_K()[i]; };
+    view_.enthalpy_J = [this](std::size_t i) { return thermal_->enthalpy_J(i); };
+    if (thermal_->has_drying()) view_.water_kg = [this](std::size_t i) { return thermal_->moisture_kg()[i]; };
+  }
+}
+
+void CoupledRun::check_continued_window() const {
+  const double t_first = static_cast<double>(first_window_) * run_.window_s;
+  if (std::abs(restored_->at.time_s - t_first) > 1e-9 * std::max(1.0, t_first))
+    throw std::runtime_error(fmt::format("{} continues window {} at t = {:.9g} s, but with [run] window_s = {:g} s "
+                                         "that window starts at {:.9g} s: window_s changed since",
+                                         options_.continue_from.string(), first_window_, restored_->at.time_s,
+                                         run_.window_s, t_first));
+}
+
+// The DEM particles: restored from the restart file, or inserted at t = 0; then the step check.
+void CoupledRun::start_particles() {
+  auto& dem = *particles_.dem;
+  if (!dem.restart_from.empty())
+    scene_.table("dem").fail("restart_from", "a coupled run continues from its own particles_restart.h5 "
+                                             "and fluid_restart.h5: ./kiln run SCENE --out DIR --continue");
+  if (options_.threads > 0) dem.system->set_threads(options_.threads);
+  if (restored_ && restored_->dem) {
+    dem.system->restore(std::move(*restored_->dem), true);
+    dem::apply_scene_extras(dem, restored_->dem_extras);
+  } else {
+    particles_.insert(0.0, 0.0, [](std::size_t, std::size_t) {});
+  }
+  check_step_.emplace(scene_, *dem.system);
+  (*check_step_)();
+}
+
+bool CoupledRun::log_plan() const {
+  const long steps = particles_.dem ? dem_steps_per_window(scene_, run_.window_s, dt_dem_) : 1;
+  std::vector<bridge::FieldSpec> reads;
+  for (const auto& f : offer_.reads) reads.push_back(f.field);
+  spdlog::info("coupled: {} particles, {} windows of {:.4g} s, {} sub-steps each; offers writes [{}], reads [{}]",
+               particles_.size(), run_.windows(), run_.window_s, steps, field_list(offer_.writes), field_list(reads));
+  if (!options_.check_only) return true;
+  spdlog::info("scene is valid: {}", options_.scene_file.string());
+  return false;
+}
+
+void CoupledRun::attach() {
+  controller_.emplace(coupling_scene_.controller("kiln-particles", KILN_VERSION));
+  spdlog::info("waiting for the fluid on {} ({} scheme)", controller_->endpoint(),
+               coupling_scene_.scheme == bridge::Scheme::serial ? "serial" : "parallel");
+  controller_->accept(offer_);
+  spdlog::info("fluid attached: {}; exchanged: particles -> fluid [{}], fluid -> particles [{}]",
+               controller_->peer().describe(), field_list(controller_->schema().controller_writes),
+               field_list(controller_->schema().fluid_writes));
+  locator_ = coupling::make_locator(controller_->cells());
+  wc_.emplace(*locator_, drag_.options);
+  parallel_ = controller_->schema().scheme == bridge::Scheme::parallel;
+}
+
+// The output files and books: appended to when continuing, else started with the row at t = 0.
+void CoupledRun::start_books() {
+  const bool append = restored_.has_value();
+  outputs_.emplace(options_, particles_, output_settings_, append);
+  books_.emplace(options_.output_dir, thermal_, std::move(zones_), append);
+  if (restored_) {
+    books_->restore(restored_->books);
+    evaporated_ = restored_->evaporated_kg;
+    last_output_ = restored_->last_output_s;
+    return;
+  }
+  outputs_->write(0.0, particles_, shown_gas_, 0.0, 0.0);
+  if (!thermal_) return;
+  particles_.gather(x_, v_, d_);
+  books_->write_zones(0.0, x_, *thermal_, 0.0);
+}
+
+// Parallel scheme: the sources that go out with the first WINDOW, restored or (at t = 0) the solid
+// fraction of the initial positions. A restart file of the other scheme is refused.
+void CoupledRun::start_pending() {
+  if (restored_ && !parallel_ && restored_->pending) refuse_other_scheme(options_.continue_from, "parallel");
+  if (!parallel_) return;
+  if (restored_) {
+    if (!restored_->pending) refuse_other_scheme(options_.continue_from, "serial");
+    pending_ = pending_from(*restored_->pending, controller_->outbox());
+    return;
+  }
+  pending_.emplace();
+  pending_->outbox = controller_->outbox();
+  particles_.gather(x_, v_, d_);
+  if (pending_->outbox.has("solid_volume_fraction"))
+    pending_->outbox.set("solid_volume_fraction", coupling::solid_fraction(*locator_, x_, d_));
+}
+
+int CoupledRun::execute() {
+  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  prepare_output_dir(options_);
+  attach();
+  start_books();
+  start_pending();
+  log::Progress progress(run_.end_time_s, "coupled");
+  const double t_first = static_cast<double>(first_window_) * run_.window_s;
+  progress.continues_from(t_first);
   // Ctrl-C / SIGTERM (the runner passes Ctrl-C to the controller only): end after this window with
   // its outputs and GOODBYE, which ends the fluid cleanly. A fluid stopped by a signal of its own
   // aborts at the next WINDOW instead; that ends this side with the fluid named.
   install_stop_handlers();
-  std::optional<double> stopped_at;
+  clock_.restart();
+  const long windows = run_.windows();
   long done = windows;
-  for (long w = first_window; w < windows; ++w) {
-    const double t = static_cast<double>(w) * run.window_s;
-    const double dT = std::min(run.window_s, run.end_time_s - t);
-    const long n_steps = particles.dem ? dem_steps_per_window(scene, dT, dt_dem) : 1;
-    const double dt = particles.dem ? dt_dem : dT;
-    clock.lap(kOutput);
-    controller.begin_window({static_cast<std::uint64_t>(w), t, dT, 0});
-    if (parallel) {
-      pending_saved = saved(*pending);
-      controller.send(std::move(pending->outbox));
-    }
-    const bridge::Fields gas = [&] {
-      try {
-        return controller.receive();
-      } catch (const bridge::BridgeError& e) {
-        // A fluid stopped by its own signal aborts here, at t: both sides write their restart at t.
-        if (e.code() == bridge::ErrorCode::peer_aborted) save_restart(w, t);
-        throw;
-      }
-    }();
-    if (parallel && w > 0) books.add_sent(pending->sent, pending->exchanged);
-    clock.lap(kBridge);
-    const auto gas_cells = coupling::gas_on_cells(gas);
-    particles.gather(x, v, d);
-    wc.begin_window(gas_cells, x, d, n_steps);
-    clock.lap(kCoupling);
-    for (long k = 0; k < n_steps; ++k) {
-      particles.insert(t + static_cast<double>(k) * dt, dt, added);
-      if (check_step) (*check_step)();
-      particles.gather(x, v, d);
-      force.resize(x.size());
-      clock.lap(kDem);
-      wc.substep(x, v, d, dt, force);
-      clock.lap(kCoupling);
-      if (!particles.dem) continue;
-      if (k == 0) check_drag_step(particles, wc, dt);
-      auto& sys = *particles.dem->system;
-      for (std::size_t i = 0; i < x.size(); ++i) sys.set_external_force(i, force[i]);
-      sys.step();
-      outlets::remove_departed(sys, particles.dem->outlets, view, remove);
-      if (k % 64 == 63) controller.progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
-      clock.lap(kDem);
-    }
-    if (thermal) {
-      std::vector<double> contact_heat;
-      if (particles.dem && particles.dem->system->has_contact_heat()) contact_heat = particles.dem->system->take_heat_W(dT);
-      samples.assign(thermal->size(), GasSample{});
-      if (gas_thermal) wc.gas_samples(samples);
-      clock.lap(kCoupling);
-      thermal->advance(t, dT, gas_thermal ? std::span<const GasSample>(samples) : std::span<const GasSample>{},
-                       contact_heat);
-      clock.lap(kDrying);
-      if (gas_thermal) wc.add_exchange(thermal->exchange());
-      particles.sync_dem();
-      for (double m : thermal->exchange().vapour_released_kg) evaporated += m;
-      shown_gas = mean_gas(samples);
-    }
-    books.add_window(wc.totals(), thermal);
-    bridge::Outbox out = controller.outbox();
-    const auto sent = coupling::write_sources(wc, dT, gas_cells.velocity, out);
-    clock.lap(kCoupling);
-    if (parallel) {
-      pending = Pending{std::move(out), sent, wc.totals()};
-      pending_saved.clear();
-    } else {
-      controller.send(std::move(out));
-      books.add_sent(sent, wc.totals());
-      clock.lap(kBridge);
-    }
-    particles.gather(x, v, d);
-    if (thermal) books.add_zone_vapour(x, *thermal);
-    books.write_ledger_row(t + dT, thermal, wall_heat_out(particles), outlet_totals(particles));
-    const bool stopping = stop_requested() || w + 1 == stop_after;
-    const bool regular = (w + 1) % run.windows_per_output() == 0 || w + 1 == windows;
-    // A stop between output times writes a row of its own; the restart holds the books without it,
-    // so that a continued run (which drops that row) writes the rows an uninterrupted run does.
-    if (stopping && !regular) save_restart(w + 1, t + dT);
-    if (regular || stopping) {
-      outputs.write(t + dT, particles, shown_gas, evaporated, t + dT - last_output);
-      if (thermal) books.write_zones(t + dT, x, *thermal, t + dT - last_output);
-      evaporated = 0;
-      last_output = t + dT;
-    }
-    if ((stopping && regular) || (!stopping && windows_per_restart > 0 && (w + 1) % windows_per_restart == 0)) {
-      save_restart(w + 1, t + dT);
-      if (thermal) thermal->restart_integrators();  // so that a run continued from here integrates as this one
-    }
-    progress.update(t + dT, w + 1 - first_window);
-    if (stopping) {
-      stopped_at = t + dT;
-      done = w + 1;
-      break;
-    }
+  bool stopped = false;
+  for (long w = first_window_; w < windows && !stopped; ++w) {
+    stopped = run_window(w);
+    progress.update(window_end(w), w + 1 - first_window_);
+    if (stopped) done = w + 1;
   }
-  clock.lap(kOutput);
-  controller.finish();
-  clock.lap(kBridge);
-  progress.finish(stopped_at.value_or(run.end_time_s), done - first_window);
-  spdlog::info("{}", clock.summary(run.end_time_s));
-  if (locator->outside_count() > 0)
+  clock_.lap(kOutput);
+  controller_->finish();
+  clock_.lap(kBridge);
+  const double t_end = stopped ? window_end(done - 1) : run_.end_time_s;
+  progress.finish(t_end, done - first_window_);
+  if (const int status = finish(); status != 0) return status;
+  if (!stopped) {
+    spdlog::info("results in {}", options_.output_dir.string());
+    return 0;
+  }
+  spdlog::warn("stopped on request after {} windows at t = {:.6g} s; the outputs hold every row up to here", done,
+               t_end);
+  return stopped_exit_status;
+}
+
+double CoupledRun::window_end(long w) const {
+  const double t = static_cast<double>(w) * run_.window_s;
+  return t + std::min(run_.window_s, run_.end_time_s - t);
+}
+
+bool CoupledRun::run_window(long w) {
+  const double t = static_cast<double>(w) * run_.window_s;
+  const double dT = std::min(run_.window_s, run_.end_time_s - t);
+  const long n_steps = particles_.dem ? dem_steps_per_window(scene_, dT, dt_dem_) : 1;
+  clock_.lap(kOutput);
+  controller_->begin_window({static_cast<std::uint64_t>(w), t, dT, 0});
+  if (parallel_) {
+    pending_saved_ = saved(*pending_);
+    controller_->send(std::move(pending_->outbox));
+  }
+  const bridge::Fields gas = receive_gas(w, t);  // outlives the window: wc_ views it
+  if (parallel_ && w > 0) books_->add_sent(pending_->sent, pending_->exchanged);
+  clock_.lap(kBridge);
+  const auto gas_cells = coupling::gas_on_cells(gas);
+  particles_.gather(x_, v_, d_);
+  wc_->begin_window(gas_cells, x_, d_, n_steps);
+  clock_.lap(kCoupling);
+  advance_dem(t, n_steps, particles_.dem ? dt_dem_ : dT);
+  if (thermal_) advance_thermal(t, dT);
+  books_->add_window(wc_->totals(), thermal_);
+  send_sources(dT, gas_cells.velocity);
+  return close_window(w, t, dT);
+}
+
+bridge::Fields CoupledRun::receive_gas(long w, double t) {
+  try {
+    return controller_->receive();
+  } catch (const bridge::BridgeError& e) {
+    // A fluid stopped by its own signal aborts here, at t: both sides write their restart at t.
+    if (e.code() == bridge::ErrorCode::peer_aborted) save_restart(w, t);
+    throw;
+  }
+}
+
+// The sub-steps of the window: insertion, drag at the current positions and velocities, a DEM step
+// with it, outlets. Without DEM one sub-step of dT accumulates the drag sums of fixed particles.
+void CoupledRun::advance_dem(double t, long n_steps, double dt) {
+  for (long k = 0; k < n_steps; ++k) {
+    particles_.insert(t + static_cast<double>(k) * dt, dt,
+                      [this](std::size_t first, std::size_t count) { particles_added(first, count); });
+    if (check_step_) (*check_step_)();
+    particles_.gather(x_, v_, d_);
+    force_.resize(x_.size());
+    clock_.lap(kDem);
+    wc_->substep(x_, v_, d_, dt, force_);
+    clock_.lap(kCoupling);
+    if (!particles_.dem) continue;
+    if (k == 0) check_drag_step(particles_, *wc_, dt);
+    auto& sys = *particles_.dem->system;
+    for (std::size_t i = 0; i < x_.size(); ++i) sys.set_external_force(i, force_[i]);
+    sys.step();
+    outlets::remove_departed(sys, particles_.dem->outlets, view_, [this](std::size_t i) { remove_particle(i); });
+    if (k % 64 == 63) controller_->progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
+    clock_.lap(kDem);
+  }
+}
+
+// The thermal core over the window, in the gas around each particle and with the DEM's contact heat.
+void CoupledRun::advance_thermal(double t, double dT) {
+  std::vector<double> contact_heat;
+  if (particles_.dem && particles_.dem->system->has_contact_heat()) contact_heat = particles_.dem->system->take_heat_W(dT);
+  samples_.assign(thermal_->size(), GasSample{});
+  if (gas_thermal_) wc_->gas_samples(samples_);
+  clock_.lap(kCoupling);
+  thermal_->advance(t, dT, gas_thermal_ ? std::span<const GasSample>(samples_) : std::span<const GasSample>{},
+                    contact_heat);
+  clock_.lap(kDrying);
+  if (gas_thermal_) wc_->add_exchange(thermal_->exchange());
+  particles_.sync_dem();
+  for (double m : thermal_->exchange().vapour_released_kg) evaporated_ += m;
+  shown_gas_ = mean_gas(samples_);
+}
+
+// Serial: the window's sources go out now. Parallel: they wait for the next WINDOW.
+void CoupledRun::send_sources(double dT, std::span<const double> gas_velocity) {
+  bridge::Outbox out = controller_->outbox();
+  const auto sent = coupling::write_sources(*wc_, dT, gas_velocity, out);
+  clock_.lap(kCoupling);
+  if (parallel_) {
+    pending_ = Pending{std::move(out), sent, wc_->totals()};
+    pending_saved_.clear();
+    return;
+  }
+  controller_->send(std::move(out));
+  books_->add_sent(sent, wc_->totals());
+  clock_.lap(kBridge);
+}
+
+// The end of window w: its ledger row, the outputs on the output grid, restart points, and a stop on
+// request (Ctrl-C, SIGTERM or [run] stop_after_windows), which ends the run with its outputs here.
+bool CoupledRun::close_window(long w, double t, double dT) {
+  particles_.gather(x_, v_, d_);
+  if (thermal_) books_->add_zone_vapour(x_, *thermal_);
+  books_->write_ledger_row(t + dT, thermal_, wall_heat_out(particles_), outlet_totals(particles_));
+  const bool stopping = stop_requested() || w + 1 == stop_after_;
+  const bool regular = (w + 1) % run_.windows_per_output() == 0 || w + 1 == run_.windows();
+  // A stop between output times writes a row of its own; the restart holds the books without it,
+  // so that a continued run (which drops that row) writes the rows an uninterrupted run does.
+  if (stopping && !regular) save_restart(w + 1, t + dT);
+  if (regular || stopping) {
+    outputs_->write(t + dT, particles_, shown_gas_, evaporated_, t + dT - last_output_);
+    if (thermal_) books_->write_zones(t + dT, x_, *thermal_, t + dT - last_output_);
+    evaporated_ = 0;
+    last_output_ = t + dT;
+  }
+  const bool periodic = windows_per_restart_ > 0 && (w + 1) % windows_per_restart_ == 0;
+  if ((stopping && regular) || (!stopping && periodic)) {
+    save_restart(w + 1, t + dT);
+    if (thermal_) thermal_->restart_integrators();  // so that a run continued from here integrates as this one
+  }
+  return stopping;
+}
+
+// Where the run stands at a window boundary, for particles_restart.h5 (see coupled_restart.hpp).
+void CoupledRun::save_restart(long next_window, double t_at) {
+  CoupledRestart r;
+  r.at = {next_window, t_at};
+  r.regular_output_s = last_output_;
+  r.evaporated_kg = evaporated_;
+  r.last_output_s = last_output_;
+  if (particles_.dem) {
+    r.dem = particles_.dem->system->state();
+    r.dem_extras = dem::scene_extras(*particles_.dem);
+  }
+  r.fixed_xyz = particles_.fixed_xyz();
+  if (thermal_) r.thermal = thermal_->saved();
+  r.books = books_->saved();
+  if (parallel_) r.pending = pending_saved_.empty() ? saved(*pending_) : pending_saved_;
+  write_coupled_restart(options_.output_dir / "particles_restart.h5", r);
+  spdlog::info("particles_restart.h5: window {} at t = {:.6g} s", next_window, t_at);
+}
+
+void CoupledRun::remove_particle(std::size_t i) {
+  if (thermal_) {
+    books_->thermal()->record_removal(*thermal_, i);
+    thermal_->swap_remove(i);
+  }
+  particles_.dem->system->swap_remove(i);
+  wc_->swap_remove(i);
+}
+
+void CoupledRun::particles_added(std::size_t first, std::size_t count) {
+  wc_->append(count);
+  if (thermal_)
+    for (std::size_t i = first; i < first + count; ++i) books_->thermal()->record_insertion(*thermal_, i);
+}
+
+// The timing and the books at the end; 3 when they do not close.
+int CoupledRun::finish() {
+  spdlog::info("{}", clock_.summary(run_.end_time_s));
+  if (locator_->outside_count() > 0)
     spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",
-                 locator->outside_count());
-  spdlog::info("books: {}", books.closure_summary(thermal));
-  if (const auto verdict = books.verdict(thermal, ledger_tolerance); !verdict.empty()) {
+                 locator_->outside_count());
+  spdlog::info("books: {}", books_->closure_summary(thermal_));
+  if (const auto verdict = books_->verdict(thermal_, ledger_tolerance); !verdict.empty()) {
     spdlog::error("{}", verdict);
     return 3;
   }
-  if (stopped_at) {
-    spdlog::warn("stopped on request after {} windows at t = {:.6g} s; the outputs hold every row up to here", done,
-                 *stopped_at);
-    return stopped_exit_status;
-  }
-  spdlog::info("results in {}", options.output_dir.string());
   return 0;
+}
+
+}  // namespace
+
+int run_coupled(const SceneFile& scene, const RunOptions& options) {
+  CoupledRun run(scene, options);
+  if (!run.log_plan()) return 0;
+  return run.execute();
 }
 
 }  // namespace kiln::particles
