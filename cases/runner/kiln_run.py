@@ -23,6 +23,7 @@ failing process's status when it is below 128, 1 otherwise (e.g. a process kille
 """
 import argparse
 import ctypes
+import os
 import pathlib
 import signal
 import subprocess
@@ -30,6 +31,11 @@ import sys
 import threading
 import time
 import tomllib
+
+# OpenMP threads that spin while waiting make a run several times slower when the cores are shared
+# (bench/dem/RESULTS.md: 3x at 2 threads); libgomp reads this when the solvers start, so it must be
+# in their environment. ./kiln sets it too; this covers the runner started on its own.
+os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 
 HERE = pathlib.Path(__file__).resolve().parent
 PLOTS = HERE.parent / "plots"
