@@ -30,30 +30,43 @@ class BlockLocator final : public CellLocator {
 
   void weights(std::span<const Vec3> xs, WeightTable& out) const override {
     out.resize(xs.size(), 8);
-    for (std::size_t i = 0; i < xs.size(); ++i) one(xs[i], &out.cell[8 * i], &out.weight[8 * i]);
+    const auto n = static_cast<std::ptrdiff_t>(xs.size());
+    std::size_t outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside) if (n > 2048)
+    for (std::ptrdiff_t p = 0; p < n; ++p) {
+      const auto i = static_cast<std::size_t>(p);
+      outside += one(xs[i], &out.cell[8 * i], &out.weight[8 * i]) ? 1 : 0;
+    }
+    outside_ += outside;
   }
 
   [[nodiscard]] std::size_t cell_of(const Vec3& x) const override {
+    bool outside = false;
+    const std::size_t c = nearest_cell(x, outside);
+    if (outside) ++outside_;
+    return c;
+  }
+
+ private:
+  // The fluid cell nearest to x; `outside` is set when x lies beyond the cells.
+  [[nodiscard]] std::size_t nearest_cell(const Vec3& x, bool& outside) const {
     std::array<std::int64_t, 3> ijk{};
-    const auto s = scaled(x);
+    const auto s = scaled(x, outside);
     for (int a = 0; a < 3; ++a) ijk[a] = std::clamp(static_cast<std::int64_t>(std::floor(s[a] + 0.5)), std::int64_t{0}, n_[a] - 1);
     const std::size_t c = index(ijk);
     return solid(c) ? nearest_fluid(ijk) : c;
   }
 
- private:
-  // Position in units of cells, relative to the first cell centre.
-  [[nodiscard]] std::array<double, 3> scaled(const Vec3& x) const {
+  // Position in units of cells, relative to the first cell centre; `outside` is set beyond the cells.
+  [[nodiscard]] std::array<double, 3> scaled(const Vec3& x, bool& outside) const {
     const double p[3] = {x.x, x.y, x.z};
     std::array<double, 3> s{};
-    bool outside = false;
     for (int a = 0; a < 3; ++a) {
       const auto ua = static_cast<std::size_t>(a);
       const double u = (p[a] - b_.origin[ua]) / b_.spacing[ua];
       if (u < 0.0 || u > static_cast<double>(n_[a]) || !std::isfinite(u)) outside = true;
       s[ua] = u - 0.5;
     }
-    if (outside) ++outside_;
     return s;
   }
 
@@ -61,8 +74,10 @@ class BlockLocator final : public CellLocator {
     return static_cast<std::size_t>(ijk[0] + n_[0] * (ijk[1] + n_[1] * ijk[2]));
   }
 
-  void one(const Vec3& x, std::uint32_t* cell, double* w) const {
-    const auto s = scaled(x);
+  // The 8 weights of x (safe to call from several threads); true when x lies beyond the cells.
+  bool one(const Vec3& x, std::uint32_t* cell, double* w) const {
+    bool outside = false;
+    const auto s = scaled(x, outside);
     std::array<std::array<std::int64_t, 2>, 3> idx{};
     std::array<std::array<double, 2>, 3> wt{};
     for (int a = 0; a < 3; ++a) {
@@ -83,12 +98,13 @@ class BlockLocator final : public CellLocator {
     }
     if (total > 1e-12) {
       for (int k = 0; k < 8; ++k) w[k] /= total;
-      return;
+      return outside;
     }
     // Only solid cells around: everything to the nearest fluid cell.
     std::fill(w, w + 8, 0.0);
-    cell[0] = static_cast<std::uint32_t>(cell_of(x));
+    cell[0] = static_cast<std::uint32_t>(nearest_cell(x, outside));
     w[0] = 1.0;
+    return outside;
   }
 
   [[nodiscard]] std::size_t nearest_fluid(const std::array<std::int64_t, 3>& at) const {

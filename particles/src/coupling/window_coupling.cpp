@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 #include <stdexcept>
 
 #include "kiln/units/constants.hpp"
@@ -11,6 +12,9 @@ namespace kiln::particles::coupling {
 namespace {
 
 double sphere_volume(double d) { return constants::pi / 6.0 * d * d * d; }
+
+// Below this many particles a sub-step stays on one thread (starting threads costs more).
+constexpr std::ptrdiff_t parallel_threshold = 2048;
 
 void zero(std::vector<double>& v, std::size_t n) { v.assign(n, 0.0); }
 
@@ -26,7 +30,7 @@ std::vector<double> solid_fraction(const CellLocator& cells, std::span<const Vec
 }
 
 WindowCoupling::WindowCoupling(const CellLocator& cells, DragOptions drag, std::size_t thermal_samples)
-    : cells_(cells), drag_(drag), thermal_samples_(std::max<std::size_t>(1, thermal_samples)) {}
+    : cells_(cells), drag_(drag), thermal_samples_(thermal_samples) {}
 
 void WindowCoupling::begin_window(const GasOnCells& gas, std::span<const Vec3> x, std::span<const double> d,
                                   long substeps) {
@@ -89,50 +93,79 @@ void WindowCoupling::substep(std::span<const Vec3> x, std::span<const Vec3> v, s
   const std::size_t n = x.size();
   if (slip_sum_.size() != n) throw std::logic_error("window coupling: particle count changed without append/swap_remove");
   cells_.weights(x, w_);
-  const auto K = static_cast<long>(thermal_samples_);
-  const bool sample_all = (substep_ + 1) * K / substeps_ > substep_ * K / substeps_ || substep_ + 1 >= substeps_;
-  for (std::size_t i = 0; i < n; ++i) {
-    w_.deposit(i, sphere_volume(d[i]) * dt, sums_.volume_time);
-    totals_.volume_time += sphere_volume(d[i]) * dt;
-    if (sample_all || thermal_n_[i] == 0) sample_thermal(i);
+  gas_at_particles(v, d);
+  ++substep_;
+  if (drag_.law) drag_coefficients();
+  const bool grad_p = drag_.law && drag_.pressure_gradient_force && !gas_.pressure_gradient.empty();
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+  for (std::ptrdiff_t p = 0; p < count; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    force[i] = drag_.law ? beta_[i] * slip_[i] : Vec3{};
+    if (!grad_p) continue;
+    const double vp = sphere_volume(d[i]);
+    force[i] += Vec3{pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 0)),
+                     pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 1)),
+                     pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 2))};
   }
-  // Gas velocity at each particle (zero when the fluid sends none) and the slip.
-  auto& slip = slip_;
-  slip.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  add_to_sums(v, d, dt);
+}
+
+// Per particle, in parallel: the thermal weight samples, the slip against the gas velocity at the
+// particle (zero when the fluid sends none) and what the drag law needs.
+void WindowCoupling::gas_at_particles(std::span<const Vec3> v, std::span<const double> d) {
+  const auto n = static_cast<std::ptrdiff_t>(v.size());
+  const auto K = static_cast<long>(thermal_samples_);
+  const bool sample_all = K > 0 && ((substep_ + 1) * K / substeps_ > substep_ * K / substeps_ || substep_ + 1 >= substeps_);
+  slip_.resize(v.size());
+  if (drag_.law) drag_in_.resize(v.size());
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    if (K > 0 && (sample_all || thermal_n_[i] == 0)) sample_thermal(i);
     Vec3 ug;
     if (!gas_.velocity.empty())
       ug = {w_.interpolate(i, gas_.velocity, 3, 0), w_.interpolate(i, gas_.velocity, 3, 1), w_.interpolate(i, gas_.velocity, 3, 2)};
-    slip[i] = ug - v[i];
-    slip_sum_[i] += norm(slip[i]);
+    slip_[i] = ug - v[i];
+    const double speed = norm(slip_[i]);
+    slip_sum_[i] += speed;
     ++slip_steps_[i];
-    force[i] = {};
+    if (drag_.law)
+      drag_in_[i] = {d[i], speed, w_.interpolate(i, gas_.density), w_.interpolate(i, gas_.viscosity),
+                     w_.interpolate(i, porosity_cells_)};
   }
-  ++substep_;
-  if (!drag_.law) return;
-  drag_in_.resize(n);
+}
+
+// beta of every particle, one batch per thread.
+void WindowCoupling::drag_coefficients() {
+  const std::size_t n = drag_in_.size();
   beta_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    drag_in_[i] = {d[i], norm(slip[i]), w_.interpolate(i, gas_.density), w_.interpolate(i, gas_.viscosity),
-                   w_.interpolate(i, porosity_cells_)};
-  drag_.law->coefficients(drag_in_, beta_);
-  const bool grad_p = drag_.pressure_gradient_force && !gas_.pressure_gradient.empty();
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > parallel_threshold)
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
+    drag_.law->coefficients(std::span<const DragSample>(drag_in_).subspan(lo, hi - lo),
+                            std::span<double>(beta_).subspan(lo, hi - lo));
+  }
+}
+
+// The sub-step's volume x time and drag integrals on the cells and in the totals, added in particle
+// order on one thread (scattering to shared cells; the same sums for any number of threads).
+void WindowCoupling::add_to_sums(std::span<const Vec3> v, std::span<const double> d, double dt) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double volume_time = sphere_volume(d[i]) * dt;
+    w_.deposit(i, volume_time, sums_.volume_time);
+    totals_.volume_time += volume_time;
+    if (!drag_.law) continue;
     const double b = beta_[i];
-    const Vec3 f = b * slip[i];
-    force[i] = f;
+    const Vec3 f = b * slip_[i];
     totals_.drag_impulse += f * dt;
     totals_.drag_impulse_scale += (std::abs(f.x) + std::abs(f.y) + std::abs(f.z)) * dt;
     w_.deposit(i, b * dt, sums_.beta_time);
     w_.deposit(i, b * v[i].x * dt, sums_.beta_u_time, 3, 0);
     w_.deposit(i, b * v[i].y * dt, sums_.beta_u_time, 3, 1);
     w_.deposit(i, b * v[i].z * dt, sums_.beta_u_time, 3, 2);
-    if (grad_p) {
-      const double vp = sphere_volume(d[i]);
-      force[i] += Vec3{pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 0)),
-                       pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 1)),
-                       pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 2))};
-    }
   }
 }
 
@@ -144,6 +177,7 @@ double WindowCoupling::interpolate_mean(std::size_t i, std::span<const double> f
 }
 
 void WindowCoupling::gas_samples(std::span<GasSample> out) const {
+  if (thermal_samples_ == 0) throw std::logic_error("window coupling: gas_samples without thermal samples");
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (thermal_n_[i] == 0) throw std::logic_error("window coupling: gas_samples before any sub-step");
     GasSample& g = out[i];
@@ -156,6 +190,7 @@ void WindowCoupling::gas_samples(std::span<GasSample> out) const {
 }
 
 void WindowCoupling::add_exchange(const WindowExchange& e) {
+  if (thermal_samples_ == 0) throw std::logic_error("window coupling: add_exchange without thermal samples");
   auto spread = [&](std::span<const double> per_particle, double sign, std::vector<double>& cells, double& total,
                     double& scale) {
     for (std::size_t i = 0; i < per_particle.size(); ++i) {

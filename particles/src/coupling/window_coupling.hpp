@@ -15,7 +15,12 @@
 //
 // The heat and vapour of a window are spread with each particle's weights averaged over up to
 // `thermal_samples` sub-steps spread over the window (the last one always), and the gas sample
-// handed to the thermal core is interpolated with those same averaged weights.
+// handed to the thermal core is interpolated with those same averaged weights (0: the particles
+// have no thermal model, nothing is sampled and gas_samples / add_exchange are not used).
+//
+// Threads (OpenMP): the per-particle work of a sub-step (weights, gas at the particle, drag, force)
+// runs in parallel; the sums over particles are added in particle order on one thread, so the cell
+// sums and totals are the same bit for bit with any number of threads.
 #include <span>
 #include <vector>
 
@@ -66,9 +71,11 @@ struct ParticleTotals {
 [[nodiscard]] std::vector<double> solid_fraction(const CellLocator& cells, std::span<const Vec3> x,
                                                  std::span<const double> diameter_m);
 
+inline constexpr std::size_t default_thermal_samples = 8;
+
 class WindowCoupling {
  public:
-  WindowCoupling(const CellLocator& cells, DragOptions drag, std::size_t thermal_samples = 8);
+  WindowCoupling(const CellLocator& cells, DragOptions drag, std::size_t thermal_samples = default_thermal_samples);
 
   /// Starts a window: keeps the gas (viewed, not copied: it must outlive the window), computes the
   /// solid fraction at the current positions (for the porosity at the particles) and zeroes the sums.
@@ -101,6 +108,9 @@ class WindowCoupling {
     double weight;
   };
   void sample_thermal(std::size_t i);
+  void gas_at_particles(std::span<const Vec3> v, std::span<const double> diameter_m);
+  void drag_coefficients();
+  void add_to_sums(std::span<const Vec3> v, std::span<const double> diameter_m, double dt);
   [[nodiscard]] double interpolate_mean(std::size_t i, std::span<const double> field, double fallback) const;
 
   const CellLocator& cells_;

@@ -206,7 +206,7 @@ class CoupledRun {
   void save_restart(long next_window, double t_at);
   void remove_particle(std::size_t i);
   void particles_added(std::size_t first, std::size_t count);
-  int finish();
+  int finish(double simulated_s);  // simulated_s: the time this process ran (for the timing line)
 
   // Wall time by phase (logged at the end as "timing: ..."): bridge = sending, receiving and waiting
   // for the fluid; coupling = locating particles, sampling the gas, drag and the source fields.
@@ -329,7 +329,7 @@ void CoupledRun::attach() {
                controller_->peer().describe(), field_list(controller_->schema().controller_writes),
                field_list(controller_->schema().fluid_writes));
   locator_ = coupling::make_locator(controller_->cells());
-  wc_.emplace(*locator_, drag_.options);
+  wc_.emplace(*locator_, drag_.options, thermal_ ? coupling::default_thermal_samples : 0);
   parallel_ = controller_->schema().scheme == bridge::Scheme::parallel;
 }
 
@@ -394,7 +394,7 @@ int CoupledRun::execute() {
   clock_.lap(kBridge);
   const double t_end = stopped ? window_end(done - 1) : run_.end_time_s;
   progress.finish(t_end, done - first_window_);
-  if (const int status = finish(); status != 0) return status;
+  if (const int status = finish(t_end - t_first); status != 0) return status;
   if (!stopped) {
     spdlog::info("results in {}", options_.output_dir.string());
     return 0;
@@ -557,8 +557,8 @@ void CoupledRun::particles_added(std::size_t first, std::size_t count) {
 }
 
 // The timing and the books at the end; 3 when they do not close.
-int CoupledRun::finish() {
-  spdlog::info("{}", clock_.summary(run_.end_time_s));
+int CoupledRun::finish(double simulated_s) {
+  spdlog::info("{}", clock_.summary(simulated_s));
   if (locator_->outside_count() > 0)
     spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",
                  locator_->outside_count());

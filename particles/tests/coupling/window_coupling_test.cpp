@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <omp.h>
 #include <random>
 
 #include "coupling/exchange_fields.hpp"
@@ -118,6 +119,59 @@ TEST(WindowCoupling, EverythingExchangedReachesTheCellsExactly) {
   double phi_total = 0;
   for (double phi : fields["solid_volume_fraction"]) phi_total += phi * 64e-9 * dT;
   EXPECT_NEAR(phi_total / p.volume_time, 1.0, 1e-13);
+}
+
+// The per-particle work of a sub-step runs on several threads and the sums over particles are added
+// in particle order, so one thread and two give the same forces, cell sums and totals bit for bit
+// (6,000 particles: above the size that goes parallel; some outside the cells, counted once each).
+TEST(WindowCoupling, TwoThreadsGiveTheSameSumsBitForBit) {
+  struct Result {
+    std::vector<Vec3> force;
+    CellSums sums;
+    ParticleTotals totals;
+    std::size_t outside = 0;
+  };
+  Bed bed;
+  std::vector<double> grad_p(3 * bed.rho.size());
+  for (std::size_t k = 0; k < grad_p.size(); ++k) grad_p[k] = -9.81 * static_cast<double>(k % 7);
+  const auto law = wen_yu();
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    const auto loc = make_locator(bed.cells);
+    WindowCoupling wc(*loc, {law.get(), true, 0.3});
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> r(0.0, 1.0);
+    std::vector<Vec3> x(6000), v(6000), f(6000);
+    std::vector<double> d(6000);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      x[i] = {0.022 * r(rng) - 0.001, 0.016 * r(rng), 0.024 * r(rng)};  // about 4.5 % beyond x = 0 and 0.02 m
+      v[i] = {r(rng) - 0.5, r(rng) - 0.5, 2 * r(rng) - 1};
+      d[i] = 5e-4 + 5e-4 * r(rng);
+    }
+    GasOnCells gas = bed.gas();
+    gas.pressure_gradient = grad_p;
+    wc.begin_window(gas, x, d, 5);
+    for (int k = 0; k < 5; ++k) {
+      wc.substep(x, v, d, 1e-4, f);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += v[i] * 1e-4;
+    }
+    return Result{f, wc.sums(), wc.totals(), loc->outside_count()};
+  };
+  const Result one = run(1), two = run(2);
+  omp_set_num_threads(1);
+  EXPECT_GT(one.outside, 0u);
+  EXPECT_EQ(one.outside, two.outside);
+  for (std::size_t i = 0; i < one.force.size(); ++i) {
+    ASSERT_EQ(one.force[i].x, two.force[i].x) << i;
+    ASSERT_EQ(one.force[i].z, two.force[i].z) << i;
+  }
+  EXPECT_EQ(one.sums.volume_time, two.sums.volume_time);
+  EXPECT_EQ(one.sums.beta_time, two.sums.beta_time);
+  EXPECT_EQ(one.sums.beta_u_time, two.sums.beta_u_time);
+  EXPECT_EQ(one.totals.drag_impulse.x, two.totals.drag_impulse.x);
+  EXPECT_EQ(one.totals.drag_impulse.y, two.totals.drag_impulse.y);
+  EXPECT_EQ(one.totals.drag_impulse.z, two.totals.drag_impulse.z);
+  EXPECT_EQ(one.totals.volume_time, two.totals.volume_time);
 }
 
 // A heat-only exchange (no vapour arrays, as a core without [drying] has) keeps no vapour sums on
