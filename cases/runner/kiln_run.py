@@ -296,11 +296,15 @@ def supervise(processes, monitor=None, grace_s=3.0):
     return Outcome(bool(interrupted), codes, root, processes)
 
 
-def report_failure(outcome, out):
-    """Exits with the one-line cause: which process failed first and why (plus what the others said)."""
+def report_failure(outcome, scene, out):
+    """Exits with the one-line cause: which process failed first and why (plus what the others said).
+    A stop on request is not a failure: status 130 and how to carry the run on."""
     logs = ", ".join(str(out / f"{p.name}.log") for p in outcome.processes)
     if outcome.interrupted:
-        fail(f"stopped on request; outputs up to the last window are in {out} (logs: {logs})", 130)
+        carry_on = (f"; carry it on with: ./kiln run {scene} --out {out} --continue"
+                    if (out / continue_run.PARTICLES_RESTART).exists() else "")
+        say(f"stopped on request; outputs up to the last window are in {out} (logs: {logs}){carry_on}")
+        sys.exit(130)
     root = outcome.root
     others = [p for p in outcome.processes if p is not root]
     then = "".join(f"; {p.label} " + ("was then stopped by the runner" if p.signalled and p.code < 0 else
@@ -412,7 +416,7 @@ def main():
     ledger_code = after_coupled(out, outcome) if coupled else 0
     plot(out)
     if not outcome.ok:
-        report_failure(outcome, out)
+        report_failure(outcome, scene, out)
     if ledger_code:
         sys.exit(ledger_code)
     say(f"{scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}")

@@ -86,8 +86,9 @@ def main():
     if args.case == "interrupt":
         if runner.returncode != 130:
             problems.append(f"exit status {runner.returncode}, expected 130")
-        if not errors or "stopped on request" not in errors[-1]:
-            problems.append("no 'stopped on request' line")
+        stopped = [line for line in stderr.splitlines() if line.startswith("kiln: stopped on request")]
+        if errors or not stopped or "--continue" not in stopped[-1]:
+            problems.append("no 'stopped on request ... --continue' line, or an error line: " + "; ".join(errors))
         logs = (out / "particles.log").read_text() + (out / "fluid.log").read_text()
         if "[error]" in logs:
             problems.append("a process logged an error on Ctrl-C: " +
