@@ -170,7 +170,10 @@ void CoupledParticles::gather(std::vector<Vec3>& x, std::vector<Vec3>& v, std::v
   d.resize(n);
   if (dem) {
     const auto& sys = *dem->system;
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > 4096)  // every DEM sub-step: keep it off one core
+    for (std::ptrdiff_t p = 0; p < count; ++p) {
+      const auto i = static_cast<std::size_t>(p);
       x[i] = sys.position(i);
       v[i] = sys.velocity(i);
       d[i] = 2.0 * sys.radius(i);

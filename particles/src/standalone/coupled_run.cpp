@@ -182,6 +182,8 @@ double wall_heat_out(const CoupledParticles& p) {
 class CoupledRun {
  public:
   CoupledRun(const SceneFile& scene, const RunOptions& options);
+  CoupledRun(const CoupledRun&) = delete;  // callbacks hold `this`
+  CoupledRun& operator=(const CoupledRun&) = delete;
   /// Logs the particles, windows and exchanged fields; returns false for --check (nothing to run).
   bool log_plan() const;
   /// The exit status: 0, 3 when the books do not close, stopped_exit_status on a stop on request.
@@ -458,7 +460,9 @@ void CoupledRun::advance_dem(double t, long n_steps, double dt) {
     if (!particles_.dem) continue;
     if (k == 0) check_drag_step(particles_, *wc_, dt);
     auto& sys = *particles_.dem->system;
-    for (std::size_t i = 0; i < x_.size(); ++i) sys.set_external_force(i, force_[i]);
+    const auto count = static_cast<std::ptrdiff_t>(x_.size());
+#pragma omp parallel for schedule(static) if (count > 4096)
+    for (std::ptrdiff_t p = 0; p < count; ++p) sys.set_external_force(static_cast<std::size_t>(p), force_[static_cast<std::size_t>(p)]);
     sys.step();
     outlets::remove_departed(sys, particles_.dem->outlets, view_, [this](std::size_t i) { remove_particle(i); });
     if (k % 64 == 63) controller_->progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
