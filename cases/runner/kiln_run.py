@@ -35,7 +35,8 @@ import tomllib
 # OpenMP threads that spin while waiting make a run several times slower when the cores are shared
 # (bench/dem/RESULTS.md: 3x at 2 threads); libgomp reads this when the solvers start, so it must be
 # in their environment. ./kiln sets it too; this covers the runner started on its own.
-os.environ.setdefault("OMP_WAIT_POLICY", "passive")
+if not os.environ.get("OMP_WAIT_POLICY"):
+    os.environ["OMP_WAIT_POLICY"] = "passive"
 
 HERE = pathlib.Path(__file__).resolve().parent
 PLOTS = HERE.parent / "plots"
@@ -296,14 +297,22 @@ def supervise(processes, monitor=None, grace_s=3.0):
     return Outcome(bool(interrupted), codes, root, processes)
 
 
-def report_failure(outcome, scene, out):
+def carry_on_hint(scene, out, threads):
+    """'; carry it on with: ...' when both restart files are there and of the same window, else ''."""
+    try:
+        continue_run.continue_point(out)
+    except continue_run.CannotContinue:
+        return ""
+    return f"; carry it on with: ./kiln run {scene} --out {out} --continue" + (f" --threads {threads}" if threads else "")
+
+
+def report_failure(outcome, scene, out, threads):
     """Exits with the one-line cause: which process failed first and why (plus what the others said).
     A stop on request is not a failure: status 130 and how to carry the run on."""
     logs = ", ".join(str(out / f"{p.name}.log") for p in outcome.processes)
     if outcome.interrupted:
-        carry_on = (f"; carry it on with: ./kiln run {scene} --out {out} --continue"
-                    if (out / continue_run.PARTICLES_RESTART).exists() else "")
-        say(f"stopped on request; outputs up to the last window are in {out} (logs: {logs}){carry_on}")
+        say(f"stopped on request; outputs up to the last window are in {out} (logs: {logs})"
+            + carry_on_hint(scene, out, threads))
         sys.exit(130)
     root = outcome.root
     others = [p for p in outcome.processes if p is not root]
@@ -416,7 +425,7 @@ def main():
     ledger_code = after_coupled(out, outcome) if coupled else 0
     plot(out)
     if not outcome.ok:
-        report_failure(outcome, scene, out)
+        report_failure(outcome, scene, out, args.threads)
     if ledger_code:
         sys.exit(ledger_code)
     say(f"{scene.name} finished in {time.monotonic() - started:.1f} s; results in {out}")

@@ -170,6 +170,14 @@ double wall_heat_out(const CoupledParticles& p) {
   return q;
 }
 
+// [[zones]], which need a thermal model (their curves are moisture and temperature).
+std::vector<Zone> checked_zones(const SceneFile& scene, bool thermal) {
+  auto zones = zones_from_scene(scene);
+  if (!zones.empty() && !thermal)
+    scene.root().fail("zones", "zone curves show moisture and temperature: they need a thermal model");
+  return zones;
+}
+
 [[noreturn]] void refuse_other_scheme(const std::filesystem::path& restart_file, std::string_view written_by) {
   throw std::runtime_error(fmt::format("{} was written by a {} run: continue it with [coupling] scheme = \"{}\"",
                                        restart_file.string(), written_by, written_by));
@@ -230,6 +238,7 @@ class CoupledRun {
   bool gas_thermal_;
   bridge::FieldOffer offer_;
   double dt_dem_;
+  long steps_per_window_ = 1;  // DEM sub-steps of a whole window (1 without DEM)
   std::optional<DemStepCheck> check_step_;
   outlets::ThermalView view_;
 
@@ -257,7 +266,7 @@ CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
       particles_(CoupledParticles::from_scene(scene)),
       thermal_(particles_.thermal ? &*particles_.thermal : nullptr),
       drag_(drag_from_scene(scene)),
-      zones_(zones_from_scene(scene)),
+      zones_(checked_zones(scene, thermal_ != nullptr)),
       output_settings_(DryingOutputSettings::from_scene(scene)),
       coupling_scene_(bridge::CouplingScene::from_scene(scene, options.output_dir)),
       windows_per_restart_(restart::windows_per_restart(scene.table("run"), run_.window_s)),
@@ -267,8 +276,6 @@ CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
       gas_thermal_(needs_.gas_heat || needs_.drying),
       offer_(coupling::particle_offer(needs_)),
       dt_dem_(particles_.dem ? particles_.dem->system->settings().time_step_s : run_.window_s) {
-  if (!zones_.empty() && !thermal_)
-    scene.root().fail("zones", "zone curves show moisture and temperature: they need a thermal model");
   scene.check_unread(SceneTables::fluid_only());
   if (!options.continue_from.empty()) {
     restored_ = read_coupled_restart(options.continue_from);
@@ -277,6 +284,7 @@ CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
   }
   if (restored_ && !particles_.dem) particles_.restore_fixed(restored_->fixed_xyz);
   if (restored_ && thermal_) thermal_->restore(restored_->thermal);
+  steps_per_window_ = particles_.dem ? dem_steps_per_window(scene, run_.window_s, dt_dem_) : 1;
   if (particles_.dem) start_particles();
   if (thermal_) {
     view_.temperature_K = [this](std::size_t i) { return thermal_->temperature_K()[i]; };
@@ -312,11 +320,10 @@ void CoupledRun::start_particles() {
 }
 
 bool CoupledRun::log_plan() const {
-  const long steps = particles_.dem ? dem_steps_per_window(scene_, run_.window_s, dt_dem_) : 1;
   std::vector<bridge::FieldSpec> reads;
   for (const auto& f : offer_.reads) reads.push_back(f.field);
   spdlog::info("coupled: {} particles, {} windows of {:.4g} s, {} sub-steps each; offers writes [{}], reads [{}]",
-               particles_.size(), run_.windows(), run_.window_s, steps, field_list(offer_.writes), field_list(reads));
+               particles_.size(), run_.windows(), run_.window_s, steps_per_window_, field_list(offer_.writes), field_list(reads));
   if (!options_.check_only) return true;
   spdlog::info("scene is valid: {}", options_.scene_file.string());
   return false;

@@ -127,6 +127,7 @@ TEST(WindowCoupling, EverythingExchangedReachesTheCellsExactly) {
 TEST(WindowCoupling, TwoThreadsGiveTheSameSumsBitForBit) {
   struct Result {
     std::vector<Vec3> force;
+    std::vector<GasSample> samples;
     CellSums sums;
     ParticleTotals totals;
     std::size_t outside = 0;
@@ -155,7 +156,15 @@ TEST(WindowCoupling, TwoThreadsGiveTheSameSumsBitForBit) {
       wc.substep(x, v, d, 1e-4, f);
       for (std::size_t i = 0; i < x.size(); ++i) x[i] += v[i] * 1e-4;
     }
-    return Result{f, wc.sums(), wc.totals(), loc->outside_count()};
+    std::vector<GasSample> samples(x.size());
+    wc.gas_samples(samples);
+    WindowExchange e;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      e.heat_from_gas_J.push_back(1e-3 * (r(rng) - 0.3));
+      e.external_heat_J.push_back(0.0);
+    }
+    wc.add_exchange(e);
+    return Result{f, samples, wc.sums(), wc.totals(), loc->outside_count()};
   };
   const Result one = run(1), two = run(2);
   omp_set_num_threads(1);
@@ -163,8 +172,14 @@ TEST(WindowCoupling, TwoThreadsGiveTheSameSumsBitForBit) {
   EXPECT_EQ(one.outside, two.outside);
   for (std::size_t i = 0; i < one.force.size(); ++i) {
     ASSERT_EQ(one.force[i].x, two.force[i].x) << i;
+    ASSERT_EQ(one.force[i].y, two.force[i].y) << i;
     ASSERT_EQ(one.force[i].z, two.force[i].z) << i;
+    ASSERT_EQ(one.samples[i].temperature_K, two.samples[i].temperature_K) << i;
+    ASSERT_EQ(one.samples[i].slip_speed_m_per_s, two.samples[i].slip_speed_m_per_s) << i;
+    ASSERT_EQ(one.samples[i].porosity, two.samples[i].porosity) << i;
   }
+  EXPECT_EQ(one.sums.heat_J, two.sums.heat_J);
+  EXPECT_EQ(one.totals.drag_impulse_scale, two.totals.drag_impulse_scale);
   EXPECT_EQ(one.sums.volume_time, two.sums.volume_time);
   EXPECT_EQ(one.sums.beta_time, two.sums.beta_time);
   EXPECT_EQ(one.sums.beta_u_time, two.sums.beta_u_time);
