@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (threads > 0) omp_set_num_threads(threads);
+  kiln::log::warn_if_threads_spin(omp_get_max_threads());
   options.scene_file = scene;
   kiln::install_stop_handlers();  // Ctrl-C / SIGTERM: stop at the next window with complete files
   try {

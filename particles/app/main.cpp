@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fmt/format.h>
+#include <omp.h>
 #include <spdlog/spdlog.h>
 #include <vector>
 
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   kiln::log::setup("particles", log_level);
+  kiln::log::warn_if_threads_spin(options.threads > 0 ? options.threads : omp_get_max_threads());
   if (list_models) {
     std::fputs(kiln::particles::model_catalogue_markdown().c_str(), stdout);
     return 0;

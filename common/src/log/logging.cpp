@@ -17,4 +17,13 @@ void setup(std::string_view process_name, std::string_view level) {
   spdlog::set_default_logger(std::move(logger));
 }
 
+void warn_if_threads_spin(int threads) {
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  if (threads <= 1 || (policy != nullptr && *policy != '\0')) return;
+  spdlog::warn("OMP_WAIT_POLICY is not set: the {} OpenMP threads spin while they wait, which makes runs several "
+               "times slower when the cores are shared; start with OMP_WAIT_POLICY=passive (./kiln and the runner "
+               "set it)",
+               threads);
+}
+
 }  // namespace kiln::log
