@@ -121,7 +121,8 @@ def read_snapshots(run):
     with h5py.File(run / "particles.h5", "r") as f:
         for name in sorted(f["snapshots"]):
             g = f["snapshots"][name]
-            out.append((float(g.attrs["time_s"]), g["position_m"][:, 2].copy(), g["radius_m"][:].copy()))
+            out.append((float(g.attrs["time_s"]), g["position_m"][:, 2].copy(), g["radius_m"][:].copy(),
+                        float(np.mean(g["velocity_m_per_s"][:, 2]))))
     return out
 
 
@@ -129,6 +130,29 @@ def read_csv(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def hold_summary(sc, t, dp_total, snaps, ramp_end, W):
+    """The bed held at the final velocity after the ramp: time-mean dP and, since a slugging bed's
+    mean momentum need not be the same at both ends of a short hold, dP corrected by the beads' mean
+    momentum change, M (v_end - v_start) / (duration A). None without a hold of at least 0.2 s."""
+    m = t > ramp_end + 1e-9
+    if not m.any() or t[m].max() - ramp_end < 0.2:
+        return None
+    st = np.array([s[0] for s in snaps])
+    inside = (st >= ramp_end - 1e-9) & (st <= t[m].max() + 1e-9)
+    if inside.sum() < 2:
+        return None
+    first, last = int(np.nonzero(inside)[0][0]), int(np.nonzero(inside)[0][-1])
+    duration = st[last] - st[first]
+    mass = sc["rho_p"] * float(np.sum(4 / 3 * math.pi * snaps[first][2] ** 3))
+    inertia = mass * (snaps[last][3] - snaps[first][3]) / (duration * sc["area"])
+    window = (t > st[first]) & (t <= st[last])
+    mean = float(np.mean(dp_total[window]))
+    return {"from_s": float(st[first]), "to_s": float(st[last]), "U_m_s": float(superficial_velocity(sc, st[last])),
+            "dP_mean_Pa": mean, "dP_std_Pa": float(np.std(dp_total[window])),
+            "bead_momentum_rate_Pa": float(inertia), "dP_less_bead_momentum_rate_Pa": mean - float(inertia),
+            "dP_over_weight": mean / W}
 
 
 def analyse(scene_path, run, bin_width=0.06):
@@ -158,9 +182,11 @@ def analyse(scene_path, run, bin_width=0.06):
     umf_wy, ar = umf_wen_yu(sc)
     umf_e = umf_ergun(sc, packed["eps_slab"])
 
-    # bins of superficial velocity over the ramp (gas rows: every window; beads: every snapshot)
+    # bins of superficial velocity over the ramp (gas rows: every window; beads: every snapshot); a
+    # hold at the final velocity after the ramp is summarised on its own (hold_summary)
     rows = []
-    ramp = t > ramp_start
+    ramp_end = float(sc["schedule_t"][-1])
+    ramp = (t > ramp_start) & (t <= ramp_end + 1e-9)
     edges = np.arange(0.0, U.max() + bin_width, bin_width)
     for lo, hi in zip(edges[:-1], edges[1:]):
         m = ramp & (U > lo) & (U <= hi)
@@ -189,7 +215,9 @@ def analyse(scene_path, run, bin_width=0.06):
     # (the mean dP of the bins above FLUIDIZED x U_mf,Wen-Yu)
     ru = np.array([r["U_m_s"] for r in rows])
     rp = np.array([r["dP_total_Pa"] for r in rows])
-    fixed = (rp < 0.8 * W) & (ru > 0.05)
+    # the fixed branch: the bins before the first one at 0.8 W (a slugging bed dips below it later)
+    first_high = int(np.argmax(rp >= 0.8 * W)) if np.any(rp >= 0.8 * W) else len(rp)
+    fixed = (np.arange(len(rp)) < first_high) & (ru > 0.05)
     plateau = ru > FLUIDIZED * umf_wy
     umf_measured, plateau_dp = float("nan"), float("nan")
     if fixed.sum() >= 3 and plateau.any():
@@ -249,6 +277,7 @@ def analyse(scene_path, run, bin_width=0.06):
         "umf_ergun_packed_m_s": umf_e,
         "umf_measured_m_s": umf_measured,
         "plateau_dP_Pa": plateau_dp,
+        "hold": hold_summary(sc, t, dp_total, snaps, ramp_end, W),
         "packed": packed,
         "taps_m": [z_plenum, z_bed_lo, z_bed_hi, z_free],
         "books": books,
@@ -276,6 +305,11 @@ def plot(sc, rows, summary, png):
     ax[0].axhline(W, color="k", ls=":", label=f"weight / area = {W:.0f} Pa")
     ax[0].axvline(summary["umf_wen_yu_m_s"], color="grey", ls="-.", lw=0.8,
                   label=f"U_mf Wen-Yu = {summary['umf_wen_yu_m_s']:.3f} m/s")
+    hold = summary.get("hold")
+    if hold:
+        ax[0].errorbar([hold["U_m_s"]], [hold["dP_mean_Pa"]], yerr=[hold["dP_std_Pa"]], fmt="D", ms=6, color="C3",
+                       label=f"held at {hold['U_m_s']:.2f} m/s for {hold['to_s'] - hold['from_s']:.1f} s: "
+                             f"{hold['dP_mean_Pa']:.0f} Pa (time mean, std)")
     if math.isfinite(summary["umf_measured_m_s"]):
         ax[0].axvline(summary["umf_measured_m_s"], color="C3", ls="-", lw=0.8,
                       label=f"U_mf measured = {summary['umf_measured_m_s']:.3f} m/s")
