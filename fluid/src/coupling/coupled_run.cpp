@@ -242,7 +242,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   outputs.finish(solver);
   progress.finish(solver.time(), windows - start.window);
   clock.lap(kOutput);
-  spdlog::info("{}", clock.summary(solver.time()));
+  spdlog::info("{}", clock.summary(solver.time() - start.time_s));  // the time this run advanced
   const double worst = coupling::CoupledBalance::worst_relative_imbalance(solver, received);
   spdlog::info("{} {} windows to t = {:.6g} s, {} fluid steps; gas books close to {:.2e} relative; heat {:.6g} J, "
                "vapour {:.6g} kg received; results in {}",

@@ -119,20 +119,29 @@ void WindowCoupling::gas_at_particles(std::span<const Vec3> v, std::span<const d
   const bool sample_all = K > 0 && ((substep_ + 1) * K / substeps_ > substep_ * K / substeps_ || substep_ + 1 >= substeps_);
   slip_.resize(v.size());
   if (drag_.law) drag_in_.resize(v.size());
+  const bool has_velocity = !gas_.velocity.empty();
 #pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto i = static_cast<std::size_t>(p);
     if (K > 0 && (sample_all || thermal_n_[i] == 0)) sample_thermal(i);
+    // One pass over the particle's cells for every field (each summed in slot order, as
+    // WeightTable::interpolate does).
     Vec3 ug;
-    if (!gas_.velocity.empty())
-      ug = {w_.interpolate(i, gas_.velocity, 3, 0), w_.interpolate(i, gas_.velocity, 3, 1), w_.interpolate(i, gas_.velocity, 3, 2)};
+    double rho = 0, mu = 0, eps = 0;
+    for (std::size_t k = i * w_.stride; k < (i + 1) * w_.stride; ++k) {
+      const std::size_t c = w_.cell[k];
+      const double w = w_.weight[k];
+      if (has_velocity) ug += Vec3{w * gas_.velocity[3 * c], w * gas_.velocity[3 * c + 1], w * gas_.velocity[3 * c + 2]};
+      if (!drag_.law) continue;
+      rho += w * gas_.density[c];
+      mu += w * gas_.viscosity[c];
+      eps += w * porosity_cells_[c];
+    }
     slip_[i] = ug - v[i];
     const double speed = norm(slip_[i]);
     slip_sum_[i] += speed;
     ++slip_steps_[i];
-    if (drag_.law)
-      drag_in_[i] = {d[i], speed, w_.interpolate(i, gas_.density), w_.interpolate(i, gas_.viscosity),
-                     w_.interpolate(i, porosity_cells_)};
+    if (drag_.law) drag_in_[i] = {d[i], speed, rho, mu, eps};
   }
 }
 
@@ -155,17 +164,26 @@ void WindowCoupling::drag_coefficients() {
 void WindowCoupling::add_to_sums(std::span<const Vec3> v, std::span<const double> d, double dt) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double volume_time = sphere_volume(d[i]) * dt;
-    w_.deposit(i, volume_time, sums_.volume_time);
     totals_.volume_time += volume_time;
-    if (!drag_.law) continue;
+    if (!drag_.law) {
+      w_.deposit(i, volume_time, sums_.volume_time);
+      continue;
+    }
     const double b = beta_[i];
     const Vec3 f = b * slip_[i];
     totals_.drag_impulse += f * dt;
     totals_.drag_impulse_scale += (std::abs(f.x) + std::abs(f.y) + std::abs(f.z)) * dt;
-    w_.deposit(i, b * dt, sums_.beta_time);
-    w_.deposit(i, b * v[i].x * dt, sums_.beta_u_time, 3, 0);
-    w_.deposit(i, b * v[i].y * dt, sums_.beta_u_time, 3, 1);
-    w_.deposit(i, b * v[i].z * dt, sums_.beta_u_time, 3, 2);
+    // One pass over the particle's cells for all five sums (each still added in slot order).
+    const double beta_time = b * dt, bux = b * v[i].x * dt, buy = b * v[i].y * dt, buz = b * v[i].z * dt;
+    for (std::size_t k = i * w_.stride; k < (i + 1) * w_.stride; ++k) {
+      const std::size_t c = w_.cell[k];
+      const double w = w_.weight[k];
+      sums_.volume_time[c] += w * volume_time;
+      sums_.beta_time[c] += w * beta_time;
+      sums_.beta_u_time[3 * c] += w * bux;
+      sums_.beta_u_time[3 * c + 1] += w * buy;
+      sums_.beta_u_time[3 * c + 2] += w * buz;
+    }
   }
 }
 
