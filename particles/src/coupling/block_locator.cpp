@@ -32,7 +32,7 @@ class BlockLocator final : public CellLocator {
     out.resize(xs.size(), 8);
     const auto n = static_cast<std::ptrdiff_t>(xs.size());
     std::size_t outside = 0;
-#pragma omp parallel for schedule(static) reduction(+ : outside) if (n > 2048)
+#pragma omp parallel for schedule(static) reduction(+ : outside) if (n > parallel_min_particles)
     for (std::ptrdiff_t p = 0; p < n; ++p) {
       const auto i = static_cast<std::size_t>(p);
       outside += one(xs[i], &out.cell[8 * i], &out.weight[8 * i]) ? 1 : 0;

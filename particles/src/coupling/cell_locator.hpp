@@ -25,6 +25,10 @@ namespace kiln::particles::coupling {
 
 using dem::Vec3;
 
+/// Per-particle loops of the coupling sub-step run on the OpenMP threads above this many particles
+/// (below it, starting the threads costs more than the loop).
+inline constexpr std::ptrdiff_t parallel_min_particles = 2048;
+
 /// Per-particle weights with a fixed number of slots per particle (unused slots have weight 0).
 struct WeightTable {
   std::size_t stride = 0;

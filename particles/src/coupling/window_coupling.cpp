@@ -13,9 +13,6 @@ namespace {
 
 double sphere_volume(double d) { return constants::pi / 6.0 * d * d * d; }
 
-// Below this many particles a sub-step stays on one thread (starting threads costs more).
-constexpr std::ptrdiff_t parallel_threshold = 2048;
-
 void zero(std::vector<double>& v, std::size_t n) { v.assign(n, 0.0); }
 
 }  // namespace
@@ -98,7 +95,7 @@ void WindowCoupling::substep(std::span<const Vec3> x, std::span<const Vec3> v, s
   if (drag_.law) drag_coefficients();
   const bool grad_p = drag_.law && drag_.pressure_gradient_force && !gas_.pressure_gradient.empty();
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+#pragma omp parallel for schedule(static) if (count > parallel_min_particles)
   for (std::ptrdiff_t p = 0; p < count; ++p) {
     const auto i = static_cast<std::size_t>(p);
     force[i] = drag_.law ? beta_[i] * slip_[i] : Vec3{};
@@ -120,7 +117,7 @@ void WindowCoupling::gas_at_particles(std::span<const Vec3> v, std::span<const d
   slip_.resize(v.size());
   if (drag_.law) drag_in_.resize(v.size());
   const bool has_velocity = !gas_.velocity.empty();
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+#pragma omp parallel for schedule(static) if (n > parallel_min_particles)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto i = static_cast<std::size_t>(p);
     if (K > 0 && (sample_all || thermal_n_[i] == 0)) sample_thermal(i);
@@ -149,7 +146,7 @@ void WindowCoupling::gas_at_particles(std::span<const Vec3> v, std::span<const d
 void WindowCoupling::drag_coefficients() {
   const std::size_t n = drag_in_.size();
   beta_.resize(n);
-#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > parallel_threshold)
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > parallel_min_particles)
   {
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
     const auto t = static_cast<std::size_t>(omp_get_thread_num());

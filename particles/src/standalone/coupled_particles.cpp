@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coupling/cell_locator.hpp"
 #include "dem/restart.hpp"
 #include "standalone/particle_batch.hpp"
 
@@ -171,7 +172,7 @@ void CoupledParticles::gather(std::vector<Vec3>& x, std::vector<Vec3>& v, std::v
   if (dem) {
     const auto& sys = *dem->system;
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (count > 4096)  // every DEM sub-step: keep it off one core
+#pragma omp parallel for schedule(static) if (count > coupling::parallel_min_particles)  // every DEM sub-step
     for (std::ptrdiff_t p = 0; p < count; ++p) {
       const auto i = static_cast<std::size_t>(p);
       x[i] = sys.position(i);

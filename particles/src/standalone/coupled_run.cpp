@@ -207,7 +207,10 @@ class CoupledRun {
   void start_pending();
   // one window
   bool run_window(long w);  // true: stop after it
-  [[nodiscard]] double window_end(long w) const;  // s
+  struct WindowSpan {
+    double t, dT;  // s: start and length of a window (the last one may be shorter)
+  };
+  [[nodiscard]] WindowSpan window_span(long w) const;
   bridge::Fields receive_gas(long w, double t);
   void advance_dem(double t, long n_steps, double dt);
   void advance_thermal(double t, double dT);
@@ -395,13 +398,15 @@ int CoupledRun::execute() {
   bool stopped = false;
   for (long w = first_window_; w < windows && !stopped; ++w) {
     stopped = run_window(w);
-    progress.update(window_end(w), w + 1 - first_window_);
+    const auto [t, dT] = window_span(w);
+    progress.update(t + dT, w + 1 - first_window_);
     if (stopped) done = w + 1;
   }
   clock_.lap(kOutput);
   controller_->finish();
   clock_.lap(kBridge);
-  const double t_end = stopped ? window_end(done - 1) : run_.end_time_s;
+  const auto last = window_span(done - 1);
+  const double t_end = stopped ? last.t + last.dT : run_.end_time_s;
   progress.finish(t_end, done - first_window_);
   if (const int status = finish(t_end - t_first); status != 0) return status;
   if (!stopped) {
@@ -413,14 +418,13 @@ int CoupledRun::execute() {
   return stopped_exit_status;
 }
 
-double CoupledRun::window_end(long w) const {
+CoupledRun::WindowSpan CoupledRun::window_span(long w) const {
   const double t = static_cast<double>(w) * run_.window_s;
-  return t + std::min(run_.window_s, run_.end_time_s - t);
+  return {t, std::min(run_.window_s, run_.end_time_s - t)};
 }
 
 bool CoupledRun::run_window(long w) {
-  const double t = static_cast<double>(w) * run_.window_s;
-  const double dT = std::min(run_.window_s, run_.end_time_s - t);
+  const auto [t, dT] = window_span(w);
   const long n_steps = particles_.dem ? dem_steps_per_window(scene_, dT, dt_dem_) : 1;
   clock_.lap(kOutput);
   controller_->begin_window({static_cast<std::uint64_t>(w), t, dT, 0});
@@ -468,7 +472,7 @@ void CoupledRun::advance_dem(double t, long n_steps, double dt) {
     if (k == 0) check_drag_step(particles_, *wc_, dt);
     auto& sys = *particles_.dem->system;
     const auto count = static_cast<std::ptrdiff_t>(x_.size());
-#pragma omp parallel for schedule(static) if (count > 4096)
+#pragma omp parallel for schedule(static) if (count > coupling::parallel_min_particles)
     for (std::ptrdiff_t p = 0; p < count; ++p) sys.set_external_force(static_cast<std::size_t>(p), force_[static_cast<std::size_t>(p)]);
     sys.step();
     outlets::remove_departed(sys, particles_.dem->outlets, view_, [this](std::size_t i) { remove_particle(i); });
