@@ -38,6 +38,21 @@ import tomllib
 if not os.environ.get("OMP_WAIT_POLICY"):
     os.environ["OMP_WAIT_POLICY"] = "passive"
 
+# Spins before a waiting OpenMP thread sleeps (libgomp: about 10 ns each) in a serial-scheme coupled
+# run, where the two processes take turns and each may use every core. Threads that sleep at once
+# pay a futex wake-up at every parallel loop, and a DEM-coupled sub-step has about ten short ones:
+# the full pneumatic line ran 20 windows in 12.2-15.0 s passive and 7.9-8.6 s with 10,000 spins
+# (bench/coupled/README.md, "OpenMP waiting"). In the parallel scheme the processes run at the same
+# time on shared cores and spinning only takes the fluid's core: none there.
+SERIAL_SCHEME_SPINS = "10000"
+
+
+def set_openmp_spins(mode, data):
+    """GOMP_SPINCOUNT for the solvers of this run, unless the user has set it."""
+    serial = mode == "coupled" and data.get("coupling", {}).get("scheme", "serial") == "serial"
+    if serial and not os.environ.get("GOMP_SPINCOUNT"):
+        os.environ["GOMP_SPINCOUNT"] = SERIAL_SCHEME_SPINS
+
 HERE = pathlib.Path(__file__).resolve().parent
 PLOTS = HERE.parent / "plots"
 sys.path.insert(0, str(HERE))
@@ -393,6 +408,7 @@ def main():
     scene = args.scene.resolve()
     build = args.build.resolve()
     mode, data = read_scene(scene)
+    set_openmp_spins(mode, data)
     particles = build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
     common = [str(scene), "--threads", str(args.threads)]

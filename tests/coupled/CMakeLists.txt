@@ -8,7 +8,9 @@ add_test(NAME coupled.runner.ledger_check COMMAND /usr/bin/python3 -m unittest -
          WORKING_DIRECTORY ${coupled_dir})
 add_test(NAME coupled.runner.run_xdmf COMMAND /usr/bin/python3 -m unittest -v test_run_xdmf
          WORKING_DIRECTORY ${coupled_dir})
-set_tests_properties(coupled.runner.ledger_check coupled.runner.run_xdmf PROPERTIES LABELS unit)
+add_test(NAME coupled.runner.openmp_spins COMMAND /usr/bin/python3 -m unittest -v test_openmp_spins
+         WORKING_DIRECTORY ${coupled_dir})
+set_tests_properties(coupled.runner.ledger_check coupled.runner.run_xdmf coupled.runner.openmp_spins PROPERTIES LABELS unit)
 
 # cases/single_particle_coupled against the prescribed-gas oracle (cases/single_particle).
 set(sp /usr/bin/python3 ${coupled_dir}/single_particle.py ${CMAKE_BINARY_DIR} ${coupled_work}/single_particle)

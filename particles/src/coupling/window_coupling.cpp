@@ -156,26 +156,46 @@ void WindowCoupling::drag_coefficients() {
   }
 }
 
-// The sub-step's volume x time and drag integrals on the cells and in the totals, added in particle
-// order on one thread (scattering to shared cells; the same sums for any number of threads).
+// The sub-step's volume x time and drag integrals on the cells and in the totals. Particles share
+// cells, so each thread adds to the cells it owns (blocks of `cell_block` consecutive cells dealt out
+// in turn) while reading every particle in order: each cell still receives its terms in particle
+// order, and the sums are the same bit for bit with any number of threads.
 void WindowCoupling::add_to_sums(std::span<const Vec3> v, std::span<const double> d, double dt) {
+  const auto n = static_cast<std::ptrdiff_t>(v.size());
+#pragma omp parallel if (n > parallel_min_particles)
+  {
+    const auto owner = static_cast<std::size_t>(omp_get_thread_num());
+    if (owner == 0) add_to_totals(v, d, dt);
+    add_to_cells(v, d, dt, owner, static_cast<std::size_t>(omp_get_num_threads()));
+  }
+}
+
+void WindowCoupling::add_to_totals(std::span<const Vec3> v, std::span<const double> d, double dt) {
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const double volume_time = sphere_volume(d[i]) * dt;
-    totals_.volume_time += volume_time;
-    if (!drag_.law) {
-      w_.deposit(i, volume_time, sums_.volume_time);
-      continue;
-    }
-    const double b = beta_[i];
-    const Vec3 f = b * slip_[i];
+    totals_.volume_time += sphere_volume(d[i]) * dt;
+    if (!drag_.law) continue;
+    const Vec3 f = beta_[i] * slip_[i];
     totals_.drag_impulse += f * dt;
     totals_.drag_impulse_scale += (std::abs(f.x) + std::abs(f.y) + std::abs(f.z)) * dt;
-    // One pass over the particle's cells for all five sums (each still added in slot order).
+  }
+}
+
+// The cell sums of the cells (c / cell_block) % owners == owner, one pass over each particle's
+// cells for all five sums (each added in slot order).
+void WindowCoupling::add_to_cells(std::span<const Vec3> v, std::span<const double> d, double dt, std::size_t owner,
+                                  std::size_t owners) {
+  constexpr std::size_t cell_block = 16;  // 128 bytes of a sum: threads seldom write the same cache line
+  const bool drag = drag_.law != nullptr;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double volume_time = sphere_volume(d[i]) * dt;
+    const double b = drag ? beta_[i] : 0.0;
     const double beta_time = b * dt, bux = b * v[i].x * dt, buy = b * v[i].y * dt, buz = b * v[i].z * dt;
     for (std::size_t k = i * w_.stride; k < (i + 1) * w_.stride; ++k) {
       const std::size_t c = w_.cell[k];
+      if (owners > 1 && (c / cell_block) % owners != owner) continue;
       const double w = w_.weight[k];
       sums_.volume_time[c] += w * volume_time;
+      if (!drag) continue;
       sums_.beta_time[c] += w * beta_time;
       sums_.beta_u_time[3 * c] += w * bux;
       sums_.beta_u_time[3 * c + 1] += w * buy;

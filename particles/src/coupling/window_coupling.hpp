@@ -19,8 +19,9 @@
 // have no thermal model, nothing is sampled and gas_samples / add_exchange are not used).
 //
 // Threads (OpenMP): the per-particle work of a sub-step (weights, gas at the particle, drag, force)
-// runs in parallel; the sums over particles are added in particle order on one thread, so the cell
-// sums and totals are the same bit for bit with any number of threads.
+// runs in parallel; so do the cell sums, each thread adding to the cells it owns in particle order,
+// and the totals are added in particle order on one thread, so the cell sums and totals are the
+// same bit for bit with any number of threads.
 #include <span>
 #include <vector>
 
@@ -111,6 +112,9 @@ class WindowCoupling {
   void gas_at_particles(std::span<const Vec3> v, std::span<const double> diameter_m);
   void drag_coefficients();
   void add_to_sums(std::span<const Vec3> v, std::span<const double> diameter_m, double dt);
+  void add_to_totals(std::span<const Vec3> v, std::span<const double> diameter_m, double dt);
+  void add_to_cells(std::span<const Vec3> v, std::span<const double> diameter_m, double dt, std::size_t owner,
+                    std::size_t owners);
   [[nodiscard]] double interpolate_mean(std::size_t i, std::span<const double> field, double fallback) const;
 
   const CellLocator& cells_;
