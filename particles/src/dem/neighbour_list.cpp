@@ -65,13 +65,20 @@ std::vector<std::int32_t> CellGrid::sort(const ParticleArrays& p, const Domain& 
       n_[d] = static_cast<int>(std::floor(extent[d] / min_cell)) + 1;
     }
   }
-  // A particle that flew far away must not blow up the grid: cap the cell count near 4 per particle.
-  const double cap = std::max(64.0, 4.0 * static_cast<double>(np));
-  for (int guard = 0; guard < 64 && static_cast<double>(n_[0]) * n_[1] * n_[2] > cap; ++guard) {
-    bool shrunk = false;
+  // A particle that flew far away must not blow up the grid: cap the cell count at 32 per particle
+  // by halving the direction with the most cells, one at a time. The cap is that high for sparse
+  // and long domains (a pneumatic line: 12,600 pellets over 7 m need 41 cells of the minimum size
+  // per pellet), where coarser cells hold more particles and the pair search, which tests every
+  // particle of the 27 cells around each one, grows with their size: 3.1e6 distance tests at 4 cells
+  // per pellet, halving all three directions at once as before, against 4.1e5 now (the empty cells
+  // cost a few ns each per rebuild).
+  const double cap = std::max(64.0, cells_per_particle_cap * static_cast<double>(np));
+  for (int guard = 0; guard < 192 && static_cast<double>(n_[0]) * n_[1] * n_[2] > cap; ++guard) {
+    int most = -1;
     for (int d = 0; d < 3; ++d)
-      if (!periodic_[d] && n_[d] > 1) { n_[d] = (n_[d] + 1) / 2; shrunk = true; }
-    if (!shrunk) break;
+      if (!periodic_[d] && n_[d] > 1 && (most < 0 || n_[d] > n_[most])) most = d;
+    if (most < 0) break;
+    n_[most] = (n_[most] + 1) / 2;
   }
   // The direction with the most cells varies slowest: neighbours along it then lie fewer slots
   // apart in the sorted order than they would along the other two (long flat beds, tall silos).
@@ -105,8 +112,9 @@ void CellGrid::build_pairs(const ParticleArrays& p, const Domain& domain, double
   std::vector<std::int32_t> count(np + 1, 0);
   // Visits the candidates of every owner in cell order; `emit(owner, partner, image)` for each pair.
   auto visit = [&](std::int64_t c, auto&& emit) {
-    const int l[3] = {static_cast<int>(c % m[0]), static_cast<int>((c / m[0]) % m[1]), static_cast<int>(c / (m[0] * m[1]))};
     const std::int32_t b = cell_start_[static_cast<std::size_t>(c)], e = cell_start_[static_cast<std::size_t>(c) + 1];
+    if (b == e) return;  // most cells of a sparse domain are empty
+    const int l[3] = {static_cast<int>(c % m[0]), static_cast<int>((c / m[0]) % m[1]), static_cast<int>(c / (m[0] * m[1]))};
     for (std::int32_t i = b; i < e; ++i) {
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin;
       auto check = [&](std::int32_t j, std::uint8_t img, const Vec3& shift) {

@@ -46,6 +46,9 @@ struct WallList {
   [[nodiscard]] std::size_t size() const noexcept { return wall.size(); }
 };
 
+/// Most cells per particle the grid may have (it is coarsened along its longest direction above).
+inline constexpr double cells_per_particle_cap = 32.0;
+
 /// The cell grid of the last rebuild.
 class CellGrid {
  public:
@@ -57,6 +60,8 @@ class CellGrid {
   void build_pairs(const ParticleArrays& p, const Domain& domain, double skin, PairList& out) const;
 
   [[nodiscard]] std::size_t cells() const noexcept { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+  /// Cells along x, y and z of the last sort.
+  [[nodiscard]] const std::array<int, 3>& counts() const noexcept { return n_; }
 
  private:
   [[nodiscard]] std::int64_t cell_of(double x, double y, double z) const noexcept;
