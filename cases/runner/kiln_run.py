@@ -48,9 +48,12 @@ SERIAL_SCHEME_SPINS = "10000"
 
 
 def set_openmp_spins(mode, data):
-    """GOMP_SPINCOUNT for the solvers of this run, unless the user has set it."""
-    serial = mode == "coupled" and data.get("coupling", {}).get("scheme", "serial") == "serial"
-    if serial and not os.environ.get("GOMP_SPINCOUNT"):
+    """GOMP_SPINCOUNT for the solvers of this run, unless the user has set it or chose another
+    OMP_WAIT_POLICY (an explicit spin count would override what `active` asks for)."""
+    coupling = data.get("coupling")
+    scheme = coupling.get("scheme", "serial") if isinstance(coupling, dict) else "serial"
+    passive = os.environ.get("OMP_WAIT_POLICY", "").lower() == "passive"
+    if mode == "coupled" and scheme == "serial" and passive and not os.environ.get("GOMP_SPINCOUNT"):
         os.environ["GOMP_SPINCOUNT"] = SERIAL_SCHEME_SPINS
 
 HERE = pathlib.Path(__file__).resolve().parent

@@ -24,17 +24,21 @@ def spins_after(mode, data, env):
 
 class OpenMPSpins(unittest.TestCase):
     def test_serial_scheme_spins_a_bounded_while(self):
-        self.assertEqual(spins_after("coupled", {"coupling": {"scheme": "serial"}}, {}), kiln_run.SERIAL_SCHEME_SPINS)
-        self.assertEqual(spins_after("coupled", {}, {}), kiln_run.SERIAL_SCHEME_SPINS)  # serial is the default
+        passive = {"OMP_WAIT_POLICY": "PASSIVE"}
+        self.assertEqual(spins_after("coupled", {"coupling": {"scheme": "serial"}}, passive), kiln_run.SERIAL_SCHEME_SPINS)
+        self.assertEqual(spins_after("coupled", {}, passive), kiln_run.SERIAL_SCHEME_SPINS)  # serial is the default
+        self.assertEqual(spins_after("coupled", {"coupling": "not a table"}, passive), kiln_run.SERIAL_SCHEME_SPINS)
         self.assertLessEqual(int(kiln_run.SERIAL_SCHEME_SPINS), 100000)  # about 1 ms at most
 
     def test_parallel_scheme_and_one_process_runs_do_not_spin(self):
-        self.assertIsNone(spins_after("coupled", {"coupling": {"scheme": "parallel"}}, {}))
-        self.assertIsNone(spins_after("dem", {}, {}))
-        self.assertIsNone(spins_after("prescribed_gas", {}, {}))
+        passive = {"OMP_WAIT_POLICY": "passive"}
+        self.assertIsNone(spins_after("coupled", {"coupling": {"scheme": "parallel"}}, passive))
+        self.assertIsNone(spins_after("dem", {}, passive))
+        self.assertIsNone(spins_after("prescribed_gas", {}, passive))
 
     def test_the_users_setting_is_kept(self):
-        self.assertEqual(spins_after("coupled", {}, {"GOMP_SPINCOUNT": "0"}), "0")
+        self.assertEqual(spins_after("coupled", {}, {"OMP_WAIT_POLICY": "passive", "GOMP_SPINCOUNT": "0"}), "0")
+        self.assertIsNone(spins_after("coupled", {}, {"OMP_WAIT_POLICY": "active"}))  # spins as long as it likes
 
     def test_the_runner_sets_the_passive_policy_when_none_is_set(self):
         env = {k: v for k, v in os.environ.items() if k != "OMP_WAIT_POLICY"}

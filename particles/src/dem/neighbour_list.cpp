@@ -62,16 +62,19 @@ std::vector<std::int32_t> CellGrid::sort(const ParticleArrays& p, const Domain& 
       if (np == 0) { mn = 0; mx = 0; }
       lo[d] = mn;
       extent[d] = mx - mn;
-      n_[d] = static_cast<int>(std::floor(extent[d] / min_cell)) + 1;
+      // Bounded before the cast (a particle thousands of km away, or not a number, would overflow
+      // an int); the cap below coarsens such a grid anyway.
+      const double cells = std::floor(extent[d] / min_cell);
+      n_[d] = static_cast<int>(std::isfinite(cells) ? std::clamp(cells, 0.0, 1073741824.0) : 0.0) + 1;
     }
   }
   // A particle that flew far away must not blow up the grid: cap the cell count at 32 per particle
   // by halving the direction with the most cells, one at a time. The cap is that high for sparse
   // and long domains (a pneumatic line: 12,600 pellets over 7 m need 41 cells of the minimum size
-  // per pellet), where coarser cells hold more particles and the pair search, which tests every
-  // particle of the 27 cells around each one, grows with their size: 3.1e6 distance tests at 4 cells
-  // per pellet, halving all three directions at once as before, against 4.1e5 now (the empty cells
-  // cost a few ns each per rebuild).
+  // per pellet at t = 0.87 s), where coarser cells hold more particles and the pair search, which
+  // tests every particle of the 27 cells around each one, grows with their size: 3.1e6 distance
+  // tests at 4 cells per pellet, halving all three directions at once as before, against 4.1e5 now
+  // (the empty cells cost a few ns each per rebuild; bench/coupled/README.md).
   const double cap = std::max(64.0, cells_per_particle_cap * static_cast<double>(np));
   for (int guard = 0; guard < 192 && static_cast<double>(n_[0]) * n_[1] * n_[2] > cap; ++guard) {
     int most = -1;

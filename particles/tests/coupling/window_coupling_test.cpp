@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <omp.h>
 #include <random>
 
@@ -187,6 +188,34 @@ TEST(WindowCoupling, TwoThreadsGiveTheSameSumsBitForBit) {
   EXPECT_EQ(one.totals.drag_impulse.y, two.totals.drag_impulse.y);
   EXPECT_EQ(one.totals.drag_impulse.z, two.totals.drag_impulse.z);
   EXPECT_EQ(one.totals.volume_time, two.totals.volume_time);
+}
+
+// Without a drag law only the volume x time sums are added (in parallel above 2,048 particles):
+// the same bit for bit on one thread and two, and their total is the particles' volume x time.
+TEST(WindowCoupling, VolumeSumsWithoutDragAreTheSameOnTwoThreads) {
+  Bed bed;
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    const auto loc = make_locator(bed.cells);
+    WindowCoupling wc(*loc, {}, 0);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> r(0.0, 1.0);
+    std::vector<Vec3> x(5000), v(5000), f(5000);
+    std::vector<double> d(5000, 1e-3);
+    for (auto& p : x) p = {0.02 * r(rng), 0.016 * r(rng), 0.024 * r(rng)};
+    wc.begin_window(bed.gas(), x, d, 2);
+    wc.substep(x, v, d, 1e-4, f);
+    wc.substep(x, v, d, 1e-4, f);
+    return std::pair{wc.sums().volume_time, wc.totals().volume_time};
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(1);
+  EXPECT_EQ(one.first, two.first);
+  double cells = 0;
+  for (double c : two.first) cells += c;
+  const double expected = 5000 * 2 * 1e-4 * std::numbers::pi / 6 * 1e-9;
+  EXPECT_NEAR(two.second, expected, 1e-12 * expected);
+  EXPECT_NEAR(cells, expected, 1e-12 * expected);
 }
 
 // A heat-only exchange (no vapour arrays, as a core without [drying] has) keeps no vapour sums on
