@@ -23,7 +23,6 @@ import math
 import pathlib
 import sys
 
-import h5py
 import numpy as np
 from iapws.humidAir import Air
 
@@ -37,32 +36,30 @@ def solids_sections(run, t0, t1, edges):
     n = len(edges) - 1
     mu_sum, muT_sum, frames = np.zeros(n), np.zeros(n), 0
     rho = run.scene["material"]["dry_density_kg_per_m3"]
-    with h5py.File(run.dir / "particles.h5", "r") as f:
-        for g in f["snapshots"].values():
-            if not (t0 - 1e-9 <= g.attrs["time_s"] <= t1 + 1e-9) or g["position_m"].shape[0] == 0:
-                continue
-            x = g["position_m"][:, run.axis] - run.origin
-            u = g["velocity_m_per_s"][:, run.axis]
-            m = rho * math.pi / 6.0 * (2.0 * g["radius_m"][:]) ** 3
-            k = np.digitize(x, edges) - 1
-            ok = (k >= 0) & (k < n)
-            np.add.at(mu_sum, k[ok], (m * u)[ok])
-            np.add.at(muT_sum, k[ok], (m * u * g["temperature_K"][:])[ok])
-            frames += 1
+    for g, k, ok in run.binned_snapshots(t0, t1, edges):
+        u = g["velocity_m_per_s"][:, run.axis]
+        m = rho * math.pi / 6.0 * (2.0 * g["radius_m"][:]) ** 3
+        np.add.at(mu_sum, k[ok], (m * u)[ok])
+        np.add.at(muT_sum, k[ok], (m * u * g["temperature_K"][:])[ok])
+        frames += 1
     if frames == 0:
         sys.exit(f"{run.dir}: no particle snapshot in [{t0}, {t1}] s")
     dx = np.diff(edges)
     return mu_sum / frames / dx, muT_sum / mu_sum, frames
 
 
+def rate(path, column, t0, t1):
+    """Mean rate of a cumulative column of a per-window CSV (ledger.csv, balance.csv) over [t0, t1],
+    between the rows nearest to t0 and t1."""
+    rows = list(csv.DictReader(open(path)))
+    a, b = (min(rows, key=lambda r: abs(float(r["time_s"]) - t)) for t in (t0, t1))
+    return (float(b[column]) - float(a[column])) / (float(b["time_s"]) - float(a["time_s"]))
+
+
 def outlet_flow(run, t0, t1):
     """(kg/s, pellets/s) removed at the end of the line over [t0, t1], from ledger.csv."""
-    rows = [r for r in csv.DictReader(open(run.dir / "ledger.csv"))]
-    at = lambda t: min(rows, key=lambda r: abs(float(r["time_s"]) - t))  # noqa: E731
-    a, b = at(t0), at(t1)
-    span = float(b["time_s"]) - float(a["time_s"])
-    return ((float(b["outlet_mass_kg"]) - float(a["outlet_mass_kg"])) / span,
-            (int(b["outlet_particles"]) - int(a["outlet_particles"])) / span)
+    ledger = run.dir / "ledger.csv"
+    return rate(ledger, "outlet_mass_kg", t0, t1), rate(ledger, "outlet_particles", t0, t1)
 
 
 def main():
@@ -112,10 +109,7 @@ def main():
 
 def gas_inflow(run, t0, t1):
     """Gas mass flow through the inlet (kg/s) over [t0, t1], from kiln-fluid's balance.csv."""
-    rows = [r for r in csv.DictReader(open(run.dir / "balance.csv"))]
-    at = lambda t: min(rows, key=lambda r: abs(float(r["time_s"]) - t))  # noqa: E731
-    a, b = at(t0), at(t1)
-    return (float(b["mass_in_kg"]) - float(a["mass_in_kg"])) / (float(b["time_s"]) - float(a["time_s"]))
+    return rate(run.dir / "balance.csv", "mass_in_kg", t0, t1)
 
 
 if __name__ == "__main__":

@@ -53,21 +53,24 @@ class Run:
         self.label = f"{self.diameter * 1e3:g} mm, {'plug flow' if self.plug else 'kiln-fluid'}"
 
     # ---- particles ------------------------------------------------------------------------------
+    def binned_snapshots(self, t0, t1, edges):
+        """Each snapshot of particles.h5 in [t0, t1] with particles: (group, bin of each particle
+        along the axis, mask of those inside the bins)."""
+        with h5py.File(self.dir / "particles.h5", "r") as f:
+            for g in f["snapshots"].values():
+                if not (t0 - 1e-9 <= g.attrs["time_s"] <= t1 + 1e-9) or g["position_m"].shape[0] == 0:
+                    continue
+                k = np.digitize(g["position_m"][:, self.axis] - self.origin, edges) - 1
+                yield g, k, (k >= 0) & (k < len(edges) - 1)
+
     def particle_profile(self, t0, t1, edges):
         n = len(edges) - 1
         T_sum, u_sum, count, frames = np.zeros(n), np.zeros(n), np.zeros(n), 0
-        with h5py.File(self.dir / "particles.h5", "r") as f:
-            for name, g in f["snapshots"].items():
-                t = g.attrs["time_s"]
-                if not (t0 - 1e-9 <= t <= t1 + 1e-9) or g["position_m"].shape[0] == 0:
-                    continue
-                x = g["position_m"][:, self.axis] - self.origin
-                k = np.digitize(x, edges) - 1
-                ok = (k >= 0) & (k < n)
-                np.add.at(T_sum, k[ok], g["temperature_K"][:][ok])
-                np.add.at(u_sum, k[ok], g["velocity_m_per_s"][:, self.axis][ok])
-                np.add.at(count, k[ok], 1)
-                frames += 1
+        for g, k, ok in self.binned_snapshots(t0, t1, edges):
+            np.add.at(T_sum, k[ok], g["temperature_K"][:][ok])
+            np.add.at(u_sum, k[ok], g["velocity_m_per_s"][:, self.axis][ok])
+            np.add.at(count, k[ok], 1)
+            frames += 1
         with np.errstate(invalid="ignore", divide="ignore"):
             return T_sum / count, u_sum / count, count, frames
 
