@@ -209,6 +209,7 @@ class CoupledRun {
   bool run_window(long w);  // true: stop after it
   struct WindowSpan {
     double t, dT;  // s: start and length of a window (the last one may be shorter)
+    [[nodiscard]] double end() const { return t + dT; }
   };
   [[nodiscard]] WindowSpan window_span(long w) const;
   bridge::Fields receive_gas(long w, double t);
@@ -398,15 +399,13 @@ int CoupledRun::execute() {
   bool stopped = false;
   for (long w = first_window_; w < windows && !stopped; ++w) {
     stopped = run_window(w);
-    const auto [t, dT] = window_span(w);
-    progress.update(t + dT, w + 1 - first_window_);
+    progress.update(window_span(w).end(), w + 1 - first_window_);
     if (stopped) done = w + 1;
   }
   clock_.lap(kOutput);
   controller_->finish();
   clock_.lap(kBridge);
-  const auto last = window_span(done - 1);
-  const double t_end = stopped ? last.t + last.dT : run_.end_time_s;
+  const double t_end = stopped ? window_span(done - 1).end() : run_.end_time_s;
   progress.finish(t_end, done - first_window_);
   if (const int status = finish(t_end - t_first); status != 0) return status;
   if (!stopped) {
