@@ -192,9 +192,9 @@ void CoupledBooks::write_zones(double t, const std::vector<Vec3>& x, const Therm
   for (std::size_t z = 0; z < zones_.size(); ++z) {
     members.clear();
     for (std::size_t i = 0; i < x.size() && i < core.size(); ++i)
-      if (zones_[z].contains(x[i])) members.push_back(i);
-    const auto T = members.empty() ? MeanStd{} : mean_std(core.temperature_K(), members);
-    const auto X = members.empty() ? MeanStd{} : mean_std(wb, members);
+      if (zones_[z].contains(x[i]) && !core.evaporated(i)) members.push_back(i);
+    const auto T = mean_std(core.temperature_K(), members);
+    const auto X = mean_std(wb, members);
     *zones_csv_ << fmt::format("{:.9g},{},{},{:.9g},{:.6g},{:.9g},{:.6g},{:.9g}\n", t, zones_[z].name, members.size(),
                                T.mean, T.std, X.mean, X.std, interval > 0 ? zone_vapour_kg_[z] / interval : 0.0);
     zone_vapour_kg_[z] = 0;

@@ -4,18 +4,26 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace kiln::particles {
 
 MeanStd mean_std(std::span<const double> values, std::span<const std::size_t> members) {
-  const std::size_t n = members.empty() ? values.size() : members.size();
+  const std::size_t n = members.size();
   if (n == 0) return {};
-  auto at = [&](std::size_t k) { return members.empty() ? values[k] : values[members[k]]; };
   double sum = 0, sum2 = 0;
-  for (std::size_t k = 0; k < n; ++k) sum += at(k);
+  for (std::size_t i : members) sum += values[i];
   const double mean = sum / static_cast<double>(n);
-  for (std::size_t k = 0; k < n; ++k) sum2 += (at(k) - mean) * (at(k) - mean);
+  for (std::size_t i : members) sum2 += (values[i] - mean) * (values[i] - mean);
   return {mean, std::sqrt(sum2 / static_cast<double>(n))};
+}
+
+std::vector<std::size_t> present_particles(const ThermalCore& core) {
+  std::vector<std::size_t> members;
+  members.reserve(core.size());
+  for (std::size_t i = 0; i < core.size(); ++i)
+    if (!core.evaporated(i)) members.push_back(i);
+  return members;
 }
 
 double wet_basis(const ThermalCore& core, std::size_t i) {
@@ -37,10 +45,11 @@ void DryingSummary::write(double t, const ThermalCore& core, const GasSample& ga
   const std::size_t n = core.size();
   std::vector<double> wb(n);
   for (std::size_t i = 0; i < n; ++i) wb[i] = wet_basis(core, i);
-  const auto T = mean_std(core.temperature_K());
-  const auto X = mean_std(wb);
+  const auto present = present_particles(core);
+  const auto T = mean_std(core.temperature_K(), present);
+  const auto X = mean_std(wb, present);
   std::array<double, 3> regimes{0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) regimes[static_cast<std::size_t>(core.regime(i))] += 1;
+  for (std::size_t i : present) regimes[static_cast<std::size_t>(core.regime(i))] += 1;
   const double rate = interval > 0 ? evaporated_kg / interval : 0.0;
   const std::array<double, 11> row{t,    T.mean, T.std, X.mean, X.std, rate, regimes[0], regimes[1], regimes[2],
                                    gas.temperature_K, gas.vapour_mass_fraction};
@@ -77,7 +86,7 @@ ParticleSeries::ParticleSeries(const std::filesystem::path& dir, const ThermalCo
   if (!core.has_drying()) return;
   moisture_ = std::make_unique<h5::GrowingTable>(group, "moisture_kg", tracked_, "kg");
   moisture_wb_ = std::make_unique<h5::GrowingTable>(group, "moisture_wet_basis", tracked_, "kg/kg");
-  regime_ = std::make_unique<h5::GrowingTable>(group, "regime", tracked_, "0 wet surface, 1 receding core, 2 dry");
+  regime_ = std::make_unique<h5::GrowingTable>(group, "regime", tracked_, "0 wet surface, 1 receding core, 2 dry, 3 evaporated");
 }
 
 void ParticleSeries::reopen(const ThermalCore& core) {

@@ -17,13 +17,18 @@ struct MeanStd {
   double mean = 0, std = 0;
 };
 
-/// Mean and (population) standard deviation of the particles in `members` (all when empty).
-MeanStd mean_std(std::span<const double> values, std::span<const std::size_t> members = {});
+/// Mean and (population) standard deviation of values[i] over the indices i in `members`; 0 and 0
+/// when `members` is empty.
+MeanStd mean_std(std::span<const double> values, std::span<const std::size_t> members);
+/// Indices of the particles that have not evaporated (ThermalCore::evaporated), in order.
+std::vector<std::size_t> present_particles(const ThermalCore& core);
 /// Moisture of particle i on wet basis (0 without a drying model).
 double wet_basis(const ThermalCore& core, std::size_t i);
 
 /// DIR/summary.csv: time_s, T_mean_K, T_std_K, moisture_wb_mean, moisture_wb_std, drying_rate_kg_per_s,
-/// n_wet_surface, n_receding_core, n_dry, gas_temperature_K, gas_vapour_mass_fraction.
+/// n_wet_surface, n_receding_core, n_dry, gas_temperature_K, gas_vapour_mass_fraction. Means, spreads
+/// and counts are over the particles present (evaporated droplets are gone); a row without any
+/// (all three counts 0) has 0 for the means and spreads.
 class DryingSummary {
  public:
   /// `append`: a continued run adds its rows.

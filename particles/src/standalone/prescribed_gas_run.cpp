@@ -44,6 +44,14 @@ double evaporated_in_window(const ThermalCore& core) {
   return sum;
 }
 
+void log_evaporated(const ThermalCore& core) {
+  std::size_t gone = 0;
+  for (std::size_t i = 0; i < core.size(); ++i) gone += core.evaporated(i) ? 1 : 0;
+  if (gone > 0)
+    spdlog::info("{} of {} droplets evaporated completely (regime 3 in particles.h5; summary.csv counts and averages "
+                 "the particles left)", gone, core.size());
+}
+
 }  // namespace
 
 int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
@@ -90,6 +98,7 @@ int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
     }
   }
   progress.finish(settings.end_time_s, windows);
+  log_evaporated(core);
   const auto stats = core.integration_stats();
   spdlog::info("integrator work: {} steps, {} right-hand sides, {} Jacobians, {} restarts, {} root stops",
                stats.steps, stats.rhs_evaluations, stats.jacobian_evaluations, stats.restarts, stats.root_stops);

@@ -15,6 +15,13 @@ constexpr double c_liquid = water::liquid_heat_capacity;
 // Below this fraction of its moisture scale a particle counts as dry: the rest evaporates at once
 // (a receding core's rate ~ m^(1/3) would otherwise need ever smaller steps to reach zero).
 constexpr double dry_fraction = 1e-9;
+// A pure droplet's heat capacity is its water's: T = T_ref + H / (m c_l). H is held to an absolute
+// tolerance of rtol x (initial water x c_l x 1 K), so at m = f x initial water the temperature is
+// only known to about rtol / f kelvin, and below f ~ rtol it is noise (the 49.2 um droplet of
+// issue 13 reached -1217 K, then NaN, before its dry-out was located). A droplet therefore counts as
+// evaporated at f = 100 rtol (temperature still to 0.01 K); its last water leaves at once, which
+// shortens its d^2-law lifetime by f^(2/3) (2e-3 at the default rtol 1e-6, 5e-6 at rtol 1e-9).
+constexpr double droplet_resolution = 100.0;
 // Accumulators feed no derivative: they take no part in error control.
 constexpr double accumulator_atol = 1e300;
 // Dry flags: 0 wet, 1 dry (no water left), 2 dried out inside this window, last drop still to go.
@@ -54,7 +61,8 @@ ThermalBatch::ThermalBatch(const ThermalModels& models, const ParticleConstants&
 double ThermalBatch::heat_capacity_of_solids(std::size_t) const { return models_.material.solid_heat_capacity_J_per_kgK; }
 
 double ThermalBatch::dry_threshold_kg(std::size_t p) const {
-  return dry_fraction * constants_.moisture_scale_kg[first_ + p];
+  const double fraction = models_.material.is_droplet() ? std::max(dry_fraction, droplet_resolution * rtol_) : dry_fraction;
+  return fraction * constants_.moisture_scale_kg[first_ + p];
 }
 
 void ThermalBatch::rates(std::size_t begin, std::size_t n, std::span<const double> y, std::span<Rates> out) {

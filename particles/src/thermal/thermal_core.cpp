@@ -16,6 +16,7 @@ namespace kiln::particles {
 namespace {
 
 using C = ParticleConstants;
+constexpr double T_ref = constants::enthalpy_reference_temperature;
 
 // The constants a particle keeps: the moisture ones only with a drying model.
 std::vector<NamedColumn<C>> constant_columns(const StateLayout& layout) {
@@ -62,8 +63,15 @@ struct ThermalCore::Impl {
     const std::size_t b = particle / models.batch_size;
     if (b < batch_changed.size()) batch_changed[b] = 1;
   }
+  [[nodiscard]] bool evaporated(std::size_t i) const {
+    return layout.drying && models.material.is_droplet() && dry[i] && moisture_of(i) <= 0.0;
+  }
   void refresh_view(std::size_t i) {
-    temperature[i] = temperature_of(i);
+    // An evaporated droplet has no heat capacity, so no temperature of its own: its vapour went
+    // into the gas, whose temperature it shows (T_ref before it has seen any gas).
+    const bool gone = evaporated(i);
+    const bool gas_known = i < window.gas_temperature_K.size();
+    temperature[i] = gone ? (gas_known ? window.gas_temperature_K[i] : T_ref) : temperature_of(i);
     if (layout.drying) moisture[i] = moisture_of(i);
     if (models.material.is_droplet()) constants.diameter_m[i] = droplet_diameter(moisture_of(i));
   }
@@ -78,6 +86,18 @@ struct ThermalCore::Impl {
     constants.critical_moisture_kg.push_back(critical);
     constants.moisture_scale_kg.push_back(std::max({water_kg, critical, 1e-3 * dry_mass}));
     dry.push_back(water_kg <= 0.0 ? 1 : 0);
+  }
+  // The last line against a silent wrong answer: a state that is not finite stops the run here,
+  // naming the particle, rather than reaching the outputs and the books.
+  void check_finite(double t_end) const {
+    for (std::size_t i = 0; i < size(); ++i) {
+      const double H = block(i)[StateLayout::enthalpy], m = moisture_of(i);
+      if (std::isfinite(H) && std::isfinite(m) && std::isfinite(temperature[i])) continue;
+      throw std::runtime_error(fmt::format(
+          "particle {} (diameter {:.4g} m) has enthalpy {} J and moisture {} kg at t = {:.6g} s: its heat and "
+          "moisture balance broke down in this window (try a smaller [run] window_s or [integrator] rtol)",
+          i, constants.diameter_m[i], H, m, t_end));
+    }
   }
   void integrate_batches(double t, double dt);
   void record_exchange(std::span<const double> start_state, double dt);
@@ -218,6 +238,7 @@ void ThermalCore::advance(double t, double dt, std::span<const GasSample> gas, s
   im.integrate_batches(t, dt);
   im.record_exchange(start, dt);
   im.refresh_views();
+  im.check_finite(t + dt);
 }
 
 std::span<const double> ThermalCore::temperature_K() const { return impl_->temperature; }
@@ -232,9 +253,12 @@ bool ThermalCore::has_gas_heat_transfer() const { return impl_->models.heat_tran
 
 double ThermalCore::enthalpy_J(std::size_t i) const { return impl_->block(i)[StateLayout::enthalpy]; }
 
+bool ThermalCore::evaporated(std::size_t i) const { return impl_->evaporated(i); }
+
 Regime ThermalCore::regime(std::size_t i) const {
   const auto& im = *impl_;
   const double m = im.moisture_of(i);
+  if (im.evaporated(i)) return Regime::evaporated;
   if (!im.layout.drying || im.dry[i] || m <= 0.0) return Regime::dry;
   if (im.models.drying->has_falling_rate() && m < im.constants.critical_moisture_kg[i]) return Regime::receding_core;
   return Regime::wet_surface;

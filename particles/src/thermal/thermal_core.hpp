@@ -30,6 +30,7 @@ enum class Regime : std::int8_t {
   wet_surface = 0,    // liquid reaches the surface: pre-heating and constant-rate period
   receding_core = 1,  // dry crust around a wet core: falling-rate period
   dry = 2,            // no liquid left (heating only; condensation can wet it again)
+  evaporated = 3,     // a pure droplet whose last water evaporated: nothing is left (see evaporated())
 };
 
 /// What one particle is at insertion.
@@ -71,6 +72,12 @@ class ThermalCore {
   /// Total mass (solid + liquid) of particle i [kg]; the DEM reads it after each window.
   [[nodiscard]] double mass_kg(std::size_t i) const;
   [[nodiscard]] Regime regime(std::size_t i) const;
+  /// True for a pure droplet (no solids) whose water has all evaporated: it holds no mass, enthalpy
+  /// or diameter and exchanges nothing more (no gas film, no capacity). It keeps its slot, so that
+  /// fixed populations keep their order (droplets never move: the DEM needs solids), and shows the
+  /// gas temperature of its last window as temperature_K(); summaries count and average the
+  /// particles that have not evaporated. A droplet with solids leaves a dry residue (Regime::dry).
+  [[nodiscard]] bool evaporated(std::size_t i) const;
   [[nodiscard]] const WindowExchange& exchange() const;
   [[nodiscard]] const Material& material() const;
   [[nodiscard]] bool has_drying() const;

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -20,6 +21,9 @@
 
 #include "kiln/bridge/error.hpp"
 #include "kiln/io/hdf5.hpp"
+#include "kiln/properties/humid_air.hpp"
+#include "kiln/properties/water.hpp"
+#include "kiln/units/constants.hpp"
 #include "standalone/run_modes.hpp"
 #include "support/uniform_gas_peer.hpp"
 
@@ -276,6 +280,57 @@ TEST(CoupledRun, OnlyTheFieldsTheModelsNeedAreExchanged) {
     EXPECT_LT(peer.momentum[0], 0.0);
     EXPECT_NEAR(peer.momentum[1], 0.0, 1e-18);
   }
+}
+
+// Issue 13, item 1 in a coupled run: fixed droplets that evaporate keep their slots (regime 3, no
+// drag, no volume; droplets cannot move: the DEM needs solids), the outputs stay finite, the books
+// close and the peer receives what the droplets released.
+const std::string kDroplets = std::string("[run]\nmode = \"coupled\"\nend_time_s = 2.5\nwindow_s = 0.01\noutput_interval_s = 0.1\n") +
+                              kCoupling + R"(
+[material]
+dry_density_kg_per_m3 = 0.0
+[heat_transfer]
+model = "ranz_marshall"
+[drying]
+model = "constant_rate"
+[drag]
+model = "gidaspow"
+[integrator]
+model = "cvode"
+rtol = 1e-8
+[particles]
+count = 3
+diameter_m = 49.2e-6
+temperature_K = 293.15
+moisture_dry_basis = 0.0
+region_min_m = [0.002, 0.002, 0.002]
+region_max_m = [0.018, 0.018, 0.018]
+)";
+
+TEST(CoupledRun, EvaporatedDropletsLeaveFiniteOutputsAndClosedBooks) {
+  const auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2});
+  UniformGas gas;
+  gas.temperature_K = 293.15;
+  gas.vapour_mass_fraction = humid_air::vapour_mass_fraction_at(293.15, 101325.0, 0.025);
+  gas.velocity[0] = 0.0;
+  Folder f;
+  const auto [code, peer] = run_against_peer(f, kDroplets, "droplets", cells, gas);
+  ASSERT_EQ(code, 0) << peer.error;
+  const auto summary = read_csv(f.dir / "droplets" / "summary.csv"), ledger = read_csv(f.dir / "droplets" / "ledger.csv");
+  for (const auto* table : {&summary, &ledger})
+    for (const auto& [column, values] : *table)
+      for (double x : values) ASSERT_TRUE(std::isfinite(x)) << column << " is not finite";
+  // The d^2 law gives 2.03 s: by 2.5 s every droplet is gone, nothing is left to count or average.
+  EXPECT_EQ(summary.at("n_wet_surface").back() + summary.at("n_dry").back(), 0.0);
+  EXPECT_EQ(summary.at("T_mean_K").back(), 0.0);
+  const double vapour = ledger.at("vapour_released_kg").back();
+  EXPECT_NEAR(vapour, 3 * water::saturated_liquid_density(293.15) * constants::pi / 6 * std::pow(49.2e-6, 3),
+              1e-12 * vapour);
+  EXPECT_LT(std::abs(ledger.at("water_residual_kg").back()), 1e-12 * vapour);
+  EXPECT_LT(std::abs(ledger.at("energy_residual_J").back()), 1e-9 * std::abs(ledger.at("vapour_enthalpy_J").back()));
+  expect_peer_received_what_particles_exchanged(peer, ledger, ledger.at("time_s").size() - 1);
+  const auto regime = h5::File::open_read(f.dir / "droplets" / "particles.h5").root().open_group("series").read_doubles("regime");
+  EXPECT_EQ(std::vector<double>(regime.end() - 3, regime.end()), std::vector<double>(3, 3.0)) << "regime 3: evaporated";
 }
 
 TEST(CoupledRun, APeerThatDiesMidRunEndsTheRunWithinSeconds) {

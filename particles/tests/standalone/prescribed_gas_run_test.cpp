@@ -2,6 +2,7 @@
 // for bad scenes (file, line, key and what was expected).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,7 +10,9 @@
 
 #include "kiln/io/hdf5.hpp"
 #include "kiln/scene/scene_error.hpp"
+#include "kiln/properties/water.hpp"
 #include "standalone/run_modes.hpp"
+#include "support/droplet_oracle.hpp"
 
 namespace kiln::particles {
 namespace {
@@ -141,6 +144,79 @@ TEST(PrescribedGasRun, ScheduleOutOfOrderIsRejected) {
   const std::string m = RunFolder(scene).error_of_run();
   EXPECT_NE(m.find("time_s"), std::string::npos) << m;
   EXPECT_NE(m.find(">= 0"), std::string::npos) << m;
+}
+
+// Issue 13, item 1, as the user ran it: a pure droplet that dries out in the run. Before, moisture went
+// NaN after dry-out, the regime stayed 0, the drying rate was -nan, every book nan, and exit 0.
+TEST(PrescribedGasRun, PureDropletThatDriesOutLeavesFiniteOutputsAndClosedBooks) {
+  RunFolder folder(R"([run]
+mode = "prescribed_gas"
+end_time_s = 3.0
+window_s = 0.01
+output_interval_s = 0.01
+[prescribed_gas]
+temperature_K = 293.15
+relative_humidity = 0.025
+[particles]
+count = 1
+diameter_m = 49.2e-6
+temperature_K = 293.15
+moisture_dry_basis = 0.0
+[material]
+dry_density_kg_per_m3 = 0.0
+[heat_transfer]
+model = "ranz_marshall"
+[mass_transfer]
+vapour_diffusivity = "fuller"
+[drying]
+model = "constant_rate"
+[integrator]
+model = "cvode"
+rtol = 1e-8
+)");
+  ASSERT_EQ(folder.run(), 0);
+  const auto out = folder.dir / "out";
+  auto rows_of = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  const auto summary = rows_of(out / "summary.csv"), ledger = rows_of(out / "ledger.csv");
+  ASSERT_EQ(summary.size(), 301u);
+  for (const auto& rows : {summary, ledger})
+    for (const auto& row : rows)
+      for (double x : row) ASSERT_TRUE(std::isfinite(x)) << "a value in summary.csv or ledger.csv is not finite";
+  // The droplet is gone at the first row that counts no particle; from there every row counts none,
+  // averages none (0) and dries nothing.
+  std::size_t gone = 0;
+  while (gone < summary.size() && summary[gone][6] + summary[gone][7] + summary[gone][8] > 0) ++gone;
+  ASSERT_LT(gone, summary.size()) << "the droplet never evaporated";
+  for (std::size_t r = gone + 1; r < summary.size(); ++r) {
+    EXPECT_EQ(summary[r][1], 0.0);  // T_mean_K
+    EXPECT_EQ(summary[r][5], 0.0);  // drying_rate_kg_per_s
+  }
+  // The d^2 law from the wet bulb (support/droplet_oracle.hpp); this droplet starts at the gas
+  // temperature and evaporates faster for the 0.1 s it takes to cool down: within 2 %.
+  const testing::DSquaredLaw law{293.15, 101325.0, 0.025 * water::saturation_pressure(293.15)};
+  EXPECT_NEAR(summary[gone][0], law.lifetime_s(49.2e-6), 0.02 * law.lifetime_s(49.2e-6));
+  // The books close: the last ledger row's residuals against the water and energy exchanged.
+  const auto& last = ledger.back();  // time, dH, Q_gas, Q_ext, H_vap, residual, water lost, vapour, residual
+  EXPECT_LT(std::abs(last[5]), 1e-9 * (std::abs(last[2]) + std::abs(last[4])));
+  EXPECT_LT(std::abs(last[8]), 1e-9 * last[7]);
+  EXPECT_GT(last[7], 0.0);
+  auto file = h5::File::open_read(out / "particles.h5");
+  const auto series = file.root().open_group("series");
+  EXPECT_EQ(series.read_doubles("regime").back(), 3.0) << "regime 3: evaporated";
+  EXPECT_EQ(series.read_doubles("temperature_K").back(), 293.15) << "the gas it went into";
+  EXPECT_EQ(series.read_doubles("moisture_kg").back(), 0.0);
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <iomanip>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "standalone/thermal_ledger.hpp"
 #include "support/drying_scene.hpp"
@@ -80,6 +83,28 @@ INSTANTIATE_TEST_SUITE_P(
         Extreme{"ten_second_windows_implicit", 3e-3, 373.15, 1.0, 0.0, 10.0, 2000.0, "gunn",
                 "model = \"implicit_euler\"\nstep_s = 10", true}),
     [](const auto& case_info) { return std::string(case_info.param.name); });
+
+// Whatever goes wrong inside a window (here a gas temperature that is not a number, which the
+// coupling refuses before it gets this far), no state that is not finite leaves the core: advance()
+// throws and names the particle.
+TEST(ThermalCoreGuard, AStateThatIsNotFiniteStopsTheRunNamingTheParticle) {
+  testing::DryingSceneOptions o;
+  o.integrator = "model = \"explicit_euler\"\nstep_s = 0.01";
+  ThermalCore core(testing::drying_scene(o));
+  core.append({3e-3, 300.0, 0.3});
+  core.append({2e-3, 300.0, 0.3});
+  std::vector<GasSample> gas(2, testing::dry_air(373.15, 1.0));
+  core.advance(0.0, 1.0, gas, {});
+  gas[1].temperature_K = std::nan("");
+  try {
+    core.advance(1.0, 1.0, gas, {});
+    FAIL() << "a NaN state passed";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particle 1 (diameter 0.002 m) has enthalpy"), std::string::npos) << m;
+    EXPECT_NE(m.find("nan"), std::string::npos) << m;
+  }
+}
 
 }  // namespace
 }  // namespace kiln::particles
