@@ -1,5 +1,6 @@
 #include "contact_heat/conduction.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace kiln::particles::contact_heat {
@@ -43,7 +44,7 @@ void Chaudhuri::configure(const HeatMaterial& m) {
 }
 
 void Chaudhuri::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, double,
-                          std::vector<double>& heat_W) const {
+                          std::vector<double>& heat_W, double& gross_W) const {
   if (!pairs_) return;
   const double k = material_.conductivity_W_per_mK;
   for_each_touching_pair(p, L, domain, [&](std::size_t i, std::size_t j, std::size_t kk, double) {
@@ -54,13 +55,14 @@ void Chaudhuri::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, 
                      (p.temperature[j] - p.temperature[i]);
     heat_W[i] += q;
     heat_W[j] -= q;
+    gross_W += std::abs(q);
   });
 }
 
 void Chaudhuri::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
                           const std::vector<dem::WallContactPoint>& geometry,
                           std::span<const walls::WallThermal* const> wall_thermal, double, std::vector<double>& heat_W,
-                          std::vector<double>& wall_W) const {
+                          std::vector<double>& wall_W, double& gross_W) const {
   const double k = material_.conductivity_W_per_mK;
   for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
     for (std::int32_t c = W.offset[s]; c < W.offset[s + 1]; ++c) {
@@ -73,6 +75,7 @@ void Chaudhuri::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
       const double q = chaudhuri_conductance(k, kw, a) * (*th.temperature_K - p.temperature[s]);
       heat_W[s] += q;
       wall_W[w] -= q;
+      gross_W += std::abs(q);
     }
   }
 }
@@ -80,7 +83,7 @@ void Chaudhuri::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
 SunChen::SunChen(const Params&) {}
 
 void SunChen::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, double dt,
-                        std::vector<double>& heat_W) const {
+                        std::vector<double>& heat_W, double& gross_W) const {
   const double eff = std::sqrt(material_.density_kg_per_m3 * material_.heat_capacity_J_per_kgK *
                                material_.conductivity_W_per_mK);
   for_each_touching_pair(p, L, domain, [&](std::size_t i, std::size_t j, std::size_t, double r) {
@@ -88,13 +91,14 @@ void SunChen::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, co
     const double q = sun_chen_heat_J(p.temperature[i], p.temperature[j], rc, dt, eff, eff) / dt;
     heat_W[i] += q;
     heat_W[j] -= q;
+    gross_W += std::abs(q);
   });
 }
 
 void SunChen::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
                         const std::vector<dem::WallContactPoint>& geometry,
                         std::span<const walls::WallThermal* const> wall_thermal, double dt, std::vector<double>& heat_W,
-                        std::vector<double>& wall_W) const {
+                        std::vector<double>& wall_W, double& gross_W) const {
   const double eff = std::sqrt(material_.density_kg_per_m3 * material_.heat_capacity_J_per_kgK *
                                material_.conductivity_W_per_mK);
   for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
@@ -110,6 +114,7 @@ void SunChen::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
       const double q = sun_chen_heat_J(p.temperature[s], *th.temperature_K, rc, dt, eff, eff_w) / dt;
       heat_W[s] += q;
       wall_W[w] -= q;
+      gross_W += std::abs(q);
     }
   }
 }

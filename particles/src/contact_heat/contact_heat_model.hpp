@@ -29,15 +29,16 @@ class ContactHeatModel {
   virtual void configure(const HeatMaterial& m) { material_ = m; }
   /// True when the model needs the elastic normal force of each contact (Chaudhuri).
   [[nodiscard]] virtual bool needs_normal_force() const { return false; }
-  /// Adds the heat rate [W] of every touching pair: +q to the owner slot, -q to the partner.
+  /// Adds the heat rate [W] of every touching pair: +q to the owner slot, -q to the partner, and
+  /// |q| to gross_W (what the contact-heat books' round-off scales with: pairs cancel in the sum).
   virtual void pair_heat(const dem::ParticleArrays& p, const dem::PairList& pairs, const dem::Domain& domain,
-                         double dt, std::vector<double>& heat_W) const = 0;
-  /// Adds the heat rate [W] from walls that have a temperature into touching particles and
-  /// subtracts it from wall_W (one entry per wall).
+                         double dt, std::vector<double>& heat_W, double& gross_W) const = 0;
+  /// Adds the heat rate [W] from walls that have a temperature into touching particles, subtracts
+  /// it from wall_W (one entry per wall) and adds its magnitude to gross_W.
   virtual void wall_heat(const dem::ParticleArrays& p, const dem::WallList& walls,
                          const std::vector<dem::WallContactPoint>& geometry,
                          std::span<const walls::WallThermal* const> wall_thermal, double dt,
-                         std::vector<double>& heat_W, std::vector<double>& wall_W) const = 0;
+                         std::vector<double>& heat_W, std::vector<double>& wall_W, double& gross_W) const = 0;
 
  protected:
   HeatMaterial material_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <omp.h>
+#include <utility>
 
 namespace kiln::particles::dem {
 
@@ -242,11 +243,16 @@ void DemSystem::heat_pass() {
   const double dt = settings_.time_step_s;
   heat_W_.assign(p_.size(), 0.0);
   std::fill(wall_heat_W_.begin(), wall_heat_W_.end(), 0.0);
-  heat_->pair_heat(p_, pairs_, settings_.domain, dt, heat_W_);
-  if (!walls_.empty()) heat_->wall_heat(p_, wall_list_, wall_geometry_, wall_thermal_, dt, heat_W_, wall_heat_W_);
+  double gross_W = 0;
+  heat_->pair_heat(p_, pairs_, settings_.domain, dt, heat_W_, gross_W);
+  if (!walls_.empty())
+    heat_->wall_heat(p_, wall_list_, wall_geometry_, wall_thermal_, dt, heat_W_, wall_heat_W_, gross_W);
   for (std::size_t s = 0; s < p_.size(); ++s) p_.heat_J[s] += heat_W_[s] * dt;
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_heat_out_J_[w] -= wall_heat_W_[w] * dt;
+  contact_heat_gross_J_ += gross_W * dt;
 }
+
+double DemSystem::take_contact_heat_gross_J() { return std::exchange(contact_heat_gross_J_, 0.0); }
 
 std::vector<double> DemSystem::take_heat_W(double window_s) {
   std::vector<double> out(size(), 0.0);

@@ -90,6 +90,12 @@ class DemSystem {
   /// Heat received by each particle since the last call, divided by `window_s` (W, external order);
   /// resets the accumulators.
   std::vector<double> take_heat_W(double window_s);
+  /// Sum of |heat| through every contact (pairs and walls) since the last call [J]; resets it. What
+  /// the books' round-off scales with: pair heat cancels in the particles' total.
+  double take_contact_heat_gross_J();
+  /// Heat particle i received since the last take_heat_W [J]: what it takes along when removed
+  /// inside a window.
+  [[nodiscard]] double pending_heat_J(std::size_t i) const { return p_.heat_J[slot(i)]; }
   /// Heat that left each wall since the start [J] (negative: the wall received heat).
   [[nodiscard]] const std::vector<double>& wall_heat_out_J() const noexcept { return wall_heat_out_J_; }
 
@@ -149,6 +155,7 @@ class DemSystem {
   std::vector<WallContactPoint> wall_geometry_;
   ForceBuffers buffers_;
   std::vector<double> heat_W_, wall_heat_W_, wall_heat_out_J_;
+  double contact_heat_gross_J_ = 0;
 
   int threads_ = 1;
   double time_ = 0;

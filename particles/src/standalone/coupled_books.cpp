@@ -12,25 +12,23 @@ namespace kiln::particles {
 
 namespace {
 
-double relative(double a, double b, double scale) {
-  const double s = std::max({std::abs(a), std::abs(b), scale});
-  return s > 0 ? std::abs(a - b) / s : 0.0;
-}
-
-struct Term {
-  const char* name;
-  double particles, cells, scale;
-};
-
-std::vector<Term> exchange_terms(const coupling::ParticleTotals& p, const coupling::SentTotals& s) {
+// What the particles exchanged against what the cells received, per quantity (the cells' side
+// rebuilt from the values sent).
+std::vector<Book> exchange_books(const coupling::ParticleTotals& p, const coupling::SentTotals& s) {
   const double m = p.drag_impulse_scale;
-  return {{"solid volume x time [m3 s]", p.volume_time, s.volume_time, 0.0},
-          {"heat into the gas [J]", -p.heat_from_gas_J, s.heat_J, p.heat_scale_J},
-          {"vapour [kg]", p.vapour_kg, s.vapour_kg, p.vapour_scale_kg},
-          {"vapour enthalpy [J]", p.vapour_enthalpy_J, s.vapour_enthalpy_J, p.vapour_enthalpy_scale_J},
-          {"drag momentum x [N s]", -p.drag_impulse.x, s.momentum_to_gas.x, m},
-          {"drag momentum y [N s]", -p.drag_impulse.y, s.momentum_to_gas.y, m},
-          {"drag momentum z [N s]", -p.drag_impulse.z, s.momentum_to_gas.z, m}};
+  auto book = [](const char* name, const char* unit, double particles, double cells, double scale) {
+    Book b{name, unit, "particles exchanged", particles, {{"cells received", cells}}};
+    b.scale = std::max({std::abs(particles), std::abs(cells), scale});
+    return b;
+  };
+  return {book("solid volume x time between particles and cells", "m3 s", p.volume_time, s.volume_time, 0.0),
+          book("heat into the gas between particles and cells", "J", -p.heat_from_gas_J, s.heat_J, p.heat_scale_J),
+          book("vapour between particles and cells", "kg", p.vapour_kg, s.vapour_kg, p.vapour_scale_kg),
+          book("vapour enthalpy between particles and cells", "J", p.vapour_enthalpy_J, s.vapour_enthalpy_J,
+               p.vapour_enthalpy_scale_J),
+          book("drag momentum x between particles and cells", "N s", -p.drag_impulse.x, s.momentum_to_gas.x, m),
+          book("drag momentum y between particles and cells", "N s", -p.drag_impulse.y, s.momentum_to_gas.y, m),
+          book("drag momentum z between particles and cells", "N s", -p.drag_impulse.z, s.momentum_to_gas.z, m)};
 }
 
 void add(coupling::ParticleTotals& a, const coupling::ParticleTotals& b) {
@@ -118,9 +116,9 @@ void CoupledBooks::restore(const restart::Arrays& a) {
   if (thermal_) thermal_->restore(restart::take(a, "thermal_ledger", thermal_->saved().size()));
 }
 
-void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core) {
+void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core, double contact_heat_gross_J) {
   add(exchanged_, e);
-  if (thermal_ && core) thermal_->add_window(*core);
+  if (thermal_ && core) thermal_->add_window(*core, contact_heat_gross_J);
 }
 
 void CoupledBooks::add_sent(const coupling::SentTotals& s, const coupling::ParticleTotals& e) {
@@ -202,26 +200,26 @@ void CoupledBooks::write_zones(double t, const std::vector<Vec3>& x, const Therm
   zones_csv_->flush();
 }
 
-std::string CoupledBooks::verdict(const ThermalCore* core, double tolerance) const {
-  std::string out = thermal_ && core ? thermal_->close(*core).verdict(tolerance) : "";
-  for (const auto& term : exchange_terms(delivered_, sent_))
-    if (relative(term.particles, term.cells, term.scale) > tolerance)
-      out += fmt::format("{} leaks between particles and cells: particles exchanged {:.12g}, cells received {:.12g} "
-                         "(relative residual {:.2e} > {:.0e}); ",
-                         term.name, term.particles, term.cells, relative(term.particles, term.cells, term.scale),
-                         tolerance);
+std::vector<Book> CoupledBooks::books(const ThermalCore* core, std::optional<double> walls_gave_J) const {
+  std::vector<Book> out;
+  if (thermal_ && core) out = thermal_->close(*core, walls_gave_J).books;
+  for (auto& b : exchange_books(delivered_, sent_)) out.push_back(std::move(b));
   return out;
 }
 
-std::string CoupledBooks::closure_summary(const ThermalCore* core) const {
+std::string CoupledBooks::verdict(const ThermalCore* core, double tolerance, std::optional<double> walls_gave_J) const {
+  return leaks(books(core, walls_gave_J), tolerance);
+}
+
+std::string CoupledBooks::closure_summary(const ThermalCore* core, std::optional<double> walls_gave_J) const {
   double worst = 0;
-  for (const auto& term : exchange_terms(delivered_, sent_))
-    worst = std::max(worst, relative(term.particles, term.cells, term.scale));
+  for (const auto& b : exchange_books(delivered_, sent_)) worst = std::max(worst, b.relative_residual());
   std::string out = fmt::format("particles -> cells close to {:.2e} relative", worst);
   if (thermal_ && core) {
-    const auto c = thermal_->close(*core);
+    const auto c = thermal_->close(*core, walls_gave_J);
     out += fmt::format("; particle energy to {:.2e}, water to {:.2e}", c.energy_relative_residual(),
                        c.water_relative_residual());
+    if (walls_gave_J) out += fmt::format(", wall heat to {:.2e}", c.books.back().relative_residual());
   }
   return out;
 }

@@ -36,8 +36,9 @@ class CoupledBooks {
   CoupledBooks(const std::filesystem::path& dir, const ThermalCore* core, std::vector<Zone> zones, bool append = false);
 
   [[nodiscard]] ThermalLedger* thermal() noexcept { return thermal_ ? &*thermal_ : nullptr; }
-  /// The window just computed: what the particles exchanged (and, with a thermal core, the thermal books).
-  void add_window(const coupling::ParticleTotals& exchanged, const ThermalCore* core);
+  /// The window just computed: what the particles exchanged (and, with a thermal core, the thermal
+  /// books; `contact_heat_gross_J` as ThermalLedger::add_window takes it).
+  void add_window(const coupling::ParticleTotals& exchanged, const ThermalCore* core, double contact_heat_gross_J = 0.0);
   /// Sources of one window were sent (serial: the window just computed; parallel: the previous one).
   void add_sent(const coupling::SentTotals& sent, const coupling::ParticleTotals& exchanged_in_that_window);
   /// Evaporation per particle of the last window, booked to the zone each particle is in now.
@@ -46,9 +47,12 @@ class CoupledBooks {
   void write_ledger_row(double t_s, const ThermalCore* core, double wall_heat_out_J, const OutletTotals& outlets);
   void write_zones(double t_s, const std::vector<Vec3>& x, const ThermalCore& core, double interval_s);
 
-  /// "" when every book closes to `tolerance` relative, else which term leaks and by how much.
-  [[nodiscard]] std::string verdict(const ThermalCore* core, double tolerance) const;
-  [[nodiscard]] std::string closure_summary(const ThermalCore* core) const;
+  /// Every book: the particles' energy and water (and, given `walls_gave_J`, the wall heat;
+  /// ThermalLedger::close), then each quantity between particles and cells.
+  [[nodiscard]] std::vector<Book> books(const ThermalCore* core, std::optional<double> walls_gave_J = {}) const;
+  /// "" when every book closes to `tolerance` relative, else which book leaks, naming its terms.
+  [[nodiscard]] std::string verdict(const ThermalCore* core, double tolerance, std::optional<double> walls_gave_J = {}) const;
+  [[nodiscard]] std::string closure_summary(const ThermalCore* core, std::optional<double> walls_gave_J = {}) const;
 
   /// Every cumulative total, for restart files, so that the books keep closing across a restart.
   [[nodiscard]] restart::Arrays saved() const;

@@ -170,6 +170,12 @@ double wall_heat_out(const CoupledParticles& p) {
   return q;
 }
 
+// The heat the walls gave, for the wall heat book: only when the DEM computes contact heat.
+std::optional<double> walls_gave(const CoupledParticles& p) {
+  if (!p.dem || !p.dem->system->has_contact_heat()) return std::nullopt;
+  return wall_heat_out(p);
+}
+
 // [[zones]], which need a thermal model (their curves are moisture and temperature).
 std::vector<Zone> checked_zones(const SceneFile& scene, bool thermal) {
   auto zones = zones_from_scene(scene);
@@ -260,6 +266,7 @@ class CoupledRun {
   std::vector<GasSample> samples_;
   GasSample shown_gas_;
   double evaporated_ = 0, last_output_ = 0;
+  double contact_heat_gross_J_ = 0;  // of the window just computed
   log::PhaseClock clock_{{"dem", "drying", "coupling", "bridge", "output"}};
 };
 
@@ -440,7 +447,7 @@ bool CoupledRun::run_window(long w) {
   clock_.lap(kCoupling);
   advance_dem(t, n_steps, particles_.dem ? dt_dem_ : dT);
   if (thermal_) advance_thermal(t, dT);
-  books_->add_window(wc_->totals(), thermal_);
+  books_->add_window(wc_->totals(), thermal_, contact_heat_gross_J_);
   send_sources(dT, gas_cells.velocity);
   return close_window(w, t, dT);
 }
@@ -483,7 +490,10 @@ void CoupledRun::advance_dem(double t, long n_steps, double dt) {
 // The thermal core over the window, in the gas around each particle and with the DEM's contact heat.
 void CoupledRun::advance_thermal(double t, double dT) {
   std::vector<double> contact_heat;
-  if (particles_.dem && particles_.dem->system->has_contact_heat()) contact_heat = particles_.dem->system->take_heat_W(dT);
+  if (particles_.dem && particles_.dem->system->has_contact_heat()) {
+    contact_heat = particles_.dem->system->take_heat_W(dT);
+    contact_heat_gross_J_ = particles_.dem->system->take_contact_heat_gross_J();
+  }
   samples_.assign(thermal_->size(), GasSample{});
   if (gas_thermal_) wc_->gas_samples(samples_);
   clock_.lap(kCoupling);
@@ -557,7 +567,7 @@ void CoupledRun::save_restart(long next_window, double t_at) {
 
 void CoupledRun::remove_particle(std::size_t i) {
   if (thermal_) {
-    books_->thermal()->record_removal(*thermal_, i);
+    books_->thermal()->record_removal(*thermal_, i, particles_.dem->system->pending_heat_J(i));
     thermal_->swap_remove(i);
   }
   particles_.dem->system->swap_remove(i);
@@ -576,8 +586,8 @@ int CoupledRun::finish(double simulated_s) {
   if (locator_->outside_count() > 0)
     spdlog::warn("{} particle positions lay outside the fluid's cells and were mapped onto the boundary cells",
                  locator_->outside_count());
-  spdlog::info("books: {}", books_->closure_summary(thermal_));
-  if (const auto verdict = books_->verdict(thermal_, ledger_tolerance); !verdict.empty()) {
+  spdlog::info("books: {}", books_->closure_summary(thermal_, walls_gave(particles_)));
+  if (const auto verdict = books_->verdict(thermal_, ledger_tolerance, walls_gave(particles_)); !verdict.empty()) {
     spdlog::error("{}", verdict);
     return 3;
   }

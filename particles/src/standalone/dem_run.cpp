@@ -4,22 +4,26 @@
 // Each coupling window ([run] window_s) runs whole DEM steps ([dem] time_step_s); the window-average
 // contact heat per particle goes to ThermalCore::advance (no gas: no convection, no drying), and the
 // new masses, diameters and temperatures come back to the DEM.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <spdlog/spdlog.h>
+#include <memory>
 #include <optional>
 
 #include "dem/dem_scene.hpp"
 #include "dem/restart.hpp"
 #include "dem/snapshot_writer.hpp"
+#include "kiln/io/csv_writer.hpp"
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "standalone/dem_step_check.hpp"
 #include "standalone/run_modes.hpp"
 #include "standalone/run_output.hpp"
 #include "standalone/run_settings.hpp"
+#include "standalone/thermal_ledger.hpp"
 #include "thermal/thermal_core.hpp"
 
 namespace kiln::particles {
@@ -28,9 +32,15 @@ namespace {
 
 using dem::DemScene;
 
-// ThermalCore in step with the DEM's particle order (built only with [contact_heat]).
+constexpr double ledger_tolerance = 1e-8;  // relative, as the coupled runs' books
+
+// ThermalCore in step with the DEM's particle order (built only with [contact_heat]), and its books:
+// the particles' energy (their enthalpy changes by the contact and wall heat) and the wall heat (what
+// they received through contacts is what the walls gave: pair contacts cancel).
 struct DemThermal {
   std::optional<ThermalCore> core;
+  std::optional<ThermalLedger> ledger;  // from the particles present at the start on
+  std::unique_ptr<CsvWriter> ledger_csv;
 
   void append(DemScene& d, const std::vector<std::size_t>& added, double moisture) {
     if (!core) return;
@@ -38,18 +48,59 @@ struct DemThermal {
     for (std::size_t i : added) {
       core->append({2 * sys.radius(i), sys.temperature(i), moisture});
       sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
+      if (ledger) ledger->record_insertion(*core, i);
     }
+  }
+  void start_books(const std::filesystem::path& dir) {
+    if (!core) return;
+    ledger.emplace(*core);
+    ledger_csv = std::make_unique<CsvWriter>(
+        dir / "ledger.csv",
+        std::vector<std::string>{"time_s", "particles", "particle_enthalpy_change_J", "external_heat_J",
+                                 "wall_heat_out_J", "energy_residual_J", "wall_heat_residual_J"},
+        17);
   }
   void end_window(DemScene& d, double t, double window_s) {
     auto& sys = *d.system;
     if (!core) return;
     const auto heat = sys.take_heat_W(window_s);
     core->advance(t, window_s, {}, heat);
+    ledger->add_window(*core, sys.take_contact_heat_gross_J());
     const auto temperature = core->temperature_K();
     for (std::size_t i = 0; i < sys.size(); ++i) {
       sys.set_temperature(i, temperature[i]);
       sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
     }
+  }
+  // Before particle i leaves: its enthalpy and the contact heat of this window so far leave with it.
+  void record_removal(const DemScene& d, std::size_t i) {
+    if (core) ledger->record_removal(*core, i, d.system->pending_heat_J(i));
+  }
+  [[nodiscard]] LedgerClosure close(const DemScene& d) const {
+    double walls = 0;
+    for (double w : d.system->wall_heat_out_J()) walls += w;
+    return ledger->close(*core, walls);
+  }
+  void write_books(const DemScene& d) {
+    if (!core) return;
+    const auto c = close(d);
+    const Book& walls = c.books.back();
+    const std::array<double, 7> row{d.system->time(), static_cast<double>(core->size()), c.energy_change_J,
+                                    ledger->external_heat_J(), walls.terms[0].value,
+                                    c.energy_change_J - c.energy_exchanged_J, walls.residual()};
+    ledger_csv->write_row(row);
+  }
+  // 0, or 3 with the leaking books named.
+  [[nodiscard]] int verdict(const DemScene& d) const {
+    if (!core) return 0;
+    const auto c = close(d);
+    spdlog::info("books: particle energy closes to {:.2e}, wall heat to {:.2e}", c.energy_relative_residual(),
+                 c.books.back().relative_residual());
+    if (const auto leak = c.verdict(ledger_tolerance); !leak.empty()) {
+      spdlog::error("{}", leak);
+      return 3;
+    }
+    return 0;
   }
 };
 
@@ -90,6 +141,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     return 0;
   }
   prepare_output_dir(options);
+  thermal.start_books(options.output_dir);
   dem::SnapshotWriter snapshots(options.output_dir);
   std::ofstream summary(options.output_dir / "dem_summary.csv");
   summary << "time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n";
@@ -105,6 +157,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     summary << fmt::format("{:.9g},{},{:.6e},{},{:.9g},{:.9g},{}\n", sys.time(), sys.size(), sys.kinetic_energy_J(),
                            sys.contacts(), inserted, left, sys.rebuilds());
     summary.flush();
+    thermal.write_books(d);
   };
   outlets::ThermalView view;
   if (thermal.core) {
@@ -113,6 +166,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     if (thermal.core->has_drying()) view.water_kg = [&](std::size_t i) { return thermal.core->moisture_kg()[i]; };
   }
   auto remove = [&](std::size_t i) {
+    thermal.record_removal(d, i);
     sys.swap_remove(i);
     if (thermal.core) thermal.core->swap_remove(i);
   };
@@ -155,7 +209,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
                  o.mass_kg, o.water_kg, o.mass_kg > 0 ? o.temperature_mass_sum / o.mass_kg : 0.0);
   spdlog::info("dem: {} particles at t = {:.6g} s after {} steps ({} neighbour rebuilds)", sys.size(), sys.time(),
                sys.steps(), sys.rebuilds());
-  return 0;
+  return thermal.verdict(d);
 }
 
 }  // namespace kiln::particles

@@ -24,10 +24,37 @@ double relative(double a, double b, double scale) { return std::abs(a - b) / std
 
 }  // namespace
 
+double Book::exchanged() const {
+  double sum = 0;
+  for (const auto& t : terms) sum += t.value;
+  return sum;
+}
+
+double Book::relative_residual() const { return relative(change, exchanged(), scale); }
+
+std::string Book::leak(double tolerance) const {
+  const double r = relative_residual();
+  if (!(r > tolerance) && std::isfinite(r)) return "";
+  std::string sum;
+  for (const auto& t : terms)
+    sum += fmt::format("{}{} {:.12g} {}", sum.empty() ? (t.value < 0 ? "- " : "") : (t.value < 0 ? " - " : " + "),
+                       t.name, std::abs(t.value), unit);
+  if (terms.size() > 1) sum += fmt::format(" = {:.12g} {}", exchanged(), unit);
+  return fmt::format("{} leaks: {} {:.12g} {}, but {} (relative residual {:.2e} of {:.6g} {} > {:.0e})", name,
+                     change_name, change, unit, sum, r, scale, unit, tolerance);
+}
+
+std::string leaks(std::span<const Book> books, double tolerance) {
+  std::string out;
+  for (const auto& b : books)
+    if (const auto s = b.leak(tolerance); !s.empty()) out += (out.empty() ? "" : "; ") + s;
+  return out;
+}
+
 ThermalLedger::ThermalLedger(const ThermalCore& core)
     : initial_enthalpy_J_(total_enthalpy(core)), initial_water_kg_(total_water(core)) {}
 
-void ThermalLedger::add_window(const ThermalCore& core) {
+void ThermalLedger::add_window(const ThermalCore& core, double contact_heat_gross_J) {
   const auto& e = core.exchange();
   for (std::size_t i = 0; i < e.heat_from_gas_J.size(); ++i) {
     heat_from_gas_J_ += e.heat_from_gas_J[i];
@@ -37,10 +64,12 @@ void ThermalLedger::add_window(const ThermalCore& core) {
     vapour_released_kg_ += e.vapour_released_kg[i];
     vapour_enthalpy_J_ += e.vapour_enthalpy_J[i];
   }
+  contact_heat_gross_J_ += contact_heat_gross_J;
 }
 
-void ThermalLedger::record_removal(const ThermalCore& core, std::size_t i) {
-  removed_enthalpy_J_ += core.enthalpy_J(i);
+void ThermalLedger::record_removal(const ThermalCore& core, std::size_t i, double pending_heat_J) {
+  removed_enthalpy_J_ += core.enthalpy_J(i) + pending_heat_J;
+  external_heat_J_ += pending_heat_J;
   if (core.has_drying()) removed_water_kg_ += core.moisture_kg()[i];
 }
 
@@ -50,46 +79,42 @@ void ThermalLedger::record_insertion(const ThermalCore& core, std::size_t i) {
 }
 
 std::vector<double> ThermalLedger::saved() const {
-  return {initial_enthalpy_J_, initial_water_kg_, removed_enthalpy_J_, removed_water_kg_,
-          heat_from_gas_J_,    external_heat_J_,  vapour_enthalpy_J_,  vapour_released_kg_};
+  return {initial_enthalpy_J_, initial_water_kg_, removed_enthalpy_J_, removed_water_kg_, heat_from_gas_J_,
+          external_heat_J_,    vapour_enthalpy_J_, vapour_released_kg_, contact_heat_gross_J_};
 }
 
 void ThermalLedger::restore(std::span<const double> t) {
-  double* totals[] = {&initial_enthalpy_J_, &initial_water_kg_, &removed_enthalpy_J_, &removed_water_kg_,
-                      &heat_from_gas_J_,    &external_heat_J_,  &vapour_enthalpy_J_,  &vapour_released_kg_};
+  double* totals[] = {&initial_enthalpy_J_, &initial_water_kg_,  &removed_enthalpy_J_, &removed_water_kg_,
+                      &heat_from_gas_J_,    &external_heat_J_,   &vapour_enthalpy_J_,  &vapour_released_kg_,
+                      &contact_heat_gross_J_};
   for (std::size_t k = 0; k < std::size(totals) && k < t.size(); ++k) *totals[k] = t[k];
 }
 
-LedgerClosure ThermalLedger::close(const ThermalCore& core) const {
+LedgerClosure ThermalLedger::close(const ThermalCore& core, std::optional<double> walls_gave_J) const {
   LedgerClosure c;
   c.energy_change_J = total_enthalpy(core) + removed_enthalpy_J_ - initial_enthalpy_J_;
   c.energy_exchanged_J = heat_from_gas_J_ + external_heat_J_ - vapour_enthalpy_J_;
   c.water_change_kg = initial_water_kg_ - total_water(core) - removed_water_kg_;
   c.water_evaporated_kg = vapour_released_kg_;
-  c.energy_scale_J = std::abs(c.energy_change_J) + std::abs(heat_from_gas_J_) + std::abs(external_heat_J_) +
-                     std::abs(vapour_enthalpy_J_);
+  Book energy{"particle energy", "J", "enthalpy change", c.energy_change_J,
+              {{"heat from gas", heat_from_gas_J_}, {"contact and wall heat", external_heat_J_},
+               {"vapour enthalpy", -vapour_enthalpy_J_}}};
+  energy.scale = std::abs(c.energy_change_J) + std::abs(heat_from_gas_J_) + std::abs(external_heat_J_) +
+                 std::abs(vapour_enthalpy_J_);
+  Book water{"particle water", "kg", "water lost", c.water_change_kg, {{"vapour released", vapour_released_kg_}}};
+  water.scale = std::max(std::abs(c.water_change_kg), std::abs(vapour_released_kg_));
+  c.books = {energy, water};
+  if (walls_gave_J) {
+    Book walls{"wall heat", "J", "contact and wall heat the particles received", external_heat_J_,
+               {{"heat the walls gave", *walls_gave_J}}};
+    walls.scale = std::abs(external_heat_J_) + std::abs(*walls_gave_J) + contact_heat_gross_J_;
+    c.books.push_back(walls);
+  }
   return c;
 }
 
-double LedgerClosure::energy_relative_residual() const {
-  return relative(energy_change_J, energy_exchanged_J, energy_scale_J);
-}
-
-double LedgerClosure::water_relative_residual() const {
-  if (water_change_kg == 0 && water_evaporated_kg == 0) return 0;
-  return relative(water_change_kg, water_evaporated_kg, std::max(std::abs(water_change_kg), std::abs(water_evaporated_kg)));
-}
-
-std::string LedgerClosure::verdict(double tolerance) const {
-  std::string out;
-  if (energy_relative_residual() > tolerance)
-    out += fmt::format("energy leaks: particle enthalpy changed by {:.12g} J but the exchanges add up to {:.12g} J "
-                       "(relative residual {:.2e} > {:.0e}); ",
-                       energy_change_J, energy_exchanged_J, energy_relative_residual(), tolerance);
-  if (water_relative_residual() > tolerance)
-    out += fmt::format("water leaks: particles lost {:.12g} kg but {:.12g} kg evaporated (relative residual {:.2e} > {:.0e})",
-                       water_change_kg, water_evaporated_kg, water_relative_residual(), tolerance);
-  return out;
-}
+double LedgerClosure::energy_relative_residual() const { return books[0].relative_residual(); }
+double LedgerClosure::water_relative_residual() const { return books[1].relative_residual(); }
+std::string LedgerClosure::verdict(double tolerance) const { return leaks(books, tolerance); }
 
 }  // namespace kiln::particles

@@ -99,7 +99,28 @@ struct ThermalCore::Impl {
           i, constants.diameter_m[i], H, m, t_end));
     }
   }
+  // The external heat is booked as W dt per window (ThermalLedger, the walls' books), and the ODE
+  // must apply exactly that: a multistep integrator whose history straddles the jump of W between
+  // windows integrates a different amount (BDF order q > 1 weighs the old W in), a leak of 3.6e-6 of
+  // the energy exchanged in a hot rotating drum (issue 13, item 5). The gas heat and vapour are
+  // accumulators of the same ODE and close whatever the history. So a batch whose external heat
+  // changed restarts its integrator.
+  void restart_where_external_heat_changed(std::span<const double> external_heat_W) {
+    const auto& previous = window.external_heat_W;
+    for (std::size_t i = 0; i < size(); ++i) {
+      const double now = i < external_heat_W.size() ? external_heat_W[i] : 0.0;
+      const double before = i < previous.size() ? previous[i] : 0.0;
+      if (now != before) mark_changed(i);
+    }
+  }
   void integrate_batches(double t, double dt);
+  void clear_exchange() {
+    const std::size_t n = size(), with_drying = layout.drying ? n : 0;
+    exchange.heat_from_gas_J.assign(n, 0.0);
+    exchange.external_heat_J.assign(n, 0.0);
+    exchange.vapour_released_kg.assign(with_drying, 0.0);
+    exchange.vapour_enthalpy_J.assign(with_drying, 0.0);
+  }
   void record_exchange(std::span<const double> start_state, double dt);
   [[nodiscard]] std::vector<ThermalCore::HeldArray> arrays() const;
 };
@@ -232,7 +253,11 @@ void ThermalCore::advance(double t, double dt, std::span<const GasSample> gas, s
   if (!external_heat_W.empty() && external_heat_W.size() != n)
     throw std::invalid_argument(fmt::format("ThermalCore::advance: {} heat inputs for {} particles",
                                             external_heat_W.size(), n));
-  if (n == 0 || dt <= 0) return;
+  if (n == 0 || dt <= 0) {  // nothing exchanged (not the last window's exchange again)
+    im.clear_exchange();
+    return;
+  }
+  im.restart_where_external_heat_changed(external_heat_W);
   fill_window_constants(im.models, im.constants, im.temperature, gas, external_heat_W, im.window);
   const std::vector<double> start = im.state;
   im.integrate_batches(t, dt);

@@ -25,6 +25,7 @@
 #include "kiln/properties/water.hpp"
 #include "kiln/units/constants.hpp"
 #include "standalone/run_modes.hpp"
+#include "support/hot_drum_scene.hpp"
 #include "support/uniform_gas_peer.hpp"
 
 namespace kiln::particles {
@@ -331,6 +332,35 @@ TEST(CoupledRun, EvaporatedDropletsLeaveFiniteOutputsAndClosedBooks) {
   expect_peer_received_what_particles_exchanged(peer, ledger, ledger.at("time_s").size() - 1);
   const auto regime = h5::File::open_read(f.dir / "droplets" / "particles.h5").root().open_group("series").read_doubles("regime");
   EXPECT_EQ(std::vector<double>(regime.end() - 3, regime.end()), std::vector<double>(3, 3.0)) << "regime 3: evaporated";
+}
+
+// Issue 13, item 5: a hot drum (static and turning) heating wet beads that also exchange heat and
+// vapour with the gas. The wall heat was booked as W dT per window while CVODE's multistep history,
+// straddling the jump of W between windows, integrated another amount: exit 3 with "energy leaks ...
+// relative residual 3.58e-06" (a static drum: 5.8e-06). Now every book closes to round-off.
+TEST(CoupledRun, HotDrumBooksCloseStaticAndTurning) {
+  const auto cells = bridge::make_block({0, 0, 0}, {0.02, 0.03, 0.02}, {5, 1, 5});
+  UniformGas gas;
+  gas.temperature_K = 350.0;
+  gas.velocity[0] = 0.0;
+  for (const double omega : {0.0, 3.0}) {
+    Folder f;
+    const std::string name = omega > 0 ? "turning" : "static";
+    const std::string scene = std::string("[run]\nmode = \"coupled\"\nend_time_s = 0.2\nwindow_s = 0.01\n") +
+                              kCoupling + testing::hot_drum_tables(omega) +
+                              "[heat_transfer]\nmodel = \"ranz_marshall\"\n[drying]\nmodel = \"constant_rate\"\n"
+                              "[integrator]\nmodel = \"cvode\"\nrtol = 1e-6\n";
+    const auto [code, peer] = run_against_peer(f, scene, name, cells, gas);
+    EXPECT_EQ(code, 0) << name << ": " << peer.error;
+    const auto ledger = read_csv(f.dir / name / "ledger.csv");
+    const std::size_t last = ledger.at("time_s").size() - 1;
+    auto at = [&](const char* column) { return ledger.at(column)[last]; };
+    const double wall = at("external_heat_J"), scale = std::abs(at("heat_from_gas_J")) + wall + at("vapour_enthalpy_J");
+    EXPECT_GT(wall, 0.0) << name;
+    EXPECT_LT(std::abs(at("energy_residual_J")), 1e-12 * scale) << name;
+    EXPECT_NEAR(at("wall_heat_out_J"), wall, 1e-12 * wall) << name << ": the walls gave what the beads received";
+    expect_peer_received_what_particles_exchanged(peer, ledger, last);
+  }
 }
 
 TEST(CoupledRun, APeerThatDiesMidRunEndsTheRunWithinSeconds) {
