@@ -28,14 +28,18 @@ energy, every link of the chain particles -> bridge -> gas -> boundaries:
 "In transit" is what the particles exchanged in windows whose sources the fluid has not applied yet
 (parallel scheme: the last window's, sent with the next WINDOW); it is zero in the serial scheme.
 The energies are enthalpies relative to 298.15 K on both sides. Each check is relative to the
-largest magnitude of its terms; all must close to the tolerance (1e-8 by default, issue 6). Gas
-mass is reported (its closure follows the pressure solver's tolerance) but not enforced.
+largest magnitude of its terms, of the holdings whose difference it contains (the gas stored, and
+the particles' own book scale, energy_book_scale_J and water_book_scale_kg of ledger.csv: what they
+hold and moved, whose last bits a tiny window's exchange may not exceed); the sums are exact to the
+last bit (math.fsum). All must close to the tolerance (1e-8 by default, issue 6). Gas mass is
+reported (its closure follows the pressure solver's tolerance) but not enforced.
 
 Exit status: 0 all close, 3 a term leaks (the message names it; the same status as a particle
 side whose own books leak), 4 the books are missing or cannot be matched.
 """
 import argparse
 import csv
+import math
 import pathlib
 import sys
 
@@ -104,46 +108,51 @@ def checks(p, f, f0):
     # (a gas at a constant 350 K holds a large enthalpy relative to 298.15 K whose change is 0).
     held_v = (f["vapour_stored_kg"], f0["vapour_stored_kg"])
     held_e = (f["energy_stored_J"], f0["energy_stored_J"])
+    # The particles' books are differences of their holdings too: their scale (what they hold and
+    # moved, summed particle by particle on the particle side; absent in older ledgers).
+    book_w = [p["water_book_scale_kg"]] if "water_book_scale_kg" in p else []
+    book_e = [p["energy_book_scale_J"]] if "energy_book_scale_J" in p else []
     transit_v = p["vapour_released_kg"] - p["vapour_sent_kg"]
     transit_q = -p["heat_from_gas_J"] - p["heat_to_gas_sent_J"]
     transit_h = p["vapour_enthalpy_J"] - p["vapour_enthalpy_sent_J"]
+    total = math.fsum
     out = [
         ("water", "particles' books", "water_lost_kg", p["water_lost_kg"], "vapour_released_kg",
-         p["vapour_released_kg"], True, []),
+         p["vapour_released_kg"], True, book_w),
         ("water", "particles -> gas", "vapour_sent_kg", p["vapour_sent_kg"], "vapour_received_kg",
          f["vapour_received_kg"], True, []),
         ("water", "gas source", "vapour_source_kg", f["vapour_source_kg"],
          "vapour_received_kg - vapour_in_solid_cells_kg", f["vapour_received_kg"] - f["vapour_in_solid_cells_kg"],
          True, [f["vapour_received_kg"], f["vapour_in_solid_cells_kg"]]),
-        ("water", "gas books", "vapour stored change + out - in", dS_v + f["vapour_out_kg"] - f["vapour_in_kg"],
+        ("water", "gas books", "vapour stored change + out - in", total([dS_v, f["vapour_out_kg"], -f["vapour_in_kg"]]),
          "vapour_source_kg", f["vapour_source_kg"], True, [dS_v, f["vapour_out_kg"], f["vapour_in_kg"], *held_v]),
         ("water", "whole system", "water lost by the particles", p["water_lost_kg"],
          "gas stored change + net outflow + in transit + into solid cells",
-         dS_v + f["vapour_out_kg"] - f["vapour_in_kg"] + transit_v + f["vapour_in_solid_cells_kg"], True,
-         [dS_v, f["vapour_out_kg"], f["vapour_in_kg"], transit_v, *held_v]),
+         total([dS_v, f["vapour_out_kg"], -f["vapour_in_kg"], transit_v, f["vapour_in_solid_cells_kg"]]), True,
+         [dS_v, f["vapour_out_kg"], f["vapour_in_kg"], transit_v, *held_v, *book_w]),
         ("energy", "particles' books", "particle_enthalpy_change_J", p["particle_enthalpy_change_J"],
          "heat_from_gas_J + external_heat_J - vapour_enthalpy_J",
-         p["heat_from_gas_J"] + p["external_heat_J"] - p["vapour_enthalpy_J"], True,
-         [p["heat_from_gas_J"], p["external_heat_J"], p["vapour_enthalpy_J"]]),
+         total([p["heat_from_gas_J"], p["external_heat_J"], -p["vapour_enthalpy_J"]]), True,
+         [p["heat_from_gas_J"], p["external_heat_J"], p["vapour_enthalpy_J"], *book_e]),
         ("energy", "particles -> gas (heat)", "heat_to_gas_sent_J", p["heat_to_gas_sent_J"], "heat_received_J",
          f["heat_received_J"], True, []),
         ("energy", "particles -> gas (vapour enthalpy)", "vapour_enthalpy_sent_J", p["vapour_enthalpy_sent_J"],
          "vapour_enthalpy_received_J", f["vapour_enthalpy_received_J"], True, []),
         ("energy", "gas source", "energy_source_J", f["energy_source_J"],
          "heat_received_J + vapour_enthalpy_received_J - heat_in_solid_cells_J",
-         f["heat_received_J"] + f["vapour_enthalpy_received_J"] - f["heat_in_solid_cells_J"], True,
+         total([f["heat_received_J"], f["vapour_enthalpy_received_J"], -f["heat_in_solid_cells_J"]]), True,
          [f["heat_received_J"], f["vapour_enthalpy_received_J"], f["heat_in_solid_cells_J"]]),
         ("energy", "gas books", "energy stored change + out - in - wall",
-         dS_e + f["energy_out_J"] - f["energy_in_J"] - f["energy_wall_J"], "energy_source_J", f["energy_source_J"],
-         True, [dS_e, f["energy_out_J"], f["energy_in_J"], f["energy_wall_J"], *held_e]),
+         total([dS_e, f["energy_out_J"], -f["energy_in_J"], -f["energy_wall_J"]]), "energy_source_J",
+         f["energy_source_J"], True, [dS_e, f["energy_out_J"], f["energy_in_J"], f["energy_wall_J"], *held_e]),
         ("energy", "whole system", "particle enthalpy change + gas stored change", p["particle_enthalpy_change_J"] + dS_e,
          "gas in - out + wall + external heat - in transit - into solid cells",
-         f["energy_in_J"] - f["energy_out_J"] + f["energy_wall_J"] + p["external_heat_J"] - transit_q - transit_h
-         - f["heat_in_solid_cells_J"], True,
+         total([f["energy_in_J"], -f["energy_out_J"], f["energy_wall_J"], p["external_heat_J"], -transit_q, -transit_h,
+                -f["heat_in_solid_cells_J"]]), True,
          [p["particle_enthalpy_change_J"], dS_e, f["energy_in_J"], f["energy_out_J"], f["energy_wall_J"],
-          p["external_heat_J"], transit_q, transit_h, *held_e]),
+          p["external_heat_J"], transit_q, transit_h, *held_e, *book_e]),
         ("mass", "gas books (pressure-solver tolerance; not enforced)", "mass stored change + out - in",
-         dS_m + f["mass_out_kg"] - f["mass_in_kg"], "mass_source_kg", f["mass_source_kg"], False,
+         total([dS_m, f["mass_out_kg"], -f["mass_in_kg"]]), "mass_source_kg", f["mass_source_kg"], False,
          [dS_m, f["mass_out_kg"], f["mass_in_kg"], f["mass_stored_kg"], f0["mass_stored_kg"]]),
     ]
     return out, {"vapour_kg": transit_v, "heat_J": transit_q, "vapour_enthalpy_J": transit_h}

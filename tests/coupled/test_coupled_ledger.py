@@ -64,7 +64,8 @@ class LedgerCheck(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             d = pathlib.Path(d)
             early = dict(p, time_s=200.0)  # an earlier row that must not be the one compared
-            write(d / "ledger.csv", PARTICLE_COLUMNS, [early, p])
+            columns = PARTICLE_COLUMNS + [k for k in p if k not in PARTICLE_COLUMNS]  # the book scales, when given
+            write(d / "ledger.csv", columns, [early, p])
             write(d / "balance.csv", FLUID_COLUMNS, fluid)
             code, message = coupled_ledger.run(d)
             with open(d / "ledger_summary.csv", newline="") as f:
@@ -141,6 +142,26 @@ class LedgerCheck(unittest.TestCase):
         code, message, _ = self.still_gas(1e-3)  # 2e-8 of the holding
         self.assertEqual(code, coupled_ledger.EXIT_LEAK, message)
         self.assertIn("energy leaks at gas books", message)
+
+    def hot_particles(self, drift_J):
+        """10 million particles at 1000 K hold 2e9 J relative to 298.15 K (energy_book_scale_J of
+        ledger.csv: what their books hold and move); their enthalpy change, a difference of two such
+        sums, is drift_J off the 20 J exchanged."""
+        p, fluid = books()
+        p.update(particle_enthalpy_J=2.0e9, energy_book_scale_J=4.0e9)
+        p["particle_enthalpy_change_J"] += drift_J
+        return self.run_books(p, fluid)
+
+    def test_round_off_of_the_particles_holdings_is_not_a_leak(self):
+        # Issue 13, item 4: two roundings of 2e9 J are 9e-7 J, 4e-8 of the 20 J exchanged; it is
+        # 2e-16 of what the particle books hold and move
+        code, message, _ = self.hot_particles(9e-7)
+        self.assertEqual(code, 0, message)
+
+    def test_drift_of_the_particles_holdings_is_a_leak(self):
+        code, message, _ = self.hot_particles(100.0)  # 2.5e-8 of the book's scale
+        self.assertEqual(code, coupled_ledger.EXIT_LEAK, message)
+        self.assertIn("energy leaks at particles' books", message)
 
     def test_gas_mass_is_reported_not_enforced(self):
         p, fluid = books()

@@ -31,18 +31,6 @@ std::vector<Book> exchange_books(const coupling::ParticleTotals& p, const coupli
           book("drag momentum z between particles and cells", "N s", -p.drag_impulse.z, s.momentum_to_gas.z, m)};
 }
 
-void add(coupling::ParticleTotals& a, const coupling::ParticleTotals& b) {
-  a.volume_time += b.volume_time;
-  a.drag_impulse += b.drag_impulse;
-  a.drag_impulse_scale += b.drag_impulse_scale;
-  a.heat_from_gas_J += b.heat_from_gas_J;
-  a.vapour_kg += b.vapour_kg;
-  a.vapour_enthalpy_J += b.vapour_enthalpy_J;
-  a.heat_scale_J += b.heat_scale_J;
-  a.vapour_scale_kg += b.vapour_scale_kg;
-  a.vapour_enthalpy_scale_J += b.vapour_enthalpy_scale_J;
-}
-
 // The members of the totals in one list, for saving and restoring them (pointers to const for
 // const totals).
 template <class T>
@@ -70,6 +58,40 @@ void set_values(T& totals, const std::vector<double>& v) {
   for (std::size_t k = 0; k < m.size() && k < v.size(); ++k) *m[k] = v[k];
 }
 
+// Adds one window's totals to the running ones, member by member in compensated sums (thousands
+// of windows add up as exactly as one), and leaves their values in `totals`.
+template <class T>
+void accumulate(T& totals, std::vector<CompensatedSum>& sums, const T& window) {
+  const auto dst = members(totals);
+  const auto src = members(window);
+  sums.resize(dst.size());
+  for (std::size_t k = 0; k < dst.size(); ++k) {
+    sums[k] += *src[k];
+    *dst[k] = sums[k].value();
+  }
+}
+
+// A running total in a restart file: the sums' value parts under `name`, their compensations
+// under `name:compensation`.
+void save_sums(restart::Arrays& a, const std::string& name, const std::vector<CompensatedSum>& sums) {
+  auto& parts = a[name];
+  auto& compensations = a[name + ":compensation"];
+  for (const auto& s : sums) {
+    parts.push_back(s.value_part());
+    compensations.push_back(s.compensation());
+  }
+}
+template <class T>
+void restore_sums(const restart::Arrays& a, const std::string& name, T& totals, std::vector<CompensatedSum>& sums) {
+  const std::size_t n = members(totals).size();
+  const auto& parts = restart::take(a, name, n);
+  const auto& compensations = restart::take(a, name + ":compensation", n);
+  sums.clear();
+  for (std::size_t k = 0; k < n; ++k) sums.emplace_back(parts[k], compensations[k]);
+  T zero{};
+  accumulate(totals, sums, zero);
+}
+
 }  // namespace
 
 std::vector<double> to_values(const coupling::ParticleTotals& t) { return values(t); }
@@ -90,7 +112,7 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
                                "solid_volume_time_sent_m3s", "drag_impulse_x_Ns", "drag_impulse_y_Ns",
                                "drag_impulse_z_Ns", "momentum_sent_x_Ns", "momentum_sent_y_Ns", "momentum_sent_z_Ns",
                                "wall_heat_out_J", "outlet_particles", "outlet_mass_kg", "outlet_water_kg",
-                               "outlet_enthalpy_J"},
+                               "outlet_enthalpy_J", "energy_book_scale_J", "water_book_scale_kg"},
       17, append);
   if (!zones_.empty()) {
     const auto file = dir / "zones.csv";
@@ -102,32 +124,30 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
 }
 
 restart::Arrays CoupledBooks::saved() const {
-  restart::Arrays a{{"exchanged", values(exchanged_)}, {"delivered", values(delivered_)}, {"sent", values(sent_)},
-                    {"zone_vapour_kg", zone_vapour_kg_}};
+  restart::Arrays a{{"zone_vapour_kg", zone_vapour_kg_}};
+  save_sums(a, "exchanged", exchanged_sums_);
+  save_sums(a, "delivered", delivered_sums_);
+  save_sums(a, "sent", sent_sums_);
   if (thermal_) a["thermal_ledger"] = thermal_->saved();
   return a;
 }
 
 void CoupledBooks::restore(const restart::Arrays& a) {
-  set_values(exchanged_, restart::take(a, "exchanged", members(exchanged_).size()));
-  set_values(delivered_, restart::take(a, "delivered", members(delivered_).size()));
-  set_values(sent_, restart::take(a, "sent", members(sent_).size()));
+  restore_sums(a, "exchanged", exchanged_, exchanged_sums_);
+  restore_sums(a, "delivered", delivered_, delivered_sums_);
+  restore_sums(a, "sent", sent_, sent_sums_);
   zone_vapour_kg_ = restart::take(a, "zone_vapour_kg", zones_.size());
   if (thermal_) thermal_->restore(restart::take(a, "thermal_ledger", thermal_->saved().size()));
 }
 
 void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core, double contact_heat_gross_J) {
-  add(exchanged_, e);
+  accumulate(exchanged_, exchanged_sums_, e);
   if (thermal_ && core) thermal_->add_window(*core, contact_heat_gross_J);
 }
 
 void CoupledBooks::add_sent(const coupling::SentTotals& s, const coupling::ParticleTotals& e) {
-  add(delivered_, e);
-  sent_.volume_time += s.volume_time;
-  sent_.momentum_to_gas += s.momentum_to_gas;
-  sent_.heat_J += s.heat_J;
-  sent_.vapour_kg += s.vapour_kg;
-  sent_.vapour_enthalpy_J += s.vapour_enthalpy_J;
+  accumulate(delivered_, delivered_sums_, e);
+  accumulate(sent_, sent_sums_, s);
 }
 
 void CoupledBooks::add_zone_vapour(const std::vector<Vec3>& x, const ThermalCore& core) {
@@ -147,15 +167,10 @@ void CoupledBooks::write_ledger_row(double t, const ThermalCore* core, double wa
     h_vap = thermal_->vapour_enthalpy_J();
   }
   const auto& p = exchanged_;
-  double holding_J = 0, water_kg = 0;
-  if (core) {
-    for (std::size_t i = 0; i < core->size(); ++i) holding_J += core->enthalpy_J(i);
-    for (double m : core->moisture_kg()) water_kg += m;
-  }
   const std::vector<double> row{t,
                                 core ? static_cast<double>(core->size()) : 0.0,
-                                holding_J,
-                                water_kg,
+                                c.held_enthalpy_J,
+                                c.held_water_kg,
                                 c.energy_change_J,
                                 q_gas,
                                 q_ext,
@@ -178,7 +193,9 @@ void CoupledBooks::write_ledger_row(double t, const ThermalCore* core, double wa
                                 o.count,
                                 o.mass_kg,
                                 o.water_kg,
-                                o.enthalpy_J};
+                                o.enthalpy_J,
+                                c.books.empty() ? 0.0 : c.books[0].scale,
+                                c.books.empty() ? 0.0 : c.books[1].scale};
   ledger_->write_row(row);
 }
 

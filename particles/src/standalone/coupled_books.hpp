@@ -14,6 +14,7 @@
 #include "coupling/exchange_fields.hpp"
 #include "kiln/io/csv_writer.hpp"
 #include "kiln/io/restart_io.hpp"
+#include "kiln/numerics/compensated_sum.hpp"
 #include "standalone/coupled_particles.hpp"
 #include "standalone/thermal_ledger.hpp"
 
@@ -63,6 +64,7 @@ class CoupledBooks {
   coupling::ParticleTotals exchanged_;   // all windows computed
   coupling::ParticleTotals delivered_;   // windows whose sources were sent
   coupling::SentTotals sent_;
+  std::vector<CompensatedSum> exchanged_sums_, delivered_sums_, sent_sums_;  // behind the three, member by member
   std::unique_ptr<CsvWriter> ledger_;
   std::vector<Zone> zones_;
   std::vector<double> zone_vapour_kg_;

@@ -13,7 +13,7 @@
 
 namespace kiln::particles {
 
-inline constexpr std::string_view particles_restart_format = "kiln coupled particles restart 1";
+inline constexpr std::string_view particles_restart_format = "kiln coupled particles restart 2";
 
 struct CoupledRestart {
   restart::WindowPoint at;

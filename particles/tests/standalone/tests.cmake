@@ -1,5 +1,6 @@
 list(APPEND PARTICLES_TEST_SOURCES ${CMAKE_CURRENT_LIST_DIR}/prescribed_gas_run_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/wall_heat_books_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/wall_heat_books_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ledger_scale_test.cpp)
 
 # The command line as a user meets it.
 add_test(NAME particles.cli.version COMMAND kiln-particles --version)
