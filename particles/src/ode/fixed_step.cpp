@@ -16,6 +16,9 @@ namespace {
 /// unbounded derivative at dry-out), and limited_derivatives() clips every step to the water left.
 double fastest_rate(std::span<const double> J) { return std::abs(J[0]); }
 
+// max(a, b) that keeps a NaN in b (std::max(0.0, NaN) is 0.0: a NaN update would pass for converged).
+double larger(double a, double b) { return std::isnan(b) || b > a ? b : a; }
+
 class FixedStepIntegrator final : public BatchIntegrator {
  public:
   explicit FixedStepIntegrator(FixedStepSettings s) : settings_(s) {}
@@ -25,6 +28,7 @@ class FixedStepIntegrator final : public BatchIntegrator {
     const auto steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((t1 - t0) / settings_.step_s * (1 - 1e-12))));
     const double h = (t1 - t0) / static_cast<double>(steps);
     resize(batch, y.size());
+    window_start_s_ = t0;
     if (!settings_.implicit) check_explicit_stability(batch, y, h);
     for (std::size_t k = 0; k < steps; ++k) {
       if (settings_.implicit) {
@@ -68,6 +72,8 @@ class FixedStepIntegrator final : public BatchIntegrator {
 
   void explicit_step(OdeBatch& batch, std::span<double> y, double h) {
     std::copy(y.begin(), y.end(), start_.begin());
+    batch.limited_derivatives(y, start_, h, ydot_);
+    ++stats_.rhs_evaluations;
     finish_step(batch, y, h);
   }
 
@@ -82,17 +88,19 @@ class FixedStepIntegrator final : public BatchIntegrator {
     std::copy(start_.begin(), start_.end(), y.begin());
     ++stats_.nonlinear_failures;
     if (depth >= 12)
-      throw std::runtime_error(fmt::format("[integrator] implicit_euler: Newton does not converge even at a sub-step of "
-                                           "{:.3g} s; use cvode",
-                                           h));
+      throw std::runtime_error(fmt::format("[integrator] implicit_euler: Newton does not converge in the window from "
+                                           "t = {:.6g} s even at a sub-step of {:.3g} s (the step halved {} times); "
+                                           "use cvode or a smaller step_s",
+                                           window_start_s_, h, depth));
     implicit_step(batch, y, 0.5 * h, depth + 1);
     implicit_step(batch, y, 0.5 * h, depth + 1);
   }
 
-  // Ends every step with y = start + h f(y*): the ledgers' linear invariants then hold to round-off.
+  // Ends every step with y = start + h f(y*), f(y*) in ydot_ (explicit: y* = start; implicit: the
+  // Newton iterate whose residual was within tolerance): the ledgers' linear invariants then hold to
+  // round-off, and an implicit step ends where Newton found its solution (within the tolerance),
+  // also where f changes by orders of magnitude within the tolerance (W ~ m^(1/3) near dry-out).
   void finish_step(OdeBatch& batch, std::span<double> y, double h) {
-    batch.limited_derivatives(y, start_, h, ydot_);
-    ++stats_.rhs_evaluations;
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = start_[i] + h * ydot_[i];
     const std::size_t s = batch.states();
     for (std::size_t p = 0; p < batch.particles(); ++p) batch.after_step(p, y.subspan(p * s, s));
@@ -122,7 +130,9 @@ class FixedStepIntegrator final : public BatchIntegrator {
     ++stats_.jacobian_evaluations;
   }
 
-  // Newton on y = start + h f_limited(y) for the dynamic states, one 1x1 or 2x2 system per particle.
+  // Newton on y = start + h f_limited(y) for the dynamic states, one 1x1 or 2x2 system per particle,
+  // until every particle's update and residual are within 1e-6 of its states and their scales. On
+  // success ydot_ holds f_limited at the iterate whose residual passed (see finish_step).
   bool newton(OdeBatch& batch, std::span<double> y, double h) {
     const std::size_t n = batch.particles(), s = batch.states(), d = batch.dynamic_states();
     atol_.resize(y.size());
@@ -133,17 +143,21 @@ class FixedStepIntegrator final : public BatchIntegrator {
     for (int iteration = 0; iteration < 10; ++iteration) {
       limited_jacobians(batch, y, h);  // also leaves the limited derivatives at y in ydot_
       double worst = 0;
-      for (std::size_t p = 0; p < n; ++p)
-        worst = std::max(worst, newton_update(p, s, d, h, y, batch.near_constraint(p, y.subspan(p * s, s))));
+      for (std::size_t p = 0; p < n; ++p) worst = larger(worst, newton_update(p, s, d, h, y));
       if (!std::isfinite(worst)) return false;
-      if (worst < 1.0) return true;  // updates below 1e-6 of the state and its scale
+      if (worst < 1.0) return true;
     }
     return false;
   }
 
-  // One Newton update of particle p; returns the update's size relative to the tolerances (leaving
-  // out the constrained states of a particle at its constraint, see OdeBatch::near_constraint).
-  double newton_update(std::size_t p, std::size_t s, std::size_t d, double h, std::span<double> y, bool at_constraint) {
+  // One Newton update of particle p; returns the larger of the update and the residual it started
+  // from, relative to the tolerances. The residual counts: near dry-out a receding core's rate goes
+  // as m^(1/3), whose slope is unbounded, so updates become tiny while y is still far from solving
+  // the step (a bead then kept 1.5e-8 kg of water 1.58 K above the gas for 10,000 s, issue 13).
+  // A constrained state (moisture >= 0) that an update would take below zero goes halfway to zero
+  // instead: its root lies above zero, and from below it Newton on the concave m - m0 + h W(m)
+  // climbs to it; clipped to zero, it stayed at zero with W(0) = 0.
+  double newton_update(std::size_t p, std::size_t s, std::size_t d, double h, std::span<double> y) {
     const double* J = jac_.data() + p * s * d;
     double r[2], dx[2];
     for (std::size_t k = 0; k < d; ++k) r[k] = y[p * s + k] - start_[p * s + k] - h * ydot_[p * s + k];
@@ -158,15 +172,17 @@ class FixedStepIntegrator final : public BatchIntegrator {
     double worst = 0;
     for (std::size_t k = 0; k < d; ++k) {
       double& v = y[p * s + k];
-      v -= dx[k];
+      const double next = v - dx[k];
       const bool constrained = constraint_[p * s + k] > 0;
-      if (constrained && v < 0) v = 0;
-      if (!(constrained && at_constraint)) worst = std::max(worst, std::abs(dx[k]) / (atol_[p * s + k] + 1e-6 * std::abs(v)));
+      v = constrained && next < 0 ? 0.5 * v : next;
+      const double size = std::max(std::abs(dx[k]), std::abs(r[k])) / (atol_[p * s + k] + 1e-6 * std::abs(v));
+      worst = larger(worst, size);
     }
     return worst;
   }
 
   FixedStepSettings settings_;
+  double window_start_s_ = 0;  // for the refusal's message
   std::vector<double> start_, ydot_, jac_, atol_, constraint_, shifted_, shifted_dot_, step_;
   IntegrationStats stats_;
 };

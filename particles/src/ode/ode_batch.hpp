@@ -39,10 +39,6 @@ class OdeBatch {
   /// batch serves all particles that crossed an event in it); true when some state changed.
   virtual bool end_of_window(std::span<double> y) = 0;
 
-  /// True when the particle sits so close to a constraint (nearly dried out) that a Newton iterate
-  /// need not converge further: the step's end clips it and after_step() takes it over the edge.
-  [[nodiscard]] virtual bool near_constraint(std::size_t particle, std::span<const double> y_particle) const = 0;
-
   virtual void absolute_tolerances(std::span<double> atol) const = 0;
   /// Per state: 1 for "must stay >= 0", 0 for unconstrained (CVODE constraint convention).
   virtual void constraints(std::span<double> c) const = 0;

@@ -248,12 +248,6 @@ bool ThermalBatch::after_step(std::size_t p, std::span<double> y) {
   return false;
 }
 
-bool ThermalBatch::near_constraint(std::size_t p, std::span<const double> y) const {
-  // The receding core's rate goes as m^(1/3): its derivative is unbounded as m -> 0, so Newton
-  // cannot converge there; within a millionth of the moisture scale the particle is as good as dry.
-  return layout_.drying && y[StateLayout::moisture] < 1e-6 * constants_.moisture_scale_kg[first_ + p];
-}
-
 void ThermalBatch::absolute_tolerances(std::span<double> atol) const {
   const std::size_t s = layout_.states();
   for (std::size_t k = 0; k < count_; ++k) {

@@ -58,7 +58,6 @@ class ThermalBatch final : public OdeBatch {
                std::span<double> y) override;
   bool after_step(std::size_t particle, std::span<double> y) override;
   bool end_of_window(std::span<double> y) override;
-  [[nodiscard]] bool near_constraint(std::size_t particle, std::span<const double> y) const override;
   void absolute_tolerances(std::span<double> atol) const override;
   void constraints(std::span<double> c) const override;
 

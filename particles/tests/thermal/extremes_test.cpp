@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fmt/format.h>
 #include <iomanip>
 #include <stdexcept>
 #include <string>
@@ -83,6 +84,54 @@ INSTANTIATE_TEST_SUITE_P(
         Extreme{"ten_second_windows_implicit", 3e-3, 373.15, 1.0, 0.0, 10.0, 2000.0, "gunn",
                 "model = \"implicit_euler\"\nstep_s = 10", true}),
     [](const auto& case_info) { return std::string(case_info.param.name); });
+
+// Issue 13, item 10: implicit Euler with steps of 70 and 100 s kept a 3 mm bead at 1.5e-8 kg of
+// water, 2-3 K above the gas, for 10,000 s (Newton took tiny updates near dry-out for converged).
+// The oracle is the equilibrium: a bead in dry-ish hot gas dries out completely and takes the gas
+// temperature, never exceeding it on the way (it starts colder and only evaporation cools it;
+// backward Euler keeps that: T_new = (C T_0 + h hA T_g - dm L) / (C + h hA) with dm >= 0), to within
+// Newton's tolerance (1e-6 of the enthalpy relative to 298.15 K: 1e-4 K here).
+TEST(ImplicitEuler, LongStepsDryTheBeadOutAndEndAtTheGasTemperature) {
+  for (const double step : {70.0, 100.0}) {
+    testing::DryingSceneOptions o;
+    o.critical_moisture = 0.2;
+    o.crust_porosity = 0.3;
+    o.crust_tortuosity = 4.0;
+    o.integrator = fmt::format("model = \"implicit_euler\"\nstep_s = {}", step);
+    ThermalCore core(testing::drying_scene(o));
+    core.append({3e-3, 293.15, 0.4});
+    ThermalLedger ledger(core);
+    const GasSample gas = testing::dry_air(373.15, 0.5, 0.01);
+    testing::run_windows(core, gas, 143 * step, step, [&](double t) {
+      ledger.add_window(core);
+      EXPECT_LE(core.temperature_K()[0], gas.temperature_K + 1e-4) << "step " << step << " s, t = " << t;
+    });
+    EXPECT_EQ(core.moisture_kg()[0], 0.0) << "step " << step << " s";
+    EXPECT_EQ(core.regime(0), Regime::dry) << "step " << step << " s";
+    EXPECT_NEAR(core.temperature_K()[0], gas.temperature_K, 1e-4) << "step " << step << " s";
+    EXPECT_EQ(ledger.close(core).verdict(1e-9), "") << "step " << step << " s";
+  }
+}
+
+// A step Newton cannot solve at any sub-step (here a gas temperature that is not a number) is
+// refused with one line saying where and what to do.
+TEST(ImplicitEuler, AStepNewtonCannotSolveIsRefusedWithOneLine) {
+  testing::DryingSceneOptions o;
+  o.integrator = "model = \"implicit_euler\"\nstep_s = 1";
+  ThermalCore core(testing::drying_scene(o));
+  core.append({3e-3, 300.0, 0.3});
+  std::vector<GasSample> gas(1, testing::dry_air(373.15, 1.0));
+  gas[0].temperature_K = std::nan("");
+  try {
+    core.advance(5.0, 1.0, gas, {});
+    FAIL() << "a step without a solution passed";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("implicit_euler: Newton does not converge in the window from t = 5 s even at a sub-step of"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find("use cvode or a smaller step_s"), std::string::npos) << m;
+  }
+}
 
 // Whatever goes wrong inside a window (here a gas temperature that is not a number, which the
 // coupling refuses before it gets this far), no state that is not finite leaves the core: advance()
