@@ -42,6 +42,7 @@ if(KILN_BUILD_TESTS)
     tests/sources/packed_bed_test.cpp
     tests/solver/balance_test.cpp
     tests/solver/extremes_test.cpp
+    tests/solver/model_range_test.cpp
     tests/solver/scene_errors_test.cpp
     tests/solver/coupling_api_test.cpp
     tests/solver/inlet_schedule_test.cpp

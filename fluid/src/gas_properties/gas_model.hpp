@@ -3,8 +3,10 @@
 // (incompressible gas; the density is stored per cell so that an ideal-gas model can follow);
 // viscosity, conductivity and vapour diffusivity may depend on the local temperature.
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "kiln/registry/model_registry.hpp"
 
@@ -23,6 +25,12 @@ class GasModel {
   /// `diffusivity` is empty when the solver transports no vapour (then none is computed).
   virtual void evaluate(std::span<const double> temperature_K, std::span<double> viscosity,
                         std::span<double> conductivity, std::span<double> diffusivity) const = 0;
+  /// Speed of sound [m/s] at temperature T, for the Mach-number check of a solver that takes the
+  /// gas as incompressible; 0 for a gas given without one (non-dimensional validation cases).
+  [[nodiscard]] virtual double speed_of_sound(double /*temperature_K*/) const { return 0.0; }
+  /// The temperatures over which the property fits hold [K] (lowest, highest), or none when the
+  /// properties do not depend on temperature.
+  [[nodiscard]] virtual std::optional<std::pair<double, double>> fitted_temperatures() const { return std::nullopt; }
 };
 
 /// The [fluid.gas] family: `model = "constant"` or `"humid_air"`.

@@ -5,6 +5,7 @@
 #include "kiln/properties/air.hpp"
 #include "kiln/properties/humid_air.hpp"
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa",
   const double Y = p.number_or("reference_vapour_mass_fraction", 0.0, Range::right_open(0, 1));
   rho_ = humid_air::density(T, pressure_, Y);
   cp_ = humid_air::heat_capacity(T, Y);
+  gas_constant_ = pressure_ / (rho_ * T);
   std::vector<std::string> names;
   for (const auto& l : vapour_diffusivity_laws()) names.emplace_back(l.name);
   law_ = &vapour_diffusivity_law(p.choice_or("vapour_diffusivity", "fuller", names));
@@ -42,6 +44,15 @@ void HumidAirGas::evaluate(std::span<const double> T, std::span<double> mu, std:
     k[i] = air::conductivity(T[i]);
     if (!D.empty()) D[i] = law_->diffusivity(T[i], pressure_);  // empty: no vapour equation
   }
+}
+
+double HumidAirGas::speed_of_sound(double T) const {
+  const double gamma = cp_ / (cp_ - gas_constant_);
+  return std::sqrt(gamma * gas_constant_ * T);
+}
+
+std::optional<std::pair<double, double>> HumidAirGas::fitted_temperatures() const {
+  return std::pair{air::fitted_min_temperature, air::fitted_max_temperature};
 }
 
 namespace {

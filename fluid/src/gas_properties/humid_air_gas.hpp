@@ -16,9 +16,14 @@ class HumidAirGas final : public GasModel {
   [[nodiscard]] bool temperature_dependent() const override { return true; }
   void evaluate(std::span<const double> T, std::span<double> mu, std::span<double> k,
                 std::span<double> D) const override;
+  /// Ideal gas: sqrt(gamma R_s T) with R_s = p / (rho T) and gamma = c_p / (c_p - R_s) of the
+  /// reference state.
+  [[nodiscard]] double speed_of_sound(double temperature_K) const override;
+  /// The range of kiln::air's fits (250-650 K).
+  [[nodiscard]] std::optional<std::pair<double, double>> fitted_temperatures() const override;
 
  private:
-  double rho_, cp_, pressure_;
+  double rho_, cp_, pressure_, gas_constant_;
   const VapourDiffusivityLaw* law_;
 };
 

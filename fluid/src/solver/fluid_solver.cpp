@@ -17,6 +17,10 @@ namespace kiln::fluid {
 
 namespace {
 constexpr double T_ref = constants::enthalpy_reference_temperature;
+// The density is constant: the gas is taken as incompressible, which holds to 5 % in density up to
+// Mach 0.3 (isentropic flow of an ideal gas: rho_0 / rho = (1 + (gamma - 1)/2 Ma^2)^(1/(gamma - 1)),
+// 1.045 at Ma = 0.3 for gamma = 1.4).
+constexpr double max_incompressible_mach = 0.3;
 
 // The particles send the vapour's enthalpy relative to liquid water at T_ref (bridge/PROTOCOL.md
 // section 5: c_l (T_p - T_ref) + L(T_p)), so it holds the latent heat. The gas keeps that latent
@@ -360,6 +364,7 @@ AdvanceReport FluidSolver::advance(double t, double dT) {
   }
   time_ = t_end;
   eps_window_start_ = eps_window_end_;
+  warn_out_of_model_range(time_);
   return rep;
 }
 
@@ -458,16 +463,62 @@ void FluidSolver::step(double dt, double fraction_end) {
   if (observer_) observer_(r);
 }
 
+std::string FluidSolver::describe_cell(std::ptrdiff_t p) const {
+  const auto& l = grid_.layout();
+  const int k = static_cast<int>(p / l.stride[2]) - l.ghost;
+  const int j = static_cast<int>((p % l.stride[2]) / l.stride[1]) - l.ghost;
+  const int i = static_cast<int>(p % l.stride[1]) - l.ghost;
+  const auto x = grid_.centre(i, j, k);
+  return fmt::format("cell ({}, {}, {}) at ({:.4g}, {:.4g}, {:.4g}) m", i, j, k, x[0], x[1], x[2]);
+}
+
+// Once per run and cause: the worst cell at the end of the first window where the gas leaves the
+// range of the model (checked per window: a step's cost is not raised for it).
+void FluidSolver::warn_out_of_model_range(double t) {
+  const auto& l = grid_.layout();
+  const auto fitted = gas_->fitted_temperatures();
+  const bool mach_check = !warned_mach_ && gas_->speed_of_sound(300.0) > 0.0;
+  const bool temperature_check = !warned_temperature_ && fitted && settings_.energy;
+  if (!mach_check && !temperature_check) return;
+  double mach = 0, speed = 0, outside = 0, worst_T = 0;
+  std::ptrdiff_t mach_cell = -1, temperature_cell = -1;
+  for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
+    if (grid_.is_solid(pp)) return;
+    const auto p = static_cast<std::size_t>(pp);
+    const double T = state_.T[p];
+    if (temperature_check) {
+      const double beyond = std::max(fitted->first - T, T - fitted->second);
+      if (beyond > outside) outside = beyond, worst_T = T, temperature_cell = pp;
+    }
+    if (!mach_check) return;
+    double u2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double u = 0.5 * (state_.u[d][p] + state_.u[d][p + static_cast<std::size_t>(l.stride[d])]);
+      u2 += u * u;
+    }
+    const double m = std::sqrt(u2) / gas_->speed_of_sound(T);
+    if (m > mach) mach = m, speed = std::sqrt(u2), mach_cell = pp;
+  });
+  if (mach_check && mach > max_incompressible_mach) {
+    warned_mach_ = true;
+    spdlog::warn("fluid: the gas reaches Mach {:.2f} ({:.4g} m/s at {:.4g} K) at {} at t = {:.6g} s; the solver takes "
+                 "the gas as incompressible (constant density), which holds below Mach {}: results there are not "
+                 "reliable (warned once per run)",
+                 mach, speed, state_.T[static_cast<std::size_t>(mach_cell)], describe_cell(mach_cell), t,
+                 max_incompressible_mach);
+  }
+  if (temperature_check && outside > 0.0) {
+    warned_temperature_ = true;
+    spdlog::warn("fluid: the gas reaches {:.4g} K at {} at t = {:.6g} s, outside {:.0f}-{:.0f} K, where the gas "
+                 "properties were fitted (kiln::air): its viscosity and conductivity there are extrapolated (warned "
+                 "once per run)",
+                 worst_T, describe_cell(temperature_cell), t, fitted->first, fitted->second);
+  }
+}
+
 void FluidSolver::check_state(const StepRecord& r) const {
   const auto& l = grid_.layout();
-  auto where = [&](std::ptrdiff_t p) {
-    const auto q = p;
-    const int k = static_cast<int>(q / l.stride[2]) - l.ghost;
-    const int j = static_cast<int>((q % l.stride[2]) / l.stride[1]) - l.ghost;
-    const int i = static_cast<int>(q % l.stride[1]) - l.ghost;
-    const auto x = grid_.centre(i, j, k);
-    return fmt::format("cell ({}, {}, {}) at ({:.4g}, {:.4g}, {:.4g}) m", i, j, k, x[0], x[1], x[2]);
-  };
+  auto where = [&](std::ptrdiff_t p) { return describe_cell(p); };
   std::string problem;
   for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
     if (!problem.empty() || grid_.is_solid(pp)) return;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -125,6 +126,8 @@ class FluidSolver {
   StepRecord storage() const;
   void add_latent_heat_to_energy_books(StepRecord& r, double dt) const;
   void check_state(const StepRecord& r) const;
+  void warn_out_of_model_range(double t_s);
+  [[nodiscard]] std::string describe_cell(std::ptrdiff_t padded_index) const;
 
   FluidSettings settings_;
   std::unique_ptr<GasModel> gas_;
@@ -140,6 +143,7 @@ class FluidSolver {
   std::array<std::vector<double>, 3> u_old_;
   std::vector<double> eps_window_start_, eps_window_end_, gamma_, scalar_source_, mass_source_;
   bool closed_ = true;
+  bool warned_mach_ = false, warned_temperature_ = false;  // said once per run
   bool mass_source_on_ = false;
   double time_ = 0.0;
   double last_dt_ = 0.0;

@@ -8,6 +8,7 @@
 
 #include "kiln/properties/water.hpp"
 #include "kiln/units/constants.hpp"
+#include "thermal/range_warnings.hpp"
 #include "thermal/thermal_batch.hpp"
 #include "thermal/window_constants.hpp"
 
@@ -45,8 +46,13 @@ struct ThermalCore::Impl {
   WindowExchange exchange;
   std::vector<double> temperature, moisture;
   IntegrationStats retired_stats;  // of integrators that were dropped
+  RangeWarnings warnings{models.material};
 
   explicit Impl(const SceneFile& scene) : models(ThermalModels::from_scene(scene)), layout{models.drying != nullptr} {}
+  [[nodiscard]] ParticleView view() const {
+    return {temperature, moisture, constants.diameter_m, constants.dry_mass_kg, window.gas_temperature_K,
+            [this](std::size_t i) { return evaporated(i); }};
+  }
 
   [[nodiscard]] std::size_t size() const { return constants.dry_mass_kg.size(); }
   [[nodiscard]] std::size_t states() const { return layout.states(); }
@@ -203,7 +209,7 @@ void ThermalCore::append(const ParticleSpec& spec) {
   double moisture = 0.0;
   if (im.layout.drying)
     moisture = mat.is_droplet() ? volume * water::saturated_liquid_density(293.15) : spec.moisture_dry_basis * dry_mass;
-  const double pore_water = mat.porosity * volume * water::saturated_liquid_density(293.15);
+  const double pore_water = pore_water_kg(mat, spec.diameter_m);
   if (!mat.is_droplet() && im.layout.drying && moisture > pore_water * (1 + 1e-12))
     throw std::invalid_argument(fmt::format(
         "a particle of {:.4g} m with moisture {:.4g} kg/kg (dry basis) holds {:.4g} kg of water, more than its pores "
@@ -264,6 +270,7 @@ void ThermalCore::advance(double t, double dt, std::span<const GasSample> gas, s
   im.record_exchange(start, dt);
   im.refresh_views();
   im.check_finite(t + dt);
+  im.warnings.check(im.view(), t + dt);
 }
 
 std::span<const double> ThermalCore::temperature_K() const { return impl_->temperature; }

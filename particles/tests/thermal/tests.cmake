@@ -5,4 +5,5 @@ list(APPEND PARTICLES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/droplet_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/balance_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/extremes_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/range_warnings_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/held_arrays_test.cpp)
