@@ -12,37 +12,23 @@ namespace kiln::particles {
 
 namespace {
 
-double relative(double a, double b, double scale) {
-  const double s = std::max({std::abs(a), std::abs(b), scale});
-  return s > 0 ? std::abs(a - b) / s : 0.0;
-}
-
-struct Term {
-  const char* name;
-  double particles, cells, scale;
-};
-
-std::vector<Term> exchange_terms(const coupling::ParticleTotals& p, const coupling::SentTotals& s) {
+// What the particles exchanged against what the cells received, per quantity (the cells' side
+// rebuilt from the values sent).
+std::vector<Book> exchange_books(const coupling::ParticleTotals& p, const coupling::SentTotals& s) {
   const double m = p.drag_impulse_scale;
-  return {{"solid volume x time [m3 s]", p.volume_time, s.volume_time, 0.0},
-          {"heat into the gas [J]", -p.heat_from_gas_J, s.heat_J, p.heat_scale_J},
-          {"vapour [kg]", p.vapour_kg, s.vapour_kg, p.vapour_scale_kg},
-          {"vapour enthalpy [J]", p.vapour_enthalpy_J, s.vapour_enthalpy_J, p.vapour_enthalpy_scale_J},
-          {"drag momentum x [N s]", -p.drag_impulse.x, s.momentum_to_gas.x, m},
-          {"drag momentum y [N s]", -p.drag_impulse.y, s.momentum_to_gas.y, m},
-          {"drag momentum z [N s]", -p.drag_impulse.z, s.momentum_to_gas.z, m}};
-}
-
-void add(coupling::ParticleTotals& a, const coupling::ParticleTotals& b) {
-  a.volume_time += b.volume_time;
-  a.drag_impulse += b.drag_impulse;
-  a.drag_impulse_scale += b.drag_impulse_scale;
-  a.heat_from_gas_J += b.heat_from_gas_J;
-  a.vapour_kg += b.vapour_kg;
-  a.vapour_enthalpy_J += b.vapour_enthalpy_J;
-  a.heat_scale_J += b.heat_scale_J;
-  a.vapour_scale_kg += b.vapour_scale_kg;
-  a.vapour_enthalpy_scale_J += b.vapour_enthalpy_scale_J;
+  auto book = [](const char* name, const char* unit, double particles, double cells, double scale) {
+    Book b{name, unit, "particles exchanged", particles, {{"cells received", cells}}};
+    b.scale = std::max({std::abs(particles), std::abs(cells), scale});
+    return b;
+  };
+  return {book("solid volume x time between particles and cells", "m3 s", p.volume_time, s.volume_time, 0.0),
+          book("heat into the gas between particles and cells", "J", -p.heat_from_gas_J, s.heat_J, p.heat_scale_J),
+          book("vapour between particles and cells", "kg", p.vapour_kg, s.vapour_kg, p.vapour_scale_kg),
+          book("vapour enthalpy between particles and cells", "J", p.vapour_enthalpy_J, s.vapour_enthalpy_J,
+               p.vapour_enthalpy_scale_J),
+          book("drag momentum x between particles and cells", "N s", -p.drag_impulse.x, s.momentum_to_gas.x, m),
+          book("drag momentum y between particles and cells", "N s", -p.drag_impulse.y, s.momentum_to_gas.y, m),
+          book("drag momentum z between particles and cells", "N s", -p.drag_impulse.z, s.momentum_to_gas.z, m)};
 }
 
 // The members of the totals in one list, for saving and restoring them (pointers to const for
@@ -72,6 +58,40 @@ void set_values(T& totals, const std::vector<double>& v) {
   for (std::size_t k = 0; k < m.size() && k < v.size(); ++k) *m[k] = v[k];
 }
 
+// Adds one window's totals to the running ones, member by member in compensated sums (thousands
+// of windows add up as exactly as one), and leaves their values in `totals`.
+template <class T>
+void accumulate(T& totals, std::vector<CompensatedSum>& sums, const T& window) {
+  const auto dst = members(totals);
+  const auto src = members(window);
+  sums.resize(dst.size());
+  for (std::size_t k = 0; k < dst.size(); ++k) {
+    sums[k] += *src[k];
+    *dst[k] = sums[k].value();
+  }
+}
+
+// A running total in a restart file: the sums' value parts under `name`, their compensations
+// under `name:compensation`.
+void save_sums(restart::Arrays& a, const std::string& name, const std::vector<CompensatedSum>& sums) {
+  auto& parts = a[name];
+  auto& compensations = a[name + ":compensation"];
+  for (const auto& s : sums) {
+    parts.push_back(s.value_part());
+    compensations.push_back(s.compensation());
+  }
+}
+template <class T>
+void restore_sums(const restart::Arrays& a, const std::string& name, T& totals, std::vector<CompensatedSum>& sums) {
+  const std::size_t n = members(totals).size();
+  const auto& parts = restart::take(a, name, n);
+  const auto& compensations = restart::take(a, name + ":compensation", n);
+  sums.clear();
+  for (std::size_t k = 0; k < n; ++k) sums.emplace_back(parts[k], compensations[k]);
+  T zero{};
+  accumulate(totals, sums, zero);
+}
+
 }  // namespace
 
 std::vector<double> to_values(const coupling::ParticleTotals& t) { return values(t); }
@@ -92,7 +112,7 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
                                "solid_volume_time_sent_m3s", "drag_impulse_x_Ns", "drag_impulse_y_Ns",
                                "drag_impulse_z_Ns", "momentum_sent_x_Ns", "momentum_sent_y_Ns", "momentum_sent_z_Ns",
                                "wall_heat_out_J", "outlet_particles", "outlet_mass_kg", "outlet_water_kg",
-                               "outlet_enthalpy_J"},
+                               "outlet_enthalpy_J", "energy_book_scale_J", "water_book_scale_kg"},
       17, append);
   if (!zones_.empty()) {
     const auto file = dir / "zones.csv";
@@ -104,32 +124,30 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
 }
 
 restart::Arrays CoupledBooks::saved() const {
-  restart::Arrays a{{"exchanged", values(exchanged_)}, {"delivered", values(delivered_)}, {"sent", values(sent_)},
-                    {"zone_vapour_kg", zone_vapour_kg_}};
+  restart::Arrays a{{"zone_vapour_kg", zone_vapour_kg_}};
+  save_sums(a, "exchanged", exchanged_sums_);
+  save_sums(a, "delivered", delivered_sums_);
+  save_sums(a, "sent", sent_sums_);
   if (thermal_) a["thermal_ledger"] = thermal_->saved();
   return a;
 }
 
 void CoupledBooks::restore(const restart::Arrays& a) {
-  set_values(exchanged_, restart::take(a, "exchanged", members(exchanged_).size()));
-  set_values(delivered_, restart::take(a, "delivered", members(delivered_).size()));
-  set_values(sent_, restart::take(a, "sent", members(sent_).size()));
+  restore_sums(a, "exchanged", exchanged_, exchanged_sums_);
+  restore_sums(a, "delivered", delivered_, delivered_sums_);
+  restore_sums(a, "sent", sent_, sent_sums_);
   zone_vapour_kg_ = restart::take(a, "zone_vapour_kg", zones_.size());
   if (thermal_) thermal_->restore(restart::take(a, "thermal_ledger", thermal_->saved().size()));
 }
 
-void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core) {
-  add(exchanged_, e);
-  if (thermal_ && core) thermal_->add_window(*core);
+void CoupledBooks::add_window(const coupling::ParticleTotals& e, const ThermalCore* core, double contact_heat_gross_J) {
+  accumulate(exchanged_, exchanged_sums_, e);
+  if (thermal_ && core) thermal_->add_window(*core, contact_heat_gross_J);
 }
 
 void CoupledBooks::add_sent(const coupling::SentTotals& s, const coupling::ParticleTotals& e) {
-  add(delivered_, e);
-  sent_.volume_time += s.volume_time;
-  sent_.momentum_to_gas += s.momentum_to_gas;
-  sent_.heat_J += s.heat_J;
-  sent_.vapour_kg += s.vapour_kg;
-  sent_.vapour_enthalpy_J += s.vapour_enthalpy_J;
+  accumulate(delivered_, delivered_sums_, e);
+  accumulate(sent_, sent_sums_, s);
 }
 
 void CoupledBooks::add_zone_vapour(const std::vector<Vec3>& x, const ThermalCore& core) {
@@ -149,15 +167,10 @@ void CoupledBooks::write_ledger_row(double t, const ThermalCore* core, double wa
     h_vap = thermal_->vapour_enthalpy_J();
   }
   const auto& p = exchanged_;
-  double holding_J = 0, water_kg = 0;
-  if (core) {
-    for (std::size_t i = 0; i < core->size(); ++i) holding_J += core->enthalpy_J(i);
-    for (double m : core->moisture_kg()) water_kg += m;
-  }
   const std::vector<double> row{t,
                                 core ? static_cast<double>(core->size()) : 0.0,
-                                holding_J,
-                                water_kg,
+                                c.held_enthalpy_J,
+                                c.held_water_kg,
                                 c.energy_change_J,
                                 q_gas,
                                 q_ext,
@@ -180,7 +193,9 @@ void CoupledBooks::write_ledger_row(double t, const ThermalCore* core, double wa
                                 o.count,
                                 o.mass_kg,
                                 o.water_kg,
-                                o.enthalpy_J};
+                                o.enthalpy_J,
+                                c.books.empty() ? 0.0 : c.books[0].scale,
+                                c.books.empty() ? 0.0 : c.books[1].scale};
   ledger_->write_row(row);
 }
 
@@ -192,9 +207,9 @@ void CoupledBooks::write_zones(double t, const std::vector<Vec3>& x, const Therm
   for (std::size_t z = 0; z < zones_.size(); ++z) {
     members.clear();
     for (std::size_t i = 0; i < x.size() && i < core.size(); ++i)
-      if (zones_[z].contains(x[i])) members.push_back(i);
-    const auto T = members.empty() ? MeanStd{} : mean_std(core.temperature_K(), members);
-    const auto X = members.empty() ? MeanStd{} : mean_std(wb, members);
+      if (zones_[z].contains(x[i]) && !core.evaporated(i)) members.push_back(i);
+    const auto T = mean_std(core.temperature_K(), members);
+    const auto X = mean_std(wb, members);
     *zones_csv_ << fmt::format("{:.9g},{},{},{:.9g},{:.6g},{:.9g},{:.6g},{:.9g}\n", t, zones_[z].name, members.size(),
                                T.mean, T.std, X.mean, X.std, interval > 0 ? zone_vapour_kg_[z] / interval : 0.0);
     zone_vapour_kg_[z] = 0;
@@ -202,26 +217,26 @@ void CoupledBooks::write_zones(double t, const std::vector<Vec3>& x, const Therm
   zones_csv_->flush();
 }
 
-std::string CoupledBooks::verdict(const ThermalCore* core, double tolerance) const {
-  std::string out = thermal_ && core ? thermal_->close(*core).verdict(tolerance) : "";
-  for (const auto& term : exchange_terms(delivered_, sent_))
-    if (relative(term.particles, term.cells, term.scale) > tolerance)
-      out += fmt::format("{} leaks between particles and cells: particles exchanged {:.12g}, cells received {:.12g} "
-                         "(relative residual {:.2e} > {:.0e}); ",
-                         term.name, term.particles, term.cells, relative(term.particles, term.cells, term.scale),
-                         tolerance);
+std::vector<Book> CoupledBooks::books(const ThermalCore* core, std::optional<double> walls_gave_J) const {
+  std::vector<Book> out;
+  if (thermal_ && core) out = thermal_->close(*core, walls_gave_J).books;
+  for (auto& b : exchange_books(delivered_, sent_)) out.push_back(std::move(b));
   return out;
 }
 
-std::string CoupledBooks::closure_summary(const ThermalCore* core) const {
+std::string CoupledBooks::verdict(const ThermalCore* core, double tolerance, std::optional<double> walls_gave_J) const {
+  return leaks(books(core, walls_gave_J), tolerance);
+}
+
+std::string CoupledBooks::closure_summary(const ThermalCore* core, std::optional<double> walls_gave_J) const {
   double worst = 0;
-  for (const auto& term : exchange_terms(delivered_, sent_))
-    worst = std::max(worst, relative(term.particles, term.cells, term.scale));
+  for (const auto& b : exchange_books(delivered_, sent_)) worst = std::max(worst, b.relative_residual());
   std::string out = fmt::format("particles -> cells close to {:.2e} relative", worst);
   if (thermal_ && core) {
-    const auto c = thermal_->close(*core);
+    const auto c = thermal_->close(*core, walls_gave_J);
     out += fmt::format("; particle energy to {:.2e}, water to {:.2e}", c.energy_relative_residual(),
                        c.water_relative_residual());
+    if (walls_gave_J) out += fmt::format(", wall heat to {:.2e}", c.books.back().relative_residual());
   }
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include "kiln/properties/water.hpp"
 #include "kiln/units/constants.hpp"
+#include "thermal/range_warnings.hpp"
 #include "thermal/thermal_batch.hpp"
 #include "thermal/window_constants.hpp"
 
@@ -16,6 +17,7 @@ namespace kiln::particles {
 namespace {
 
 using C = ParticleConstants;
+constexpr double T_ref = constants::enthalpy_reference_temperature;
 
 // The constants a particle keeps: the moisture ones only with a drying model.
 std::vector<NamedColumn<C>> constant_columns(const StateLayout& layout) {
@@ -44,8 +46,13 @@ struct ThermalCore::Impl {
   WindowExchange exchange;
   std::vector<double> temperature, moisture;
   IntegrationStats retired_stats;  // of integrators that were dropped
+  RangeWarnings warnings{models.material};
 
   explicit Impl(const SceneFile& scene) : models(ThermalModels::from_scene(scene)), layout{models.drying != nullptr} {}
+  [[nodiscard]] ParticleView view() const {
+    return {temperature, moisture, constants.diameter_m, constants.dry_mass_kg, window.gas_temperature_K,
+            [this](std::size_t i) { return evaporated(i); }};
+  }
 
   [[nodiscard]] std::size_t size() const { return constants.dry_mass_kg.size(); }
   [[nodiscard]] std::size_t states() const { return layout.states(); }
@@ -62,8 +69,15 @@ struct ThermalCore::Impl {
     const std::size_t b = particle / models.batch_size;
     if (b < batch_changed.size()) batch_changed[b] = 1;
   }
+  [[nodiscard]] bool evaporated(std::size_t i) const {
+    return layout.drying && models.material.is_droplet() && dry[i] && moisture_of(i) <= 0.0;
+  }
   void refresh_view(std::size_t i) {
-    temperature[i] = temperature_of(i);
+    // An evaporated droplet has no heat capacity, so no temperature of its own: its vapour went
+    // into the gas, whose temperature it shows (T_ref before it has seen any gas).
+    const bool gone = evaporated(i);
+    const bool gas_known = i < window.gas_temperature_K.size();
+    temperature[i] = gone ? (gas_known ? window.gas_temperature_K[i] : T_ref) : temperature_of(i);
     if (layout.drying) moisture[i] = moisture_of(i);
     if (models.material.is_droplet()) constants.diameter_m[i] = droplet_diameter(moisture_of(i));
   }
@@ -79,7 +93,40 @@ struct ThermalCore::Impl {
     constants.moisture_scale_kg.push_back(std::max({water_kg, critical, 1e-3 * dry_mass}));
     dry.push_back(water_kg <= 0.0 ? 1 : 0);
   }
+  // The last line against a silent wrong answer: a state that is not finite stops the run here,
+  // naming the particle, rather than reaching the outputs and the books.
+  void check_finite(double t_end) const {
+    for (std::size_t i = 0; i < size(); ++i) {
+      const double H = block(i)[StateLayout::enthalpy], m = moisture_of(i);
+      if (std::isfinite(H) && std::isfinite(m) && std::isfinite(temperature[i])) continue;
+      throw std::runtime_error(fmt::format(
+          "particle {} (diameter {:.4g} m) has enthalpy {} J and moisture {} kg at t = {:.6g} s: its heat and "
+          "moisture balance broke down in this window (try a smaller [run] window_s or [integrator] rtol)",
+          i, constants.diameter_m[i], H, m, t_end));
+    }
+  }
+  // The external heat is booked as W dt per window (ThermalLedger, the walls' books), and the ODE
+  // must apply exactly that: a multistep integrator whose history straddles the jump of W between
+  // windows integrates a different amount (BDF order q > 1 weighs the old W in), a leak of 3.6e-6 of
+  // the energy exchanged in a hot rotating drum (issue 13, item 5). The gas heat and vapour are
+  // accumulators of the same ODE and close whatever the history. So a batch whose external heat
+  // changed restarts its integrator.
+  void restart_where_external_heat_changed(std::span<const double> external_heat_W) {
+    const auto& previous = window.external_heat_W;
+    for (std::size_t i = 0; i < size(); ++i) {
+      const double now = i < external_heat_W.size() ? external_heat_W[i] : 0.0;
+      const double before = i < previous.size() ? previous[i] : 0.0;
+      if (now != before) mark_changed(i);
+    }
+  }
   void integrate_batches(double t, double dt);
+  void clear_exchange() {
+    const std::size_t n = size(), with_drying = layout.drying ? n : 0;
+    exchange.heat_from_gas_J.assign(n, 0.0);
+    exchange.external_heat_J.assign(n, 0.0);
+    exchange.vapour_released_kg.assign(with_drying, 0.0);
+    exchange.vapour_enthalpy_J.assign(with_drying, 0.0);
+  }
   void record_exchange(std::span<const double> start_state, double dt);
   [[nodiscard]] std::vector<ThermalCore::HeldArray> arrays() const;
 };
@@ -162,7 +209,7 @@ void ThermalCore::append(const ParticleSpec& spec) {
   double moisture = 0.0;
   if (im.layout.drying)
     moisture = mat.is_droplet() ? volume * water::saturated_liquid_density(293.15) : spec.moisture_dry_basis * dry_mass;
-  const double pore_water = mat.porosity * volume * water::saturated_liquid_density(293.15);
+  const double pore_water = pore_water_kg(mat, spec.diameter_m);
   if (!mat.is_droplet() && im.layout.drying && moisture > pore_water * (1 + 1e-12))
     throw std::invalid_argument(fmt::format(
         "a particle of {:.4g} m with moisture {:.4g} kg/kg (dry basis) holds {:.4g} kg of water, more than its pores "
@@ -212,12 +259,18 @@ void ThermalCore::advance(double t, double dt, std::span<const GasSample> gas, s
   if (!external_heat_W.empty() && external_heat_W.size() != n)
     throw std::invalid_argument(fmt::format("ThermalCore::advance: {} heat inputs for {} particles",
                                             external_heat_W.size(), n));
-  if (n == 0 || dt <= 0) return;
+  if (n == 0 || dt <= 0) {  // nothing exchanged (not the last window's exchange again)
+    im.clear_exchange();
+    return;
+  }
+  im.restart_where_external_heat_changed(external_heat_W);
   fill_window_constants(im.models, im.constants, im.temperature, gas, external_heat_W, im.window);
   const std::vector<double> start = im.state;
   im.integrate_batches(t, dt);
   im.record_exchange(start, dt);
   im.refresh_views();
+  im.check_finite(t + dt);
+  im.warnings.check(im.view(), t + dt);
 }
 
 std::span<const double> ThermalCore::temperature_K() const { return impl_->temperature; }
@@ -232,9 +285,12 @@ bool ThermalCore::has_gas_heat_transfer() const { return impl_->models.heat_tran
 
 double ThermalCore::enthalpy_J(std::size_t i) const { return impl_->block(i)[StateLayout::enthalpy]; }
 
+bool ThermalCore::evaporated(std::size_t i) const { return impl_->evaporated(i); }
+
 Regime ThermalCore::regime(std::size_t i) const {
   const auto& im = *impl_;
   const double m = im.moisture_of(i);
+  if (im.evaporated(i)) return Regime::evaporated;
   if (!im.layout.drying || im.dry[i] || m <= 0.0) return Regime::dry;
   if (im.models.drying->has_falling_rate() && m < im.constants.critical_moisture_kg[i]) return Regime::receding_core;
   return Regime::wet_surface;

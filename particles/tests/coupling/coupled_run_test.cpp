@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -20,7 +21,11 @@
 
 #include "kiln/bridge/error.hpp"
 #include "kiln/io/hdf5.hpp"
+#include "kiln/properties/humid_air.hpp"
+#include "kiln/properties/water.hpp"
+#include "kiln/units/constants.hpp"
 #include "standalone/run_modes.hpp"
+#include "support/hot_drum_scene.hpp"
 #include "support/uniform_gas_peer.hpp"
 
 namespace kiln::particles {
@@ -275,6 +280,86 @@ TEST(CoupledRun, OnlyTheFieldsTheModelsNeedAreExchanged) {
     // Four fixed particles in a gas at 1 m/s: the gas loses 2 windows x 4 x beta x 1 m/s x 1 s of x momentum.
     EXPECT_LT(peer.momentum[0], 0.0);
     EXPECT_NEAR(peer.momentum[1], 0.0, 1e-18);
+  }
+}
+
+// Issue 13, item 1 in a coupled run: fixed droplets that evaporate keep their slots (regime 3, no
+// drag, no volume; droplets cannot move: the DEM needs solids), the outputs stay finite, the books
+// close and the peer receives what the droplets released.
+const std::string kDroplets = std::string("[run]\nmode = \"coupled\"\nend_time_s = 2.5\nwindow_s = 0.01\noutput_interval_s = 0.1\n") +
+                              kCoupling + R"(
+[material]
+dry_density_kg_per_m3 = 0.0
+[heat_transfer]
+model = "ranz_marshall"
+[drying]
+model = "constant_rate"
+[drag]
+model = "gidaspow"
+[integrator]
+model = "cvode"
+rtol = 1e-8
+[particles]
+count = 3
+diameter_m = 49.2e-6
+temperature_K = 293.15
+moisture_dry_basis = 0.0
+region_min_m = [0.002, 0.002, 0.002]
+region_max_m = [0.018, 0.018, 0.018]
+)";
+
+TEST(CoupledRun, EvaporatedDropletsLeaveFiniteOutputsAndClosedBooks) {
+  const auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2});
+  UniformGas gas;
+  gas.temperature_K = 293.15;
+  gas.vapour_mass_fraction = humid_air::vapour_mass_fraction_at(293.15, 101325.0, 0.025);
+  gas.velocity[0] = 0.0;
+  Folder f;
+  const auto [code, peer] = run_against_peer(f, kDroplets, "droplets", cells, gas);
+  ASSERT_EQ(code, 0) << peer.error;
+  const auto summary = read_csv(f.dir / "droplets" / "summary.csv"), ledger = read_csv(f.dir / "droplets" / "ledger.csv");
+  for (const auto* table : {&summary, &ledger})
+    for (const auto& [column, values] : *table)
+      for (double x : values) ASSERT_TRUE(std::isfinite(x)) << column << " is not finite";
+  // The d^2 law gives 2.03 s: by 2.5 s every droplet is gone, nothing is left to count or average.
+  EXPECT_EQ(summary.at("n_wet_surface").back() + summary.at("n_dry").back(), 0.0);
+  EXPECT_EQ(summary.at("T_mean_K").back(), 0.0);
+  const double vapour = ledger.at("vapour_released_kg").back();
+  EXPECT_NEAR(vapour, 3 * water::saturated_liquid_density(293.15) * constants::pi / 6 * std::pow(49.2e-6, 3),
+              1e-12 * vapour);
+  EXPECT_LT(std::abs(ledger.at("water_residual_kg").back()), 1e-12 * vapour);
+  EXPECT_LT(std::abs(ledger.at("energy_residual_J").back()), 1e-9 * std::abs(ledger.at("vapour_enthalpy_J").back()));
+  expect_peer_received_what_particles_exchanged(peer, ledger, ledger.at("time_s").size() - 1);
+  const auto regime = h5::File::open_read(f.dir / "droplets" / "particles.h5").root().open_group("series").read_doubles("regime");
+  EXPECT_EQ(std::vector<double>(regime.end() - 3, regime.end()), std::vector<double>(3, 3.0)) << "regime 3: evaporated";
+}
+
+// Issue 13, item 5: a hot drum (static and turning) heating wet beads that also exchange heat and
+// vapour with the gas. The wall heat was booked as W dT per window while CVODE's multistep history,
+// straddling the jump of W between windows, integrated another amount: exit 3 with "energy leaks ...
+// relative residual 3.58e-06" (a static drum: 5.8e-06). Now every book closes to round-off.
+TEST(CoupledRun, HotDrumBooksCloseStaticAndTurning) {
+  const auto cells = bridge::make_block({0, 0, 0}, {0.02, 0.03, 0.02}, {5, 1, 5});
+  UniformGas gas;
+  gas.temperature_K = 350.0;
+  gas.velocity[0] = 0.0;
+  for (const double omega : {0.0, 3.0}) {
+    Folder f;
+    const std::string name = omega > 0 ? "turning" : "static";
+    const std::string scene = std::string("[run]\nmode = \"coupled\"\nend_time_s = 0.2\nwindow_s = 0.01\n") +
+                              kCoupling + testing::hot_drum_tables(omega) +
+                              "[heat_transfer]\nmodel = \"ranz_marshall\"\n[drying]\nmodel = \"constant_rate\"\n"
+                              "[integrator]\nmodel = \"cvode\"\nrtol = 1e-6\n";
+    const auto [code, peer] = run_against_peer(f, scene, name, cells, gas);
+    EXPECT_EQ(code, 0) << name << ": " << peer.error;
+    const auto ledger = read_csv(f.dir / name / "ledger.csv");
+    const std::size_t last = ledger.at("time_s").size() - 1;
+    auto at = [&](const char* column) { return ledger.at(column)[last]; };
+    const double wall = at("external_heat_J"), scale = std::abs(at("heat_from_gas_J")) + wall + at("vapour_enthalpy_J");
+    EXPECT_GT(wall, 0.0) << name;
+    EXPECT_LT(std::abs(at("energy_residual_J")), 1e-12 * scale) << name;
+    EXPECT_NEAR(at("wall_heat_out_J"), wall, 1e-12 * wall) << name << ": the walls gave what the beads received";
+    expect_peer_received_what_particles_exchanged(peer, ledger, last);
   }
 }
 
