@@ -13,6 +13,8 @@ add_library(kiln_common STATIC
   src/io/hdf5.cpp
   src/io/csv_writer.cpp
   src/io/restart_io.cpp
+  src/io/output_error.cpp
+  src/io/run_folder.cpp
   src/log/logging.cpp
   src/log/progress.cpp
   src/log/stop_request.cpp)

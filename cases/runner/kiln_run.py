@@ -18,11 +18,15 @@ folder, appending to its outputs (continue_run.py).
 After a coupled run the runner also writes DIR/run.xmf (gas and particles together for ParaView,
 run_xdmf.py), checks the conservation ledger across both processes (DIR/ledger_summary.csv,
 coupled_ledger.py; a leak is an error: exit status 3) and draws the plots (cases/plots/).
-Exit statuses: 0 done, 2 scene error, 3 a conservation book leaks, 130 stopped on request, the
-failing process's status when it is below 128, 1 otherwise (e.g. a process killed by a signal).
+Exit statuses: 0 done, 2 scene error, 3 a conservation book leaks, 4 the run folder cannot be used
+(another run holds it, or a write failed), 130 stopped on request, the failing process's status when it
+is below 128, 1 otherwise (e.g. a process killed by a signal). The runner and its processes hold the
+folder's locks for the whole run (FolderLocks): a second run into it is refused at once.
 """
 import argparse
 import ctypes
+import errno
+import fcntl
 import os
 import pathlib
 import signal
@@ -70,6 +74,7 @@ REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for 
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
 BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+OUTPUT_ERROR = 4  # the run folder cannot be used: another run holds it, or a write failed (as the solvers)
 
 
 def say(message):
@@ -95,6 +100,56 @@ def read_scene(scene):
     return mode, data
 
 
+class FolderLocks:
+    """The run folder's locks of both roles (common/include/kiln/io/run_folder.hpp): DIR/.kiln-particles.lock
+    and DIR/.kiln-fluid.lock, flock'ed with this runner's pid, taken before the runner deletes or writes
+    anything in DIR. The solvers it starts inherit the open descriptors (pass_fds, listed in
+    KILN_RUN_LOCK_FDS) and share the locks; any other run into DIR, by the runner or a solver started by
+    hand, is refused at once with the holder's pid. Released when the runner exits."""
+
+    ROLES = ("particles", "fluid")
+
+    def __init__(self, out):
+        self.fds = []
+        for role in self.ROLES:
+            path = out / f".kiln-{role}.lock"
+            try:
+                fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+            except OSError as e:
+                fail(write_failure(path, e), OUTPUT_ERROR)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                fail(f"{out} is in use by another run: {self.holder(path)} holds {path.name}; wait for it to end "
+                     f"or choose another --out (nothing in the folder was touched)", OUTPUT_ERROR)
+            os.ftruncate(fd, 0)
+            os.pwrite(fd, f"{os.getpid()} kiln_run.py\n".encode(), 0)
+            self.fds.append(fd)
+
+    @staticmethod
+    def holder(path):
+        """'kiln-fluid (pid 4242)' from a lock file (its holder writes it right after locking)."""
+        for _ in range(20):
+            try:
+                pid, program = path.read_text().split()[:2]
+                return f"{program} (pid {int(pid)})"
+            except (OSError, ValueError):
+                time.sleep(0.01)
+        return "a process that did not say its pid"
+
+    def environment(self):
+        return dict(os.environ, KILN_RUN_LOCK_FDS=",".join(str(fd) for fd in self.fds))
+
+
+def write_failure(path, error):
+    """'disk full at PATH' for ENOSPC, else 'cannot write PATH: <reason>' (as the solvers say it)."""
+    if error.errno == errno.ENOSPC:
+        return f"disk full at {path}"
+    if error.errno == errno.EDQUOT:
+        return f"disk quota exceeded at {path}"
+    return f"cannot write {path}: {error.strerror or error}"
+
+
 try:
     _PRCTL = ctypes.CDLL(None).prctl  # loaded here: the forked child must not dlopen (other threads run)
 except (OSError, AttributeError):
@@ -115,7 +170,7 @@ class Process:
     """A solver process whose output is copied to its log file and (less its progress lines) to the
     terminal; records when it ended and the last error line it printed."""
 
-    def __init__(self, name, command, args, log_path, append=False):
+    def __init__(self, name, command, args, log_path, append=False, locks=None):
         self.name = name
         self.label = pathlib.Path(command[-1]).name  # kiln-fluid, plug_flow.py, ...
         self.log = open(log_path, "a" if append else "w", encoding="utf-8")  # a continued run keeps the first's log
@@ -125,7 +180,8 @@ class Process:
         # controller (see supervise). The parent-death signal stops a process at its next window
         # if the runner itself is killed.
         self.proc = subprocess.Popen(command + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                     bufsize=1, start_new_session=True, preexec_fn=_stop_when_parent_dies)
+                                     bufsize=1, start_new_session=True, preexec_fn=_stop_when_parent_dies,
+                                     pass_fds=locks.fds if locks else (), env=locks.environment() if locks else None)
         self.last_error = ""
         self.signalled = False  # the runner sent it a signal (stop after another's failure, Ctrl-C)
         self.ended_at = None
@@ -424,7 +480,11 @@ def main():
         fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
     run = data.get("run", {})
     started = time.monotonic()
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        fail(write_failure(out, e), OUTPUT_ERROR)
+    locks = FolderLocks(out)  # before anything in the folder is deleted or written
     coupled = mode == "coupled"
     point = continue_point(out, scene, data) if args.resume else None
     # A previous run's files in the folder must not feed this run's progress, books, index or plots
@@ -434,10 +494,11 @@ def main():
     argv = common + ["--out", str(out)]
     extra = {side: continue_run.restart_args(out, side) if point else [] for side in ("particles", "fluid")}
     # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
-    processes = [Process("particles", [str(particles)], argv + extra["particles"], out / "particles.log", bool(point))]
+    processes = [Process("particles", [str(particles)], argv + extra["particles"], out / "particles.log", bool(point),
+                         locks)]
     if coupled:
         processes.append(Process("fluid", fluid_command(build, scene, data), argv + extra["fluid"], out / "fluid.log",
-                                 bool(point)))
+                                 bool(point), locks))
     monitor = ProgressMonitor(out, float(run.get("end_time_s", 0.0)) or 1.0, float(run.get("window_s", 0.0)),
                               args.progress_s, coupled, point["particles"][1] if point else 0.0)
     outcome = supervise(processes, monitor)

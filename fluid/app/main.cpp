@@ -10,6 +10,7 @@
 
 #include "coupling/coupled_run.hpp"
 #include "kiln/bridge/error.hpp"
+#include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -67,6 +68,9 @@ int main(int argc, char** argv) {
   } catch (const kiln::SceneError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const kiln::OutputError& e) {
+    spdlog::error("{}", e.what());  // "disk full at DIR/fields.h5", "DIR is in use by another run: ..."
+    return kiln::output_error_exit_status;
   } catch (const kiln::fluid::FluidError& e) {
     spdlog::error("{}", e.what());
     return 3;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kiln/bridge/error.hpp"
+#include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "standalone/model_catalogue.hpp"
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
   } catch (const kiln::SceneError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const kiln::OutputError& e) {
+    spdlog::error("{}", e.what());  // "disk full at DIR/fields.h5", "DIR is in use by another run: ..."
+    return kiln::output_error_exit_status;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -52,3 +52,9 @@ foreach(case serial parallel dem signals mismatch)
   set_tests_properties(coupled.runner.continue_${case} PROPERTIES LABELS integration TIMEOUT 180
                        ENVIRONMENT "${coupled_env}")
 endforeach()
+
+# Two runs into one folder: the second is refused at once with the first's pid; the first finishes intact.
+add_test(NAME coupled.runner.shared_folder
+         COMMAND /usr/bin/python3 ${coupled_dir}/test_shared_folder.py ${CMAKE_BINARY_DIR} ${coupled_work}/shared_folder)
+set_tests_properties(coupled.runner.shared_folder PROPERTIES LABELS integration TIMEOUT 240
+                     ENVIRONMENT "${coupled_env}")

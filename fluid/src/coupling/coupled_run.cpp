@@ -22,6 +22,7 @@
 #include "kiln/bridge/scene_settings.hpp"
 #include "kiln/log/phase_clock.hpp"
 #include "kiln/log/progress.hpp"
+#include "kiln/io/run_folder.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "output/field_writer.hpp"
 
@@ -145,7 +146,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     return 0;
   }
 
-  std::filesystem::create_directories(options.output_dir);
+  const RunFolder folder(options.output_dir, "fluid", "kiln-fluid");  // before anything is written there
   restart::WindowPoint start;
   coupling::ReceivedSources received;
   std::vector<double> restored_outputs;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "kiln/io/run_folder.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "output/field_writer.hpp"
 #include "solver/fluid_solver.hpp"
@@ -26,7 +27,7 @@ int run_prescribed(const SceneFile& scene, const RunOptions& options) {
                  end_time);
     return 0;
   }
-  std::filesystem::create_directories(options.output_dir);
+  const RunFolder folder(options.output_dir, "fluid", "kiln-fluid");  // before anything is written there
   FieldWriter fields(options.output_dir, solver.cells());
   std::unique_ptr<ProbeWriter> probe_writer;
   if (!probes.empty()) probe_writer = std::make_unique<ProbeWriter>(options.output_dir / "probes.csv", probes, solver);

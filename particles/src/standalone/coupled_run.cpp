@@ -382,7 +382,7 @@ void CoupledRun::start_pending() {
 
 int CoupledRun::execute() {
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
-  prepare_output_dir(options_);
+  const auto folder = prepare_output_dir(options_);
   attach();
   start_books();
   start_pending();

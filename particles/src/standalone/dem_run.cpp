@@ -89,7 +89,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     spdlog::info("scene is valid: {}", options.scene_file.string());
     return 0;
   }
-  prepare_output_dir(options);
+  const auto folder = prepare_output_dir(options);
   dem::SnapshotWriter snapshots(options.output_dir);
   std::ofstream summary(options.output_dir / "dem_summary.csv");
   summary << "time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n";

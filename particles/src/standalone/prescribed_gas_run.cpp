@@ -59,7 +59,7 @@ int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
     return 0;
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  prepare_output_dir(options);
+  const auto folder = prepare_output_dir(options);
   DryingOutput output(options.output_dir, core, output_settings);
   ThermalLedger ledger(core);
   output.write(0.0, core, gas.at(0.0), 0.0, 0.0, ledger);

@@ -1,19 +1,19 @@
 #include "standalone/run_output.hpp"
 
 #include <filesystem>
-#include <fmt/format.h>
-#include <stdexcept>
+
+#include "kiln/io/output_error.hpp"
 
 namespace kiln::particles {
 
-void prepare_output_dir(const RunOptions& options) {
-  std::error_code ec;
-  std::filesystem::create_directories(options.output_dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create output folder '{}': {}", options.output_dir.string(), ec.message()));
+RunFolder prepare_output_dir(const RunOptions& options) {
+  RunFolder folder(options.output_dir, "particles", "kiln-particles");
   const auto copy = options.output_dir / "scene.toml";
-  if (std::filesystem::exists(copy) && std::filesystem::equivalent(copy, options.scene_file)) return;
+  std::error_code ec;
+  if (std::filesystem::exists(copy) && std::filesystem::equivalent(copy, options.scene_file)) return folder;
   std::filesystem::copy_file(options.scene_file, copy, std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot copy the scene into '{}': {}", copy.string(), ec.message()));
+  if (ec) throw write_failed(copy, ec.value(), "copying the scene");
+  return folder;
 }
 
 }  // namespace kiln::particles
