@@ -14,6 +14,7 @@ add_library(kiln_common STATIC
   src/io/csv_writer.cpp
   src/io/restart_io.cpp
   src/io/output_error.cpp
+  src/io/text_file.cpp
   src/io/run_folder.cpp
   src/log/logging.cpp
   src/log/progress.cpp
@@ -32,6 +33,7 @@ if(KILN_BUILD_TESTS)
       tests/properties/humid_air_test.cpp
       tests/io/hdf5_test.cpp
       tests/io/restart_io_test.cpp
+      tests/io/output_test.cpp
       tests/log/phase_clock_test.cpp
     LIBS kiln::common)
   target_include_directories(common_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -168,14 +168,20 @@ def is_progress_line(line):
 
 class Process:
     """A solver process whose output is copied to its log file and (less its progress lines) to the
-    terminal; records when it ended and the last error line it printed."""
+    terminal; records when it ended and the last error line it printed. The copying never stops
+    while the process runs: a log that cannot be written (a full disk) is given up with one line and
+    the output goes on to the terminal, so that the process never blocks on a full pipe."""
 
     def __init__(self, name, command, args, log_path, append=False, locks=None):
         self.name = name
         self.label = pathlib.Path(command[-1]).name  # kiln-fluid, plug_flow.py, ...
-        self.log = open(log_path, "a" if append else "w", encoding="utf-8")  # a continued run keeps the first's log
+        self.log_path = log_path
+        try:
+            self.log = open(log_path, "a" if append else "w", encoding="utf-8")  # a continued run keeps the first's log
+        except OSError as e:
+            fail(write_failure(log_path, e), OUTPUT_ERROR)
         if append:
-            self.log.write(f"---- kiln: continued with {' '.join(args)}\n")
+            self.write_log(f"---- kiln: continued with {' '.join(args)}\n")
         # Own session: a Ctrl-C in the terminal reaches the runner only, which passes it to the
         # controller (see supervise). The parent-death signal stops a process at its next window
         # if the runner itself is killed.
@@ -191,12 +197,28 @@ class Process:
         self.waiter = threading.Thread(target=self._wait, daemon=True)
         self.waiter.start()
 
-    def _pump(self):
-        for line in self.proc.stdout:
+    def write_log(self, line):
+        if self.log is None:
+            return
+        try:
             self.log.write(line)
             self.log.flush()
+        except OSError as e:
+            say(f"{write_failure(self.log_path, e)}: {self.label}'s output goes on to the terminal only")
+            try:
+                self.log.close()
+            except OSError:
+                pass  # the unwritten rest is lost with the log; the terminal has it
+            self.log = None
+
+    def _pump(self):
+        for line in self.proc.stdout:
+            self.write_log(line)
             if not is_progress_line(line):
-                sys.stderr.write(line)
+                try:
+                    sys.stderr.write(line)
+                except OSError:
+                    pass  # no terminal any more: keep draining the pipe all the same
             if "[error]" in line or "error:" in line:
                 self.last_error = line.strip()
 
@@ -210,7 +232,11 @@ class Process:
     def finish(self):
         self.waiter.join()
         self.pump.join(timeout=5)
-        self.log.close()
+        if self.log is not None:
+            try:
+                self.log.close()
+            except OSError as e:
+                say(write_failure(self.log_path, e))
         return self.code
 
     def signal(self, sig):
@@ -409,11 +435,16 @@ def fluid_command(build, scene, data):
 
 
 def plot(out):
-    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates)."""
-    jobs = [subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out)], stdout=subprocess.DEVNULL)
-            for script, needs, _ in PLOT_SCRIPTS if (out / needs).exists()]
-    for job in jobs:
-        job.wait()
+    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates). A
+    figure that cannot be drawn or written (a full disk) is one line, not the script's traceback."""
+    jobs = [(output, subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out)], stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.PIPE, text=True))
+            for script, needs, output in PLOT_SCRIPTS if (out / needs).exists()]
+    for output, job in jobs:
+        _, err = job.communicate()
+        if job.returncode != 0:
+            lines = [line for line in err.strip().splitlines() if line.strip()]
+            say(f"{output} not drawn: {lines[-1] if lines else f'status {job.returncode}'}")
 
 
 def after_coupled(out, outcome):
@@ -422,9 +453,16 @@ def after_coupled(out, outcome):
     try:
         path, frames, notes = run_xdmf.write(out)
         say(f"{path.name}: {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))
-    except (FileNotFoundError, OSError, KeyError) as e:
+    except (OSError, KeyError, RuntimeError) as e:  # h5py reports a failed flush as RuntimeError
         say(f"no run.xmf: {e}")
-    code, message = coupled_ledger.run(out)
+    try:
+        code, message = coupled_ledger.run(out)
+    except OSError as e:
+        if not outcome.ok:
+            say(f"no ledger_summary.csv: {write_failure(out / 'ledger_summary.csv', e)}")
+            return 0
+        print(f"kiln: error: {write_failure(out / 'ledger_summary.csv', e)}", file=sys.stderr, flush=True)
+        return OUTPUT_ERROR
     if code == coupled_ledger.EXIT_MISSING:
         if outcome.ok:
             say(message)  # e.g. a foreign fluid code that writes no balance.csv
@@ -486,11 +524,14 @@ def main():
         fail(write_failure(out, e), OUTPUT_ERROR)
     locks = FolderLocks(out)  # before anything in the folder is deleted or written
     coupled = mode == "coupled"
-    point = continue_point(out, scene, data) if args.resume else None
-    # A previous run's files in the folder must not feed this run's progress, books, index or plots
-    # (a continued run keeps those it appends to, from which the rows it writes again were dropped).
-    for stale in REBUILT if point else STALE:
-        (out / stale).unlink(missing_ok=True)
+    try:
+        point = continue_point(out, scene, data) if args.resume else None
+        # A previous run's files in the folder must not feed this run's progress, books, index or plots
+        # (a continued run keeps those it appends to, from which the rows it writes again were dropped).
+        for stale in REBUILT if point else STALE:
+            (out / stale).unlink(missing_ok=True)
+    except OSError as e:
+        fail(write_failure(pathlib.Path(e.filename or out), e), OUTPUT_ERROR)
     argv = common + ["--out", str(out)]
     extra = {side: continue_run.restart_args(out, side) if point else [] for side in ("particles", "fluid")}
     # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).

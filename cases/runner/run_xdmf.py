@@ -74,6 +74,14 @@ class Views:
             self.file.create_virtual_dataset(target, layout, fillvalue=np.nan)
         return target
 
+    def abandon(self):
+        """After a failure (a full disk): no half-written run_particles.h5.tmp stays behind."""
+        try:
+            self.file.close()
+        except (OSError, RuntimeError):
+            pass
+        self.tmp.unlink(missing_ok=True)
+
     def close(self):
         self.file["vertices"] = np.arange(self.max_n, dtype=np.int64)
         for n in sorted(self.lists):
@@ -253,21 +261,29 @@ def write(run_dir):
     times = merged_times(*source_times)
     body = []
     views = Views(run_dir)
-    for k, t in enumerate(times):
-        body.append(f'   <Grid Name="t_{k:06d}" GridType="Collection" CollectionType="Spatial">')
-        body.append(f'    <Time Value="{t:.12g}"/>')
-        for src, st in zip(sources, source_times):
-            j = latest(st, t)
-            if j is not None:
-                body.extend(src.grid(j, "    ", views))
-        body.append("   </Grid>")
-    views.close()
+    try:
+        for k, t in enumerate(times):
+            body.append(f'   <Grid Name="t_{k:06d}" GridType="Collection" CollectionType="Spatial">')
+            body.append(f'    <Time Value="{t:.12g}"/>')
+            for src, st in zip(sources, source_times):
+                j = latest(st, t)
+                if j is not None:
+                    body.extend(src.grid(j, "    ", views))
+            body.append("   </Grid>")
+        views.close()
+    except BaseException:
+        views.abandon()
+        raise
     text = "\n".join(['<?xml version="1.0" ?>', '<Xdmf Version="3.0">', ' <Domain>',
                       '  <Grid Name="run" GridType="Collection" CollectionType="Temporal">', *body,
                       '  </Grid>', ' </Domain>', '</Xdmf>', ''])
     out = run_dir / "run.xmf"
     tmp = out.with_suffix(".xmf.tmp")
-    tmp.write_text(text, encoding="utf-8")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+    except OSError:
+        tmp.unlink(missing_ok=True)
+        raise
     tmp.replace(out)
     return out, len(times), notes
 

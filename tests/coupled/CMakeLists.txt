@@ -58,3 +58,11 @@ add_test(NAME coupled.runner.shared_folder
          COMMAND /usr/bin/python3 ${coupled_dir}/test_shared_folder.py ${CMAKE_BINARY_DIR} ${coupled_work}/shared_folder)
 set_tests_properties(coupled.runner.shared_folder PROPERTIES LABELS integration TIMEOUT 240
                      ENVIRONMENT "${coupled_env}")
+
+# A full disk (a 2 MB tmpfs where mounting is allowed) and a read-only folder: every write is checked.
+foreach(case full-coupled full-prescribed readonly)
+  add_test(NAME coupled.runner.disk_${case}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_disk_full.py ${CMAKE_BINARY_DIR} ${coupled_work}/disk ${case})
+  set_tests_properties(coupled.runner.disk_${case} PROPERTIES LABELS integration TIMEOUT 300
+                       ENVIRONMENT "${coupled_env}")
+endforeach()

@@ -7,13 +7,11 @@ namespace kiln {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, int significant_digits,
                      bool append)
-    : columns_(std::move(columns)), digits_(significant_digits) {
-  const bool header = !append || !std::filesystem::exists(path) || std::filesystem::file_size(path) == 0;
-  out_.open(path, append ? std::ios::app : std::ios::trunc);
-  if (!out_) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
-  if (!header) return;
-  for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];
-  out_ << '\n' << std::flush;
+    : out_(path, append), columns_(std::move(columns)), digits_(significant_digits) {
+  if (out_.size() > 0) return;
+  std::string header;
+  for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
+  out_.append(header + '\n');
 }
 
 void CsvWriter::write_row(std::span<const double> values) {
@@ -21,7 +19,7 @@ void CsvWriter::write_row(std::span<const double> values) {
     throw std::invalid_argument(fmt::format("CSV row has {} values for {} columns", values.size(), columns_.size()));
   std::string line;
   for (std::size_t i = 0; i < values.size(); ++i) line += fmt::format("{}{:.{}g}", i ? "," : "", values[i], digits_);
-  out_ << line << '\n' << std::flush;
+  out_.append(line + '\n');
 }
 
 }  // namespace kiln

@@ -1,19 +1,86 @@
 #include "kiln/io/hdf5.hpp"
 
+#include <cerrno>
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <regex>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <utility>
+
+#include "kiln/io/output_error.hpp"
+#include "kiln/io/text_file.hpp"
 
 namespace kiln::h5 {
 
 namespace {
 
-hid_t check(hid_t id, std::string_view what) {
-  if (id < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
+// HDF5 prints its whole error stack to stderr by default; kiln reports one line instead (the
+// innermost message of the stack, and for a failed write the file and the system's reason).
+void quiet_error_stack() {
+  static const bool done = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();
+  (void)done;
+}
+
+struct StackCause {
+  std::string text;      // the innermost description
+  int error_number = 0;  // errno of a failed system call, when the stack holds one
+};
+
+StackCause stack_cause() {
+  StackCause cause;
+  auto visit = [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+    auto& c = *static_cast<StackCause*>(data);
+    const std::string desc = e->desc ? e->desc : "";
+    if (c.text.empty()) c.text = desc;
+    static const std::regex errno_re(R"(errno = (\d+))");
+    std::smatch m;
+    if (c.error_number == 0 && std::regex_search(desc, m, errno_re)) c.error_number = std::stoi(m[1]);
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, visit, &cause);
+  H5Eclear2(H5E_DEFAULT);
+  if (const auto cut = cause.text.find(" (file write failed"); cut != std::string::npos) cause.text.resize(cut);
+  return cause;
+}
+
+std::filesystem::path file_of(hid_t object) {
+  if (object < 0) return {};
+  const ssize_t n = H5Fget_name(object, nullptr, 0);
+  if (n <= 0) return {};
+  std::string name(static_cast<std::size_t>(n) + 1, '\0');
+  H5Fget_name(object, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(n));
+  return name;
+}
+
+// A failed call: a write whose system call failed is an OutputError naming the file ("disk full at
+// PATH"); anything else says what failed and HDF5's innermost reason.
+[[noreturn]] void fail(std::string_view what, bool writing, const std::filesystem::path& file) {
+  const StackCause cause = stack_cause();
+  if (writing && cause.error_number != 0 && !file.empty()) throw write_failed(file, cause.error_number);
+  const std::string where = file.empty() ? "" : fmt::format(" ({})", file.string());
+  throw std::runtime_error(fmt::format("HDF5: {} failed{}{}", what, where, cause.text.empty() ? "" : ": " + cause.text));
+}
+
+hid_t check(hid_t id, std::string_view what, hid_t where = -1) {
+  if (id < 0) fail(what, false, file_of(where));
   return id;
 }
 
-void check_status(herr_t status, std::string_view what) {
-  if (status < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
+void check_status(herr_t status, std::string_view what, hid_t where = -1) {
+  if (status < 0) fail(what, false, file_of(where));
+}
+
+// The same for calls that write into the file of `where`.
+hid_t check_write(hid_t id, std::string_view what, hid_t where) {
+  if (id < 0) fail(what, true, file_of(where));
+  return id;
+}
+
+void check_written(herr_t status, std::string_view what, hid_t where) {
+  if (status < 0) fail(what, true, file_of(where));
 }
 
 Handle simple_space(const std::vector<hsize_t>& dims, const std::vector<hsize_t>* max = nullptr) {
@@ -29,11 +96,12 @@ Handle string_type(std::size_t length) {
 }
 
 void write_attribute(hid_t object, const std::string& name, hid_t type, const void* value) {
-  if (H5Aexists(object, name.c_str()) > 0) H5Adelete(object, name.c_str());
+  if (H5Aexists(object, name.c_str()) > 0) check_written(H5Adelete(object, name.c_str()), "H5Adelete", object);
   Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"), H5Sclose);
-  Handle attr(check(H5Acreate2(object, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT), "H5Acreate2"),
+  Handle attr(check_write(H5Acreate2(object, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                          fmt::format("create attribute '{}'", name), object),
               H5Aclose);
-  check_status(H5Awrite(attr.get(), type, value), "H5Awrite");
+  check_written(H5Awrite(attr.get(), type, value), fmt::format("write attribute '{}'", name), object);
 }
 
 template <class T>
@@ -45,10 +113,12 @@ void write_dataset(hid_t group, const std::string& name, hid_t type, std::span<c
   if (count != data.size())
     throw std::invalid_argument(fmt::format("HDF5 write '{}': shape holds {} values, data has {}", name, count, data.size()));
   Handle space = simple_space(dims);
-  Handle set(check(H5Dcreate2(group, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                   "H5Dcreate2"),
+  Handle set(check_write(H5Dcreate2(group, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         fmt::format("create dataset '{}'", name), group),
              H5Dclose);
-  if (count > 0) check_status(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "H5Dwrite");
+  if (count > 0)
+    check_written(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
+                  fmt::format("write dataset '{}'", name), group);
   if (!unit.empty()) {
     Handle t = string_type(unit.size());
     const std::string u(unit);
@@ -80,8 +150,8 @@ Handle create_extendible(hid_t parent, const std::string& name, hid_t type, std:
   Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate"), H5Pclose);
   const hsize_t chunk[2] = {chunk_rows, std::max<std::size_t>(columns, 1)};
   check_status(H5Pset_chunk(props.get(), rank, chunk), "H5Pset_chunk");
-  return Handle(check(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
-                      fmt::format("create dataset '{}'", name)),
+  return Handle(check_write(H5Dcreate2(parent, name.c_str(), type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
+                            fmt::format("create dataset '{}'", name), parent),
                 H5Dclose);
 }
 
@@ -90,13 +160,13 @@ void append_extendible(hid_t dataset, hid_t type, std::size_t columns, hsize_t d
   if (rows == 0) return;
   const int rank = columns == 0 ? 1 : 2;
   const hsize_t new_dims[2] = {done + rows, columns};
-  check_status(H5Dset_extent(dataset, new_dims), "H5Dset_extent");
+  check_written(H5Dset_extent(dataset, new_dims), "H5Dset_extent", dataset);
   Handle file_space(check(H5Dget_space(dataset), "H5Dget_space"), H5Sclose);
   const hsize_t start[2] = {done, 0};
   const hsize_t count[2] = {rows, columns};
   check_status(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
   Handle mem_space(check(H5Screate_simple(rank, count, nullptr), "H5Screate_simple"), H5Sclose);
-  check_status(H5Dwrite(dataset, type, mem_space.get(), file_space.get(), H5P_DEFAULT, data), "H5Dwrite");
+  check_written(H5Dwrite(dataset, type, mem_space.get(), file_space.get(), H5P_DEFAULT, data), "H5Dwrite", dataset);
 }
 
 }  // namespace
@@ -123,12 +193,12 @@ GrowingTable::GrowingTable(const Group& parent, const std::string& name, std::si
   Handle space = simple_space(dims, &max);
   Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate"), H5Pclose);
   // Chunks of about 64 KiB: a few rows of a wide table or many rows of a narrow one.
-  const hsize_t chunk_rows = std::max<hsize_t>(1, 8192 / std::max<std::size_t>(columns, 1));
-  const hsize_t chunk[2] = {chunk_rows, std::max<std::size_t>(columns, 1)};
+  chunk_rows_ = std::max<std::size_t>(1, 8192 / std::max<std::size_t>(columns, 1));
+  const hsize_t chunk[2] = {chunk_rows_, std::max<std::size_t>(columns, 1)};
   check_status(H5Pset_chunk(props.get(), 2, chunk), "H5Pset_chunk");
-  dataset_ = Handle(check(H5Dcreate2(parent.id(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
-                                     props.get(), H5P_DEFAULT),
-                          "H5Dcreate2"),
+  dataset_ = Handle(check_write(H5Dcreate2(parent.id(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                                           props.get(), H5P_DEFAULT),
+                                fmt::format("create dataset '{}'", name), parent.id()),
                     H5Dclose);
   if (!unit.empty()) {
     Handle t = string_type(unit.size());
@@ -144,24 +214,33 @@ GrowingTable GrowingTable::open(const Group& parent, const std::string& name) {
   hsize_t dims[2] = {0, 0};
   if (H5Sget_simple_extent_ndims(space.get()) != 2) throw std::runtime_error(fmt::format("'{}' is not a table", name));
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  Handle props(check(H5Dget_create_plist(t.dataset_.get()), "H5Dget_create_plist"), H5Pclose);
+  hsize_t chunk[2] = {1, 1};
+  if (H5Pget_chunk(props.get(), 2, chunk) == 2) t.chunk_rows_ = std::max<std::size_t>(1, chunk[0]);
   t.rows_ = dims[0];
   t.columns_ = dims[1];
   return t;
+}
+
+std::uintmax_t GrowingTable::next_append_bytes() const noexcept {
+  const std::uintmax_t row = columns_ * sizeof(double);
+  return rows_ % chunk_rows_ == 0 ? row * chunk_rows_ : row;
 }
 
 void GrowingTable::append(std::span<const double> row) {
   if (row.size() != columns_)
     throw std::invalid_argument(fmt::format("GrowingTable: row of {} values, table has {} columns", row.size(), columns_));
   const hsize_t new_dims[2] = {rows_ + 1, columns_};
-  check_status(H5Dset_extent(dataset_.get(), new_dims), "H5Dset_extent");
+  check_written(H5Dset_extent(dataset_.get(), new_dims), "H5Dset_extent", dataset_.get());
   Handle file_space(check(H5Dget_space(dataset_.get()), "H5Dget_space"), H5Sclose);
   const hsize_t start[2] = {rows_, 0};
   const hsize_t count[2] = {1, columns_};
   check_status(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
   Handle mem_space = simple_space({1, columns_});
   if (columns_ > 0)
-    check_status(H5Dwrite(dataset_.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, row.data()),
-                 "H5Dwrite");
+    check_written(H5Dwrite(dataset_.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT,
+                           row.data()),
+                  "H5Dwrite", dataset_.get());
   ++rows_;
 }
 
@@ -186,8 +265,8 @@ void GrowingIntTable::append(std::span<const std::int64_t> row) {
 }
 
 Group Group::create_group(const std::string& name) const {
-  return Group(Handle(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                            fmt::format("create group '{}'", name)),
+  return Group(Handle(check_write(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                  fmt::format("create group '{}'", name), id()),
                       H5Gclose));
 }
 
@@ -289,25 +368,95 @@ std::int64_t Group::int_attribute(const std::string& name) const {
   return v;
 }
 
-File::File(Handle file) : file_(std::move(file)), root_(Handle(check(H5Gopen2(file_.get(), "/", H5P_DEFAULT), "open /"), H5Gclose)) {}
+File::File(Handle file, std::filesystem::path path)
+    : file_(std::move(file)), root_(Handle(check(H5Gopen2(file_.get(), "/", H5P_DEFAULT), "open /"), H5Gclose)),
+      path_(std::move(path)) {
+  flushed_size_ = size_on_disk();
+}
+
+File::File(File&& o) noexcept
+    : file_(std::move(o.file_)), root_(std::move(o.root_)), path_(std::move(o.path_)), flushed_size_(o.flushed_size_),
+      largest_growth_(o.largest_growth_), reserved_(std::exchange(o.reserved_, false)) {}
+
+File::~File() {
+  if (!file_.valid()) return;
+  root_ = Group(Handle());
+  file_ = Handle();
+  // What reserve() set aside beyond the end goes back to the file system.
+  struct stat st {};
+  if (reserved_ && ::stat(path_.c_str(), &st) == 0) (void)::truncate(path_.c_str(), st.st_size);
+}
 
 File File::create(const std::filesystem::path& path) {
-  return File(Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                           fmt::format("create '{}'", path.string())),
-                     H5Fclose));
+  quiet_error_stack();
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) fail(fmt::format("create '{}'", path.string()), true, path);
+  return File(Handle(id, H5Fclose), path);
 }
 
 File File::open_read(const std::filesystem::path& path) {
+  quiet_error_stack();
   return File(Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), fmt::format("open '{}'", path.string())),
-                     H5Fclose));
+                     H5Fclose),
+              path);
 }
 
 File File::open_write(const std::filesystem::path& path) {
-  return File(Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), fmt::format("open '{}'", path.string())),
-                     H5Fclose));
+  quiet_error_stack();
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) fail(fmt::format("open '{}' for writing", path.string()), true, path);
+  return File(Handle(id, H5Fclose), path);
 }
 
-void File::flush() const { H5Fflush(file_.get(), H5F_SCOPE_GLOBAL); }
+int File::descriptor() const {
+  void* handle = nullptr;
+  if (H5Fget_vfd_handle(file_.get(), H5P_DEFAULT, &handle) < 0 || handle == nullptr) {
+    H5Eclear2(H5E_DEFAULT);
+    return -1;
+  }
+  return *static_cast<int*>(handle);  // the sec2 driver's file descriptor
+}
+
+std::uintmax_t File::size_on_disk() const {
+  struct stat st {};
+  const int fd = descriptor();
+  return fd >= 0 && ::fstat(fd, &st) == 0 ? static_cast<std::uintmax_t>(st.st_size) : 0;
+}
+
+void File::reserve(std::uintmax_t bytes) {
+  // HDF5 adds headers, heaps and B-tree nodes to the raw data; an output never needed more than the
+  // largest one so far (measured at each flush) plus this margin.
+  constexpr std::uintmax_t margin = 64 * 1024;
+  const std::uintmax_t want = std::max(bytes + bytes / 4, largest_growth_ + largest_growth_ / 4) + margin;
+  const std::uintmax_t size = size_on_disk();
+  const auto detail = fmt::format("no room for the next output of about {} kB", (want + 1023) / 1024);
+  if (const int error = injected_write_error(size + want); error != 0) throw write_failed(path_, error, detail);
+  const int fd = descriptor();
+  if (fd < 0) return;
+  // Space set aside beyond the end (FALLOC_FL_KEEP_SIZE: the file's size stays): the output that
+  // follows cannot run out of disk half-way, which would leave metadata pointing past the end of the
+  // file and the whole file unreadable. A file system without fallocate just goes without.
+  if (::fallocate(fd, FALLOC_FL_KEEP_SIZE, static_cast<off_t>(size), static_cast<off_t>(want)) == 0) {
+    reserved_ = true;
+    return;
+  }
+  if (errno == ENOSPC || errno == EDQUOT || errno == EFBIG) throw write_failed(path_, errno, detail);
+}
+
+void File::flush() {
+  check_written(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush", file_.get());
+  const std::uintmax_t size = size_on_disk();
+  if (size > flushed_size_) largest_growth_ = std::max(largest_growth_, size - flushed_size_);
+  flushed_size_ = size;
+}
+
+void write_file_whole(const std::filesystem::path& file, const std::function<void(const Group& root)>& fill) {
+  replace_through_temporary(file, [&](const std::filesystem::path& tmp) {
+    auto f = File::create(tmp);
+    fill(f.root());
+    f.flush();
+  });
+}
 
 void set_dataset_attribute(const Group& group, const std::string& dataset, const std::string& name,
                            std::string_view value) {

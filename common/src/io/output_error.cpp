@@ -21,14 +21,12 @@ std::string describe_write_failure(const std::filesystem::path& path, int error_
 }
 
 OutputError write_failed(const std::filesystem::path& path, int error_number, std::string_view detail) {
-  return OutputError(describe_write_failure(path, error_number, detail));
+  return OutputError(describe_write_failure(path, error_number, detail), error_number);
 }
 
 int injected_write_error(std::uintmax_t size_after) noexcept {
-  static const std::uintmax_t limit = [] {
-    const char* v = std::getenv("KILN_TEST_FILE_SIZE_LIMIT");
-    return v != nullptr && *v != '\0' ? std::strtoumax(v, nullptr, 10) : 0;
-  }();
+  const char* v = std::getenv("KILN_TEST_FILE_SIZE_LIMIT");  // read at every write: cheap beside the write
+  const std::uintmax_t limit = v != nullptr && *v != '\0' ? std::strtoumax(v, nullptr, 10) : 0;
   return limit > 0 && size_after > limit ? ENOSPC : 0;
 }
 

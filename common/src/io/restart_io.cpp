@@ -45,16 +45,12 @@ long windows_per_restart(const Params& run, double window_s) {
 
 void write_file(const std::filesystem::path& file, std::string_view format, const WindowPoint& at,
                 const std::function<void(const h5::Group& root)>& fill) {
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    auto f = h5::File::create(tmp);
-    const auto& root = f.root();
+  h5::write_file_whole(file, [&](const h5::Group& root) {
     root.set_attribute("format", format);
     root.set_attribute("window", at.window);
     root.set_attribute("time_s", at.time_s);
     fill(root);
-  }
-  std::filesystem::rename(tmp, file);
+  });
 }
 
 h5::File open_file(const std::filesystem::path& file, std::string_view format, WindowPoint& at) {

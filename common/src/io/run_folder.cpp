@@ -56,7 +56,7 @@ RunFolder::RunFolder(const std::filesystem::path& dir, std::string_view role, st
   if (ec) throw write_failed(dir, ec.value(), "creating the output folder");
   if (take_inherited()) return;
   fd_ = ::open(lock_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw write_failed(lock_, errno);
+  if (fd_ < 0) throw write_failed(dir, errno);  // a read-only folder, typically
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     ::close(fd_);
@@ -94,7 +94,7 @@ RunFolder::RunFolder(RunFolder&& other) noexcept
       shared_(other.shared_) {}
 
 RunFolder::~RunFolder() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0 && !shared_) ::close(fd_);  // an inherited descriptor stays open: the runner's lock lives on
 }
 
 }  // namespace kiln

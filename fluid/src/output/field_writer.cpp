@@ -1,7 +1,8 @@
 #include "output/field_writer.hpp"
 
 #include <fmt/format.h>
-#include <fstream>
+
+#include "kiln/io/text_file.hpp"
 
 namespace kiln::fluid {
 
@@ -31,6 +32,9 @@ void FieldWriter::write(const FluidSolver& solver) {
   if (times_.empty() && !file_.root().has_attribute("vapour_solved"))
     file_.root().set_attribute("vapour_solved", std::int64_t{solver.solves_vapour() ? 1 : 0});
   const auto name = fmt::format("step_{:06d}", groups_.empty() ? 0 : std::stoul(groups_.back().substr(5)) + 1);
+  std::size_t values = 1;  // the gas volume fraction
+  for (const auto& info : gas_field_infos) values += static_cast<std::size_t>(info.components);
+  file_.reserve(values * block_.cell_count() * sizeof(double));
   const auto g = file_.root().create_group(name);
   g.set_attribute("time_s", solver.time());
   const auto& n = block_.counts;
@@ -55,32 +59,32 @@ void FieldWriter::write(const FluidSolver& solver) {
 
 void FieldWriter::write_xdmf() const {
   const auto& n = block_.counts;
-  std::ofstream x(dir_ / "fields.xmf");
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+                  "  <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t s = 0; s < times_.size(); ++s) {
     const auto& group = groups_[s];
-    x << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", group, times_[s]);
-    x << fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", n[2] + 1, n[1] + 1, n[0] + 1);
-    x << "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
-    x << fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.origin_m[2],
+    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", group, times_[s]);
+    x += fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", n[2] + 1, n[1] + 1, n[0] + 1);
+    x += "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
+    x += fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.origin_m[2],
                      block_.origin_m[1], block_.origin_m[0]);
-    x << fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.spacing_m[2],
+    x += fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.spacing_m[2],
                      block_.spacing_m[1], block_.spacing_m[0]);
-    x << "    </Geometry>\n";
+    x += "    </Geometry>\n";
     auto attr = [&](std::string_view field, int comps, const std::string& path) {
-      x << fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", field,
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", field,
                        comps == 3 ? "Vector" : "Scalar");
-      x << fmt::format("     <DataItem Dimensions=\"{} {} {}{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+      x += fmt::format("     <DataItem Dimensions=\"{} {} {}{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
                        "fields.h5:{}</DataItem>\n    </Attribute>\n",
                        n[2], n[1], n[0], comps == 3 ? " 3" : "", path);
     };
     for (const auto& info : gas_field_infos) attr(info.name, info.components, fmt::format("/{}/{}", group, info.name));
     attr("gas_volume_fraction", 1, fmt::format("/{}/gas_volume_fraction", group));
     attr("solid", 1, "/grid/solid");
-    x << "   </Grid>\n";
+    x += "   </Grid>\n";
   }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  replace_text_file(dir_ / "fields.xmf", x);
 }
 
 ProbeWriter::ProbeWriter(const std::filesystem::path& file, std::vector<std::array<double, 3>> points,

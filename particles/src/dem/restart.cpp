@@ -59,13 +59,10 @@ std::vector<std::int64_t> get_ints(const h5::Group& g, const std::string& name) 
 }  // namespace
 
 void write_restart(const std::filesystem::path& file, const DemSystem::State& s, const RestartExtras& extras) {
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    auto f = h5::File::create(tmp);
-    f.root().set_attribute("format", std::string_view{"kiln dem restart 1"});
-    write_state(f.root(), s, extras);
-  }
-  std::filesystem::rename(tmp, file);
+  h5::write_file_whole(file, [&](const h5::Group& root) {
+    root.set_attribute("format", std::string_view{"kiln dem restart 1"});
+    write_state(root, s, extras);
+  });
 }
 
 DemSystem::State read_restart(const std::filesystem::path& file, RestartExtras& extras) {

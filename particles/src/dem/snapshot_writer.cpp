@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <fstream>
+
+#include "kiln/io/text_file.hpp"
 
 namespace kiln::particles::dem {
 
@@ -37,6 +38,8 @@ void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField
   f.group = fmt::format("{:06d}", frames_.empty() ? 0 : std::stoul(frames_.back().group) + 1);
   f.time = dem.time();
   f.count = dem.size();
+  // position, velocity, angular velocity (3 each), radius, id, temperature and the extra fields
+  file_.reserve((12 + extra.size()) * f.count * sizeof(double));
   const auto g = snapshots_.create_group(f.group);
   g.set_attribute("time_s", dem.time());
   const std::size_t n = dem.size();
@@ -93,9 +96,7 @@ void SnapshotWriter::write_xdmf() const {
     x += "   </Grid>\n";
   }
   x += "  </Grid>\n </Domain>\n</Xdmf>\n";
-  const auto tmp = xmf_path_.string() + ".tmp";
-  std::ofstream(tmp) << x;
-  std::filesystem::rename(tmp, xmf_path_);
+  replace_text_file(xmf_path_, x);
 }
 
 }  // namespace kiln::particles::dem

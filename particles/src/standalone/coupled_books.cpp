@@ -95,11 +95,9 @@ CoupledBooks::CoupledBooks(const std::filesystem::path& dir, const ThermalCore* 
                                "outlet_enthalpy_J"},
       17, append);
   if (!zones_.empty()) {
-    const auto file = dir / "zones.csv";
-    const bool header = !append || !std::filesystem::exists(file) || std::filesystem::file_size(file) == 0;
-    zones_csv_ = std::make_unique<std::ofstream>(file, append ? std::ios::app : std::ios::trunc);
-    if (header)
-      *zones_csv_ << "time_s,zone,particles,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s\n";
+    zones_csv_ = std::make_unique<TextFile>(dir / "zones.csv", append);
+    if (zones_csv_->size() == 0)
+      zones_csv_->append("time_s,zone,particles,T_mean_K,T_std_K,moisture_wb_mean,moisture_wb_std,drying_rate_kg_per_s\n");
   }
 }
 
@@ -189,17 +187,18 @@ void CoupledBooks::write_zones(double t, const std::vector<Vec3>& x, const Therm
   std::vector<double> wb(core.size());
   for (std::size_t i = 0; i < core.size(); ++i) wb[i] = wet_basis(core, i);
   std::vector<std::size_t> members;
+  std::string rows;
   for (std::size_t z = 0; z < zones_.size(); ++z) {
     members.clear();
     for (std::size_t i = 0; i < x.size() && i < core.size(); ++i)
       if (zones_[z].contains(x[i])) members.push_back(i);
     const auto T = members.empty() ? MeanStd{} : mean_std(core.temperature_K(), members);
     const auto X = members.empty() ? MeanStd{} : mean_std(wb, members);
-    *zones_csv_ << fmt::format("{:.9g},{},{},{:.9g},{:.6g},{:.9g},{:.6g},{:.9g}\n", t, zones_[z].name, members.size(),
-                               T.mean, T.std, X.mean, X.std, interval > 0 ? zone_vapour_kg_[z] / interval : 0.0);
+    rows += fmt::format("{:.9g},{},{},{:.9g},{:.6g},{:.9g},{:.6g},{:.9g}\n", t, zones_[z].name, members.size(), T.mean,
+                        T.std, X.mean, X.std, interval > 0 ? zone_vapour_kg_[z] / interval : 0.0);
     zone_vapour_kg_[z] = 0;
   }
-  zones_csv_->flush();
+  zones_csv_->append(rows);  // all zones of this time, or none
 }
 
 std::string CoupledBooks::verdict(const ThermalCore* core, double tolerance) const {

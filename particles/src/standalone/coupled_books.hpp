@@ -5,7 +5,6 @@
 //  - what the cells received (reconstructed from the values sent) equals what the particles exchanged
 //    in the windows whose sources were sent: volume x time, drag impulse, heat, vapour, its enthalpy.
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +13,7 @@
 #include "coupling/exchange_fields.hpp"
 #include "kiln/io/csv_writer.hpp"
 #include "kiln/io/restart_io.hpp"
+#include "kiln/io/text_file.hpp"
 #include "standalone/coupled_particles.hpp"
 #include "standalone/thermal_ledger.hpp"
 
@@ -62,7 +62,7 @@ class CoupledBooks {
   std::unique_ptr<CsvWriter> ledger_;
   std::vector<Zone> zones_;
   std::vector<double> zone_vapour_kg_;
-  std::unique_ptr<std::ofstream> zones_csv_;
+  std::unique_ptr<TextFile> zones_csv_;
 };
 
 }  // namespace kiln::particles

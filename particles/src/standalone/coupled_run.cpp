@@ -20,6 +20,7 @@
 #include "drag/drag_law.hpp"
 #include "kiln/bridge/controller.hpp"
 #include "kiln/bridge/scene_settings.hpp"
+#include "kiln/io/output_error.hpp"
 #include "kiln/log/phase_clock.hpp"
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
@@ -397,10 +398,17 @@ int CoupledRun::execute() {
   const long windows = run_.windows();
   long done = windows;
   bool stopped = false;
-  for (long w = first_window_; w < windows && !stopped; ++w) {
-    stopped = run_window(w);
-    progress.update(window_span(w).end(), w + 1 - first_window_);
-    if (stopped) done = w + 1;
+  try {
+    for (long w = first_window_; w < windows && !stopped; ++w) {
+      stopped = run_window(w);
+      progress.update(window_span(w).end(), w + 1 - first_window_);
+      if (stopped) done = w + 1;
+    }
+  } catch (const bridge::BridgeError&) {
+    throw;  // the bridge told the fluid, or the fluid is the one that failed
+  } catch (const std::exception& e) {
+    controller_->abort(fmt::format("kiln-particles: {}", e.what()));  // the fluid stops at once, naming why
+    throw;
   }
   clock_.lap(kOutput);
   controller_->finish();
@@ -449,8 +457,15 @@ bridge::Fields CoupledRun::receive_gas(long w, double t) {
   try {
     return controller_->receive();
   } catch (const bridge::BridgeError& e) {
-    // A fluid stopped by its own signal aborts here, at t: both sides write their restart at t.
-    if (e.code() == bridge::ErrorCode::peer_aborted) save_restart(w, t);
+    // A fluid stopped by its own signal aborts here, at t: both sides write their restart at t. A
+    // fluid that aborted because its disk is full leaves no room for it: the fluid's cause goes on.
+    if (e.code() == bridge::ErrorCode::peer_aborted) {
+      try {
+        save_restart(w, t);
+      } catch (const OutputError& not_written) {
+        spdlog::warn("no particles_restart.h5: {}", not_written.what());
+      }
+    }
     throw;
   }
 }

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <spdlog/spdlog.h>
 #include <optional>
 
 #include "dem/dem_scene.hpp"
 #include "dem/restart.hpp"
 #include "dem/snapshot_writer.hpp"
+#include "kiln/io/text_file.hpp"
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "standalone/dem_step_check.hpp"
@@ -91,8 +91,8 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   }
   const auto folder = prepare_output_dir(options);
   dem::SnapshotWriter snapshots(options.output_dir);
-  std::ofstream summary(options.output_dir / "dem_summary.csv");
-  summary << "time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n";
+  TextFile summary(options.output_dir / "dem_summary.csv", false);
+  summary.append("time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n");
   auto write_outputs = [&] {
     std::vector<dem::SnapshotField> extra;
     if (thermal.core && thermal.core->has_drying()) {
@@ -102,9 +102,8 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     double inserted = 0, left = 0;
     for (const auto& ins : d.inserters) inserted += ins->inserted_mass_kg();
     for (const auto& o : d.outlets) left += o.mass_kg;
-    summary << fmt::format("{:.9g},{},{:.6e},{},{:.9g},{:.9g},{}\n", sys.time(), sys.size(), sys.kinetic_energy_J(),
-                           sys.contacts(), inserted, left, sys.rebuilds());
-    summary.flush();
+    summary.append(fmt::format("{:.9g},{},{:.6e},{},{:.9g},{:.9g},{}\n", sys.time(), sys.size(), sys.kinetic_energy_J(),
+                               sys.contacts(), inserted, left, sys.rebuilds()));
   };
   outlets::ThermalView view;
   if (thermal.core) {

@@ -98,6 +98,11 @@ void ParticleSeries::reopen(const ThermalCore& core) {
 }
 
 void ParticleSeries::write(double t, const ThermalCore& core, const GasSample& gas) {
+  std::uintmax_t bytes = 0;
+  for (const auto* table : {time_.get(), gas_.get(), temperature_.get(), moisture_.get(), moisture_wb_.get(),
+                            regime_.get()})
+    if (table) bytes += table->next_append_bytes();
+  file_.reserve(bytes);
   const std::array<double, 1> time{t};
   time_->append(time);
   const std::array<double, 2> g{gas.temperature_K, gas.vapour_mass_fraction};
@@ -125,6 +130,7 @@ void ParticleSeries::write(double t, const ThermalCore& core, const GasSample& g
 void ParticleSeries::write_positions(std::span<const double> xyz) {
   std::vector<double> tracked;
   for (std::size_t i = 0; 3 * i + 2 < xyz.size(); i += stride_) tracked.insert(tracked.end(), &xyz[3 * i], &xyz[3 * i] + 3);
+  file_.reserve(tracked.size() * sizeof(double));
   file_.root().open_group("particles").write("position_m", tracked, {tracked.size() / 3, 3}, "m");
   file_.flush();
 }

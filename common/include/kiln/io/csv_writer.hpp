@@ -1,11 +1,13 @@
 #pragma once
-// A CSV table written row by row and flushed after each row, so a run that stops early still
-// leaves every completed row on disk.
+// A CSV table written row by row, each row on disk when write_row returns, so a run that stops early
+// still leaves every completed row. Every write is checked: a row that does not fit (disk full) throws
+// OutputError and is not left half-written.
 #include <filesystem>
-#include <fstream>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "kiln/io/text_file.hpp"
 
 namespace kiln {
 
@@ -19,7 +21,7 @@ class CsvWriter {
   [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return columns_; }
 
  private:
-  std::ofstream out_;
+  TextFile out_;
   std::vector<std::string> columns_;
   int digits_ = 10;
 };

@@ -3,6 +3,7 @@
 // rows (time series), and attributes. Every hid_t is owned by exactly one object.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -41,12 +42,16 @@ class GrowingTable {
   void append(std::span<const double> row);
   [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
   [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
+  /// Bytes the next append() adds to the file: its row, and a whole new chunk when it starts one
+  /// (for File::reserve).
+  [[nodiscard]] std::uintmax_t next_append_bytes() const noexcept;
 
  private:
   GrowingTable() = default;
   Handle dataset_;
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
+  std::size_t chunk_rows_ = 1;
 };
 
 /// A 1-D dataset of bytes that grows at the end (raw message traces of the bridge).
@@ -112,21 +117,43 @@ class Group {
 
 class File {
  public:
-  /// Creates (truncates) a file for writing.
+  /// Creates (truncates) a file for writing; OutputError when the folder cannot be written.
   static File create(const std::filesystem::path& path);
   static File open_read(const std::filesystem::path& path);
   /// Opens an existing file to add to it (a continued run appending to its outputs).
   static File open_write(const std::filesystem::path& path);
+  File(File&& other) noexcept;
+  File& operator=(File&&) = delete;
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  /// Closes the file and gives back what reserve() set aside beyond its end.
+  ~File();
   [[nodiscard]] Group& root() noexcept { return root_; }
   [[nodiscard]] const Group& root() const noexcept { return root_; }
-  /// Pushes buffered data to disk so that a run that is killed later leaves a readable file.
-  void flush() const;
+  /// Before an output of about `bytes` of data: sets disk space aside for it (with HDF5's overhead,
+  /// at least what the largest output so far took), so that the output never stops half-way on a
+  /// full disk. Throws OutputError ("disk full at PATH (no room for the next output ...)") before
+  /// anything is written when the space is not there; the file stays as the last flush left it.
+  void reserve(std::uintmax_t bytes);
+  /// Pushes buffered data to disk so that a run that is killed later leaves a readable file; throws
+  /// OutputError when the write fails.
+  void flush();
 
  private:
-  explicit File(Handle file);
+  File(Handle file, std::filesystem::path path);
+  [[nodiscard]] int descriptor() const;
+  [[nodiscard]] std::uintmax_t size_on_disk() const;
   Handle file_;
   Group root_;
+  std::filesystem::path path_;
+  std::uintmax_t flushed_size_ = 0, largest_growth_ = 0;
+  bool reserved_ = false;
 };
+
+/// Writes a whole new file: `fill` writes into the root of `file` + ".tmp", which is flushed (checked),
+/// closed and renamed to `file`, so that a failure (a full disk) never replaces a good file by half of
+/// one; the temporary file is removed then and the error goes on (OutputError for a failed write).
+void write_file_whole(const std::filesystem::path& file, const std::function<void(const Group& root)>& fill);
 
 /// Sets an attribute on a dataset inside `group` (e.g. the unit of a dataset written by write()).
 void set_dataset_attribute(const Group& group, const std::string& dataset, const std::string& name,

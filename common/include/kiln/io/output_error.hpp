@@ -11,7 +11,13 @@ namespace kiln {
 
 class OutputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit OutputError(const std::string& message, int error_number = 0)
+      : std::runtime_error(message), error_number_(error_number) {}
+  /// errno of the failed write (0: not a failed write, e.g. a folder in use).
+  [[nodiscard]] int error_number() const noexcept { return error_number_; }
+
+ private:
+  int error_number_;
 };
 
 /// Exit status of a process that stopped on an OutputError (docs/coupling.md, "Exit statuses").
