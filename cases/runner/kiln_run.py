@@ -74,6 +74,7 @@ REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for 
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
 BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+PEER_SILENT = (64 + 9, 64 + 10)  # peer_lost, stall_timeout: the peer stopped answering or delivering
 OUTPUT_ERROR = 4  # the run folder cannot be used: another run holds it, or a write failed (as the solvers)
 
 
@@ -190,6 +191,8 @@ class Process:
                                      pass_fds=locks.fds if locks else (), env=locks.environment() if locks else None)
         self.last_error = ""
         self.signalled = False  # the runner sent it a signal (stop after another's failure, Ctrl-C)
+        self.state_at_failure = None  # its /proc state when another process failed while it still ran
+        self.seen_stopped = False
         self.ended_at = None
         self.code = None
         self.pump = threading.Thread(target=self._pump, daemon=True)
@@ -247,8 +250,28 @@ class Process:
             except ProcessLookupError:
                 pass
 
+    def state(self):
+        """The kernel's one-letter state (/proc/PID/stat): R, S, D, T (stopped), t (traced), Z; '' when gone."""
+        try:
+            stat = pathlib.Path(f"/proc/{self.proc.pid}/stat").read_text()
+        except OSError:
+            return ""
+        return stat[stat.rfind(")") + 2:][:1]  # after "pid (comm) ": the comm may hold spaces and ')'
+
+    def note_if_stopped(self):
+        """Says once that the process is stopped (SIGSTOP, Ctrl-Z on it, a debugger): the run waits for it."""
+        if self.running() and not self.seen_stopped and self.state() in ("T", "t"):
+            self.seen_stopped = True
+            say(f"{self.label} (pid {self.proc.pid}) is stopped (SIGSTOP or Ctrl-Z); the run waits for it "
+                f"(kill -CONT {self.proc.pid} lets it go on)")
+
     def cause(self):
         """One line: why this process ended."""
+        if self.state_at_failure in ("T", "t"):
+            return (f"it was stopped (SIGSTOP or Ctrl-Z: state {self.state_at_failure} in /proc/{self.proc.pid}/stat) "
+                    f"and answered its peer no more; the runner then ended it")
+        if self.state_at_failure:
+            return "its peer heard nothing from it, or got nothing it waited for, while it still ran; the runner then ended it"
         if self.code is not None and self.code < 0:
             try:
                 name = signal.Signals(-self.code).name
@@ -376,10 +399,16 @@ def supervise(processes, monitor=None, grace_s=3.0):
             # (a controller that stopped on request, status 130, ends the fluid with GOODBYE: not a failure)
             failed = [p for p in processes if not p.running() and p.code != 0 and (p is not processes[0] or p.code != 130)]
             if failed and not interrupted:
+                if any(p.code in PEER_SILENT for p in failed):
+                    for p in processes:  # whoever still runs is the peer that went silent: how it stands
+                        if p.running():
+                            p.state_at_failure = p.state() or None
                 stop([p for p in processes if p.running()], grace_s)
                 break
             if monitor:
                 monitor.tick()
+            for p in processes:
+                p.note_if_stopped()
             time.sleep(0.1)
         if interrupted:
             stop([p for p in processes if p.running()], 10.0, signal.SIGINT)
@@ -392,8 +421,14 @@ def supervise(processes, monitor=None, grace_s=3.0):
         interrupted.append(True)
     failed = [p for p in processes if codes[p.name] != 0]
     # The root cause ended first; a process that only reports its peer's failure (bridge status) or
-    # was stopped by the runner comes after one that failed on its own.
-    root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
+    # was stopped by the runner comes after one that failed on its own. But when a process lost its
+    # peer or waited in vain for it while that peer still ran (stopped by SIGSTOP, stuck, busy), the
+    # peer is the cause, stopped ones first.
+    silent = sorted((p for p in processes if p.state_at_failure), key=lambda p: p.state_at_failure not in ("T", "t"))
+    if silent:
+        root = silent[0]
+    else:
+        root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
     return Outcome(bool(interrupted), codes, root, processes)
 
 

@@ -29,8 +29,8 @@ add_test(NAME coupled.adiabatic_saturation
          COMMAND /usr/bin/python3 ${coupled_dir}/adiabatic_saturation/check.py ${CMAKE_BINARY_DIR} ${coupled_work})
 set_tests_properties(coupled.adiabatic_saturation PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT "${coupled_env}")
 
-# A run ended half-way: each process killed, and Ctrl-C.
-foreach(case kill-fluid kill-particles interrupt)
+# A run ended half-way: each process killed, each process stopped (SIGSTOP), and Ctrl-C.
+foreach(case kill-fluid kill-particles interrupt stop-fluid stop-particles)
   add_test(NAME coupled.runner.${case}
            COMMAND /usr/bin/python3 ${coupled_dir}/test_failures.py ${CMAKE_BINARY_DIR} ${coupled_work}/failures ${case})
   set_tests_properties(coupled.runner.${case} PROPERTIES TIMEOUT 120)
@@ -42,7 +42,7 @@ add_test(NAME coupled.by_hand_tcp COMMAND /usr/bin/python3 ${coupled_dir}/by_han
 
 set_tests_properties(coupled.single_particle.run coupled.single_particle.prescribed coupled.single_particle.vs_prescribed
                      coupled.single_particle.outputs coupled.single_particle.parallel_in_transit coupled.runner.kill-fluid coupled.runner.kill-particles
-                     coupled.runner.interrupt coupled.by_hand_tcp
+                     coupled.runner.interrupt coupled.runner.stop-fluid coupled.runner.stop-particles coupled.by_hand_tcp
                      PROPERTIES LABELS integration ENVIRONMENT "${coupled_env}")
 
 # A coupled run stopped half-way and continued in its folder (--continue) against an uninterrupted one.

@@ -4,11 +4,15 @@
   kill-fluid      SIGKILL to kiln-fluid
   kill-particles  SIGKILL to kiln-particles
   interrupt       SIGINT to the runner (Ctrl-C)
+  stop-fluid      SIGSTOP to kiln-fluid: kiln-particles loses its peer ([coupling] peer_timeout_s = 2)
+  stop-particles  SIGSTOP to kiln-particles: kiln-fluid loses its peer
 
 Each must end the whole run within seconds (both processes gone), the runner must exit non-zero
 (130 for Ctrl-C) with a one-line cause that names the process that died, both logs must be kept
 and every HDF5 output must read (the XDMF index too). Ctrl-C must also leave books that close
-across both processes. The scene is cases/single_particle_coupled made 50x longer, so that the
+across both processes. A stopped process is the cause of its peer's failure: the runner must say
+that it is stopped while the run waits, and its one-line cause must name the stopped process, not the
+peer that reported the lost connection (issue 13, item 9). The scene is cases/single_particle_coupled made 50x longer, so that the
 kill lands in the middle of the run.
 
 Usage: test_failures.py BUILD_DIR WORK_DIR {kill-fluid,kill-particles,interrupt}
@@ -23,6 +27,8 @@ import harness
 import check_xdmf
 
 SOLVERS_END_WITHIN_S = 5.0   # the bridge notices a closed socket at once; the runner stops the rest after 3 s
+STOPPED_END_WITHIN_S = 20.0  # a stopped peer: peer_timeout_s (2 s), the runner's 3 s grace, SIGTERM, 5 s, SIGKILL
+CASES = ("kill-fluid", "kill-particles", "interrupt", "stop-fluid", "stop-particles")
 RUNNER_ENDS_WITHIN_S = 45.0  # then it writes run.xmf, checks the books and draws the plots
 
 
@@ -37,11 +43,16 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", type=pathlib.Path)
     parser.add_argument("work", type=pathlib.Path)
-    parser.add_argument("case", choices=("kill-fluid", "kill-particles", "interrupt"))
+    parser.add_argument("case", choices=CASES)
     args = parser.parse_args()
     work = harness.fresh(args.work / args.case)
     out = work / "run"
     scene = harness.long_scene(work / "scene.toml", end_time_s=20000.0)
+    if args.case.startswith("stop-"):
+        text = scene.read_text()
+        if '\n[coupling]\n' not in text:
+            sys.exit(f"{scene}: no [coupling] table to add peer_timeout_s to")
+        scene.write_text(text.replace('\n[coupling]\n', '\n[coupling]\npeer_timeout_s = 2.0\n', 1))
     runner = harness.start_runner(args.build.resolve(), scene, out)
     problems = []
     if not harness.wait_for_rows(out / "ledger.csv", 30, 60, runner):
@@ -56,10 +67,14 @@ def main():
         harness.kill(fluid)
     elif args.case == "kill-particles":
         harness.kill(particles)
+    elif args.case == "stop-fluid":
+        harness.kill(fluid, signal.SIGSTOP)
+    elif args.case == "stop-particles":
+        harness.kill(particles, signal.SIGSTOP)
     else:
         runner.send_signal(signal.SIGINT)
     gone = None
-    while time.monotonic() - hit < 30 and gone is None:
+    while time.monotonic() - hit < 40 and gone is None:
         if not any(alive(pid) for pid in (fluid, particles)):
             gone = time.monotonic() - hit
         time.sleep(0.02)
@@ -73,8 +88,9 @@ def main():
     took = time.monotonic() - hit
     print(f"{args.case}: both solvers gone {gone if gone is None else f'{gone:.2f}'} s later, the runner ended "
           f"{took:.2f} s later with status {runner.returncode}")
-    if gone is None or gone > SOLVERS_END_WITHIN_S:
-        problems.append(f"the solvers took {gone} s to end (allowed {SOLVERS_END_WITHIN_S} s)")
+    allowed = STOPPED_END_WITHIN_S if args.case.startswith("stop-") else SOLVERS_END_WITHIN_S
+    if gone is None or gone > allowed:
+        problems.append(f"the solvers took {gone} s to end (allowed {allowed} s)")
     if took > RUNNER_ENDS_WITHIN_S:
         problems.append(f"the runner took {took:.1f} s to end (allowed {RUNNER_ENDS_WITHIN_S} s)")
     for pid, name in ((fluid, "kiln-fluid"), (particles, "kiln-particles")):
@@ -93,6 +109,15 @@ def main():
         if "[error]" in logs:
             problems.append("a process logged an error on Ctrl-C: " +
                             next(line for line in logs.splitlines() if "[error]" in line))
+    elif args.case.startswith("stop-"):
+        stopped = "kiln-" + args.case[len("stop-"):]
+        if runner.returncode == 0:
+            problems.append("the runner exited with status 0")
+        if len(errors) != 1 or not errors[0].startswith(f"kiln: error: {stopped} failed: it was stopped (SIGSTOP"):
+            problems.append(f"the cause does not name {stopped}, stopped, first: {errors}")
+        noted = [line for line in stderr.splitlines() if line.startswith(f"kiln: {stopped} (pid ")]
+        if not noted or "is stopped" not in noted[0]:
+            problems.append(f"the runner did not say that {stopped} is stopped while the run waited")
     else:
         dead = "kiln-fluid" if args.case == "kill-fluid" else "kiln-particles"
         if runner.returncode == 0:
