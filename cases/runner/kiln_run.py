@@ -516,6 +516,11 @@ def continue_point(out, scene, data):
     """Where both processes continue (refusing with one line when they cannot); trims the outputs."""
     if data.get("run", {}).get("mode") != "coupled" or data.get("coupling", {}).get("fluid", "kiln-fluid") != "kiln-fluid":
         fail(f"{scene}: --continue continues coupled runs of kiln-particles and kiln-fluid only", 2)
+    end = data.get("run", {}).get("end_time_s")
+    finished = ProgressMonitor.last_time(out / "ledger.csv")
+    if isinstance(end, (int, float)) and finished is not None and finished >= end * (1.0 - 1e-12):
+        fail(f"the run in {out} finished at t = {finished:.6g} s ([run] end_time_s = {end:.6g} s); nothing to "
+             f"continue (raise end_time_s in the scene to run it further)", 2)
     try:
         point = continue_run.continue_point(out)
     except continue_run.CannotContinue as e:
@@ -525,17 +530,46 @@ def continue_point(out, scene, data):
     return point
 
 
+SOLVER_OWNED = ("--out", "-o", "--continue-from", "--check")  # the runner sets these for both processes
+
+
+def split_solver_args(argv):
+    """(runner's arguments, solver arguments): what follows '--' goes to both processes, for example
+    `-- --log-level debug`; `--threads N` there is the runner's --threads."""
+    if "--" not in argv:
+        return argv, []
+    k = argv.index("--")
+    runner, solver = argv[:k], argv[k + 1:]
+    for owned in SOLVER_OWNED:
+        if any(a == owned or a.startswith(owned + "=") for a in solver):
+            fail(f"{owned} after '--': the runner sets it for both processes (give --out DIR before '--')", 2)
+    for k, a in enumerate(solver):
+        if a in ("--threads", "-t") and k + 1 < len(solver):
+            return runner + ["--threads", solver[k + 1]], solver[:k] + solver[k + 2:]
+        if a.startswith("--threads="):
+            return runner + [a], solver[:k] + solver[k + 1:]
+    return runner, solver
+
+
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--build", type=pathlib.Path, required=True)
-    parser.add_argument("scene", type=pathlib.Path)
-    parser.add_argument("--out", type=pathlib.Path)
-    parser.add_argument("--threads", type=int, default=0)
+    parser = argparse.ArgumentParser(
+        prog=os.environ.get("KILN_PROG", "kiln_run.py"), description=__doc__.splitlines()[0],
+        usage="%(prog)s SCENE.toml [--out DIR] [--threads N] [--progress-s S] [--continue] [-- SOLVER ARGS]",
+        epilog="SOLVER ARGS (after --) go to both processes, e.g. -- --log-level debug (--threads N there is the "
+               "runner's --threads). Exit statuses: 0 done, 1 failed, 2 scene or command-line error, 3 a book leaks, "
+               "4 the run folder cannot be used, 64+code a bridge error, 130 stopped on request: the table is in "
+               "README.md, 'Exit statuses'.")
+    parser.add_argument("--build", type=pathlib.Path, default=HERE.parents[1] / "build", metavar="DIR",
+                        help="folder with the built executables (default: build/ of this checkout; ./kiln passes it)")
+    parser.add_argument("scene", type=pathlib.Path, help="the scene file (docs/scenes.md)")
+    parser.add_argument("--out", type=pathlib.Path, metavar="DIR", help="run folder (default: runs/<the scene's folder name>)")
+    parser.add_argument("--threads", type=int, default=0, metavar="N", help="OpenMP threads of each process (0: all cores)")
     parser.add_argument("--check", action="store_true", help="validate the scene, run nothing")
-    parser.add_argument("--progress-s", type=float, default=5.0, help="wall seconds between progress lines")
+    parser.add_argument("--progress-s", type=float, default=5.0, metavar="S", help="wall seconds between progress lines")
     parser.add_argument("--continue", dest="resume", action="store_true",
                         help="continue the stopped coupled run in --out from its restart files")
-    args = parser.parse_args()
+    runner_args, solver_args = split_solver_args(sys.argv[1:])
+    args = parser.parse_args(runner_args)
 
     scene = args.scene.resolve()
     build = args.build.resolve()
@@ -543,7 +577,7 @@ def main():
     set_openmp_spins(mode, data)
     particles = build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
-    common = [str(scene), "--threads", str(args.threads)]
+    common = [str(scene), "--threads", str(args.threads)] + solver_args
     if args.check:
         code = subprocess.run([str(particles)] + common + ["--check"]).returncode
         if code == 0 and mode == "coupled" and data.get("coupling", {}).get("fluid", "kiln-fluid") == "kiln-fluid":
@@ -553,6 +587,9 @@ def main():
         fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
     run = data.get("run", {})
     started = time.monotonic()
+    if args.resume and not out.is_dir():  # nothing to continue: create nothing
+        fail(f"--continue: there is no run in {out} to continue" + ("" if args.out else " (give its folder with --out DIR)"),
+             2)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:

@@ -49,7 +49,13 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app.set_version_flag("--version", fmt::format("kiln-fluid {}", KILN_VERSION));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a wrong command line exits 2, as a wrong scene (README.md, "Exit
+    // statuses"), not with CLI11's own codes (105, 109, ...).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   kiln::log::setup("fluid", log_level);
   if (scene.empty()) {

@@ -66,3 +66,7 @@ foreach(case full-coupled full-prescribed readonly)
   set_tests_properties(coupled.runner.disk_${case} PROPERTIES LABELS integration TIMEOUT 300
                        ENVIRONMENT "${coupled_env}")
 endforeach()
+
+# ./kiln and the runner's command line: --version, run --help, solver args after '--', --continue refusals.
+add_test(NAME coupled.runner.cli COMMAND /usr/bin/python3 ${coupled_dir}/test_cli.py ${CMAKE_BINARY_DIR} ${coupled_work}/cli)
+set_tests_properties(coupled.runner.cli PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT "${coupled_env}")

@@ -116,3 +116,10 @@ def kill(pid, sig=signal.SIGKILL):
         os.kill(pid, sig)
     except ProcessLookupError:
         pass
+
+
+def verdict(problems):
+    """Prints each problem as a FAIL line and exits 1 when there is any, else 0."""
+    for p in problems:
+        print("FAIL:", p)
+    sys.exit(1 if problems else 0)

@@ -147,6 +147,30 @@ def paraview_check(out, t_s=100.0):
     return problems
 
 
+def diameter_check(out):
+    """particles.h5 holds the particle's diameter at every output time, in metres, and run.xmf shows it:
+    3 mm throughout (the scene's diameter_m; the receding-core bead does not shrink)."""
+    import h5py
+    import xml.etree.ElementTree as ET
+    scene_d = 3.0e-3  # cases/single_particle_coupled/scene.toml [particles] diameter_m
+    problems = []
+    with h5py.File(out / "particles.h5", "r") as f:
+        d = f.get("series/diameter_m")
+        if d is None:
+            return ["particles.h5 has no series/diameter_m"]
+        unit = d.attrs.get("unit")
+        unit = unit.decode() if isinstance(unit, bytes) else unit
+        if unit != "m":
+            problems.append(f"series/diameter_m has unit {unit!r}, not 'm'")
+        if d.shape != f["time_s"].shape or not np.allclose(d[()], scene_d, rtol=1e-12):
+            problems.append(f"series/diameter_m {d.shape} is not {scene_d} m at every output time")
+    names = {a.get("Name") for g in ET.parse(out / "run.xmf").getroot().iter("Grid") if g.get("Name") == "particles"
+             for a in g.findall("Attribute")}
+    if "diameter_m" not in names:
+        problems.append("run.xmf shows no diameter_m of the particles")
+    return problems
+
+
 def outputs(work):
     out = work / "coupled"
     problems = []
@@ -161,6 +185,7 @@ def outputs(work):
         print(f"ledger {r['quantity']:6s} {r['link']:40s} relative {float(r['relative']):.1e} {r['status']}")
     if len([r for r in ledger if r["status"] == "ok"]) != 11:
         problems.append("the cross-process ledger does not close on all 11 links")
+    problems += diameter_check(out)
     problems += paraview_check(out)
     for png in ("drying.png", "probes.png", "zones.png"):
         if not (out / png).exists() or (out / png).stat().st_size < 10000:

@@ -196,9 +196,7 @@ def main():
     build = args.build.resolve()
     problems = {"full-coupled": full_coupled, "full-prescribed": full_prescribed, "readonly": read_only}[args.case](
         build, work)
-    for p in problems:
-        print("FAIL:", p)
-    sys.exit(1 if problems else 0)
+    harness.verdict(problems)
 
 
 if __name__ == "__main__":

@@ -143,9 +143,7 @@ def main():
         text = summary.read_text() if summary.exists() else ""
         if not text or "LEAK" in text:
             problems.append(f"the books of the stopped run do not close: {text or 'no ledger_summary.csv'}")
-    for p in problems:
-        print("FAIL:", p)
-    sys.exit(1 if problems else 0)
+    harness.verdict(problems)
 
 
 if __name__ == "__main__":

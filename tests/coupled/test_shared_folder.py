@@ -93,9 +93,7 @@ def main():
         if found := harness.h5_problems(out / h5):
             problems.append(f"{h5}: {found}")
     problems += check_xdmf.problems(out / "run.xmf", ["gas", "particles"], min_times=outputs)
-    for p in problems:
-        print("FAIL:", p)
-    sys.exit(1 if problems else 0)
+    harness.verdict(problems)
 
 
 if __name__ == "__main__":

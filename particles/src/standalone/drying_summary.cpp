@@ -74,6 +74,7 @@ ParticleSeries::ParticleSeries(const std::filesystem::path& dir, const ThermalCo
   const auto group = root.create_group("series");
   group.set_attribute("layout", std::string_view("rows: output times (time_s), columns: particles"));
   temperature_ = std::make_unique<h5::GrowingTable>(group, "temperature_K", tracked_, "K");
+  diameter_ = std::make_unique<h5::GrowingTable>(group, "diameter_m", tracked_, "m");
   if (!core.has_drying()) return;
   moisture_ = std::make_unique<h5::GrowingTable>(group, "moisture_kg", tracked_, "kg");
   moisture_wb_ = std::make_unique<h5::GrowingTable>(group, "moisture_wet_basis", tracked_, "kg/kg");
@@ -91,6 +92,7 @@ void ParticleSeries::reopen(const ThermalCore& core) {
   const auto group = root.open_group("series");
   temperature_ = open(group, "temperature_K");
   tracked_ = temperature_->columns();
+  if (group.has("diameter_m")) diameter_ = open(group, "diameter_m");  // (files of runs before it was written)
   if (!core.has_drying()) return;
   moisture_ = open(group, "moisture_kg");
   moisture_wb_ = open(group, "moisture_wet_basis");
@@ -99,8 +101,8 @@ void ParticleSeries::reopen(const ThermalCore& core) {
 
 void ParticleSeries::write(double t, const ThermalCore& core, const GasSample& gas) {
   std::uintmax_t bytes = 0;
-  for (const auto* table : {time_.get(), gas_.get(), temperature_.get(), moisture_.get(), moisture_wb_.get(),
-                            regime_.get()})
+  for (const auto* table : {time_.get(), gas_.get(), temperature_.get(), diameter_.get(), moisture_.get(),
+                            moisture_wb_.get(), regime_.get()})
     if (table) bytes += table->next_append_bytes();
   file_.reserve(bytes);
   const std::array<double, 1> time{t};
@@ -115,6 +117,10 @@ void ParticleSeries::write(double t, const ThermalCore& core, const GasSample& g
     };
     fill([&](std::size_t i) { return core.temperature_K()[i]; });
     temperature_->append(row);
+    if (diameter_) {
+      fill([&](std::size_t i) { return core.diameter_m()[i]; });
+      diameter_->append(row);
+    }
     if (core.has_drying()) {
       fill([&](std::size_t i) { return core.moisture_kg()[i]; });
       moisture_->append(row);

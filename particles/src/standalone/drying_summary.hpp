@@ -49,7 +49,7 @@ class ParticleSeries {
  private:
   void reopen(const ThermalCore& core);
   h5::File file_;
-  std::unique_ptr<h5::GrowingTable> time_, gas_, temperature_, moisture_, moisture_wb_, regime_;
+  std::unique_ptr<h5::GrowingTable> time_, gas_, temperature_, diameter_, moisture_, moisture_wb_, regime_;
   std::size_t stride_ = 1, tracked_ = 0;
 };
 
