@@ -2,8 +2,12 @@
 """Drying curves of a run: DIR/drying.png from DIR/summary.csv.
 
 Three panels share the time axis: mean moisture (wet basis) with the particle spread (+-1 std)
-shaded, mean particle temperature with its spread and the gas temperature, and the drying rate
-with the number of particles in each regime. Usage: drying_curves.py RUN_DIR [--title TEXT]
+shaded, mean particle temperature with its spread and the gas temperature, and the drying rate of
+all particles together with the number of particles in each regime. A mean over no particle (an
+inflow scene before the first particle enters) is left out rather than drawn at 0, and the spread
+stays inside the physical range (moisture in [0, 1), temperature above 0 K). A scene without drying
+gets the temperature and particle-count panels only. The drying-rate curve against moisture is
+krischer_curve.py's. Usage: drying_curves.py RUN_DIR [--title TEXT] [--scene SCENE.toml]
 """
 
 import matplotlib
@@ -14,53 +18,83 @@ import numpy as np  # noqa: E402
 
 import figure  # noqa: E402
 
+REGIMES = (("n_wet_surface", "tab:blue", "wet surface"), ("n_receding_core", "tab:orange", "receding core"),
+           ("n_dry", "0.5", "dry"))
+
 
 def read_summary(path):
     data = np.genfromtxt(path, delimiter=",", names=True)
     return np.atleast_1d(data)
 
 
-def shade(ax, t, mean, std, colour, label):
-    ax.plot(t, mean, color=colour, label=label)
-    if np.any(std > 0):
-        ax.fill_between(t, mean - std, mean + std, color=colour, alpha=0.25, linewidth=0, label=f"{label} +- 1 std")
+def particles(s):
+    return s["n_wet_surface"] + s["n_receding_core"] + s["n_dry"]
 
 
 def mark_periods(ax, s):
     """Shades the falling-rate period (some particle has a dry crust) and the dry period."""
     t = s["time_s"]
     crust = s["n_receding_core"] > 0
-    dry = (s["n_dry"] == s["n_wet_surface"] + s["n_receding_core"] + s["n_dry"]) & (s["n_dry"] > 0)
+    dry = (s["n_dry"] == particles(s)) & (s["n_dry"] > 0)
     for mask, colour, label in ((crust, "tab:orange", "falling rate (crust)"), (dry, "0.8", "all dry")):
         if mask.any():
             ax.axvspan(t[mask][0], t[mask][-1], color=colour, alpha=0.12, label=label)
 
 
-def plot(run_dir, title):
-    s = read_summary(run_dir / "summary.csv")
+def moisture_panel(ax, s, n):
+    figure.shade(ax, s["time_s"], figure.where_particles(s["moisture_wb_mean"], n), s["moisture_wb_std"], "tab:blue",
+                 "mean moisture", low=0.0, high=1.0)
+    ax.set_ylabel("moisture, wet basis [kg/kg]")
+    mark_periods(ax, s)
+    ax.legend(loc="upper right", fontsize=8)
+
+
+def temperature_panel(ax, s, n, coupled):
     t = s["time_s"]
-    fig, (a1, a2, a3) = plt.subplots(3, 1, sharex=True, figsize=(7.5, 9), constrained_layout=True)
-    shade(a1, t, s["moisture_wb_mean"], s["moisture_wb_std"], "tab:blue", "mean moisture")
-    a1.set_ylabel("moisture, wet basis [kg/kg]")
-    mark_periods(a1, s)
-    a1.legend(loc="upper right", fontsize=8)
-    shade(a2, t, s["T_mean_K"], s["T_std_K"], "tab:red", "mean particle T")
+    figure.shade(ax, t, figure.where_particles(s["T_mean_K"], n), s["T_std_K"], "tab:red", "mean particle T", low=0.0)
     # In a coupled run the gas columns are the gas of the window before each row: none at t = 0.
-    gas = slice(1, None) if figure.scene_mode(run_dir) == "coupled" else slice(None)
-    a2.plot(t[gas], s["gas_temperature_K"][gas], color="k", linestyle="--", label="gas T")
-    a2.set_ylabel("temperature [K]")
-    a2.legend(loc="lower right", fontsize=8)
-    a3.plot(t, s["drying_rate_kg_per_s"] * 1e6, color="tab:green", label="drying rate")
-    a3.set_ylabel("drying rate [mg/s]")
-    a3.set_xlabel("time [s]")
-    counts = a3.twinx()
-    for key, colour in (("n_wet_surface", "tab:blue"), ("n_receding_core", "tab:orange"), ("n_dry", "0.5")):
-        counts.plot(t, s[key], color=colour, linestyle=":", label=key[2:].replace("_", " "))
-    counts.set_ylabel("particles in regime")
-    lines = a3.get_legend_handles_labels()
-    more = counts.get_legend_handles_labels()
-    a3.legend(lines[0] + more[0], lines[1] + more[1], loc="upper right", fontsize=8)
-    return figure.save(fig, run_dir, "drying.png", title)
+    gas = slice(1, None) if coupled else slice(None)
+    ax.plot(t[gas], figure.where_particles(s["gas_temperature_K"], n)[gas] if coupled else s["gas_temperature_K"][gas],
+            color="k", linestyle="--", label="gas T" + (" seen by the particles" if coupled else ""))
+    ax.set_ylabel("temperature [K]")
+    ax.legend(loc="lower right", fontsize=8)
+
+
+def regime_counts(ax, s, dried):
+    for key, colour, label in REGIMES if dried else ():
+        ax.plot(s["time_s"], s[key], color=colour, linestyle=":", label=label)
+    ax.plot(s["time_s"], particles(s), color="k", linestyle="-" if not dried else ":", linewidth=0.8,
+            label="all particles")
+    ax.set_ylabel("particles" + (" in regime" if dried else ""))
+
+
+def plot(run_dir, title, scene_file=None):
+    s = read_summary(run_dir / "summary.csv")
+    n = particles(s)
+    dried = figure.has_drying(run_dir)
+    coupled = figure.scene_mode(run_dir) == "coupled"
+    rows = 3 if dried else 2
+    fig, axes = plt.subplots(rows, 1, sharex=True, figsize=(7.5, 3 * rows), constrained_layout=True)
+    if dried:
+        moisture_panel(axes[0], s, n)
+    temperature_panel(axes[-2], s, n, coupled)
+    last = axes[-1]
+    if dried:
+        # the water all particles together gave off per second, averaged over the output interval that
+        # ends at each row; the first row (the start) has no interval before it
+        rate = s["drying_rate_kg_per_s"] * 1e6
+        rate[0] = np.nan
+        last.plot(s["time_s"], rate, color="tab:green", label="drying rate, all particles")
+        last.set_ylabel("drying rate of all particles\ntogether [mg/s]")
+        counts = last.twinx()
+        regime_counts(counts, s, dried)
+        lines, more = last.get_legend_handles_labels(), counts.get_legend_handles_labels()
+        last.legend(lines[0] + more[0], lines[1] + more[1], loc="center right", fontsize=8)
+    else:
+        regime_counts(last, s, dried)
+        last.legend(loc="lower right", fontsize=8)
+    last.set_xlabel("time [s]")
+    return figure.save(fig, run_dir, "drying.png", title, scene_file)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 
 Two panels share the time axis: gas temperature and water-vapour mass fraction at each probe
 (`[[fluid.output.probe]] position_m` in the scene; the labels come from DIR/scene.toml when the
-particle side copied it there). Usage: gas_probes.py RUN_DIR [--title TEXT]
+particle side copied it there). Usage: gas_probes.py RUN_DIR [--title TEXT] [--scene SCENE.toml]
 """
 import re
 
@@ -20,7 +20,7 @@ def probe_positions(run_dir):
     return [p.get("position_m") for p in figure.scene(run_dir).get("fluid", {}).get("output", {}).get("probe", [])]
 
 
-def plot(run_dir, title):
+def plot(run_dir, title, scene_file=None):
     data = np.atleast_1d(np.genfromtxt(run_dir / "probes.csv", delimiter=",", names=True))
     probes = sorted({int(m.group(1)) for name in data.dtype.names if (m := re.match(r"p(\d+)_T_K$", name))})
     where = probe_positions(run_dir)
@@ -38,7 +38,7 @@ def plot(run_dir, title):
     for a in (a1, a2):
         a.ticklabel_format(axis="y", useOffset=False)
         a.legend(fontsize=8)
-    return figure.save(fig, run_dir, "probes.png", title or f"{run_dir.name}: gas at the probes")
+    return figure.save(fig, run_dir, "probes.png", title, scene_file, "gas at the probes")
 
 
 if __name__ == "__main__":

@@ -3,8 +3,10 @@
 
 Three panels share the time axis, one curve per zone: mean moisture (wet basis) with the spread of
 the zone's particles (+-1 std) shaded, mean temperature with its spread, and the zone's drying
-rate (evaporation of the particles in the zone per output interval). The number of particles in
-each zone is in the legend (at the last output). Usage: zone_curves.py RUN_DIR [--title TEXT]
+rate (what its particles together gave off per second over each output interval). A zone holds no
+value while no particle is in it (it is not drawn at 0), and the spread stays in the physical range.
+A scene without drying gets the temperature and particle-count panels. The number of particles in
+each zone is in the legend (at the last output). Usage: zone_curves.py RUN_DIR [--title TEXT] [--scene SCENE.toml]
 """
 import csv
 
@@ -15,8 +17,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import figure  # noqa: E402
-
-from drying_curves import shade  # noqa: E402
 
 
 def read_zones(path):
@@ -31,23 +31,36 @@ def read_zones(path):
     return {name: {k: np.asarray(v) for k, v in cols.items()} for name, cols in zones.items()}
 
 
-def plot(run_dir, title):
+def plot(run_dir, title, scene_file=None):
     zones = read_zones(run_dir / "zones.csv")
-    fig, (a1, a2, a3) = plt.subplots(3, 1, sharex=True, figsize=(7.5, 9), constrained_layout=True)
+    dried = figure.has_drying(run_dir)
+    rows = 3 if dried else 2
+    fig, axes = plt.subplots(rows, 1, sharex=True, figsize=(7.5, 3 * rows), constrained_layout=True)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for k, (name, z) in enumerate(zones.items()):
         colour = colours[k % len(colours)]
         label = f"{name} ({int(z['particles'][-1])} particles)"
-        shade(a1, z["time_s"], z["moisture_wb_mean"], z["moisture_wb_std"], colour, label)
-        shade(a2, z["time_s"], z["T_mean_K"], z["T_std_K"], colour, label)
-        a3.plot(z["time_s"], z["drying_rate_kg_per_s"] * 1e6, color=colour, label=label)
-    a1.set_ylabel("moisture, wet basis [kg/kg]")
-    a2.set_ylabel("temperature [K]")
-    a3.set_ylabel("drying rate [mg/s]")
-    a3.set_xlabel("time [s]")
-    for a in (a1, a2, a3):
+        t, n = z["time_s"], z["particles"]
+        if dried:
+            figure.shade(axes[0], t, figure.where_particles(z["moisture_wb_mean"], n), z["moisture_wb_std"], colour,
+                         label, low=0.0, high=1.0)
+            rate = z["drying_rate_kg_per_s"] * 1e6
+            rate[0] = np.nan  # the first row (the start) has no interval before it
+            axes[2].plot(t, rate, color=colour, label=label)
+        figure.shade(axes[1 if dried else 0], t, figure.where_particles(z["T_mean_K"], n), z["T_std_K"], colour, label,
+                     low=0.0)
+        if not dried:
+            axes[1].plot(t, n, color=colour, label=label)
+    if dried:
+        axes[0].set_ylabel("moisture, wet basis [kg/kg]")
+        axes[2].set_ylabel("drying rate of the zone's\nparticles together [mg/s]")
+    else:
+        axes[1].set_ylabel("particles in the zone")
+    axes[1 if dried else 0].set_ylabel("temperature [K]")
+    axes[-1].set_xlabel("time [s]")
+    for a in axes:
         a.legend(fontsize=8)
-    return figure.save(fig, run_dir, "zones.png", title or f"{run_dir.name}: by zone")
+    return figure.save(fig, run_dir, "zones.png", title, scene_file, "by zone")
 
 
 if __name__ == "__main__":

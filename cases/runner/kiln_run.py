@@ -69,7 +69,7 @@ import run_xdmf  # noqa: E402
 
 # One script per figure family, drawn when its input exists: (script, input file, output).
 PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
-                ("zone_curves.py", "zones.csv", "zones.png"))
+                ("zone_curves.py", "zones.csv", "zones.png"), ("krischer_curve.py", "particles.h5", "krischer.png"))
 REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
@@ -469,11 +469,12 @@ def fluid_command(build, scene, data):
     return ["/usr/bin/python3", str(path)] if path.suffix == ".py" else [str(path)]
 
 
-def plot(out):
-    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates). A
-    figure that cannot be drawn or written (a full disk) is one line, not the script's traceback."""
-    jobs = [(output, subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out)], stdout=subprocess.DEVNULL,
-                                      stderr=subprocess.PIPE, text=True))
+def plot(out, scene):
+    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates),
+    titled by the scene. A figure that cannot be drawn or written (a full disk) is one line, not the
+    script's traceback."""
+    jobs = [(output, subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out), "--scene", str(scene)],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True))
             for script, needs, output in PLOT_SCRIPTS if (out / needs).exists()]
     for output, job in jobs:
         _, err = job.communicate()
@@ -616,7 +617,7 @@ def main():
                               args.progress_s, coupled, point["particles"][1] if point else 0.0)
     outcome = supervise(processes, monitor)
     ledger_code = after_coupled(out, outcome) if coupled else 0
-    plot(out)
+    plot(out, scene)
     if not outcome.ok:
         report_failure(outcome, scene, out, args.threads)
     if ledger_code:
