@@ -73,6 +73,9 @@ PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.
 REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
+# What the processes write into a run folder (their logs and scene.toml aside): removed again when a
+# run is refused before its first window ends, so that a refused run does not look like one.
+OUTPUTS = STALE + ("fields.h5", "fields.xmf", "particles.h5", "particles.xmf", "dem_summary.csv", "restart.h5")
 BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
 PEER_SILENT = (64 + 9, 64 + 10)  # peer_lost, stall_timeout: the peer stopped answering or delivering
 OUTPUT_ERROR = 4  # the run folder cannot be used: another run holds it, or a write failed (as the solvers)
@@ -513,6 +516,39 @@ def after_coupled(out, outcome):
     return coupled_ledger.EXIT_LEAK
 
 
+def simulated_until(out):
+    """How far the run got as a whole: the simulated time of the last row of the particle side's books
+    and, when there is one, the fluid's balance.csv, whichever is earlier (a window has ended when both
+    sides have it); 0 or None when not one window ended."""
+    particle = [ProgressMonitor.last_time(out / n) for n in ("ledger.csv", "summary.csv", "dem_summary.csv")]
+    particle = [t for t in particle if t is not None]
+    sides = [max(particle) if particle else None]
+    if (out / "balance.csv").exists():
+        sides.append(ProgressMonitor.last_time(out / "balance.csv"))
+    return None if None in sides else min(sides)
+
+
+def remove_refused(out, before):
+    """A fresh run that failed before its first window ended leaves only its logs: the output files it
+    had begun (the t = 0 rows and snapshots, a fluid's empty fields.h5) go, so that the folder does not
+    look like a run. Files that were there before the run are kept."""
+    until = simulated_until(out)
+    if until is not None and until > 0:
+        return
+    removed = []
+    for name in OUTPUTS:
+        path = out / name
+        if name not in before and path.exists():
+            try:
+                path.unlink()
+                removed.append(name)
+            except OSError as e:
+                say(f"could not remove {path}: {e.strerror}")
+    if removed:
+        say(f"the run was refused before its first window ended: removed what it had begun ({', '.join(removed)}); "
+            f"the logs are kept")
+
+
 def continue_point(out, scene, data):
     """Where both processes continue (refusing with one line when they cannot); trims the outputs."""
     if data.get("run", {}).get("mode") != "coupled" or data.get("coupling", {}).get("fluid", "kiln-fluid") != "kiln-fluid":
@@ -605,6 +641,7 @@ def main():
             (out / stale).unlink(missing_ok=True)
     except OSError as e:
         fail(write_failure(pathlib.Path(e.filename or out), e), OUTPUT_ERROR)
+    before = set(os.listdir(out))
     argv = common + ["--out", str(out)]
     extra = {side: continue_run.restart_args(out, side) if point else [] for side in ("particles", "fluid")}
     # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
@@ -616,6 +653,10 @@ def main():
     monitor = ProgressMonitor(out, float(run.get("end_time_s", 0.0)) or 1.0, float(run.get("window_s", 0.0)),
                               args.progress_s, coupled, point["particles"][1] if point else 0.0)
     outcome = supervise(processes, monitor)
+    refused = not outcome.ok and not outcome.interrupted and not point and not simulated_until(out)
+    if refused:
+        remove_refused(out, before)
+        report_failure(outcome, scene, out, args.threads)
     ledger_code = after_coupled(out, outcome) if coupled else 0
     plot(out, scene)
     if not outcome.ok:

@@ -70,3 +70,11 @@ endforeach()
 # ./kiln and the runner's command line: --version, run --help, solver args after '--', --continue refusals.
 add_test(NAME coupled.runner.cli COMMAND /usr/bin/python3 ${coupled_dir}/test_cli.py ${CMAKE_BINARY_DIR} ${coupled_work}/cli)
 set_tests_properties(coupled.runner.cli PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT "${coupled_env}")
+
+# A run refused at its start (a scene error on one side, the first window refused) leaves no outputs.
+foreach(case scene-error first-window)
+  add_test(NAME coupled.runner.refused_${case}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_refused.py ${CMAKE_BINARY_DIR} ${coupled_work}/refused ${case})
+  set_tests_properties(coupled.runner.refused_${case} PROPERTIES LABELS integration TIMEOUT 120
+                       ENVIRONMENT "${coupled_env}")
+endforeach()

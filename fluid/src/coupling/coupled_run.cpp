@@ -162,10 +162,12 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
     spdlog::info("continuing from {}: window {} at t = {:.6g} s", options.continue_from.string(), start.window,
                  start.time_s);
   }
-  CoupledOutputs outputs(options, solver, output, !options.continue_from.empty());
-  if (!restored_outputs.empty()) outputs.continue_at(restored_outputs);
   bridge::FluidPeer peer(coupling.fluid("kiln-fluid", KILN_VERSION));
   peer.connect(offer, coupling::announced_cells(solver.cells()));
+  // The output files only once the controller has taken this fluid: a run refused before (a scene the
+  // particle side rejects, a handshake that fails) leaves no fields.h5 or balance.csv that look like one.
+  CoupledOutputs outputs(options, solver, output, !options.continue_from.empty());
+  if (!restored_outputs.empty()) outputs.continue_at(restored_outputs);
   const auto& schema = peer.schema();
   spdlog::info("attached to {}; particles -> fluid [{}], fluid -> particles [{}]", peer.peer().describe(),
                names(schema.controller_writes), names(schema.fluid_writes));
