@@ -13,6 +13,14 @@ DIR/run_particles.h5 holds no data of its own beyond the vertex numbers 0..n-1: 
 virtual datasets that show row k of each /series/<name> as a plain array, and the vertex list of a
 polyvertex of n points. Both are needed because the Xdmf3 readers skip XDMF HyperSlab items and
 build no cells for a polyvertex without an explicit vertex list (measured with ParaView 5.11).
+Every time holds grids named "gas" and "particles" in a collection of the same name at every time
+(no time index in a block name), so that a reader can select either by name. HDF5 files are named by
+their absolute paths: ParaView's Xdmf3 readers (VTK builds Xdmf3 with XDMF_NO_REALPATH) resolve a
+relative name by appending it to the .xmf path up to its last '/', which for an index opened by a bare
+relative name ("run.xmf") gives "run.xmfrun_particles.h5" (XdmfCoreReader::openFile; the XDMF2 reader
+and an absolute or "DIR/run.xmf" path are fine). After moving a run folder, write its index again
+(run_xdmf.py DIR). The virtual datasets in run_particles.h5 name their source files relative to it,
+which HDF5 resolves from the folder of run_particles.h5.
 The output times are the union of both sides' times; at each one every grid shows its latest
 frame at or before that time (its own time is in the grid's Information "time_s"), so a fluid that
 writes less often than the particles still appears in every frame.
@@ -54,6 +62,7 @@ class Views:
 
     def __init__(self, run_dir):
         self.final = run_dir / self.NAME
+        self.file_name = str(self.final.resolve())  # as run.xmf names it
         self.tmp = run_dir / (self.NAME + ".tmp")
         self.file = h5py.File(self.tmp, "w")
         self.lists = set()
@@ -93,7 +102,7 @@ class Views:
 
 
 def polyvertex(views, n):
-    item = data_item(Views.NAME, views.vertices(n), (n,), np.dtype(np.int64))
+    item = data_item(views.file_name, views.vertices(n), (n,), np.dtype(np.int64))
     return f' <Topology TopologyType="Polyvertex" NumberOfElements="{n}" NodesPerElement="1">{item}</Topology>'
 
 
@@ -102,11 +111,14 @@ def attribute(name, center, vector, item):
     return f'<Attribute Name={quoteattr(name)} AttributeType="{kind}" Center="{center}">{item}</Attribute>'
 
 
+SPATIAL_NAME = "gas and particles"  # every time's collection: the same name at every time
+
+
 class GasFrames:
     """The fluid's snapshots in fields.h5."""
 
     def __init__(self, path):
-        self.file = path.name
+        self.file = str(path.resolve())
         self.frames = []  # (time_s, group, [(name, shape, dtype)])
         with h5py.File(path, "r") as f:
             g = f["grid"]
@@ -152,7 +164,8 @@ class ParticleFrames:
     """The particles in particles.h5: DEM snapshots or the time series of fixed particles."""
 
     def __init__(self, path):
-        self.file = path.name
+        self.file = str(path.resolve())
+        self.vds_name = path.name  # run_particles.h5's virtual datasets name it relative to themselves
         self.frames = []  # (time_s, key)
         self.problem = ""
         with h5py.File(path, "r") as f:
@@ -217,8 +230,8 @@ class ParticleFrames:
             for name, s, dt in self.static:
                 lines.append(" " + attribute(name, "Node", False, data_item(self.file, f"/particles/{name}", s, dt)))
             for name, s, dt in self.series:
-                row = views.row(self.file, f"/series/{name}", s, dt, key)
-                lines.append(" " + attribute(name, "Node", False, data_item(Views.NAME, row, (n,), dt)))
+                row = views.row(self.vds_name, f"/series/{name}", s, dt, key)
+                lines.append(" " + attribute(name, "Node", False, data_item(views.file_name, row, (n,), dt)))
         lines.append("</Grid>")
         return [indent + line for line in lines]
 
@@ -263,7 +276,7 @@ def write(run_dir):
     views = Views(run_dir)
     try:
         for k, t in enumerate(times):
-            body.append(f'   <Grid Name="t_{k:06d}" GridType="Collection" CollectionType="Spatial">')
+            body.append(f'   <Grid Name="{SPATIAL_NAME}" GridType="Collection" CollectionType="Spatial">')
             body.append(f'    <Time Value="{t:.12g}"/>')
             for src, st in zip(sources, source_times):
                 j = latest(st, t)

@@ -4,6 +4,15 @@ number type the index states (a virtual dataset: every source file and dataset e
 selection lies inside it), every attribute has one value (or vector) per point or cell of its
 grid, hyperslabs stay inside their dataset, and the times of a temporal collection increase.
 
+Two rules of ParaView's Xdmf3 readers are checked as well:
+- HDF5 file names resolve as Xdmf3 resolves them (VTK builds it with XDMF_NO_REALPATH: a name that does
+  not start with '/' is appended to the .xmf path up to and including its last '/', or to the whole
+  path when it has none; XdmfCoreReader::openFile and XdmfArray::populateItem), both for the path given
+  here and for the index opened by its bare file name from its own folder ("run.xmf" reads
+  "run.xmfrun_particles.h5");
+- every time of the temporal collection has the same grid names (a name that carries the time index
+  cannot be selected across the times).
+
 Usage: check_xdmf.py FILE.xmf [--grids gas,particles] [--min-times N]
   --grids      every time of the temporal collection must hold grids of these names
 Exit status 0 when the index is sound, 1 with one line per problem otherwise. Also importable:
@@ -26,6 +35,15 @@ def xml_numbers(item):
     return [float(x) for x in (item.text or "").split()]
 
 
+def xdmf3_resolved(xmf_path, name):
+    """The HDF5 file Xdmf3 opens for `name` in an index opened by `xmf_path` (a path relative to the
+    current folder, which for the bare-name case is the index's own folder)."""
+    if name.startswith("/"):
+        return name
+    cut = xmf_path.rfind("/")
+    return (xmf_path[:cut + 1] if cut >= 0 else xmf_path) + name
+
+
 class Checker:
     def __init__(self, path):
         self.path = pathlib.Path(path)
@@ -40,6 +58,13 @@ class Checker:
             self.error(where, f"HDF reference '{ref}' is not FILE:/path")
             return None
         name, path = ref.strip().split(":", 1)
+        # opened by the path given here (from the current folder), and by its bare name from its folder
+        for opened_as, found in ((str(self.path), pathlib.Path(xdmf3_resolved(str(self.path), name))),
+                                 (self.path.name, self.path.parent / xdmf3_resolved(self.path.name, name))):
+            if not found.exists():
+                self.error(where, f"'{name}' is read by ParaView's Xdmf3 readers as '{xdmf3_resolved(opened_as, name)}' "
+                                  f"when the index is opened as '{opened_as}'")
+                break
         file = self.path.parent / name
         if file not in self.files:
             try:
@@ -174,6 +199,12 @@ class Checker:
             return [f"{self.path}: the first grid of the domain is not a temporal collection"]
         last = None
         steps = top.findall("Grid")
+        names = [(step.get("Name"), sorted(g.get("Name") or "" for g in step.findall("Grid"))) for step in steps]
+        for k, n in enumerate(names):
+            if n != names[0]:
+                self.error(f"{self.path.name} time {k}", f"grids named {n}, at time 0 {names[0]}: a block name must "
+                                                         f"not change with the time")
+                break
         if len(steps) < min_times:
             self.error(str(self.path), f"{len(steps)} times, expected at least {min_times}")
         for k, step in enumerate(steps):

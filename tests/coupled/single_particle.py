@@ -176,6 +176,7 @@ def outputs(work):
     problems = []
     n = len(summary(out / "summary.csv"))
     problems += check_xdmf.problems(out / "run.xmf", ["gas", "particles"], min_times=n)
+    problems += check_xdmf.problems(out / "fields.xmf", ["gas"], min_times=n)  # kiln-fluid's own index
     for h5 in ("particles.h5", "fields.h5", "run_particles.h5"):
         if found := harness.h5_problems(out / h5):
             problems.append(found)

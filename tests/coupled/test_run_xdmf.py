@@ -5,6 +5,7 @@ checked with check_xdmf.py, which must also catch a broken index. When ParaView'
 installed, ParaView itself reads the index and must see the values written here.
 Run: /usr/bin/python3 -m unittest -v test_run_xdmf   (from tests/coupled/)
 """
+import os
 import pathlib
 import shutil
 import subprocess
@@ -88,6 +89,30 @@ class RunXdmf(unittest.TestCase):
         file, path = particles.find("Attribute[@Name='temperature_K']/DataItem").text.split(":")
         with h5py.File(self.dir / file, "r") as f:
             self.assertEqual(f[path][()].tolist(), [300.0, 301.0, 302.0])
+
+    def test_blocks_are_named_gas_and_particles_at_every_time(self):
+        write_fields(self.dir, [0.0, 10.0])
+        write_series(self.dir, [0.0, 5.0, 10.0])
+        run_xdmf.write(self.dir)
+        frames = self.frames()
+        self.assertEqual(len({f.get("Name") for f in frames}), 1, [f.get("Name") for f in frames])
+        for f in frames:
+            self.assertEqual([g.get("Name") for g in f.findall("Grid")], ["gas", "particles"])
+
+    def test_opened_by_a_relative_name_every_file_resolves_as_xdmf3_reads_it(self):
+        """ParaView's Xdmf3 readers append a relative HDF5 name to 'run.xmf' itself when the index is
+        opened as 'run.xmf' from its folder; the checker applies that rule (and fails on main's index)."""
+        write_fields(self.dir, [0.0])
+        write_series(self.dir, [0.0, 5.0])
+        run_xdmf.write(self.dir)
+        self.assertEqual(check_xdmf.xdmf3_resolved("run.xmf", "run_particles.h5"), "run.xmfrun_particles.h5")
+        self.assertEqual(check_xdmf.xdmf3_resolved("runs/x/run.xmf", "fields.h5"), "runs/x/fields.h5")
+        here = os.getcwd()
+        os.chdir(self.dir)
+        try:
+            self.assertEqual(check_xdmf.problems(pathlib.Path("run.xmf"), ["gas", "particles"]), [])
+        finally:
+            os.chdir(here)
 
     def test_snapshots_with_changing_counts(self):
         write_fields(self.dir, [0.0, 1.0])

@@ -57,13 +57,18 @@ void FieldWriter::write(const FluidSolver& solver) {
   write_xdmf();
 }
 
+// The snapshots of every time are one grid named "gas" (a block name must not change with the time),
+// and fields.h5 is named by its absolute path: ParaView's Xdmf3 readers append a relative name to the
+// .xmf path up to its last '/', which for "fields.xmf" opened by a bare relative name reads
+// "fields.xmffields.h5" (cases/runner/run_xdmf.py says more).
 void FieldWriter::write_xdmf() const {
   const auto& n = block_.counts;
+  const std::string h5 = std::filesystem::absolute(dir_ / "fields.h5").lexically_normal().string();
   std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
                   "  <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t s = 0; s < times_.size(); ++s) {
     const auto& group = groups_[s];
-    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", group, times_[s]);
+    x += fmt::format("   <Grid Name=\"gas\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", times_[s]);
     x += fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", n[2] + 1, n[1] + 1, n[0] + 1);
     x += "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
     x += fmt::format("     <DataItem Dimensions=\"3\" Format=\"XML\">{:.9g} {:.9g} {:.9g}</DataItem>\n", block_.origin_m[2],
@@ -75,8 +80,8 @@ void FieldWriter::write_xdmf() const {
       x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", field,
                        comps == 3 ? "Vector" : "Scalar");
       x += fmt::format("     <DataItem Dimensions=\"{} {} {}{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                       "fields.h5:{}</DataItem>\n    </Attribute>\n",
-                       n[2], n[1], n[0], comps == 3 ? " 3" : "", path);
+                       "{}:{}</DataItem>\n    </Attribute>\n",
+                       n[2], n[1], n[0], comps == 3 ? " 3" : "", h5, path);
     };
     for (const auto& info : gas_field_infos) attr(info.name, info.components, fmt::format("/{}/{}", group, info.name));
     attr("gas_volume_fraction", 1, fmt::format("/{}/gas_volume_fraction", group));

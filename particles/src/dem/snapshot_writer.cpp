@@ -74,8 +74,12 @@ void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField
   write_xdmf();
 }
 
+// Every time is one grid named "particles" (a block name must not change with the time), and the HDF5
+// file is named by its absolute path: ParaView's Xdmf3 readers append a relative name to the .xmf path
+// up to its last '/', which for an index opened by a bare relative name reads "particles.xmfparticles.h5"
+// (cases/runner/run_xdmf.py says more).
 void SnapshotWriter::write_xdmf() const {
-  const std::string h5 = h5_path_.filename().string();
+  const std::string h5 = std::filesystem::absolute(h5_path_).lexically_normal().string();
   std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
                   "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& f : frames_) {
@@ -84,7 +88,7 @@ void SnapshotWriter::write_xdmf() const {
       return fmt::format("<DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"8\" Format=\"HDF\">{}{}</DataItem>",
                          f.count, vector ? " 3" : "", integer ? "Int" : "Float", base, name);
     };
-    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", f.group, f.time);
+    x += fmt::format("   <Grid Name=\"particles\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", f.time);
     x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", f.count);
     x += "    <Geometry GeometryType=\"XYZ\">" + item("position_m", true, false) + "</Geometry>\n";
     for (const auto& v : f.vectors)
