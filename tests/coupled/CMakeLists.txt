@@ -63,7 +63,7 @@ set_tests_properties(coupled.runner.shared_folder PROPERTIES LABELS integration 
 foreach(case full-coupled full-prescribed readonly)
   add_test(NAME coupled.runner.disk_${case}
            COMMAND /usr/bin/python3 ${coupled_dir}/test_disk_full.py ${CMAKE_BINARY_DIR} ${coupled_work}/disk ${case})
-  set_tests_properties(coupled.runner.disk_${case} PROPERTIES LABELS integration TIMEOUT 300
+  set_tests_properties(coupled.runner.disk_${case} PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
                        ENVIRONMENT "${coupled_env}")
 endforeach()
 

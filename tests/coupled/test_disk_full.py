@@ -13,9 +13,9 @@
                    status 4 and one error line, no traceback.
 
 The small file system is a 2 MB tmpfs (needs root: mount -t tmpfs); where mounting is not allowed, the
-processes get KILN_TEST_FILE_SIZE_LIMIT instead (a checked write that would let a file pass 200 kB
-fails as on a full disk; the runner's own log writes are then not exercised) and a read-only folder is
-a chmod 555 one.
+processes get KILN_TEST_FILE_SIZE_LIMIT instead (a checked write that would let a file pass 1 MB fails
+as on a full disk; the runner's own log writes are then not exercised) and a read-only folder is a
+chmod 555 one (KILN_TEST_NO_MOUNT=1 takes that way where mounting would work).
 
 Usage: test_disk_full.py BUILD_DIR WORK_DIR {full-coupled,full-prescribed,readonly}
 """
@@ -34,7 +34,7 @@ import harness
 
 ENDS_WITHIN_S = 120      # from the start; the stall timeout (600 s) must not be what ends it
 BOTH_STOP_WITHIN_S = 5   # between the first "disk full" line and the other process's last line
-INJECTED_LIMIT = "200000"
+INJECTED_LIMIT = "1000000"  # above the first outputs (particles.h5 starts with 0.5 MB of chunks)
 
 
 @contextlib.contextmanager
@@ -42,8 +42,8 @@ def small_disk(path, read_only=False):
     """Yields (folder, extra environment): a 2 MB tmpfs at `path` (read-only if asked), or a plain folder
     with the injected size limit (chmod 555 for read-only) where mounting is not allowed."""
     path.mkdir(parents=True, exist_ok=True)
-    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(path)],
-                             capture_output=True).returncode == 0
+    mounted = not os.environ.get("KILN_TEST_NO_MOUNT") and subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(path)], capture_output=True).returncode == 0
     try:
         if mounted and read_only:
             subprocess.run(["mount", "-o", "remount,ro", str(path)], check=True)
@@ -166,9 +166,15 @@ def full_prescribed(build, work):
         return problems
 
 
+SKIPPED = 77  # ctest SKIP_RETURN_CODE
+
+
 def read_only(build, work):
     problems = []
-    with small_disk(work / "disk", read_only=True) as (out, extra, _):
+    with small_disk(work / "disk", read_only=True) as (out, extra, mounted):
+        if not mounted and os.geteuid() == 0:
+            print("root writes into a chmod 555 folder: no read-only folder without mounting one; skipped")
+            sys.exit(SKIPPED)
         env = dict(harness.environment(), **extra)
         runs = {"runner": ["/usr/bin/python3", str(harness.RUNNER), "--build", str(build), str(harness.COUPLED_SCENE),
                            "--out", str(out / "run"), "--threads", "1"],

@@ -376,7 +376,7 @@ File::File(Handle file, std::filesystem::path path)
 
 File::File(File&& o) noexcept
     : file_(std::move(o.file_)), root_(std::move(o.root_)), path_(std::move(o.path_)), flushed_size_(o.flushed_size_),
-      largest_growth_(o.largest_growth_), reserved_(std::exchange(o.reserved_, false)) {}
+      last_growth_(o.last_growth_), reserved_(std::exchange(o.reserved_, false)) {}
 
 File::~File() {
   if (!file_.valid()) return;
@@ -424,10 +424,11 @@ std::uintmax_t File::size_on_disk() const {
 }
 
 void File::reserve(std::uintmax_t bytes) {
-  // HDF5 adds headers, heaps and B-tree nodes to the raw data; an output never needed more than the
-  // largest one so far (measured at each flush) plus this margin.
+  // HDF5 adds headers, heaps and B-tree nodes to the raw data: the caller's bytes (with the chunks
+  // an append starts) plus a quarter, or the last output's growth (measured at each flush) plus a
+  // quarter, whichever is more, and a margin.
   constexpr std::uintmax_t margin = 64 * 1024;
-  const std::uintmax_t want = std::max(bytes + bytes / 4, largest_growth_ + largest_growth_ / 4) + margin;
+  const std::uintmax_t want = std::max(bytes + bytes / 4, last_growth_ + last_growth_ / 4) + margin;
   const std::uintmax_t size = size_on_disk();
   const auto detail = fmt::format("no room for the next output of about {} kB", (want + 1023) / 1024);
   if (const int error = injected_write_error(size + want); error != 0) throw write_failed(path_, error, detail);
@@ -446,7 +447,7 @@ void File::reserve(std::uintmax_t bytes) {
 void File::flush() {
   check_written(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush", file_.get());
   const std::uintmax_t size = size_on_disk();
-  if (size > flushed_size_) largest_growth_ = std::max(largest_growth_, size - flushed_size_);
+  last_growth_ = size > flushed_size_ ? size - flushed_size_ : 0;
   flushed_size_ = size;
 }
 

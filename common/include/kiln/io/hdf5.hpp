@@ -131,8 +131,7 @@ class File {
   [[nodiscard]] Group& root() noexcept { return root_; }
   [[nodiscard]] const Group& root() const noexcept { return root_; }
   /// Before an output of about `bytes` of data: sets disk space aside for it (with HDF5's overhead,
-  /// at least what the largest output so far took), so that the output never stops half-way on a
-  /// full disk. Throws OutputError ("disk full at PATH (no room for the next output ...)") before
+  /// at least what the last output took), so that the output never stops half-way on a full disk. Throws OutputError ("disk full at PATH (no room for the next output ...)") before
   /// anything is written when the space is not there; the file stays as the last flush left it.
   void reserve(std::uintmax_t bytes);
   /// Pushes buffered data to disk so that a run that is killed later leaves a readable file; throws
@@ -146,7 +145,7 @@ class File {
   Handle file_;
   Group root_;
   std::filesystem::path path_;
-  std::uintmax_t flushed_size_ = 0, largest_growth_ = 0;
+  std::uintmax_t flushed_size_ = 0, last_growth_ = 0;
   bool reserved_ = false;
 };
 
