@@ -18,11 +18,15 @@ folder, appending to its outputs (continue_run.py).
 After a coupled run the runner also writes DIR/run.xmf (gas and particles together for ParaView,
 run_xdmf.py), checks the conservation ledger across both processes (DIR/ledger_summary.csv,
 coupled_ledger.py; a leak is an error: exit status 3) and draws the plots (cases/plots/).
-Exit statuses: 0 done, 2 scene error, 3 a conservation book leaks, 130 stopped on request, the
-failing process's status when it is below 128, 1 otherwise (e.g. a process killed by a signal).
+Exit statuses: 0 done, 2 scene error, 3 a conservation book leaks, 4 the run folder cannot be used
+(another run holds it, or a write failed), 130 stopped on request, the failing process's status when it
+is below 128, 1 otherwise (e.g. a process killed by a signal). The runner and its processes hold the
+folder's locks for the whole run (FolderLocks): a second run into it is refused at once.
 """
 import argparse
 import ctypes
+import errno
+import fcntl
 import os
 import pathlib
 import signal
@@ -65,11 +69,16 @@ import run_xdmf  # noqa: E402
 
 # One script per figure family, drawn when its input exists: (script, input file, output).
 PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
-                ("zone_curves.py", "zones.csv", "zones.png"))
+                ("zone_curves.py", "zones.csv", "zones.png"), ("krischer_curve.py", "particles.h5", "krischer.png"))
 REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
+# What the processes write into a run folder (their logs and scene.toml aside): removed again when a
+# run is refused before its first window ends, so that a refused run does not look like one.
+OUTPUTS = STALE + ("fields.h5", "fields.xmf", "particles.h5", "particles.xmf", "dem_summary.csv", "restart.h5")
 BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+PEER_SILENT = (64 + 9, 64 + 10)  # peer_lost, stall_timeout: the peer stopped answering or delivering
+OUTPUT_ERROR = 4  # the run folder cannot be used: another run holds it, or a write failed (as the solvers)
 
 
 def say(message):
@@ -95,6 +104,56 @@ def read_scene(scene):
     return mode, data
 
 
+class FolderLocks:
+    """The run folder's locks of both roles (common/include/kiln/io/run_folder.hpp): DIR/.kiln-particles.lock
+    and DIR/.kiln-fluid.lock, flock'ed with this runner's pid, taken before the runner deletes or writes
+    anything in DIR. The solvers it starts inherit the open descriptors (pass_fds, listed in
+    KILN_RUN_LOCK_FDS) and share the locks; any other run into DIR, by the runner or a solver started by
+    hand, is refused at once with the holder's pid. Released when the runner exits."""
+
+    ROLES = ("particles", "fluid")
+
+    def __init__(self, out):
+        self.fds = []
+        for role in self.ROLES:
+            path = out / f".kiln-{role}.lock"
+            try:
+                fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+            except OSError as e:
+                fail(write_failure(path, e), OUTPUT_ERROR)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                fail(f"{out} is in use by another run: {self.holder(path)} holds {path.name}; wait for it to end "
+                     f"or choose another --out (nothing in the folder was touched)", OUTPUT_ERROR)
+            os.ftruncate(fd, 0)
+            os.pwrite(fd, f"{os.getpid()} kiln_run.py\n".encode(), 0)
+            self.fds.append(fd)
+
+    @staticmethod
+    def holder(path):
+        """'kiln-fluid (pid 4242)' from a lock file (its holder writes it right after locking)."""
+        for _ in range(20):
+            try:
+                pid, program = path.read_text().split()[:2]
+                return f"{program} (pid {int(pid)})"
+            except (OSError, ValueError):
+                time.sleep(0.01)
+        return "a process that did not say its pid"
+
+    def environment(self):
+        return dict(os.environ, KILN_RUN_LOCK_FDS=",".join(str(fd) for fd in self.fds))
+
+
+def write_failure(path, error):
+    """'disk full at PATH' for ENOSPC, else 'cannot write PATH: <reason>' (as the solvers say it)."""
+    if error.errno == errno.ENOSPC:
+        return f"disk full at {path}"
+    if error.errno == errno.EDQUOT:
+        return f"disk quota exceeded at {path}"
+    return f"cannot write {path}: {error.strerror or error}"
+
+
 try:
     _PRCTL = ctypes.CDLL(None).prctl  # loaded here: the forked child must not dlopen (other threads run)
 except (OSError, AttributeError):
@@ -113,21 +172,30 @@ def is_progress_line(line):
 
 class Process:
     """A solver process whose output is copied to its log file and (less its progress lines) to the
-    terminal; records when it ended and the last error line it printed."""
+    terminal; records when it ended and the last error line it printed. The copying never stops
+    while the process runs: a log that cannot be written (a full disk) is given up with one line and
+    the output goes on to the terminal, so that the process never blocks on a full pipe."""
 
-    def __init__(self, name, command, args, log_path, append=False):
+    def __init__(self, name, command, args, log_path, append=False, locks=None):
         self.name = name
         self.label = pathlib.Path(command[-1]).name  # kiln-fluid, plug_flow.py, ...
-        self.log = open(log_path, "a" if append else "w", encoding="utf-8")  # a continued run keeps the first's log
+        self.log_path = log_path
+        try:
+            self.log = open(log_path, "a" if append else "w", encoding="utf-8")  # a continued run keeps the first's log
+        except OSError as e:
+            fail(write_failure(log_path, e), OUTPUT_ERROR)
         if append:
-            self.log.write(f"---- kiln: continued with {' '.join(args)}\n")
+            self.write_log(f"---- kiln: continued with {' '.join(args)}\n")
         # Own session: a Ctrl-C in the terminal reaches the runner only, which passes it to the
         # controller (see supervise). The parent-death signal stops a process at its next window
         # if the runner itself is killed.
         self.proc = subprocess.Popen(command + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                     bufsize=1, start_new_session=True, preexec_fn=_stop_when_parent_dies)
+                                     bufsize=1, start_new_session=True, preexec_fn=_stop_when_parent_dies,
+                                     pass_fds=locks.fds if locks else (), env=locks.environment() if locks else None)
         self.last_error = ""
         self.signalled = False  # the runner sent it a signal (stop after another's failure, Ctrl-C)
+        self.state_at_failure = None  # its /proc state when another process failed while it still ran
+        self.seen_stopped = False
         self.ended_at = None
         self.code = None
         self.pump = threading.Thread(target=self._pump, daemon=True)
@@ -135,12 +203,28 @@ class Process:
         self.waiter = threading.Thread(target=self._wait, daemon=True)
         self.waiter.start()
 
-    def _pump(self):
-        for line in self.proc.stdout:
+    def write_log(self, line):
+        if self.log is None:
+            return
+        try:
             self.log.write(line)
             self.log.flush()
+        except OSError as e:
+            say(f"{write_failure(self.log_path, e)}: {self.label}'s output goes on to the terminal only")
+            try:
+                self.log.close()
+            except OSError:
+                pass  # the unwritten rest is lost with the log; the terminal has it
+            self.log = None
+
+    def _pump(self):
+        for line in self.proc.stdout:
+            self.write_log(line)
             if not is_progress_line(line):
-                sys.stderr.write(line)
+                try:
+                    sys.stderr.write(line)
+                except OSError:
+                    pass  # no terminal any more: keep draining the pipe all the same
             if "[error]" in line or "error:" in line:
                 self.last_error = line.strip()
 
@@ -154,7 +238,11 @@ class Process:
     def finish(self):
         self.waiter.join()
         self.pump.join(timeout=5)
-        self.log.close()
+        if self.log is not None:
+            try:
+                self.log.close()
+            except OSError as e:
+                say(write_failure(self.log_path, e))
         return self.code
 
     def signal(self, sig):
@@ -165,8 +253,28 @@ class Process:
             except ProcessLookupError:
                 pass
 
+    def state(self):
+        """The kernel's one-letter state (/proc/PID/stat): R, S, D, T (stopped), t (traced), Z; '' when gone."""
+        try:
+            stat = pathlib.Path(f"/proc/{self.proc.pid}/stat").read_text()
+        except OSError:
+            return ""
+        return stat[stat.rfind(")") + 2:][:1]  # after "pid (comm) ": the comm may hold spaces and ')'
+
+    def note_if_stopped(self):
+        """Says once that the process is stopped (SIGSTOP, Ctrl-Z on it, a debugger): the run waits for it."""
+        if self.running() and not self.seen_stopped and self.state() in ("T", "t"):
+            self.seen_stopped = True
+            say(f"{self.label} (pid {self.proc.pid}) is stopped (SIGSTOP or Ctrl-Z); the run waits for it "
+                f"(kill -CONT {self.proc.pid} lets it go on)")
+
     def cause(self):
         """One line: why this process ended."""
+        if self.state_at_failure in ("T", "t"):
+            return (f"it was stopped (SIGSTOP or Ctrl-Z: state {self.state_at_failure} in /proc/{self.proc.pid}/stat) "
+                    f"and answered its peer no more; the runner then ended it")
+        if self.state_at_failure:
+            return "its peer heard nothing from it, or got nothing it waited for, while it still ran; the runner then ended it"
         if self.code is not None and self.code < 0:
             try:
                 name = signal.Signals(-self.code).name
@@ -294,10 +402,16 @@ def supervise(processes, monitor=None, grace_s=3.0):
             # (a controller that stopped on request, status 130, ends the fluid with GOODBYE: not a failure)
             failed = [p for p in processes if not p.running() and p.code != 0 and (p is not processes[0] or p.code != 130)]
             if failed and not interrupted:
+                if any(p.code in PEER_SILENT for p in failed):
+                    for p in processes:  # whoever still runs is the peer that went silent: how it stands
+                        if p.running():
+                            p.state_at_failure = p.state() or None
                 stop([p for p in processes if p.running()], grace_s)
                 break
             if monitor:
                 monitor.tick()
+            for p in processes:
+                p.note_if_stopped()
             time.sleep(0.1)
         if interrupted:
             stop([p for p in processes if p.running()], 10.0, signal.SIGINT)
@@ -310,8 +424,14 @@ def supervise(processes, monitor=None, grace_s=3.0):
         interrupted.append(True)
     failed = [p for p in processes if codes[p.name] != 0]
     # The root cause ended first; a process that only reports its peer's failure (bridge status) or
-    # was stopped by the runner comes after one that failed on its own.
-    root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
+    # was stopped by the runner comes after one that failed on its own. But when a process lost its
+    # peer or waited in vain for it while that peer still ran (stopped by SIGSTOP, stuck, busy), the
+    # peer is the cause, stopped ones first.
+    silent = sorted((p for p in processes if p.state_at_failure), key=lambda p: p.state_at_failure not in ("T", "t"))
+    if silent:
+        root = silent[0]
+    else:
+        root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
     return Outcome(bool(interrupted), codes, root, processes)
 
 
@@ -352,12 +472,18 @@ def fluid_command(build, scene, data):
     return ["/usr/bin/python3", str(path)] if path.suffix == ".py" else [str(path)]
 
 
-def plot(out):
-    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates)."""
-    jobs = [subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out)], stdout=subprocess.DEVNULL)
-            for script, needs, _ in PLOT_SCRIPTS if (out / needs).exists()]
-    for job in jobs:
-        job.wait()
+def plot(out, scene):
+    """Every figure family whose input exists, drawn side by side (matplotlib's start-up dominates),
+    titled by the scene. A figure that cannot be drawn or written (a full disk) is one line, not the
+    script's traceback."""
+    jobs = [(output, subprocess.Popen(["/usr/bin/python3", str(PLOTS / script), str(out), "--scene", str(scene)],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True))
+            for script, needs, output in PLOT_SCRIPTS if (out / needs).exists()]
+    for output, job in jobs:
+        _, err = job.communicate()
+        if job.returncode != 0:
+            lines = [line for line in err.strip().splitlines() if line.strip()]
+            say(f"{output} not drawn: {lines[-1] if lines else f'status {job.returncode}'}")
 
 
 def after_coupled(out, outcome):
@@ -366,9 +492,16 @@ def after_coupled(out, outcome):
     try:
         path, frames, notes = run_xdmf.write(out)
         say(f"{path.name}: {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))
-    except (FileNotFoundError, OSError, KeyError) as e:
+    except (OSError, KeyError, RuntimeError) as e:  # h5py reports a failed flush as RuntimeError
         say(f"no run.xmf: {e}")
-    code, message = coupled_ledger.run(out)
+    try:
+        code, message = coupled_ledger.run(out)
+    except OSError as e:
+        if not outcome.ok:
+            say(f"no ledger_summary.csv: {write_failure(out / 'ledger_summary.csv', e)}")
+            return 0
+        print(f"kiln: error: {write_failure(out / 'ledger_summary.csv', e)}", file=sys.stderr, flush=True)
+        return OUTPUT_ERROR
     if code == coupled_ledger.EXIT_MISSING:
         if outcome.ok:
             say(message)  # e.g. a foreign fluid code that writes no balance.csv
@@ -383,10 +516,48 @@ def after_coupled(out, outcome):
     return coupled_ledger.EXIT_LEAK
 
 
+def simulated_until(out):
+    """How far the run got as a whole: the simulated time of the last row of the particle side's books
+    and, when there is one, the fluid's balance.csv, whichever is earlier (a window has ended when both
+    sides have it); 0 or None when not one window ended."""
+    particle = [ProgressMonitor.last_time(out / n) for n in ("ledger.csv", "summary.csv", "dem_summary.csv")]
+    particle = [t for t in particle if t is not None]
+    sides = [max(particle) if particle else None]
+    if (out / "balance.csv").exists():
+        sides.append(ProgressMonitor.last_time(out / "balance.csv"))
+    return None if None in sides else min(sides)
+
+
+def remove_refused(out, before):
+    """A fresh run that failed before its first window ended leaves only its logs: the output files it
+    had begun (the t = 0 rows and snapshots, a fluid's empty fields.h5) go, so that the folder does not
+    look like a run. Files that were there before the run are kept."""
+    until = simulated_until(out)
+    if until is not None and until > 0:
+        return
+    removed = []
+    for name in OUTPUTS:
+        path = out / name
+        if name not in before and path.exists():
+            try:
+                path.unlink()
+                removed.append(name)
+            except OSError as e:
+                say(f"could not remove {path}: {e.strerror}")
+    if removed:
+        say(f"the run was refused before its first window ended: removed what it had begun ({', '.join(removed)}); "
+            f"the logs are kept")
+
+
 def continue_point(out, scene, data):
     """Where both processes continue (refusing with one line when they cannot); trims the outputs."""
     if data.get("run", {}).get("mode") != "coupled" or data.get("coupling", {}).get("fluid", "kiln-fluid") != "kiln-fluid":
         fail(f"{scene}: --continue continues coupled runs of kiln-particles and kiln-fluid only", 2)
+    end = data.get("run", {}).get("end_time_s")
+    finished = ProgressMonitor.last_time(out / "ledger.csv")
+    if isinstance(end, (int, float)) and finished is not None and finished >= end * (1.0 - 1e-12):
+        fail(f"the run in {out} finished at t = {finished:.6g} s ([run] end_time_s = {end:.6g} s); nothing to "
+             f"continue (raise end_time_s in the scene to run it further)", 2)
     try:
         point = continue_run.continue_point(out)
     except continue_run.CannotContinue as e:
@@ -396,17 +567,46 @@ def continue_point(out, scene, data):
     return point
 
 
+SOLVER_OWNED = ("--out", "-o", "--continue-from", "--check")  # the runner sets these for both processes
+
+
+def split_solver_args(argv):
+    """(runner's arguments, solver arguments): what follows '--' goes to both processes, for example
+    `-- --log-level debug`; `--threads N` there is the runner's --threads."""
+    if "--" not in argv:
+        return argv, []
+    k = argv.index("--")
+    runner, solver = argv[:k], argv[k + 1:]
+    for owned in SOLVER_OWNED:
+        if any(a == owned or a.startswith(owned + "=") for a in solver):
+            fail(f"{owned} after '--': the runner sets it for both processes (give --out DIR before '--')", 2)
+    for k, a in enumerate(solver):
+        if a in ("--threads", "-t") and k + 1 < len(solver):
+            return runner + ["--threads", solver[k + 1]], solver[:k] + solver[k + 2:]
+        if a.startswith("--threads="):
+            return runner + [a], solver[:k] + solver[k + 1:]
+    return runner, solver
+
+
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--build", type=pathlib.Path, required=True)
-    parser.add_argument("scene", type=pathlib.Path)
-    parser.add_argument("--out", type=pathlib.Path)
-    parser.add_argument("--threads", type=int, default=0)
+    parser = argparse.ArgumentParser(
+        prog=os.environ.get("KILN_PROG", "kiln_run.py"), description=__doc__.splitlines()[0],
+        usage="%(prog)s SCENE.toml [--out DIR] [--threads N] [--progress-s S] [--continue] [-- SOLVER ARGS]",
+        epilog="SOLVER ARGS (after --) go to both processes, e.g. -- --log-level debug (--threads N there is the "
+               "runner's --threads). Exit statuses: 0 done, 1 failed, 2 scene or command-line error, 3 a book leaks, "
+               "4 the run folder cannot be used, 64+code a bridge error, 130 stopped on request: the table is in "
+               "README.md, 'Exit statuses'.")
+    parser.add_argument("--build", type=pathlib.Path, default=HERE.parents[1] / "build", metavar="DIR",
+                        help="folder with the built executables (default: build/ of this checkout; ./kiln passes it)")
+    parser.add_argument("scene", type=pathlib.Path, help="the scene file (docs/scenes.md)")
+    parser.add_argument("--out", type=pathlib.Path, metavar="DIR", help="run folder (default: runs/<the scene's folder name>)")
+    parser.add_argument("--threads", type=int, default=0, metavar="N", help="OpenMP threads of each process (0: all cores)")
     parser.add_argument("--check", action="store_true", help="validate the scene, run nothing")
-    parser.add_argument("--progress-s", type=float, default=5.0, help="wall seconds between progress lines")
+    parser.add_argument("--progress-s", type=float, default=5.0, metavar="S", help="wall seconds between progress lines")
     parser.add_argument("--continue", dest="resume", action="store_true",
                         help="continue the stopped coupled run in --out from its restart files")
-    args = parser.parse_args()
+    runner_args, solver_args = split_solver_args(sys.argv[1:])
+    args = parser.parse_args(runner_args)
 
     scene = args.scene.resolve()
     build = args.build.resolve()
@@ -414,7 +614,7 @@ def main():
     set_openmp_spins(mode, data)
     particles = build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
-    common = [str(scene), "--threads", str(args.threads)]
+    common = [str(scene), "--threads", str(args.threads)] + solver_args
     if args.check:
         code = subprocess.run([str(particles)] + common + ["--check"]).returncode
         if code == 0 and mode == "coupled" and data.get("coupling", {}).get("fluid", "kiln-fluid") == "kiln-fluid":
@@ -424,25 +624,41 @@ def main():
         fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
     run = data.get("run", {})
     started = time.monotonic()
-    out.mkdir(parents=True, exist_ok=True)
+    if args.resume and not out.is_dir():  # nothing to continue: create nothing
+        fail(f"--continue: there is no run in {out} to continue" + ("" if args.out else " (give its folder with --out DIR)"),
+             2)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        fail(write_failure(out, e), OUTPUT_ERROR)
+    locks = FolderLocks(out)  # before anything in the folder is deleted or written
     coupled = mode == "coupled"
-    point = continue_point(out, scene, data) if args.resume else None
-    # A previous run's files in the folder must not feed this run's progress, books, index or plots
-    # (a continued run keeps those it appends to, from which the rows it writes again were dropped).
-    for stale in REBUILT if point else STALE:
-        (out / stale).unlink(missing_ok=True)
+    try:
+        point = continue_point(out, scene, data) if args.resume else None
+        # A previous run's files in the folder must not feed this run's progress, books, index or plots
+        # (a continued run keeps those it appends to, from which the rows it writes again were dropped).
+        for stale in REBUILT if point else STALE:
+            (out / stale).unlink(missing_ok=True)
+    except OSError as e:
+        fail(write_failure(pathlib.Path(e.filename or out), e), OUTPUT_ERROR)
+    before = set(os.listdir(out))
     argv = common + ["--out", str(out)]
     extra = {side: continue_run.restart_args(out, side) if point else [] for side in ("particles", "fluid")}
     # The particle side binds the bridge endpoint; the fluid connects (and retries until it is there).
-    processes = [Process("particles", [str(particles)], argv + extra["particles"], out / "particles.log", bool(point))]
+    processes = [Process("particles", [str(particles)], argv + extra["particles"], out / "particles.log", bool(point),
+                         locks)]
     if coupled:
         processes.append(Process("fluid", fluid_command(build, scene, data), argv + extra["fluid"], out / "fluid.log",
-                                 bool(point)))
+                                 bool(point), locks))
     monitor = ProgressMonitor(out, float(run.get("end_time_s", 0.0)) or 1.0, float(run.get("window_s", 0.0)),
                               args.progress_s, coupled, point["particles"][1] if point else 0.0)
     outcome = supervise(processes, monitor)
+    refused = not outcome.ok and not outcome.interrupted and not point and not simulated_until(out)
+    if refused:
+        remove_refused(out, before)
+        report_failure(outcome, scene, out, args.threads)
     ledger_code = after_coupled(out, outcome) if coupled else 0
-    plot(out)
+    plot(out, scene)
     if not outcome.ok:
         report_failure(outcome, scene, out, args.threads)
     if ledger_code:

@@ -10,6 +10,7 @@
 
 #include "coupling/coupled_run.hpp"
 #include "kiln/bridge/error.hpp"
+#include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -48,7 +49,13 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app.set_version_flag("--version", fmt::format("kiln-fluid {}", KILN_VERSION));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a wrong command line exits 2, as a wrong scene (README.md, "Exit
+    // statuses"), not with CLI11's own codes (105, 109, ...).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   kiln::log::setup("fluid", log_level);
   if (scene.empty()) {
@@ -67,6 +74,9 @@ int main(int argc, char** argv) {
   } catch (const kiln::SceneError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const kiln::OutputError& e) {
+    spdlog::error("{}", e.what());  // "disk full at DIR/fields.h5", "DIR is in use by another run: ..."
+    return kiln::output_error_exit_status;
   } catch (const kiln::fluid::FluidError& e) {
     spdlog::error("{}", e.what());
     return 3;

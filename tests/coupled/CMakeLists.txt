@@ -29,8 +29,8 @@ add_test(NAME coupled.adiabatic_saturation
          COMMAND /usr/bin/python3 ${coupled_dir}/adiabatic_saturation/check.py ${CMAKE_BINARY_DIR} ${coupled_work})
 set_tests_properties(coupled.adiabatic_saturation PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT "${coupled_env}")
 
-# A run ended half-way: each process killed, and Ctrl-C.
-foreach(case kill-fluid kill-particles interrupt)
+# A run ended half-way: each process killed, each process stopped (SIGSTOP), and Ctrl-C.
+foreach(case kill-fluid kill-particles interrupt stop-fluid stop-particles)
   add_test(NAME coupled.runner.${case}
            COMMAND /usr/bin/python3 ${coupled_dir}/test_failures.py ${CMAKE_BINARY_DIR} ${coupled_work}/failures ${case})
   set_tests_properties(coupled.runner.${case} PROPERTIES TIMEOUT 120)
@@ -42,7 +42,7 @@ add_test(NAME coupled.by_hand_tcp COMMAND /usr/bin/python3 ${coupled_dir}/by_han
 
 set_tests_properties(coupled.single_particle.run coupled.single_particle.prescribed coupled.single_particle.vs_prescribed
                      coupled.single_particle.outputs coupled.single_particle.parallel_in_transit coupled.runner.kill-fluid coupled.runner.kill-particles
-                     coupled.runner.interrupt coupled.by_hand_tcp
+                     coupled.runner.interrupt coupled.runner.stop-fluid coupled.runner.stop-particles coupled.by_hand_tcp
                      PROPERTIES LABELS integration ENVIRONMENT "${coupled_env}")
 
 # A coupled run stopped half-way and continued in its folder (--continue) against an uninterrupted one.
@@ -50,5 +50,31 @@ foreach(case serial parallel dem signals mismatch)
   add_test(NAME coupled.runner.continue_${case}
            COMMAND /usr/bin/python3 ${coupled_dir}/test_continue.py ${CMAKE_BINARY_DIR} ${coupled_work}/continue ${case})
   set_tests_properties(coupled.runner.continue_${case} PROPERTIES LABELS integration TIMEOUT 180
+                       ENVIRONMENT "${coupled_env}")
+endforeach()
+
+# Two runs into one folder: the second is refused at once with the first's pid; the first finishes intact.
+add_test(NAME coupled.runner.shared_folder
+         COMMAND /usr/bin/python3 ${coupled_dir}/test_shared_folder.py ${CMAKE_BINARY_DIR} ${coupled_work}/shared_folder)
+set_tests_properties(coupled.runner.shared_folder PROPERTIES LABELS integration TIMEOUT 240
+                     ENVIRONMENT "${coupled_env}")
+
+# A full disk (a 2 MB tmpfs where mounting is allowed) and a read-only folder: every write is checked.
+foreach(case full-coupled full-prescribed readonly)
+  add_test(NAME coupled.runner.disk_${case}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_disk_full.py ${CMAKE_BINARY_DIR} ${coupled_work}/disk ${case})
+  set_tests_properties(coupled.runner.disk_${case} PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${coupled_env}")
+endforeach()
+
+# ./kiln and the runner's command line: --version, run --help, solver args after '--', --continue refusals.
+add_test(NAME coupled.runner.cli COMMAND /usr/bin/python3 ${coupled_dir}/test_cli.py ${CMAKE_BINARY_DIR} ${coupled_work}/cli)
+set_tests_properties(coupled.runner.cli PROPERTIES LABELS integration TIMEOUT 300 ENVIRONMENT "${coupled_env}")
+
+# A run refused at its start (a scene error on one side, the first window refused) leaves no outputs.
+foreach(case scene-error first-window)
+  add_test(NAME coupled.runner.refused_${case}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_refused.py ${CMAKE_BINARY_DIR} ${coupled_work}/refused ${case})
+  set_tests_properties(coupled.runner.refused_${case} PROPERTIES LABELS integration TIMEOUT 120
                        ENVIRONMENT "${coupled_env}")
 endforeach()
