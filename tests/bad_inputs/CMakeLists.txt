@@ -1,0 +1,8 @@
+# The bad-input corpus: every scene in this folder (manifest.toml) must be refused by `kiln_run.py --check`
+# and by the run alike, with the manifest's exit status and one clear error line; no traceback, no
+# signal, no hang, nothing accepted (run_corpus.py prints the tally per class).
+add_test(NAME scene.bad_inputs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.py ${CMAKE_BINARY_DIR} --jobs 2
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(scene.bad_inputs PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
