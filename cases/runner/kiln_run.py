@@ -81,17 +81,56 @@ def fail(message, code=1):
     sys.exit(code)
 
 
+MODES = ("prescribed_gas", "dem", "coupled")
+
+
 def read_scene(scene):
+    """The scene's [run] mode and its tables. The solvers have checked the scene first (solver_check),
+    so this reads a valid TOML file; whatever it still finds wrong is refused in one line too."""
     try:
         with open(scene, "rb") as f:
             data = tomllib.load(f)
-    except tomllib.TOMLDecodeError as e:
-        fail(f"{scene}: TOML syntax error: {e}", 2)
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        fail(f"{scene}: not a readable TOML scene: {e}", 2)
     except OSError as e:
         fail(f"{scene}: {e.strerror}", 2)
-    mode = data.get("run", {}).get("mode")
-    if mode is None:
-        fail(f"{scene}: [run] mode is missing (prescribed_gas, dem or coupled)", 2)
+    for table in ("run", "coupling"):
+        if not isinstance(data.setdefault(table, {}), dict):
+            fail(f"{scene}: {table} must be a table ([{table}])", 2)
+    mode = data["run"].get("mode")
+    if mode not in MODES:
+        fail(f"{scene}: [run] mode must be one of {', '.join(MODES)}", 2)
+    if not isinstance(data["coupling"].get("fluid", "kiln-fluid"), str):
+        fail(f"{scene}: [coupling] fluid must be a string (kiln-fluid or a path)", 2)
+    return mode, data
+
+
+def solver_check(build, scene, threads, quiet):
+    """kiln-particles --check, then for a coupled run kiln-fluid --check (or that the fluid code named
+    by [coupling] fluid exists): the solvers own the scene's keys and refuse a bad scene with file:line
+    before the runner reads it. Quiet (before a run): their output only when they refuse. Exits with
+    the status of the first that refuses; returns (mode, data)."""
+    if not scene.is_file():
+        fail(f"{scene}: no such scene file", 2)
+
+    def check(command):
+        command = command + [str(scene), "--threads", str(threads), "--check"]
+        if not quiet:
+            return subprocess.run(command, stdin=subprocess.DEVNULL).returncode
+        done = subprocess.run(command + ["--log-level", "error"], capture_output=True, text=True, errors="replace",
+                              stdin=subprocess.DEVNULL)
+        if done.returncode:
+            sys.stderr.write(done.stdout + done.stderr)
+        return done.returncode
+
+    code = check([str(build / "particles" / "kiln-particles")])
+    if code:
+        sys.exit(code)
+    mode, data = read_scene(scene)
+    if mode == "coupled":
+        fluid = fluid_command(build, scene, data)  # refuses a fluid code that is not there
+        if fluid == [str(build / "fluid" / "kiln-fluid")] and (code := check(fluid)):
+            sys.exit(code)
     return mode, data
 
 
@@ -410,19 +449,14 @@ def main():
 
     scene = args.scene.resolve()
     build = args.build.resolve()
-    mode, data = read_scene(scene)
+    mode, data = solver_check(build, scene, args.threads, quiet=not args.check)
+    if args.check:
+        sys.exit(0)
     set_openmp_spins(mode, data)
     particles = build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
     common = [str(scene), "--threads", str(args.threads)]
-    if args.check:
-        code = subprocess.run([str(particles)] + common + ["--check"]).returncode
-        if code == 0 and mode == "coupled" and data.get("coupling", {}).get("fluid", "kiln-fluid") == "kiln-fluid":
-            code = subprocess.run([str(build / "fluid" / "kiln-fluid")] + common + ["--check"]).returncode
-        sys.exit(code)
-    if mode not in ("prescribed_gas", "dem", "coupled"):
-        fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
-    run = data.get("run", {})
+    run = data["run"]
     started = time.monotonic()
     out.mkdir(parents=True, exist_ok=True)
     coupled = mode == "coupled"

@@ -20,6 +20,7 @@ namespace {
 
 int run(const kiln::fluid::RunOptions& options) {
   const auto scene = kiln::SceneFile::load(options.scene_file);
+  scene.check_tables();
   const auto run_table = scene.table("run");
   const bool coupled = run_table.has("mode") && run_table.string("mode") == "coupled";
   return coupled ? kiln::fluid::run_coupled(scene, options) : kiln::fluid::run_prescribed(scene, options);

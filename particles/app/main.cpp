@@ -24,6 +24,7 @@ std::vector<std::string> mode_names() {
 
 int run(const kiln::particles::RunOptions& options) {
   const auto scene = kiln::SceneFile::load(options.scene_file);
+  scene.check_tables();
   const auto run_table = scene.table("run");
   const std::string mode = run_table.choice("mode", mode_names());
   const auto modes = kiln::particles::run_modes();

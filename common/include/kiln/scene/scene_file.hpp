@@ -27,6 +27,10 @@ class SceneFile {
   /// The folder of the scene file: relative paths in a scene are relative to it.
   [[nodiscard]] std::filesystem::path directory() const;
 
+  /// Throws SceneError for the first top-level key that is none of the scene's tables
+  /// (SceneTables::all), naming the closest one: run before anything is read, so that a misspelt
+  /// table is reported as such, not as the absence of the table it was meant to be.
+  void check_tables() const;
   /// Throws SceneError for the first key anywhere in the scene that no component asked for.
   /// Top-level tables in `owned_elsewhere` belong to another process and are skipped.
   void check_unread(const std::vector<std::string>& owned_elsewhere = {}) const;
@@ -40,6 +44,7 @@ class SceneFile {
 struct SceneTables {
   static const std::vector<std::string>& fluid_only();      // read only by kiln-fluid
   static const std::vector<std::string>& particles_only();  // read only by kiln-particles
+  static const std::vector<std::string>& all();             // both, and those both read ([run], [coupling])
 };
 
 }  // namespace kiln
