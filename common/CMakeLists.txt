@@ -6,6 +6,8 @@ add_library(kiln_common STATIC
   src/scene/params.cpp
   src/scene/scene_file.cpp
   src/scene/suggest.cpp
+  src/scene/humidity.cpp
+  src/scene/vectors.cpp
   src/properties/water.cpp
   src/properties/air.cpp
   src/properties/humid_air.cpp
@@ -13,6 +15,7 @@ add_library(kiln_common STATIC
   src/io/hdf5.cpp
   src/io/csv_writer.cpp
   src/io/restart_io.cpp
+  src/io/text_numbers.cpp
   src/log/logging.cpp
   src/log/progress.cpp
   src/log/stop_request.cpp)

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "connection/endpoint.hpp"
 #include "kiln/bridge/error.hpp"
 
 namespace kiln::bridge {
@@ -59,6 +60,11 @@ CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& 
   if (c.fluid_code.empty()) t->fail("fluid", "must name a fluid code: \"kiln-fluid\" or a path to one");
   if (c.endpoint.rfind("ipc://", 0) != 0 && c.endpoint.rfind("tcp://", 0) != 0)
     t->fail("endpoint", "must start with ipc:// or tcp://");
+  try {  // its form, and the length of an ipc path, are the scene's to get right (checked before a run)
+    (void)detail::parse_endpoint(c.endpoint);
+  } catch (const BridgeError& e) {
+    t->fail("endpoint", e.cause());
+  }
   c.connect_timeout_s = t->number_or("connect_timeout_s", c.connect_timeout_s, Range::closed(0.1, 86400));
   c.liveness.heartbeat_s = t->number_or("heartbeat_s", c.liveness.heartbeat_s, Range::closed(0.01, 600));
   c.liveness.peer_timeout_s = t->number_or("peer_timeout_s", c.liveness.peer_timeout_s, Range::closed(0.05, 86400));

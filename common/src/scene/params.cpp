@@ -104,7 +104,7 @@ double Params::number(std::string_view key, Range range) const {
   } else {
     wrong_type(key, range.describe());
   }
-  if (!range.contains(x)) fail(key, fmt::format("value {:g} is out of range; expected {}", x, range.describe()));
+  if (!range.contains(x)) fail(key, range.refusal(x));
   return x;
 }
 
@@ -113,12 +113,14 @@ double Params::number_or(std::string_view key, double fallback, Range range) con
 }
 
 std::int64_t Params::integer(std::string_view key, Range range) const {
-  if (!has(key)) fail(key, fmt::format("missing; expected an integer, {}{}", range.describe(), misspelling_hint(key)));
+  std::string expected = range.describe();  // "a number in [1, 5]" -> "an integer in [1, 5]"
+  if (expected.starts_with("a number")) expected.replace(0, 8, "an integer");
+  if (expected == "a finite number") expected = "an integer";
+  if (!has(key)) fail(key, fmt::format("missing; expected {}{}", expected, misspelling_hint(key)));
   const toml::value& v = as_value(value_of(key));
-  if (!v.is_integer()) wrong_type(key, "an integer");
+  if (!v.is_integer()) wrong_type(key, expected);
   const std::int64_t n = v.as_integer();
-  if (!range.contains(static_cast<double>(n)))
-    fail(key, fmt::format("value {} is out of range; expected an integer, {}", n, range.describe()));
+  if (!range.contains(static_cast<double>(n))) fail(key, fmt::format("value {} is out of range; expected {}", n, expected));
   return n;
 }
 
@@ -175,9 +177,7 @@ std::vector<double> Params::numbers(std::string_view key, Range range, std::size
     } else {
       fail(key, fmt::format("array element {} is {}; expected numbers", out.size(), type_name(item)));
     }
-    if (!range.contains(out.back()))
-      fail(key, fmt::format("array element {} = {:g} is out of range; expected {}", out.size() - 1, out.back(),
-                            range.describe()));
+    if (!range.contains(out.back())) fail(key, fmt::format("array element {}: {}", out.size() - 1, range.refusal(out.back())));
   }
   if (expected_size > 0 && out.size() != expected_size)
     fail(key, fmt::format("expected an array of {} numbers, got {}", expected_size, out.size()));
@@ -190,7 +190,8 @@ std::vector<double> Params::numbers_or(std::string_view key, std::vector<double>
 }
 
 Params Params::table(std::string_view key) const {
-  if (!has(key)) fail(key, "missing table");
+  if (!has(key))
+    fail(key, fmt::format("missing table [{}{}{}]{}", node_->path, node_->path.empty() ? "" : ".", key, misspelling_hint(key)));
   const toml::value& v = as_value(value_of(key));
   if (!v.is_table()) wrong_type(key, "a table");
   auto& slot = node_->children[std::string(key)];

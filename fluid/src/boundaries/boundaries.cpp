@@ -6,7 +6,9 @@
 
 #include "grid/grid.hpp"
 #include "grid/shapes.hpp"
-#include "kiln/properties/humid_air.hpp"
+#include "kiln/scene/humidity.hpp"
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
 
 namespace kiln::fluid {
 
@@ -60,12 +62,13 @@ bool Boundaries::has(BoundaryType t) const {
 }
 
 template <class Inside>
-void Boundaries::add_patch(const Grid& grid, int side, BoundaryPatch patch, Inside&& inside) {
+std::size_t Boundaries::add_patch(const Grid& grid, int side, BoundaryPatch patch, Inside&& inside) {
   const int d = side / 2;
   const int e1 = (d + 1) % 3;
   const int e2 = (d + 2) % 3;
   const int id = static_cast<int>(patches_.size());
   patches_.push_back(std::move(patch));
+  std::size_t faces = 0;
   for (int b = 0; b < extent_[side][1]; ++b)
     for (int a = 0; a < extent_[side][0]; ++a) {
       std::array<int, 3> c{};
@@ -74,12 +77,33 @@ void Boundaries::add_patch(const Grid& grid, int side, BoundaryPatch patch, Insi
       c[e2] = b;
       auto x = grid.centre(c[0], c[1], c[2]);
       x[d] = grid.origin()[d] + (side % 2 == 0 ? 0.0 : grid.n()[d] * grid.h()[d]);
-      if (inside(x)) face_patch_[side][static_cast<std::size_t>(a + extent_[side][0] * b)] = id;
+      if (!inside(x)) continue;
+      face_patch_[side][static_cast<std::size_t>(a + extent_[side][0] * b)] = id;
+      ++faces;
     }
   update_uniform();
+  return faces;
 }
 
 namespace {
+
+// "the grid spans x 0..0.15, y 0..0.09, z 0..0.09 m and x_min lies at x = 0 m"
+std::string describe_side(const Grid& grid, int side) {
+  const int d = side / 2;
+  const double at = grid.origin()[d] + (side % 2 == 0 ? 0.0 : grid.n()[d] * grid.h()[d]);
+  return fmt::format("the grid spans {} and {} lies at {} = {:g} m", grid.extent(), side_names[side], "xyz"[d], at);
+}
+
+// An incompressible gas that flows in must leave somewhere: inlets need a pressure outlet.
+void require_outlet(const Params& b, const Boundaries& boundaries) {
+  if (!boundaries.has(BoundaryType::inlet) || boundaries.has(BoundaryType::outlet)) return;
+  std::string inlets;
+  for (const auto& p : boundaries.patches())
+    if (p.type == BoundaryType::inlet) inlets += (inlets.empty() ? "" : ", ") + p.name;
+  b.fail(fmt::format("the gas flows in through the inlet {} but no side or patch is an outlet: an incompressible gas "
+                     "that flows in must leave; make a side (or a [[fluid.boundaries.patch]]) type = \"outlet\"",
+                     inlets));
+}
 
 BoundaryPatch read_patch(const Params& t, std::string name, int side, const BoundaryDefaults& def) {
   BoundaryPatch p;
@@ -88,21 +112,20 @@ BoundaryPatch read_patch(const Params& t, std::string name, int side, const Boun
   const int d = side / 2;
   if (type == "wall") {
     p.type = BoundaryType::wall;
-    const auto v = t.numbers_or("velocity_m_s", {0, 0, 0}, Range::any(), 3);
-    for (int c = 0; c < 3; ++c) p.velocity_m_s[c] = v[c];
+    p.velocity_m_s = read_velocity_or(t, "velocity_m_s", {0, 0, 0});
     if (p.velocity_m_s[d] != 0.0)
       t.fail("velocity_m_s", fmt::format("a wall moves only along itself: the component normal to {} must be 0",
                                          side_names[side]));
-    if (t.has("temperature_K")) p.temperature_K = t.number("temperature_K", Range::positive());
+    if (t.has("temperature_K")) p.temperature_K = t.number("temperature_K", quantity::temperature_K);
   } else if (type == "inlet") {
     p.type = BoundaryType::inlet;
     if (t.has("schedule_time_s")) {
       if (t.has("normal_velocity_m_s") || t.has("velocity_m_s"))
         t.fail("schedule_time_s", "a scheduled inlet takes its velocity from schedule_normal_velocity_m_s: "
                                   "remove normal_velocity_m_s / velocity_m_s");
-      p.schedule_time_s = t.numbers("schedule_time_s", Range::non_negative());
+      p.schedule_time_s = t.numbers("schedule_time_s", quantity::time_s);
       p.schedule_normal_velocity_m_s =
-          t.numbers("schedule_normal_velocity_m_s", Range::non_negative(), p.schedule_time_s.size());
+          t.numbers("schedule_normal_velocity_m_s", quantity::speed_m_per_s, p.schedule_time_s.size());
       if (p.schedule_time_s.empty()) t.fail("schedule_time_s", "give at least one time");
       for (std::size_t k = 1; k < p.schedule_time_s.size(); ++k)
         if (!(p.schedule_time_s[k] > p.schedule_time_s[k - 1]))
@@ -111,30 +134,21 @@ BoundaryPatch read_patch(const Params& t, std::string name, int side, const Boun
       p.inward_sign = side % 2 == 0 ? 1.0 : -1.0;
       p.velocity_m_s[d] = p.inward_sign * p.scheduled_normal_velocity(0.0);
     } else if (t.has("normal_velocity_m_s")) {
-      const double un = t.number("normal_velocity_m_s", Range::non_negative());
+      const double un = t.number("normal_velocity_m_s", quantity::speed_m_per_s);
       p.velocity_m_s[d] = side % 2 == 0 ? un : -un;
     } else {
-      const auto v = t.numbers("velocity_m_s", Range::any(), 3);
-      for (int c = 0; c < 3; ++c) p.velocity_m_s[c] = v[c];
+      p.velocity_m_s = read_velocity(t, "velocity_m_s");
       const double inward = side % 2 == 0 ? p.velocity_m_s[d] : -p.velocity_m_s[d];
       if (inward < 0.0)
         t.fail("velocity_m_s", fmt::format("an inlet on {} needs a velocity pointing into the domain", side_names[side]));
     }
-    p.temperature_K = t.number_or("temperature_K", def.temperature_K, Range::positive());
-    if (t.has("relative_humidity")) {
-      const double rh = t.number("relative_humidity", Range::closed(0, 1));
-      p.vapour_mass_fraction = humid_air::vapour_mass_fraction_at(*p.temperature_K, def.pressure_Pa, rh);
-      if (!(p.vapour_mass_fraction >= 0.0 && p.vapour_mass_fraction < 1.0))
-        t.fail("relative_humidity", "the saturation pressure at this temperature exceeds the gas pressure");
-    } else {
-      p.vapour_mass_fraction = t.number_or("vapour_mass_fraction", def.vapour_mass_fraction, Range::right_open(0, 1));
-    }
+    p.temperature_K = t.number_or("temperature_K", def.temperature_K, quantity::temperature_K);
+    p.vapour_mass_fraction = read_vapour_mass_fraction(t, *p.temperature_K, def.pressure_Pa, def.vapour_mass_fraction);
   } else if (type == "outlet") {
     p.type = BoundaryType::outlet;
-    p.pressure_Pa = t.number_or("pressure_Pa", def.pressure_Pa, Range::positive());
-    p.temperature_K = t.number_or("backflow_temperature_K", def.temperature_K, Range::positive());
-    p.vapour_mass_fraction =
-        t.number_or("backflow_vapour_mass_fraction", def.vapour_mass_fraction, Range::right_open(0, 1));
+    p.pressure_Pa = t.number_or("pressure_Pa", def.pressure_Pa, quantity::pressure_Pa);
+    p.temperature_K = t.number_or("backflow_temperature_K", def.temperature_K, quantity::temperature_K);
+    p.vapour_mass_fraction = t.number_or("backflow_vapour_mass_fraction", def.vapour_mass_fraction, quantity::mass_fraction);
   } else if (type == "symmetry") {
     p.type = BoundaryType::symmetry;
   } else {
@@ -178,20 +192,19 @@ void read_boundary_patches(const Params& fluid, const Grid& grid, const Boundary
     if (patch.type == BoundaryType::periodic) t.fail("type", "a patch cannot be periodic: make the whole side periodic");
     Shape region;
     region.kind = Shape::Kind::box;
-    const auto lo = t.numbers("min_m", Range::any(), 3);
-    const auto hi = t.numbers("max_m", Range::any(), 3);
-    for (int d = 0; d < 3; ++d) {
-      region.min_m[d] = lo[d];
-      region.max_m[d] = hi[d];
-    }
-    boundaries.add_patch(grid, side, std::move(patch), [&](const std::array<double, 3>& x) {
+    region.min_m = read_point(t, "min_m");
+    region.max_m = read_point(t, "max_m");
+    const std::size_t faces = boundaries.add_patch(grid, side, std::move(patch), [&](const std::array<double, 3>& x) {
       // the face centre lies on the side plane; accept it within a rounding margin along the normal
       auto y = x;
       const int d = side / 2;
       y[d] = std::clamp(y[d], region.min_m[d], region.max_m[d]);
       return std::abs(y[d] - x[d]) <= 1e-9 * (1.0 + std::abs(x[d])) && region.contains(y);
     });
+    if (faces == 0) t.fail("min_m", fmt::format("the patch's box covers the centre of no face of {}: {}", side_name,
+                                                describe_side(grid, side)));
   }
+  require_outlet(b, boundaries);
 }
 
 }  // namespace kiln::fluid

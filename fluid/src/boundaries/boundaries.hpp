@@ -65,9 +65,9 @@ class Boundaries {
   [[nodiscard]] bool has_schedules() const;
   /// Sets the velocity of every scheduled inlet to its value at time t; false when there are none.
   bool apply_schedules(double t);
-  /// Assigns `patch` to the boundary faces of `side` whose centres `inside(x)` accepts.
+  /// Assigns `patch` to the boundary faces of `side` whose centres `inside(x)` accepts; returns how many.
   template <class Inside>
-  void add_patch(const Grid& grid, int side, BoundaryPatch patch, Inside&& inside);
+  std::size_t add_patch(const Grid& grid, int side, BoundaryPatch patch, Inside&& inside);
 
  private:
   std::vector<BoundaryPatch> patches_;  // the six sides first, then the patches
@@ -79,7 +79,8 @@ class Boundaries {
 
 /// Reads [fluid.boundaries] (x_min ... z_max) and its [[fluid.boundaries.patch]] blocks.
 Boundaries read_boundaries(const Params& fluid, const Layout& layout, const BoundaryDefaults& defaults);
-/// Adds the patches once the grid exists (their regions are given in metres).
+/// Adds the patches once the grid exists (their regions are given in metres); refuses a patch that
+/// covers no face, and inlets without an outlet.
 void read_boundary_patches(const Params& fluid, const Grid& grid, const BoundaryDefaults& defaults,
                            Boundaries& boundaries);
 

@@ -24,6 +24,7 @@
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "output/field_writer.hpp"
+#include "kiln/scene/quantities.hpp"
 
 namespace kiln::fluid {
 
@@ -117,22 +118,22 @@ class CoupledOutputs {
 int run_coupled(const SceneFile& scene, const RunOptions& options) {
   const auto run = scene.table("run");
   (void)run.has("mode");  // read by the executable to pick the run mode
-  const double end_time = run.number("end_time_s", Range::positive());  // for the progress line
+  const double end_time = run.number("end_time_s", quantity::duration_s);  // for the progress line
   // The controller chooses the windows; the field snapshots follow the particles' output times
   // ([run] output_interval_s, unless [fluid.output] interval_s says otherwise), so that the runner's
   // run.xmf shows gas and particles of the same instant. Restart files are written at the windows
   // the controller writes its own at ([run] restart_interval_s); stop_after_windows is the controller's.
   const long windows_per_restart =
-      run.has("restart_interval_s") ? restart::windows_per_restart(run, run.number("window_s", Range::positive())) : 0;
+      run.has("restart_interval_s") ? restart::windows_per_restart(run, run.number("window_s", quantity::duration_s)) : 0;
   (void)run.has("window_s");
   (void)run.has("stop_after_windows");
-  const double output_interval = run.number_or("output_interval_s", end_time / 10.0, Range::positive());
+  const double output_interval = run.number_or("output_interval_s", end_time / 10.0, quantity::duration_s);
   const auto fluid = scene.table("fluid");
   if (fluid.has("prescribed"))
     fluid.fail("prescribed", "[fluid.prescribed] sets the porosity and sources of standalone runs; in a coupled run "
                              "the particles send them (remove the table or set [run] mode to run standalone)");
   FluidSolver solver(scene);
-  const auto output = read_output_settings(fluid, output_interval);
+  const auto output = read_output_settings(fluid, output_interval, solver.grid());
   const auto coupling = bridge::CouplingScene::from_scene(scene, options.output_dir);
   if (const auto c = scene.optional_table("coupling")) (void)c->has("fluid");  // the runner's: which fluid code
   scene.check_unread(SceneTables::particles_only());

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "kiln/scene/quantities.hpp"
+
 namespace kiln::fluid {
 
 ConstantGas::ConstantGas(const Params& p)
@@ -16,7 +18,7 @@ ConstantGas::ConstantGas(const Params& p)
       k_(p.number_or("conductivity_W_mK", 0.026, Range::non_negative())),
       cp_(p.number_or("heat_capacity_J_kgK", 1006.0, Range::positive())),
       D_(p.number_or("vapour_diffusivity_m2_s", 2.5e-5, Range::non_negative())),
-      pressure_(p.number_or("pressure_Pa", 101325.0, Range::positive())) {}
+      pressure_(p.number_or("pressure_Pa", 101325.0, quantity::pressure_Pa)) {}
 
 void ConstantGas::evaluate(std::span<const double>, std::span<double> mu, std::span<double> k,
                            std::span<double> D) const {
@@ -25,9 +27,9 @@ void ConstantGas::evaluate(std::span<const double>, std::span<double> mu, std::s
   std::fill(D.begin(), D.end(), D_);  // empty D: no vapour equation, nothing to fill
 }
 
-HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa", 101325.0, Range::positive())) {
-  const double T = p.number_or("reference_temperature_K", 293.15, Range::positive());
-  const double Y = p.number_or("reference_vapour_mass_fraction", 0.0, Range::right_open(0, 1));
+HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa", 101325.0, quantity::pressure_Pa)) {
+  const double T = p.number_or("reference_temperature_K", 293.15, quantity::temperature_K);
+  const double Y = p.number_or("reference_vapour_mass_fraction", 0.0, quantity::mass_fraction);
   rho_ = humid_air::density(T, pressure_, Y);
   cp_ = humid_air::heat_capacity(T, Y);
   std::vector<std::string> names;

@@ -1,7 +1,11 @@
 #include "grid/grid.hpp"
 
+#include <fmt/format.h>
+
 #include "grid/ghosts.hpp"
 #include "grid/shapes.hpp"
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
 
 namespace kiln::fluid {
 
@@ -15,6 +19,19 @@ void Grid::set_solid(int i, int j, int k, bool s) { solid_[static_cast<std::size
 void Grid::finish_solids() {
   // Ghost cells beyond a non-periodic side are not solid (the boundary condition decides there).
   fill_ghosts(layout_, periodic_, solid_, GhostRule::zero);
+}
+
+bool Grid::contains(const std::array<double, 3>& x) const {
+  for (int d = 0; d < 3; ++d)
+    if (!(x[d] >= origin_[d] && x[d] <= origin_[d] + layout_.n[d] * spacing_[d])) return false;
+  return true;
+}
+
+std::string Grid::extent() const {
+  std::string span;
+  for (int d = 0; d < 3; ++d)
+    span += fmt::format("{}{} {:g}..{:g}", d == 0 ? "" : ", ", "xyz"[d], origin_[d], origin_[d] + layout_.n[d] * spacing_[d]);
+  return span + " m";
 }
 
 CartesianBlock Grid::block() const {
@@ -33,8 +50,8 @@ std::size_t Grid::fluid_cells() const {
 
 Grid read_grid(const Params& fluid, std::array<bool, 3> periodic) {
   const auto g = fluid.table("grid");
-  const auto origin = g.numbers_or("origin_m", {0.0, 0.0, 0.0}, Range::any(), 3);
-  const auto size = g.numbers("size_m", Range::positive(), 3);
+  const auto origin = read_point_or(g, "origin_m", {0.0, 0.0, 0.0});
+  const auto size = g.numbers("size_m", quantity::length_m, 3);
   const auto cells = g.numbers("cells", Range::closed(1, 1 << 14), 3);
   std::array<int, 3> n{};
   std::array<double, 3> h{};

@@ -2,6 +2,7 @@
 // The fluid's Cartesian block: geometry, padded layout, solid cells and periodic directions.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "grid/layout.hpp"
@@ -39,6 +40,11 @@ class Grid {
     return {origin_[0] + (i + 0.5) * spacing_[0], origin_[1] + (j + 0.5) * spacing_[1],
             origin_[2] + (k + 0.5) * spacing_[2]};
   }
+
+  /// True when x lies in the block (its closed box).
+  [[nodiscard]] bool contains(const std::array<double, 3>& x) const;
+  /// "x 0..0.15, y 0..0.09, z 0..0.09 m", for messages about places outside the grid.
+  [[nodiscard]] std::string extent() const;
 
   /// Solid flags on the padded layout; ghost cells copy their periodic image or are fluid.
   [[nodiscard]] const std::vector<std::uint8_t>& solid() const { return solid_; }

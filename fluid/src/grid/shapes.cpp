@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
+
 namespace kiln::fluid {
 
 bool Shape::contains(const std::array<double, 3>& x) const {
@@ -26,8 +29,8 @@ Shape read_shape(const Params& p) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (kind == "box") {
     s.kind = Shape::Kind::box;
-    const auto lo = p.numbers("min_m", Range::any(), 3);
-    const auto hi = p.numbers("max_m", Range::any(), 3);
+    const auto lo = read_point(p, "min_m");
+    const auto hi = read_point(p, "max_m");
     for (int d = 0; d < 3; ++d) {
       s.min_m[d] = lo[d];
       s.max_m[d] = hi[d];
@@ -37,15 +40,15 @@ Shape read_shape(const Params& p) {
     s.kind = Shape::Kind::cylinder;
     const std::string axis = p.choice("axis", {"x", "y", "z"});
     s.axis = axis[0] - 'x';
-    const auto c = p.numbers("centre_m", Range::any(), 3);
+    const auto c = read_point(p, "centre_m");
     for (int d = 0; d < 3; ++d) {
       s.centre_m[d] = c[d];
       s.min_m[d] = -inf;
       s.max_m[d] = inf;
     }
-    s.radius_m = p.number("radius_m", Range::positive());
-    s.min_m[s.axis] = p.number_or("axis_min_m", -inf);
-    s.max_m[s.axis] = p.number_or("axis_max_m", inf);
+    s.radius_m = p.number("radius_m", quantity::length_m);
+    s.min_m[s.axis] = p.number_or("axis_min_m", -inf, quantity::coordinate_m);
+    s.max_m[s.axis] = p.number_or("axis_max_m", inf, quantity::coordinate_m);
   }
   s.invert = p.boolean_or("outside", false);
   return s;

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fstream>
 
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
+
 namespace kiln::fluid {
 
 FieldWriter::FieldWriter(const std::filesystem::path& dir, const CartesianBlock& block, bool append)
@@ -105,13 +108,16 @@ void ProbeWriter::write(const FluidSolver& solver) {
   csv_->write_row(row);
 }
 
-OutputSettings read_output_settings(const Params& fluid, double default_interval_s) {
+OutputSettings read_output_settings(const Params& fluid, double default_interval_s, const Grid& grid) {
   OutputSettings s{default_interval_s, {}};
   if (const auto out = fluid.optional_table("output")) {
-    s.interval_s = out->number_or("interval_s", default_interval_s, Range::positive());
+    s.interval_s = out->number_or("interval_s", default_interval_s, quantity::duration_s);
     for (const auto& p : out->tables("probe")) {
-      const auto x = p.numbers("position_m", Range::any(), 3);
-      s.probes.push_back({x[0], x[1], x[2]});
+      const auto x = read_point(p, "position_m");
+      if (!grid.contains(x))
+        p.fail("position_m", fmt::format("({:g}, {:g}, {:g}) m is outside the grid, which spans {}", x[0], x[1], x[2],
+                                         grid.extent()));
+      s.probes.push_back(x);
     }
   }
   return s;

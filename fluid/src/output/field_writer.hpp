@@ -47,7 +47,8 @@ struct OutputSettings {
   double interval_s = 0.0;
   std::vector<std::array<double, 3>> probes;
 };
-OutputSettings read_output_settings(const Params& fluid, double default_interval_s);
+/// Refuses a probe outside the grid.
+OutputSettings read_output_settings(const Params& fluid, double default_interval_s, const Grid& grid);
 
 /// The balance ledger row of one step, in the order of balance_columns.
 std::vector<double> balance_row(const StepRecord& r, const StepRecord& before);

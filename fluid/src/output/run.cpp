@@ -8,18 +8,19 @@
 #include "kiln/log/stop_request.hpp"
 #include "output/field_writer.hpp"
 #include "solver/fluid_solver.hpp"
+#include "kiln/scene/quantities.hpp"
 
 namespace kiln::fluid {
 
 int run_prescribed(const SceneFile& scene, const RunOptions& options) {
   const auto run = scene.table("run");
   (void)run.has("mode");  // read by the executable to pick the run mode
-  const double end_time = run.number("end_time_s", Range::positive());
+  const double end_time = run.number("end_time_s", quantity::duration_s);
   FluidSolver solver(scene);
-  const auto output = read_output_settings(scene.table("fluid"), end_time / 10.0);
+  const auto output = read_output_settings(scene.table("fluid"), end_time / 10.0, solver.grid());
   const double interval = output.interval_s;
   const auto& probes = output.probes;
-  const double window = run.number_or("window_s", interval, Range::positive());
+  const double window = run.number_or("window_s", interval, quantity::duration_s);
   scene.check_unread(SceneTables::particles_only());
   if (options.check_only) {
     spdlog::info("scene {} is valid: {} cells, end time {} s", options.scene_file.string(), solver.cells().cell_count(),

@@ -3,7 +3,9 @@
 #include <vector>
 
 #include "equations/limiters.hpp"
-#include "kiln/properties/humid_air.hpp"
+#include "kiln/scene/humidity.hpp"
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
 
 namespace kiln::fluid {
 
@@ -17,15 +19,9 @@ FluidSettings read_settings(const Params& fluid, double gas_pressure_Pa) {
   s.vapour_mass_source_in_continuity = fluid.boolean_or("vapour_mass_source_in_continuity", true);
 
   if (const auto t = fluid.optional_table("initial")) {
-    const auto v = t->numbers_or("velocity_m_s", {0, 0, 0}, Range::any(), 3);
-    for (int d = 0; d < 3; ++d) s.initial_velocity_m_s[d] = v[static_cast<std::size_t>(d)];
-    s.initial_temperature_K = t->number_or("temperature_K", s.initial_temperature_K, Range::positive());
-    if (t->has("relative_humidity")) {
-      const double rh = t->number("relative_humidity", Range::closed(0, 1));
-      s.initial_vapour_mass_fraction = humid_air::vapour_mass_fraction_at(s.initial_temperature_K, gas_pressure_Pa, rh);
-    } else {
-      s.initial_vapour_mass_fraction = t->number_or("vapour_mass_fraction", 0.0, Range::right_open(0, 1));
-    }
+    s.initial_velocity_m_s = read_velocity_or(*t, "velocity_m_s", {0, 0, 0});
+    s.initial_temperature_K = t->number_or("temperature_K", s.initial_temperature_K, quantity::temperature_K);
+    s.initial_vapour_mass_fraction = read_vapour_mass_fraction(*t, s.initial_temperature_K, gas_pressure_Pa, 0.0);
   }
   if (const auto t = fluid.optional_table("time")) {
     s.time.where = t->where();

@@ -2,6 +2,7 @@
 
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
+#include "kiln/scene/quantities.hpp"
 #include "walls/registry.hpp"
 
 namespace kiln::particles::dem {
@@ -31,7 +32,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   const bool has_material = scene.has("material");
   if (has_material) {
     const auto m = scene.table("material");
-    d.density_kg_per_m3 = m.number("dry_density_kg_per_m3", Range::positive());
+    d.density_kg_per_m3 = m.number("dry_density_kg_per_m3", Range::left_open(0.0, quantity::dry_density_kg_per_m3.hi));
   }
   if (scene.has("contact_heat")) {
     heat = select<contact_heat::ContactHeatModel>(contact_heat::contact_heat_models(), "contact_heat",
@@ -61,6 +62,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   }
   d.outlets = outlets::outlets_from_scene(scene);
   d.system = std::make_unique<DemSystem>(settings, std::move(contact), std::move(walls), std::move(heat));
+  for (const auto& ins : d.inserters) ins->check_walls(d.system->walls());
   return d;
 }
 

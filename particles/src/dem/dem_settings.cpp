@@ -4,6 +4,9 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
+
 namespace kiln::particles::dem {
 
 DemSettings DemSettings::from_scene(const Params& p) {
@@ -11,7 +14,7 @@ DemSettings DemSettings::from_scene(const Params& p) {
   s.time_step_s = p.number("time_step_s", Range::positive());
   const auto g = p.numbers_or("gravity_m_per_s2", {0, 0, -9.81}, Range::any(), 3);
   s.gravity = {g[0], g[1], g[2]};
-  s.skin_m = p.number_or("neighbour_skin_m", 0.0, Range::non_negative());
+  s.skin_m = p.number_or("neighbour_skin_m", 0.0, Range::closed(0.0, quantity::length_m.hi));
   s.max_step_fraction = p.number_or("max_step_fraction", 0.2, Range::left_open(0, 1));
   s.allow_large_time_step = p.boolean_or("allow_large_time_step", false);
   s.impact_speed_m_per_s = p.number_or("impact_speed_m_per_s", 1.0, Range::positive());
@@ -22,8 +25,8 @@ DemSettings DemSettings::from_scene(const Params& p) {
       if (c < 'x' || c > 'z') p.fail("periodic", "expected a subset of \"xyz\", e.g. \"y\"");
       s.domain.periodic[static_cast<std::size_t>(c - 'x')] = true;
     }
-    const auto lo = p.numbers("domain_min_m", Range::any(), 3);
-    const auto hi = p.numbers("domain_max_m", Range::any(), 3);
+    const auto lo = read_point(p, "domain_min_m");
+    const auto hi = read_point(p, "domain_max_m");
     s.domain.lo = {lo[0], lo[1], lo[2]};
     s.domain.hi = {hi[0], hi[1], hi[2]};
     for (int d = 0; d < 3; ++d)

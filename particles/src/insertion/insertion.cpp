@@ -2,28 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <sstream>
 #include <unordered_map>
+
+#include "dem/scene_vectors.hpp"
+#include "kiln/scene/quantities.hpp"
 
 namespace kiln::particles::insertion {
 
 namespace {
 
-Vec3 vec3(const Params& p, std::string_view key) {
-  const auto v = p.numbers(key, Range::any(), 3);
-  return {v[0], v[1], v[2]};
-}
-
-Vec3 vec3_or(const Params& p, std::string_view key, Vec3 fallback) {
-  const auto v = p.numbers_or(key, {fallback.x, fallback.y, fallback.z}, Range::any(), 3);
-  return {v[0], v[1], v[2]};
-}
-
 StartState read_start(const Params& p) {
   StartState s;
-  s.velocity = vec3_or(p, "velocity_m_per_s", {});
-  s.omega = vec3_or(p, "angular_velocity_rad_per_s", {});
-  s.temperature_K = p.number_or("temperature_K", 293.15, Range::positive());
+  s.velocity = dem::velocity_or(p, "velocity_m_per_s", {});
+  const auto omega = p.numbers_or("angular_velocity_rad_per_s", {0, 0, 0}, Range::any(), 3);
+  s.omega = {omega[0], omega[1], omega[2]};
+  s.temperature_K = p.number_or("temperature_K", 293.15, quantity::temperature_K);
   s.moisture_dry_basis = p.number_or("moisture_dry_basis", 0.0, Range::non_negative());
   return s;
 }
@@ -33,15 +28,15 @@ Region read_region(const Params& p) {
   Region r;
   const std::string shape = t.choice("shape", {"box", "cylinder"});
   if (shape == "box") {
-    r.lo = vec3(t, "min_m");
-    r.hi = vec3(t, "max_m");
+    r.lo = dem::point_of(t, "min_m");
+    r.hi = dem::point_of(t, "max_m");
     if (!(r.lo.x < r.hi.x && r.lo.y < r.hi.y && r.lo.z < r.hi.z)) t.fail("max_m", "every component must exceed min_m");
   } else {
     r.cylinder = true;
-    r.base = vec3(t, "base_m");
-    r.axis = dem::normalized(vec3(t, "axis"));
-    r.radius = t.number("radius_m", Range::positive());
-    r.length = t.number("length_m", Range::positive());
+    r.base = dem::point_of(t, "base_m");
+    r.axis = dem::direction_of(t, "axis");
+    r.radius = t.number("radius_m", quantity::length_m);
+    r.length = t.number("length_m", quantity::length_m);
   }
   t.reject_unread_keys();
   return r;
@@ -90,6 +85,23 @@ struct HashGrid {
   }
 };
 
+// The first wall that a particle centred at x would be outside of, or nullptr.
+const walls::Wall* wall_outside(const std::vector<std::unique_ptr<walls::Wall>>& walls, const Vec3& x) {
+  for (const auto& w : walls)
+    if (w->outside(x)) return w.get();
+  return nullptr;
+}
+
+[[noreturn]] void refuse_outside(const SourceWhere& where, const std::string& what, const walls::Wall& wall,
+                                 const Vec3& x) {
+  throw SceneError(where, fmt::format("{} at ({:g}, {:g}, {:g}) m, outside {}: particles placed there are outside "
+                                      "the walls; move them inside", what, x.x, x.y, x.z, wall.label));
+}
+
+// Random sequential addition of discs on a plane jams at 0.547 of its area covered (Feder, J. Theor.
+// Biol. 87 (1980) 237; Hinrichsen, Feder & Jossang, J. Stat. Phys. 44 (1986) 793).
+constexpr double disc_jamming_coverage = 0.547;
+
 }  // namespace
 
 Vec3 Region::sample(double r, std::mt19937_64& rng) const {
@@ -135,12 +147,18 @@ std::vector<Vec3> pack_spheres(const Region& region, const std::vector<double>& 
 
 Pack::Pack(const Params& p) {
   region_ = read_region(p);
-  count_ = p.integer("count", Range::at_least(1));
-  at_s_ = p.number_or("time_s", 0.0, Range::non_negative());
-  diameter_ = Distribution::from_scene(p, "diameter_m", Range::positive());
+  count_ = p.integer("count", quantity::particle_count);
+  at_s_ = p.number_or("time_s", 0.0, quantity::time_s);
+  diameter_ = Distribution::from_scene(p, "diameter_m", quantity::particle_diameter_m);
   rng_.seed(static_cast<std::uint64_t>(p.integer_or("seed", 12345, Range::non_negative())));
   start_ = read_start(p);
   where_ = p.location("count");
+  region_where_ = p.location("region");
+}
+
+void Pack::check_walls(const std::vector<std::unique_ptr<walls::Wall>>& walls) const {
+  const Vec3 centre = region_.cylinder ? region_.base + 0.5 * region_.length * region_.axis : 0.5 * (region_.lo + region_.hi);
+  if (const auto* w = wall_outside(walls, centre)) refuse_outside(region_where_, "[[insertion]] region: its centre is", *w, centre);
 }
 
 std::vector<std::size_t> Pack::insert(dem::DemSystem& dem, double t, double dt) {
@@ -159,6 +177,16 @@ std::vector<std::size_t> Pack::insert(dem::DemSystem& dem, double t, double dt) 
                          std::to_string(radii.size()) + " particles without overlap (solid fraction " +
                          std::to_string(v / region_.volume()) + " of the region); enlarge the region");
   }
+  std::size_t outside = 0;
+  const walls::Wall* wall = nullptr;
+  Vec3 first;
+  for (const Vec3& x : centres)
+    if (const auto* w = wall_outside(dem.walls(), x)) {
+      if (outside++ == 0) wall = w, first = x;
+    }
+  if (wall)
+    refuse_outside(region_where_, fmt::format("[[insertion]] region: {} of the {} packed particles lie there, the "
+                                              "first", outside, centres.size()), *wall, first);
   std::vector<std::size_t> added;
   for (std::size_t k = 0; k < centres.size(); ++k) {
     const double d = 2 * radii[k], m = sphere_mass(density_, d);
@@ -175,20 +203,46 @@ void Pack::set_random_state(const std::string& s) {
 }
 
 MassInlet::MassInlet(const Params& p) {
-  origin_ = vec3(p, "origin_m");
-  edge1_ = vec3(p, "edge1_m");
-  edge2_ = vec3(p, "edge2_m");
+  origin_ = dem::point_of(p, "origin_m");
+  edge1_ = dem::point_of(p, "edge1_m");
+  edge2_ = dem::point_of(p, "edge2_m");
   normal_ = dem::normalized(dem::cross(edge1_, edge2_));
   if (dem::norm(normal_) == 0) p.fail("edge2_m", "the two edges must not be parallel");
   rate_kg_per_s_ = p.number("mass_rate_kg_per_s", Range::positive());
-  start_s_ = p.number_or("start_s", 0.0, Range::non_negative());
-  stop_s_ = p.number_or("stop_s", 1e300, Range::above(start_s_));
-  diameter_ = Distribution::from_scene(p, "diameter_m", Range::positive());
+  start_s_ = p.number_or("start_s", 0.0, quantity::time_s);
+  stop_s_ = p.number_or("stop_s", 1e300, Range::left_open(start_s_, quantity::time_s.hi));
+  diameter_ = Distribution::from_scene(p, "diameter_m", quantity::particle_diameter_m);
   rng_.seed(static_cast<std::uint64_t>(p.integer_or("seed", 12345, Range::non_negative())));
   start_ = read_start(p);
   if (dem::dot(start_.velocity, normal_) <= 0)
     p.fail("velocity_m_per_s", "must point through the face along edge1 x edge2 (the inflow side)");
   next_diameter_ = diameter_.sample(rng_);
+  rate_where_ = p.location("mass_rate_kg_per_s");
+  origin_where_ = p.location("origin_m");
+}
+
+// The particles leave the face at their normal speed; the densest layer random placement makes
+// covers disc_jamming_coverage of the face, and a layer of spheres of diameter d holds 2/3 d of solid
+// per unit area, which clears the face in d / v_n: at most rho A v_n (2/3) coverage, whatever d.
+double MassInlet::max_rate_kg_per_s() const {
+  const double area = dem::norm(dem::cross(edge1_, edge2_));
+  return density_ * area * dem::dot(start_.velocity, normal_) * 2.0 / 3.0 * disc_jamming_coverage;
+}
+
+void MassInlet::set_density(double density_kg_per_m3) {
+  Inserter::set_density(density_kg_per_m3);
+  const double most = max_rate_kg_per_s();
+  if (rate_kg_per_s_ > most)
+    throw SceneError(rate_where_, fmt::format(
+        "[[insertion]] mass_rate_kg_per_s: {:g} kg/s is more than the inlet can insert: particles of {:g} kg/m3 leaving "
+        "its face of {:.4g} m2 at {:.4g} m/s carry at most {:.4g} kg/s (a layer as dense as random placement packs, "
+        "0.547 of the face, moving on by its thickness); lower the rate or enlarge the face or the speed",
+        rate_kg_per_s_, density_kg_per_m3, dem::norm(dem::cross(edge1_, edge2_)), dem::dot(start_.velocity, normal_), most));
+}
+
+void MassInlet::check_walls(const std::vector<std::unique_ptr<walls::Wall>>& walls) const {
+  const Vec3 centre = origin_ + 0.5 * (edge1_ + edge2_) + 0.5 * diameter_.mean() * normal_;
+  if (const auto* w = wall_outside(walls, centre)) refuse_outside(origin_where_, "[[insertion]] the inlet face's centre is", *w, centre);
 }
 
 std::vector<std::size_t> MassInlet::insert(dem::DemSystem& dem, double t, double dt) {

@@ -41,7 +41,10 @@ class Inserter {
   /// Random state, for restarts that continue identically.
   [[nodiscard]] virtual std::string random_state() const = 0;
   virtual void set_random_state(const std::string& s) = 0;
-  void set_density(double density_kg_per_m3) { density_ = density_kg_per_m3; }
+  /// The particles' density from [material]; an inserter checks what depends on it.
+  virtual void set_density(double density_kg_per_m3) { density_ = density_kg_per_m3; }
+  /// Refuses (SceneError) a place where this inserter would put particles outside one of the walls.
+  virtual void check_walls(const std::vector<std::unique_ptr<walls::Wall>>& /*walls*/) const {}
 
  protected:
   StartState start_;
@@ -71,6 +74,7 @@ class Pack final : public Inserter {
  public:
   explicit Pack(const Params& p);
   std::vector<std::size_t> insert(dem::DemSystem& dem, double t, double dt) override;
+  void check_walls(const std::vector<std::unique_ptr<walls::Wall>>& walls) const override;
   [[nodiscard]] std::string random_state() const override;
   void set_random_state(const std::string& s) override;
 
@@ -81,13 +85,17 @@ class Pack final : public Inserter {
   bool done_ = false;
   Distribution diameter_ = Distribution::fixed(0);
   std::mt19937_64 rng_;
-  SourceWhere where_;
+  SourceWhere where_, region_where_;
 };
 
 class MassInlet final : public Inserter {
  public:
   explicit MassInlet(const Params& p);
   std::vector<std::size_t> insert(dem::DemSystem& dem, double t, double dt) override;
+  void set_density(double density_kg_per_m3) override;
+  void check_walls(const std::vector<std::unique_ptr<walls::Wall>>& walls) const override;
+  /// The largest mass flow [kg/s] the face can take in at the scene's inflow speed.
+  [[nodiscard]] double max_rate_kg_per_s() const;
   [[nodiscard]] std::string random_state() const override;
   void set_random_state(const std::string& s) override;
   [[nodiscard]] double owed_mass_kg() const noexcept { return budget_kg_; }
@@ -99,6 +107,7 @@ class MassInlet final : public Inserter {
   std::mt19937_64 rng_;
   double budget_kg_ = 0;      // mass due but not yet inserted
   double next_diameter_ = 0;  // the next particle's size, drawn in advance
+  SourceWhere rate_where_, origin_where_;
 };
 
 /// The insertion family: one row per type.

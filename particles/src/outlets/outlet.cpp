@@ -4,26 +4,19 @@
 #include <fmt/format.h>
 
 #include "kiln/scene/scene_file.hpp"
+#include "dem/scene_vectors.hpp"
 
 namespace kiln::particles::outlets {
-
-namespace {
-Vec3 vec3(const Params& p, std::string_view key) {
-  const auto v = p.numbers(key, Range::any(), 3);
-  return {v[0], v[1], v[2]};
-}
-}  // namespace
 
 Outlet::Outlet(const Params& p) {
   const auto r = p.table("region");
   plane_ = r.choice("shape", {"box", "plane"}) == "plane";
   if (plane_) {
-    point_ = vec3(r, "point_m");
-    normal_ = dem::normalized(vec3(r, "normal"));
-    if (dem::norm(normal_) == 0) r.fail("normal", "the normal must not be the zero vector");
+    point_ = dem::point_of(r, "point_m");
+    normal_ = dem::direction_of(r, "normal");
   } else {
-    lo_ = vec3(r, "min_m");
-    hi_ = vec3(r, "max_m");
+    lo_ = dem::point_of(r, "min_m");
+    hi_ = dem::point_of(r, "max_m");
     if (!(lo_.x < hi_.x && lo_.y < hi_.y && lo_.z < hi_.z)) r.fail("max_m", "every component must exceed min_m");
   }
   r.reject_unread_keys();

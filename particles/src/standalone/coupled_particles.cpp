@@ -1,5 +1,6 @@
 #include "standalone/coupled_particles.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -9,6 +10,9 @@
 #include <stdexcept>
 
 #include "coupling/cell_locator.hpp"
+#include "dem/scene_vectors.hpp"
+#include "kiln/io/text_numbers.hpp"
+#include "kiln/scene/quantities.hpp"
 #include "dem/restart.hpp"
 #include "standalone/particle_batch.hpp"
 
@@ -16,9 +20,43 @@ namespace kiln::particles {
 
 namespace {
 
-Vec3 vec3(const Params& p, std::string_view key) {
-  const auto v = p.numbers(key, Range::any(), 3);
-  return {v[0], v[1], v[2]};
+// A line of a file as it may be shown in a message: what is not printable ASCII as '?'.
+std::string printable(std::string text) {
+  for (char& c : text)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return text;
+}
+
+// One "x,y,z" (or "x y z", ';' or tab separated) line per particle; lines starting with '#' and one
+// header line before the numbers are skipped.
+std::vector<Vec3> positions_from_text(const Params& p, const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) p.fail("positions_file", fmt::format("cannot open {}", file.string()));
+  std::vector<Vec3> x;
+  std::string line;
+  bool header_allowed = true;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    std::string spaced = line;
+    for (char& c : spaced)
+      if (c == ',' || c == ';' || c == '\t') c = ' ';
+    const auto words = split_words(spaced);
+    if (words.empty()) continue;
+    std::vector<double> v;
+    for (const auto& w : words)
+      if (const auto n = parse_number(w)) v.push_back(*n);
+    const bool numbers = v.size() == words.size();
+    if (!numbers && header_allowed) {
+      header_allowed = false;
+      continue;
+    }
+    header_allowed = false;
+    if (!numbers || v.size() != 3)
+      p.fail("positions_file", fmt::format("{}: line {} ('{}') is not three numbers x, y, z", file.string(), number,
+                                           printable(line.substr(0, 60))));
+    x.push_back({v[0], v[1], v[2]});
+  }
+  return x;
 }
 
 // positions_file: the particle centres of a DEM restart file (.h5, e.g. a bed settled by a `dem`
@@ -44,32 +82,18 @@ std::vector<Vec3> positions_from_file(const Params& p, const std::filesystem::pa
       x[e] = s.particles.position(k);
     }
   } else {
-    std::ifstream in(file);
-    if (!in) p.fail("positions_file", fmt::format("cannot open {}", file.string()));
-    std::string line;
-    bool first = true;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      for (char& c : line)
-        if (c == ',' || c == ';' || c == '\t') c = ' ';
-      std::istringstream ls(line);
-      Vec3 v;
-      if (!(ls >> v.x >> v.y >> v.z)) {
-        if (first) {  // a header line
-          first = false;
-          continue;
-        }
-        p.fail("positions_file", fmt::format("{}: line {} is not three numbers x, y, z", file.string(), x.size() + 2));
-      }
-      first = false;
-      x.push_back(v);
-    }
+    x = positions_from_text(p, file);
   }
   if (x.size() != count)
     p.fail("positions_file", fmt::format("{} holds {} particles but [particles] count = {}", file.string(), x.size(), count));
-  for (const auto& v : x)
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-      p.fail("positions_file", fmt::format("{}: a position is not finite", file.string()));
+  const Range place = quantity::coordinate_m;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!place.contains(x[i].x) || !place.contains(x[i].y) || !place.contains(x[i].z))
+      p.fail("positions_file", fmt::format("{}: particle {} at ({:g}, {:g}, {:g}) m: {}", file.string(), i + 1, x[i].x,
+                                           x[i].y, x[i].z,
+                                           std::isfinite(x[i].x + x[i].y + x[i].z)
+                                               ? "a coordinate is out of range; expected " + place.describe()
+                                               : std::string("a coordinate is not finite")));
   return x;
 }
 
@@ -85,14 +109,14 @@ std::vector<Vec3> fixed_positions(const Params& p, const std::filesystem::path& 
   }
   if (p.has("positions_m")) {
     if (p.has("region_min_m")) p.fail("positions_m", "give positions_m or region_min_m/region_max_m, not both");
-    const auto v = p.numbers("positions_m", Range::any(), 3 * count);
+    const auto v = p.numbers("positions_m", quantity::coordinate_m, 3 * count);
     for (std::size_t i = 0; i < count; ++i) x.push_back({v[3 * i], v[3 * i + 1], v[3 * i + 2]});
     return x;
   }
   if (!p.has("region_min_m"))
     p.fail("positions_m", "a coupled run without [dem] places its particles: give positions_m = [x, y, z, ...] "
                           "(3 x count numbers), positions_file or region_min_m and region_max_m");
-  const Vec3 lo = vec3(p, "region_min_m"), hi = vec3(p, "region_max_m");
+  const Vec3 lo = dem::point_of(p, "region_min_m"), hi = dem::point_of(p, "region_max_m");
   if (!(hi.x >= lo.x && hi.y >= lo.y && hi.z >= lo.z)) p.fail("region_max_m", "must not be below region_min_m");
   const std::string placement = p.choice_or("placement", "random", {"random", "lattice"});
   const Vec3 size = hi - lo;
@@ -126,7 +150,7 @@ std::vector<Zone> zones_from_scene(const SceneFile& scene) {
   std::vector<Zone> zones;
   if (!scene.has("zones")) return zones;
   for (const auto& z : scene.root().tables("zones")) {
-    Zone zone{z.string("name"), vec3(z, "min_m"), vec3(z, "max_m")};
+    Zone zone{z.string("name"), dem::point_of(z, "min_m"), dem::point_of(z, "max_m")};
     if (!(zone.hi.x >= zone.lo.x && zone.hi.y >= zone.lo.y && zone.hi.z >= zone.lo.z))
       z.fail("max_m", "must not be below min_m");
     for (const auto& other : zones)
@@ -137,7 +161,35 @@ std::vector<Zone> zones_from_scene(const SceneFile& scene) {
   return zones;
 }
 
-CoupledParticles CoupledParticles::from_scene(const SceneFile& scene) {
+std::optional<std::pair<Vec3, Vec3>> kiln_fluid_grid_box(const SceneFile& scene) {
+  try {
+    const auto fluid = scene.optional_table("fluid");
+    const auto grid = fluid ? fluid->optional_table("grid") : std::nullopt;
+    if (!grid) return std::nullopt;
+    const Vec3 lo = dem::point_or(*grid, "origin_m", {});
+    const auto size = grid->numbers("size_m", quantity::length_m, 3);
+    return std::pair{lo, lo + Vec3{size[0], size[1], size[2]}};
+  } catch (const SceneError&) {
+    return std::nullopt;
+  }
+}
+
+void CoupledParticles::check_inside(const SceneFile& scene, const Vec3& box_lo, const Vec3& box_hi,
+                                    const std::string& whose) const {
+  if (dem) return;
+  const auto p = scene.table("particles");
+  const Vec3 reach{max_radius_m_, max_radius_m_, max_radius_m_}, lo = box_lo - reach, hi = box_hi + reach;
+  const char* key = p.has("positions_file") ? "positions_file" : p.has("positions_m") ? "positions_m" : "region_min_m";
+  for (std::size_t i = 0; i < fixed_.size(); ++i) {
+    const Vec3& x = fixed_[i];
+    if (x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z) continue;
+    p.fail(key, fmt::format("particle {} at ({:g}, {:g}, {:g}) m is outside {}, which span x {:g}..{:g}, y {:g}..{:g}, "
+                            "z {:g}..{:g} m (the grid): a fixed particle must sit in the gas",
+                            i + 1, x.x, x.y, x.z, whose, box_lo.x, box_hi.x, box_lo.y, box_hi.y, box_lo.z, box_hi.z));
+  }
+}
+
+CoupledParticles CoupledParticles::from_scene(const SceneFile& scene, bool check_only) {
   CoupledParticles c;
   const bool thermal_models = scene.has("heat_transfer") || scene.has("drying") || scene.has("contact_heat");
   if (scene.has("dem")) {
@@ -147,20 +199,17 @@ CoupledParticles CoupledParticles::from_scene(const SceneFile& scene) {
   }
   if (scene.has("contact_heat")) scene.root().fail("contact_heat", "contact heat needs particles that move: add [dem]");
   if (thermal_models || scene.has("material")) c.thermal.emplace(scene);
-  const auto specs = particle_specs_from_scene(scene, c.thermal && c.thermal->has_drying());
-  const auto table = scene.table("particles");
-  c.fixed_ = fixed_positions(table, scene.directory(), specs.size());
-  for (const auto& s : specs) {
-    if (!c.thermal) {
-      c.fixed_diameter_.push_back(s.diameter_m);
-      continue;
-    }
-    try {
-      c.thermal->append(s);
-    } catch (const std::invalid_argument& e) {
-      table.fail(c.thermal->has_drying() ? "moisture_dry_basis" : "diameter_m", e.what());
-    }
+  const ParticleBatch batch(scene, moisture_keys(c.thermal ? &*c.thermal : nullptr));
+  c.fixed_ = fixed_positions(scene.table("particles"), scene.directory(), batch.size());
+  if (check_only) {  // the particles checked one at a time; the core stays empty
+    c.max_radius_m_ = 0.5 * check_particles(scene, batch, c.thermal ? &*c.thermal : nullptr);
+    return c;
   }
+  batch.for_each([&](const ParticleSpec& s) {
+    c.max_radius_m_ = std::max(c.max_radius_m_, 0.5 * s.diameter_m);
+    if (c.thermal) append_particle(scene, *c.thermal, s);
+    else c.fixed_diameter_.push_back(s.diameter_m);
+  });
   return c;
 }
 

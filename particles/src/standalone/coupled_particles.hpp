@@ -28,9 +28,14 @@ struct Zone {
 };
 std::vector<Zone> zones_from_scene(const SceneFile& scene);
 
+/// The box [fluid.grid] gives kiln-fluid (origin_m, origin_m + size_m), for a scene check before any
+/// fluid announces its cells; nullopt without a readable [fluid.grid] (the fluid's check reports it).
+std::optional<std::pair<Vec3, Vec3>> kiln_fluid_grid_box(const SceneFile& scene);
+
 class CoupledParticles {
  public:
-  static CoupledParticles from_scene(const SceneFile& scene);
+  /// `check_only`: a scene check, which checks the thermal state of every particle without holding it.
+  static CoupledParticles from_scene(const SceneFile& scene, bool check_only = false);
 
   [[nodiscard]] bool moving() const noexcept { return dem.has_value(); }
   [[nodiscard]] std::size_t size() const noexcept { return dem ? dem->system->size() : fixed_.size(); }
@@ -46,12 +51,18 @@ class CoupledParticles {
   [[nodiscard]] std::vector<double> fixed_xyz() const;
   void restore_fixed(const std::vector<double>& xyz);
 
+  /// Refuses fixed particles (a SceneError at their [particles] key) that do not reach into the box
+  /// lo..hi of the fluid's cells (a centre more than the largest radius outside); `whose` names the
+  /// box ("the fluid's cells"). DEM particles move and are not checked.
+  void check_inside(const SceneFile& scene, const Vec3& lo, const Vec3& hi, const std::string& whose) const;
+
   std::optional<dem::DemScene> dem;
   std::optional<ThermalCore> thermal;
 
  private:
   std::vector<Vec3> fixed_;
   std::vector<double> fixed_diameter_;  // without a thermal core
+  double max_radius_m_ = 0;              // of the fixed particles
 };
 
 }  // namespace kiln::particles

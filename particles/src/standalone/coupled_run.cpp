@@ -267,7 +267,7 @@ CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
     : scene_(scene),
       options_(options),
       run_(RunSettings::from_scene(scene)),
-      particles_(CoupledParticles::from_scene(scene)),
+      particles_(CoupledParticles::from_scene(scene, options.check_only)),
       thermal_(particles_.thermal ? &*particles_.thermal : nullptr),
       drag_(drag_from_scene(scene)),
       zones_(checked_zones(scene, thermal_ != nullptr)),
@@ -281,6 +281,8 @@ CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
       offer_(coupling::particle_offer(needs_)),
       dt_dem_(particles_.dem ? particles_.dem->system->settings().time_step_s : run_.window_s) {
   scene.check_unread(SceneTables::fluid_only());
+  if (coupling_scene_.fluid_code == "kiln-fluid")
+    if (const auto box = kiln_fluid_grid_box(scene)) particles_.check_inside(scene, box->first, box->second, "the fluid's cells");
   if (!options.continue_from.empty()) {
     restored_ = read_coupled_restart(options.continue_from);
     first_window_ = restored_->at.window;
@@ -341,6 +343,18 @@ void CoupledRun::attach() {
   spdlog::info("fluid attached: {}; exchanged: particles -> fluid [{}], fluid -> particles [{}]",
                controller_->peer().describe(), field_list(controller_->schema().controller_writes),
                field_list(controller_->schema().fluid_writes));
+  if (const auto* block = std::get_if<bridge::CartesianBlock>(&controller_->cells())) {
+    const Vec3 lo{block->origin[0], block->origin[1], block->origin[2]};
+    const Vec3 size{block->spacing[0] * static_cast<double>(block->counts[0]),
+                    block->spacing[1] * static_cast<double>(block->counts[1]),
+                    block->spacing[2] * static_cast<double>(block->counts[2])};
+    // The fluid's scene made every cell solid: a scene error (exit 2), not a failure of the run.
+    if (std::ranges::all_of(block->solid, [](std::uint8_t s) { return s != 0; }))
+      throw SceneError({options_.scene_file.string(), 0},
+                       fmt::format("all {} cells {} announced are solid: no fluid cell is left for the gas; check the "
+                                   "fluid's solid regions", block->solid.size(), controller_->peer().describe()));
+    particles_.check_inside(scene_, lo, lo + size, fmt::format("the cells {} announced", controller_->peer().describe()));
+  }
   locator_ = coupling::make_locator(controller_->cells());
   wc_.emplace(*locator_, drag_.options, thermal_ ? coupling::default_thermal_samples : 0);
   parallel_ = controller_->schema().scheme == bridge::Scheme::parallel;

@@ -26,16 +26,10 @@ constexpr double ledger_tolerance = 1e-9;  // relative; issue 2: "closes to 1e-9
 // Particles are stored in order of a drying-time proxy (d^2 X: film-limited drying removes ~d^3 X
 // of water at a rate ~d), so that each integrator batch holds particles that dry out together and
 // one restart per window serves several of them (bench/drying/README.md).
-void fill_particles(const SceneFile& scene, ThermalCore& core) {
-  auto specs = particle_specs_from_scene(scene, core.has_drying());
+void fill_particles(const SceneFile& scene, const ParticleBatch& batch, ThermalCore& core) {
+  auto specs = batch.draw();
   std::ranges::stable_sort(specs, {}, [](const ParticleSpec& s) { return s.diameter_m * s.diameter_m * s.moisture_dry_basis; });
-  for (const auto& spec : specs) {
-    try {
-      core.append(spec);
-    } catch (const std::invalid_argument& e) {
-      scene.table("particles").fail(core.has_drying() ? "moisture_dry_basis" : "diameter_m", e.what());
-    }
-  }
+  for (const auto& spec : specs) append_particle(scene, core, spec);
 }
 
 double evaporated_in_window(const ThermalCore& core) {
@@ -50,14 +44,16 @@ int run_prescribed_gas(const SceneFile& scene, const RunOptions& options) {
   const auto settings = RunSettings::from_scene(scene);
   const auto gas = PrescribedGas::from_scene(scene);
   ThermalCore core(scene);
-  fill_particles(scene, core);
+  const ParticleBatch batch(scene, moisture_keys(&core));
   const auto output_settings = DryingOutputSettings::from_scene(scene);
   scene.check_unread(SceneTables::fluid_only());
-  spdlog::info("{} particles, {} windows of {:.4g} s", core.size(), settings.windows(), settings.window_s);
+  spdlog::info("{} particles, {} windows of {:.4g} s", batch.size(), settings.windows(), settings.window_s);
   if (options.check_only) {
+    (void)check_particles(scene, batch, &core);
     spdlog::info("scene is valid: {}", options.scene_file.string());
     return 0;
   }
+  fill_particles(scene, batch, core);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   prepare_output_dir(options);
   DryingOutput output(options.output_dir, core, output_settings);

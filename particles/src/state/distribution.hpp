@@ -22,6 +22,8 @@ class Distribution {
 
   [[nodiscard]] double sample(std::mt19937_64& rng) const;
   [[nodiscard]] double mean() const;
+  /// Every draw gives the same value (a plain number or monodisperse).
+  [[nodiscard]] bool constant() const noexcept { return kind_ == Kind::fixed; }
   /// The largest value it can produce (for packing and time-step checks).
   [[nodiscard]] double upper_bound() const;
 

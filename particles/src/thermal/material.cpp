@@ -1,10 +1,12 @@
 #include "thermal/material.hpp"
 
+#include "kiln/scene/quantities.hpp"
+
 namespace kiln::particles {
 
 Material Material::from_scene(const Params& p) {
   Material m;
-  m.dry_density_kg_per_m3 = p.number("dry_density_kg_per_m3", Range::closed(0.0, 3e4));
+  m.dry_density_kg_per_m3 = p.number("dry_density_kg_per_m3", quantity::dry_density_kg_per_m3);
   const Range solid_property = m.is_droplet() ? Range::non_negative() : Range::positive();
   m.solid_heat_capacity_J_per_kgK = p.number_or("solid_heat_capacity_J_per_kgK", 0.0, solid_property);
   m.solid_conductivity_W_per_mK = p.number_or("solid_conductivity_W_per_mK", 0.0, Range::non_negative());

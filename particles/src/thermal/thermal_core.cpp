@@ -154,20 +154,38 @@ ThermalCore& ThermalCore::operator=(ThermalCore&&) noexcept = default;
 
 std::size_t ThermalCore::size() const noexcept { return impl_->size(); }
 
-void ThermalCore::append(const ParticleSpec& spec) {
-  auto& im = *impl_;
-  const Material& mat = im.models.material;
+namespace {
+
+struct InitialWater {
+  double dry_mass_kg = 0, moisture_kg = 0;
+};
+
+// A particle's dry mass and water at insertion; refuses more water than its pores hold.
+InitialWater initial_water(const Material& mat, bool drying, const ParticleSpec& spec) {
+  static const double rho_water = water::saturated_liquid_density(293.15);  // of the pores and droplets
   const double volume = constants::pi / 6.0 * std::pow(spec.diameter_m, 3);
   const double dry_mass = mat.dry_density_kg_per_m3 * volume;
   double moisture = 0.0;
-  if (im.layout.drying)
-    moisture = mat.is_droplet() ? volume * water::saturated_liquid_density(293.15) : spec.moisture_dry_basis * dry_mass;
-  const double pore_water = mat.porosity * volume * water::saturated_liquid_density(293.15);
-  if (!mat.is_droplet() && im.layout.drying && moisture > pore_water * (1 + 1e-12))
+  if (drying) moisture = mat.is_droplet() ? volume * rho_water : spec.moisture_dry_basis * dry_mass;
+  const double pore_water = mat.porosity * volume * rho_water;
+  if (!mat.is_droplet() && drying && moisture > pore_water * (1 + 1e-12))
     throw std::invalid_argument(fmt::format(
         "a particle of {:.4g} m with moisture {:.4g} kg/kg (dry basis) holds {:.4g} kg of water, more than its pores "
         "take ({:.4g} kg at [material] porosity = {:.3g}); lower the moisture or raise the porosity",
         spec.diameter_m, spec.moisture_dry_basis, moisture, pore_water, mat.porosity));
+  return {dry_mass, moisture};
+}
+
+}  // namespace
+
+void ThermalCore::check(const ParticleSpec& spec) const {
+  (void)initial_water(impl_->models.material, impl_->layout.drying, spec);
+}
+
+void ThermalCore::append(const ParticleSpec& spec) {
+  auto& im = *impl_;
+  const Material& mat = im.models.material;
+  const auto [dry_mass, moisture] = initial_water(mat, im.layout.drying, spec);
   im.constants.dry_mass_kg.push_back(dry_mass);
   im.constants.diameter_m.push_back(spec.diameter_m);
   if (im.layout.drying) im.append_moisture_constants(moisture, dry_mass);

@@ -60,6 +60,9 @@ class ThermalCore {
 
   [[nodiscard]] std::size_t size() const noexcept;
   void append(const ParticleSpec& spec);
+  /// Throws std::invalid_argument for a particle append would refuse (more water than its pores hold),
+  /// without appending it (a scene check draws the particles one by one).
+  void check(const ParticleSpec& spec) const;
   void swap_remove(std::size_t index);
 
   void advance(double t_s, double dt_s, std::span<const GasSample> gas, std::span<const double> external_heat_W);

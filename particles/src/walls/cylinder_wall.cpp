@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/scene_vectors.hpp"
+#include "kiln/scene/quantities.hpp"
+
 namespace kiln::particles::walls {
 
 CylinderWall::CylinderWall(const Params& p, bool drum) {
-  const auto b = p.numbers("base_m", Range::any(), 3);
-  const auto a = p.numbers("axis", Range::any(), 3);
-  base_ = {b[0], b[1], b[2]};
-  axis_ = dem::normalized({a[0], a[1], a[2]});
-  if (dem::norm(axis_) == 0.0) p.fail("axis", "the axis must not be the zero vector");
-  radius_ = p.number("radius_m", Range::positive());
-  length_ = p.number("length_m", Range::positive());
+  base_ = dem::point_of(p, "base_m");
+  axis_ = dem::direction_of(p, "axis");
+  radius_ = p.number("radius_m", quantity::length_m);
+  length_ = p.number("length_m", quantity::length_m);
   // Two unit vectors across the axis (the baffle angles are measured from e1 towards e2).
   const Vec3 trial = std::abs(axis_.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   e1_ = dem::normalized(trial - dem::dot(trial, axis_) * axis_);
@@ -78,6 +78,15 @@ WallContactPoint CylinderWall::contact(const Vec3& x, double r, std::int32_t ele
   }
   c.touching = c.distance < r && c.distance > -r;
   return c;
+}
+
+bool CylinderWall::outside(const Vec3& x) const {
+  const Vec3 r = x - base_;
+  const double along = dem::dot(r, axis_);
+  const double across = dem::norm(r - along * axis_);
+  const bool in_length = along >= 0 && along <= length_;
+  if (!inner_) return across < radius_ && in_length;  // inside the solid rod
+  return across > radius_ || (caps_ && !in_length);
 }
 
 void CylinderWall::candidates(const Vec3& x, double reach, std::vector<std::int32_t>& out) const {

@@ -17,6 +17,7 @@ class CylinderWall final : public Wall {
                 std::span<WallContactPoint> out) const override;
   void move_to(double t_s) override { angle_ = omega_ * t_s; }
   [[nodiscard]] double max_surface_speed() const override { return std::abs(omega_) * radius_; }
+  [[nodiscard]] bool outside(const Vec3& x) const override;
 
   /// Element ids: 0 lateral surface, 1 base cap, 2 top cap, 3 + k baffle k.
   static constexpr std::int32_t lateral = 0, base_cap = 1, top_cap = 2, first_baffle = 3;

@@ -3,28 +3,43 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fmt/format.h>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "dem/scene_vectors.hpp"
+#include "kiln/io/text_numbers.hpp"
+#include "kiln/scene/quantities.hpp"
 
 namespace kiln::particles::walls {
 
 namespace {
 
+// An STL the reader refuses: the message names what is wrong, read_stl adds the file.
+struct BadStl : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// "solid name / facet normal ... / outer loop / vertex x y z (x3) / endloop / endfacet / endsolid".
 std::vector<Triangle> parse_ascii(const std::string& text) {
   std::istringstream in(text);
   std::vector<Triangle> tris;
   std::string word;
   Triangle t;
-  int k = 0;
+  std::size_t k = 0;
   while (in >> word) {
     if (word == "vertex") {
-      if (k > 2) return {};
-      in >> t.v[static_cast<std::size_t>(k)].x >> t.v[static_cast<std::size_t>(k)].y >> t.v[static_cast<std::size_t>(k)].z;
-      if (!in) return {};
-      ++k;
+      if (k > 2) throw BadStl(fmt::format("facet {} has more than three vertices", tris.size() + 1));
+      std::string c[3];
+      in >> c[0] >> c[1] >> c[2];
+      const auto x = parse_number(c[0]), y = parse_number(c[1]), z = parse_number(c[2]);
+      if (!x || !y || !z)
+        throw BadStl(fmt::format("vertex {} of facet {}: '{} {} {}' is not three numbers", k + 1, tris.size() + 1, c[0],
+                                 c[1], c[2]));
+      t.v[k++] = {*x, *y, *z};
     } else if (word == "endfacet") {
-      if (k != 3) return {};
+      if (k != 3) throw BadStl(fmt::format("facet {} has {} vertices, a triangle needs 3", tris.size() + 1, k));
       tris.push_back(t);
       k = 0;
     }
@@ -32,11 +47,18 @@ std::vector<Triangle> parse_ascii(const std::string& text) {
   return tris;
 }
 
+// 80-byte header, uint32 triangle count, then 50 bytes per triangle (normal, 3 vertices as float32,
+// a 2-byte attribute).
 std::vector<Triangle> parse_binary(const std::string& data) {
-  if (data.size() < 84) return {};
+  if (data.size() < 84)
+    throw BadStl(fmt::format("it holds {} bytes: neither ASCII STL (solid ... endsolid) nor binary STL (84 bytes of "
+                             "header at least)", data.size()));
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);
-  if (data.size() < 84 + 50ull * n) return {};
+  const std::uint64_t needed = 84 + 50ull * n;
+  if (data.size() < needed)
+    throw BadStl(fmt::format("its header says {} triangles, which take {} bytes, but the file holds {} bytes: it is "
+                             "truncated, or not an STL file", n, needed, data.size()));
   std::vector<Triangle> tris(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const char* rec = data.data() + 84 + 50ull * i + 12;  // skip the stored normal
@@ -49,19 +71,44 @@ std::vector<Triangle> parse_binary(const std::string& data) {
   return tris;
 }
 
+// Binary files may begin with "solid" too: such a file is binary when its size fits its count.
+bool binary_size_fits(const std::string& data) {
+  if (data.size() < 84) return false;
+  std::uint32_t n = 0;
+  std::memcpy(&n, data.data() + 80, 4);
+  return data.size() == 84 + 50ull * n;
+}
+
+std::vector<Triangle> parse_stl(const std::string& data) {
+  const bool ascii = data.rfind("solid", 0) == 0 && data.find("endsolid") != std::string::npos;
+  std::vector<Triangle> tris = ascii && !binary_size_fits(data) ? parse_ascii(data) : parse_binary(data);
+  if (tris.empty()) throw BadStl("it holds no triangles");
+  for (std::size_t k = 0; k < tris.size(); ++k)
+    for (std::size_t v = 0; v < 3; ++v) {
+      const Vec3& x = tris[k].v[v];
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+        throw BadStl(fmt::format("vertex {} of triangle {} is ({:g}, {:g}, {:g}): not finite", v + 1, k + 1, x.x, x.y, x.z));
+    }
+  const bool any_area = std::ranges::any_of(tris, [](const Triangle& t) {
+    return dem::norm(dem::cross(t.v[1] - t.v[0], t.v[2] - t.v[0])) > 0;
+  });
+  if (!any_area) throw BadStl(fmt::format("all its {} triangles have zero area: there is no surface", tris.size()));
+  return tris;
+}
+
 }  // namespace
 
 std::vector<Triangle> read_stl(const std::filesystem::path& file) {
+  if (std::filesystem::is_directory(file)) throw std::runtime_error(fmt::format("{} is a folder, not an STL file", file.string()));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open STL file " + file.string());
   std::stringstream buf;
   buf << in.rdbuf();
-  const std::string data = buf.str();
-  std::vector<Triangle> tris;
-  if (data.rfind("solid", 0) == 0 && data.find("endsolid") != std::string::npos) tris = parse_ascii(data);
-  if (tris.empty()) tris = parse_binary(data);
-  if (tris.empty()) throw std::runtime_error("STL file " + file.string() + " holds no readable triangles");
-  return tris;
+  try {
+    return parse_stl(buf.str());
+  } catch (const BadStl& e) {
+    throw std::runtime_error(fmt::format("STL file {}: {}", file.string(), e.what()));
+  }
 }
 
 Vec3 closest_point_on_triangle(const Triangle& t, const Vec3& p, int& feature) {
@@ -101,9 +148,18 @@ MeshWall::MeshWall(const Params& p) {
     p.fail("file", e.what());
   }
   const double scale = p.number_or("scale", 1.0, Range::positive());
-  const auto shift = p.numbers_or("translate_m", {0, 0, 0}, Range::any(), 3);
-  for (auto& t : tris_)
-    for (auto& v : t.v) v = scale * v + Vec3{shift[0], shift[1], shift[2]};
+  const Vec3 shift = dem::point_or(p, "translate_m", {});
+  const Range place = quantity::coordinate_m;
+  for (std::size_t k = 0; k < tris_.size(); ++k)
+    for (std::size_t i = 0; i < 3; ++i) {
+      Vec3& v = tris_[k].v[i];
+      v = scale * v + shift;
+      if (!place.contains(v.x) || !place.contains(v.y) || !place.contains(v.z))
+        p.fail("file", fmt::format("STL file {}: vertex {} of triangle {} lies at ({:g}, {:g}, {:g}) m (scale = {:g}, "
+                                   "translate_m included), beyond the scene's coordinates ({} m); is scale right (a "
+                                   "file in mm needs scale = 0.001)?",
+                                   file.string(), i + 1, k + 1, v.x, v.y, v.z, scale, place.describe()));
+    }
   thermal = read_wall_thermal(p);
   build_bins();
 }

@@ -4,14 +4,11 @@
 #include <sstream>
 #include <string>
 
+#include "dem/scene_vectors.hpp"
+
 namespace kiln::particles::walls {
 
 namespace {
-
-Vec3 vec_of(const Params& p, std::string_view key) {
-  const auto v = p.numbers(key, Range::any(), 3);
-  return {v[0], v[1], v[2]};
-}
 
 constexpr const char* kFaces[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
 
@@ -26,12 +23,13 @@ std::pair<Vec3, Vec3> face(const Vec3& lo, const Vec3& hi, int f) {
 
 }  // namespace
 
-PlaneWall::PlaneWall(const Params& p) : PlaneWall(vec_of(p, "point_m"), vec_of(p, "normal")) {
-  if (dem::norm(vec_of(p, "normal")) == 0.0) p.fail("normal", "the normal must not be the zero vector");
+PlaneWall::PlaneWall(const Params& p) : PlaneWall(dem::point_of(p, "point_m"), dem::direction_of(p, "normal")) {
   thermal = read_wall_thermal(p);
 }
 
 PlaneWall::PlaneWall(const Vec3& point, const Vec3& normal) : point_(point), normal_(dem::normalized(normal)) {}
+
+bool PlaneWall::outside(const Vec3& x) const { return dem::dot(x - point_, normal_) < 0; }
 
 void PlaneWall::candidates(const Vec3& x, double reach, std::vector<std::int32_t>& out) const {
   const double d = dem::dot(x - point_, normal_);
@@ -43,7 +41,7 @@ void PlaneWall::contacts(const Vec3& x, double r, std::span<const std::int32_t>,
   out[0] = plane_contact(point_, normal_, x, r);
 }
 
-BoxWall::BoxWall(const Params& p) : lo_(vec_of(p, "min_m")), hi_(vec_of(p, "max_m")) {
+BoxWall::BoxWall(const Params& p) : lo_(dem::point_of(p, "min_m")), hi_(dem::point_of(p, "max_m")) {
   if (!(lo_.x < hi_.x && lo_.y < hi_.y && lo_.z < hi_.z)) p.fail("max_m", "every component must exceed min_m");
   // open = "z+" or "x-, z+": faces without a wall (e.g. an open top).
   std::string open = p.string_or("open", "");
@@ -55,6 +53,13 @@ BoxWall::BoxWall(const Params& p) : lo_(vec_of(p, "min_m")), hi_(vec_of(p, "max_
     closed_[static_cast<std::size_t>(it - std::begin(kFaces))] = false;
   }
   thermal = read_wall_thermal(p);
+}
+
+bool BoxWall::outside(const Vec3& x) const {
+  const double c[3] = {x.x, x.y, x.z}, lo[3] = {lo_.x, lo_.y, lo_.z}, hi[3] = {hi_.x, hi_.y, hi_.z};
+  for (std::size_t d = 0; d < 3; ++d)
+    if ((closed_[2 * d] && c[d] < lo[d]) || (closed_[2 * d + 1] && c[d] > hi[d])) return true;
+  return false;
 }
 
 void BoxWall::candidates(const Vec3& x, double reach, std::vector<std::int32_t>& out) const {

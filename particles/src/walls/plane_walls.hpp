@@ -10,6 +10,7 @@ namespace kiln::particles::walls {
 class PlaneWall final : public Wall {
  public:
   explicit PlaneWall(const Params& p);
+  [[nodiscard]] bool outside(const Vec3& x) const override;
   PlaneWall(const Vec3& point, const Vec3& normal);
   void candidates(const Vec3& x, double reach, std::vector<std::int32_t>& out) const override;
   void contacts(const Vec3& x, double r, std::span<const std::int32_t> elements,
@@ -23,6 +24,7 @@ class PlaneWall final : public Wall {
 class BoxWall final : public Wall {
  public:
   explicit BoxWall(const Params& p);
+  [[nodiscard]] bool outside(const Vec3& x) const override;
   void candidates(const Vec3& x, double reach, std::vector<std::int32_t>& out) const override;
   void contacts(const Vec3& x, double r, std::span<const std::int32_t> elements,
                 std::span<WallContactPoint> out) const override;

@@ -6,6 +6,7 @@
 #include "walls/cylinder_wall.hpp"
 #include "walls/mesh_wall.hpp"
 #include "walls/plane_walls.hpp"
+#include "kiln/scene/quantities.hpp"
 
 namespace kiln::particles::walls {
 
@@ -38,7 +39,7 @@ const ModelEntry<Wall> kTypes[] = {
 
 WallThermal read_wall_thermal(const Params& p) {
   WallThermal t;
-  if (p.has("temperature_K")) t.temperature_K = p.number("temperature_K", Range::positive());
+  if (p.has("temperature_K")) t.temperature_K = p.number("temperature_K", quantity::temperature_K);
   t.conductivity_W_per_mK = p.number_or("conductivity_W_per_mK", 0.0, Range::non_negative());
   t.density_kg_per_m3 = p.number_or("density_kg_per_m3", 0.0, Range::non_negative());
   t.heat_capacity_J_per_kgK = p.number_or("heat_capacity_J_per_kgK", 0.0, Range::non_negative());

@@ -36,6 +36,9 @@ class Wall {
   virtual void move_to(double /*t_s*/) {}
   /// Largest speed of any point of the wall surface [m/s] (for the neighbour-list skin).
   [[nodiscard]] virtual double max_surface_speed() const { return 0.0; }
+  /// True when a particle centred at x is on the wrong side of this wall: behind a plane, beyond a
+  /// closed face of a box, outside the bore of an inner cylinder. A mesh has no inside: never.
+  [[nodiscard]] virtual bool outside(const Vec3& /*x*/) const { return false; }
 
   WallThermal thermal;
   std::string label;  // "[[walls]] #k (type)" for messages and the ledger

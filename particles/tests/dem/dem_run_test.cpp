@@ -42,7 +42,7 @@ diameter_m = 0.003
 region = {shape = "box", min_m = [0, 0, 0], max_m = [0.03, 0.03, 0.04]}
 [[insertion]]
 type = "inlet"
-origin_m = [0, 0, 0.09]
+origin_m = [0, 0.03, 0.09]  # edge2 points to -y: the face spans y 0..0.03, inside the box
 edge1_m = [0.03, 0, 0]
 edge2_m = [0, -0.03, 0]
 mass_rate_kg_per_s = 0.005

@@ -75,9 +75,9 @@ region = {shape = "box", min_m = [0, 0, 0], max_m = [0.02, 0.02, 0.02]}
 constexpr const char* kInlet = R"(
 [[insertion]]
 type = "inlet"
-origin_m = [0, 0, 0.1]
-edge1_m = [0.04, 0, 0]
-edge2_m = [0, -0.04, 0]
+origin_m = [0.005, 0.035, 0.1]  # edge2 points to -y: the face spans x and y 0.005..0.035, inside the box
+edge1_m = [0.03, 0, 0]
+edge2_m = [0, -0.03, 0]
 mass_rate_kg_per_s = 0.002
 velocity_m_per_s = [0, 0, -0.5]
 diameter_m = {distribution = "discrete", values = [0.002, 0.003], weights = [1, 1]}
@@ -85,10 +85,12 @@ diameter_m = {distribution = "discrete", values = [0.002, 0.003], weights = [1, 
 type = "box"
 min_m = [0, 0, 0]
 max_m = [0.04, 0.04, 0.2]
+open = "z-"
 )";
 
 // Inserted mass follows the rate to within one particle (the inlet only owes what is smaller than
-// the next particle), and no particle is placed onto another.
+// the next particle), and no particle is placed onto another. (The box is open at the bottom: the
+// particles fall through it.)
 TEST(Inlet, InsertsTheMassFlowWithoutOverlap) {
   auto d = build(kInlet);
   auto& dem = *d.system;
@@ -117,9 +119,7 @@ TEST(Inlet, InsertsTheMassFlowWithoutOverlap) {
 // in equals what is still inside plus what the outlet booked, particle for particle and kilogram
 // for kilogram.
 TEST(Outlet, BooksEveryParticleThatLeaves) {
-  auto d = build(std::string(kInlet).replace(std::string(kInlet).find("max_m = [0.04, 0.04, 0.2]"), 25,
-                                             "max_m = [0.04, 0.04, 0.2]\nopen = \"z-\"") +
-                 R"(
+  auto d = build(std::string(kInlet) + R"(
 [[outlets]]
 region = {shape = "plane", point_m = [0, 0, -0.01], normal = [0, 0, -1]}
 )");

@@ -140,7 +140,7 @@ TEST(PrescribedGasRun, ScheduleOutOfOrderIsRejected) {
   scene.replace(scene.find("time_s = 30.0"), 13, "time_s = -1.0");
   const std::string m = RunFolder(scene).error_of_run();
   EXPECT_NE(m.find("time_s"), std::string::npos) << m;
-  EXPECT_NE(m.find(">= 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0, 1e+09]"), std::string::npos) << m;  // quantity::time_s
 }
 
 }  // namespace
