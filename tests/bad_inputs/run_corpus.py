@@ -56,8 +56,9 @@ def launch(command, timeout_s):
     return code, out.decode("utf-8", errors="replace"), time.monotonic() - started
 
 
-def error_lines(output):
-    return [line for line in output.splitlines() if "[error]" in line or "error:" in line]
+def error_lines(output, folder):
+    """The error lines, with the case's folder left out (its name must not supply a word)."""
+    return [line.replace(str(folder), "DIR") for line in output.splitlines() if "[error]" in line or "error:" in line]
 
 
 def judge(code, output, case):
@@ -71,7 +72,7 @@ def judge(code, output, case):
     if code == 0:
         return "silently wrong", "exit 0"
     words = [w.lower() for w in case["words"]]
-    lines = error_lines(output)
+    lines = error_lines(output, (HERE / case["file"]).parent)
     if code != case["exit"]:
         return "unclear", f"exit {code}, expected {case['exit']}: {lines[0] if lines else '(no error line)'}"
     if not any(all(w in line.lower() for w in words) for line in lines):
