@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "dem/dem_scene.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -139,6 +140,49 @@ region = {shape = "plane", point_m = [0, 0, -0.01], normal = [0, 0, -1]}
   for (std::size_t i = 0; i < dem.size(); ++i) inside += dem.mass(i);
   EXPECT_NEAR(inside + o.mass_kg, d.inserters[0]->inserted_mass_kg(), 1e-14);
   for (std::size_t i = 0; i < dem.size(); ++i) EXPECT_GT(dem.position(i).z, -0.01);
+}
+
+}  // namespace
+}  // namespace kiln::particles::dem
+
+namespace kiln::particles::dem {
+namespace {
+
+std::string error_of(auto&& f) {
+  try {
+    f();
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Issue 13, item 3: particles packed outside the walls got no warning.
+TEST(Pack, RefusesParticlesOutsideTheWalls) {
+  const std::string box = "[[walls]]\ntype = \"box\"\nmin_m = [0, 0, 0]\nmax_m = [0.04, 0.04, 0.2]\nopen = \"z+\"\n";
+  const std::string pack = "[[insertion]]\ntype = \"pack\"\ncount = 10\ndiameter_m = 0.004\n";
+  auto straddling = build(box + pack + "region = {shape = \"box\", min_m = [0.02, 0, 0], max_m = [0.06, 0.04, 0.04]}\n");
+  const auto m = error_of([&] { (void)straddling.insert(0.0, 0.0); });
+  EXPECT_NE(m.find("of the 10 packed particles lie there"), std::string::npos) << m;
+  EXPECT_NE(m.find("outside [[walls]] #1 (box)"), std::string::npos) << m;
+  // Above the open top is not outside: the particles fall in.
+  auto above = build(box + pack + "region = {shape = \"box\", min_m = [0, 0, 0.25], max_m = [0.04, 0.04, 0.3]}\n");
+  EXPECT_EQ(above.insert(0.0, 0.0).size(), 10u);
+  // Far outside, already the region's centre is refused when the scene is read.
+  EXPECT_NE(error_of([&] { (void)build(box + pack + "region = {shape = \"box\", min_m = [1, 1, 0], max_m = [1.1, 1.1, 0.1]}\n"); })
+                .find("its centre is at (1.05, 1.05, 0.05) m, outside [[walls]] #1 (box)"),
+            std::string::npos);
+}
+
+// Issue 13, item 3: a 1e6 kg/s inlet inserted 94 particles and owed the rest without a word. The
+// face of 0.03 m x 0.03 m at 0.5 m/s passes at most 1000 kg/m3 x 9e-4 m2 x 0.5 m/s x 2/3 x 0.547.
+TEST(Inlet, RefusesAMassFlowItsFaceCannotPass) {
+  const std::string text = std::string(kInlet).replace(std::string(kInlet).find("mass_rate_kg_per_s = 0.002"), 26,
+                                                       "mass_rate_kg_per_s = 1e6");
+  const std::string m = error_of([&] { (void)build(text); });
+  const double most = 1000 * 9e-4 * 0.5 * 2.0 / 3.0 * 0.547;
+  EXPECT_NE(m.find(fmt::format("carry at most {:.4g} kg/s", most)), std::string::npos) << m;
+  EXPECT_NE(m.find("1e+06 kg/s"), std::string::npos) << m;
 }
 
 }  // namespace

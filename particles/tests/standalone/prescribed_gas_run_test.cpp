@@ -135,6 +135,19 @@ TEST(PrescribedGasRun, UnknownModelListsTheValidOnes) {
   EXPECT_NE(m.find("constant_rate"), std::string::npos) << m;
 }
 
+// Issue 13, item 12: a pure droplet (no solids) was made to give a moisture key that it then
+// ignored (its water is set by its diameter). It needs none now, and one given is refused.
+TEST(PrescribedGasRun, ADropletTakesNoMoistureKey) {
+  std::string scene = kScene;
+  scene.replace(scene.find("dry_density_kg_per_m3 = 1200.0"), 30, "dry_density_kg_per_m3 = 0.0");
+  scene.replace(scene.find("\"receding_core\"\ncrust_porosity = 0.4"), 36, "\"constant_rate\"");
+  scene.replace(scene.find("{ distribution = \"uniform\", min = 2e-3, max = 4e-3 }"), 52, "1e-3");  // dries in ~1000 s
+  const std::string refused = RunFolder(scene).error_of_run();
+  EXPECT_NE(refused.find("[particles] moisture_dry_basis: a pure droplet"), std::string::npos) << refused;
+  scene.erase(scene.find("moisture_dry_basis = 0.3\n"), 25);
+  EXPECT_EQ(RunFolder(scene).run(), 0);
+}
+
 TEST(PrescribedGasRun, ScheduleOutOfOrderIsRejected) {
   std::string scene = kScene;
   scene.replace(scene.find("time_s = 30.0"), 13, "time_s = -1.0");

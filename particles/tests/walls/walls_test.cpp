@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <sstream>
 
 #include "contact/hertz_mindlin.hpp"
 #include "dem/dem_test_support.hpp"
@@ -71,6 +73,53 @@ TEST(Stl, ReadsAsciiAndBinaryFilesWithTheSameTriangles) {
       }
     std::filesystem::remove(path);
   }
+}
+
+std::string stl_error(const std::filesystem::path& path) {
+  try {
+    (void)walls::read_stl(path);
+  } catch (const std::runtime_error& e) {
+    std::filesystem::remove(path);
+    return e.what();
+  }
+  std::filesystem::remove(path);
+  return "read without error";
+}
+
+std::filesystem::path with_bytes(const std::filesystem::path& path, const std::function<void(std::string&)>& change) {
+  std::stringstream buf;
+  buf << std::ifstream(path, std::ios::binary).rdbuf();
+  std::string data = buf.str();
+  change(data);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << data;
+  return path;
+}
+
+// Issue 13, item 9: a binary STL with a NaN vertex said "cannot create std::vector larger than
+// max_size()"; every malformed STL now names what is wrong with it.
+TEST(Stl, MalformedFilesAreRefusedWithTheReason) {
+  const auto tris = square(0.05);
+  const auto nan_vertex = with_bytes(write_binary(tris), [](std::string& d) {
+    const float nan = std::nanf("");
+    std::memcpy(d.data() + 84 + 12 + 4, &nan, 4);  // triangle 1, vertex 1, y
+  });
+  EXPECT_NE(stl_error(nan_vertex).find("vertex 1 of triangle 1 is (-0.05, nan, 0): not finite"), std::string::npos);
+  const auto truncated = with_bytes(write_binary(tris), [](std::string& d) { d.resize(d.size() - 10); });
+  EXPECT_NE(stl_error(truncated).find("header says 2 triangles, which take 184 bytes, but the file holds 174"),
+            std::string::npos);
+  const auto huge_count = with_bytes(write_binary(tris), [](std::string& d) {
+    const std::uint32_t n = 0xFFFFFFFF;
+    std::memcpy(d.data() + 80, &n, 4);
+  });
+  EXPECT_NE(stl_error(huge_count).find("4294967295 triangles"), std::string::npos);
+  const auto two_vertices = with_bytes(write_ascii(tris), [](std::string& d) {
+    d.erase(d.find("   vertex"), d.find('\n', d.find("   vertex")) + 1 - d.find("   vertex"));
+  });
+  EXPECT_NE(stl_error(two_vertices).find("facet 1 has 2 vertices"), std::string::npos);
+  const auto word = with_bytes(write_ascii(tris), [](std::string& d) { d.replace(d.find("vertex ") + 7, 5, "abc  "); });
+  EXPECT_NE(stl_error(word).find("is not three numbers"), std::string::npos);
+  const auto flat = write_ascii({Triangle{{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}}}});
+  EXPECT_NE(stl_error(flat).find("zero area"), std::string::npos);
 }
 
 // A sphere pressed by overlap delta onto the tessellated floor feels the Hertz force of one
