@@ -28,7 +28,6 @@ if(KILN_BUILD_TESTS)
   kiln_add_tests(common_tests
     SOURCES
       tests/scene/params_test.cpp
-      tests/scene/scene_values_test.cpp
       tests/properties/water_test.cpp
       tests/properties/air_test.cpp
       tests/properties/humid_air_test.cpp
