@@ -111,7 +111,7 @@ def solver_check(build, scene, threads, quiet):
     before the runner reads it. Quiet (before a run): their output only when they refuse. Exits with
     the status of the first that refuses; returns (mode, data)."""
     if not scene.is_file():
-        fail(f"{scene}: no such scene file", 2)
+        fail(f"{scene}: {'not a file' if scene.exists() else 'no such file'}; expected a scene (TOML)", 2)
 
     def check(command):
         command = command + [str(scene), "--threads", str(threads), "--check"]

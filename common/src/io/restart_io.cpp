@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "kiln/scene/quantities.hpp"
+
 namespace kiln::restart {
 
 void write_arrays(const h5::Group& g, const Arrays& arrays) {
@@ -39,7 +41,7 @@ const std::vector<double>& take(const Arrays& a, const std::string& name, std::s
 }
 
 long windows_per_restart(const Params& run, double window_s) {
-  const double interval = run.number_or("restart_interval_s", 0.0, Range::non_negative());
+  const double interval = run.number_or("restart_interval_s", 0.0, quantity::time_s);
   return interval > 0 ? std::max(1L, std::lround(interval / window_s)) : 0;
 }
 

@@ -1,6 +1,7 @@
 #include "grid/grid.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "grid/ghosts.hpp"
 #include "grid/shapes.hpp"
@@ -48,6 +49,27 @@ std::size_t Grid::fluid_cells() const {
   return count;
 }
 
+namespace {
+
+// kiln-fluid holds about 660 bytes per cell (fields, face arrays, multigrid levels, sources; measured:
+// a 100 x 100 x 100 grid checks with 662 MB of resident memory, 50 x 50 x 50 with 103 MB).
+constexpr double bytes_per_cell = 700.0;
+
+double physical_memory_bytes() {
+  return static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+}
+
+// A grid the machine cannot hold is refused here, not by std::bad_alloc (or the kernel) later.
+void require_memory_for(const Params& g, double cells) {
+  const double needed = cells * bytes_per_cell, memory = physical_memory_bytes();
+  if (memory > 0 && needed > memory)
+    g.fail("cells", fmt::format("{:.3g} cells need about {:.3g} GB ({:g} bytes each), more than this machine's {:.3g} GB of "
+                                "memory; use fewer cells",
+                                cells, 1e-9 * needed, bytes_per_cell, 1e-9 * memory));
+}
+
+}  // namespace
+
 Grid read_grid(const Params& fluid, std::array<bool, 3> periodic) {
   const auto g = fluid.table("grid");
   const auto origin = read_point_or(g, "origin_m", {0.0, 0.0, 0.0});
@@ -62,7 +84,9 @@ Grid read_grid(const Params& fluid, std::array<bool, 3> periodic) {
     h[d] = size[d] / n[d];
     o[d] = origin[d];
   }
-  if (static_cast<double>(n[0]) * n[1] * n[2] > 2.0e8) g.fail("cells", "more than 2e8 cells do not fit this solver");
+  const double count = static_cast<double>(n[0]) * n[1] * n[2];
+  if (count > 2.0e8) g.fail("cells", "more than 2e8 cells do not fit this solver");
+  require_memory_for(g, count);
   Grid grid(o, h, n, periodic);
   for (const auto& t : fluid.tables("solid")) {
     const Shape s = read_shape(t);

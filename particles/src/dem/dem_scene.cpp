@@ -20,7 +20,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   DemScene d;
   const auto dem_table = scene.table("dem");
   auto settings = DemSettings::from_scene(dem_table);
-  d.restart_interval_s = dem_table.number_or("restart_interval_s", 0.0, Range::non_negative());
+  d.restart_interval_s = dem_table.number_or("restart_interval_s", 0.0, quantity::time_s);
   if (dem_table.has("restart_from")) {
     std::filesystem::path p = dem_table.string("restart_from");
     if (p.is_relative()) p = scene.directory() / p;

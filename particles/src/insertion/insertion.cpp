@@ -20,6 +20,7 @@ StartState read_start(const Params& p) {
   s.omega = {omega[0], omega[1], omega[2]};
   s.temperature_K = p.number_or("temperature_K", 293.15, quantity::temperature_K);
   s.moisture_dry_basis = p.number_or("moisture_dry_basis", 0.0, Range::non_negative());
+  s.moisture_where = p.location("moisture_dry_basis");
   return s;
 }
 

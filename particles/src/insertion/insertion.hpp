@@ -27,6 +27,7 @@ struct StartState {
   Vec3 velocity, omega;
   double temperature_K = 293.15;
   double moisture_dry_basis = 0;  // for ThermalCore::append (ignored by the DEM)
+  SourceWhere moisture_where;     // where the scene gives it, for a particle the thermal core refuses
 };
 
 class Inserter {

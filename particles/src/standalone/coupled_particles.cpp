@@ -193,6 +193,9 @@ CoupledParticles CoupledParticles::from_scene(const SceneFile& scene, bool check
   CoupledParticles c;
   const bool thermal_models = scene.has("heat_transfer") || scene.has("drying") || scene.has("contact_heat");
   if (scene.has("dem")) {
+    if (scene.has("particles"))
+      scene.root().fail("particles", "[particles] places fixed particles; with [dem] the particles come from "
+                                     "[[insertion]] (remove one of the two)");
     c.dem.emplace(dem::build_dem_scene(scene));
     if (thermal_models) c.thermal.emplace(scene);
     return c;
@@ -245,7 +248,8 @@ void CoupledParticles::insert(double t, double dt, const std::function<void(std:
     if (a.empty()) continue;
     if (thermal)
       for (std::size_t i : a) {
-        thermal->append({2 * sys.radius(i), sys.temperature(i), ins->start().moisture_dry_basis});
+        append_inserted(*thermal, {2 * sys.radius(i), sys.temperature(i), ins->start().moisture_dry_basis},
+                        ins->start().moisture_where);
         sys.set_mass_radius(i, thermal->mass_kg(i), 0.5 * thermal->diameter_m()[i]);
       }
     added(a.front(), a.size());

@@ -17,6 +17,7 @@
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "standalone/dem_step_check.hpp"
+#include "standalone/particle_batch.hpp"
 #include "standalone/run_modes.hpp"
 #include "standalone/run_output.hpp"
 #include "standalone/run_settings.hpp"
@@ -32,11 +33,11 @@ using dem::DemScene;
 struct DemThermal {
   std::optional<ThermalCore> core;
 
-  void append(DemScene& d, const std::vector<std::size_t>& added, double moisture) {
+  void append(DemScene& d, const std::vector<std::size_t>& added, const insertion::StartState& start) {
     if (!core) return;
     auto& sys = *d.system;
     for (std::size_t i : added) {
-      core->append({2 * sys.radius(i), sys.temperature(i), moisture});
+      append_inserted(*core, {2 * sys.radius(i), sys.temperature(i), start.moisture_dry_basis}, start.moisture_where);
       sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
     }
   }
@@ -56,7 +57,7 @@ struct DemThermal {
 void insert(DemScene& d, DemThermal& thermal, double t, double dt) {
   for (auto& ins : d.inserters) {
     const auto added = ins->insert(*d.system, t, dt);
-    thermal.append(d, added, ins->start().moisture_dry_basis);
+    thermal.append(d, added, ins->start());
   }
 }
 

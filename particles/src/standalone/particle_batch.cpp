@@ -1,6 +1,7 @@
 #include "standalone/particle_batch.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <random>
 #include <stdexcept>
 
@@ -77,6 +78,14 @@ void append_particle(const SceneFile& scene, ThermalCore& core, const ParticleSp
     core.append(spec);
   } catch (const std::invalid_argument& e) {
     refuse_particle(scene, core, e);
+  }
+}
+
+void append_inserted(ThermalCore& core, const ParticleSpec& spec, const SourceWhere& where) {
+  try {
+    core.append(spec);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(where, fmt::format("[[insertion]] moisture_dry_basis: {}", e.what()));
   }
 }
 

@@ -43,6 +43,9 @@ class ParticleBatch {
 
 /// Appends `spec` to `core`; a particle the core refuses is a [particles] scene error.
 void append_particle(const SceneFile& scene, ThermalCore& core, const ParticleSpec& spec);
+/// Appends a particle an [[insertion]] placed; one the core refuses is a scene error at the
+/// inserter's moisture_dry_basis (`where`).
+void append_inserted(ThermalCore& core, const ParticleSpec& spec, const SourceWhere& where);
 /// Checks every particle of the batch as append_particle would (when there is a core), one at a
 /// time, without holding them (a --check of 5e7 particles); returns the largest diameter [m].
 double check_particles(const SceneFile& scene, const ParticleBatch& batch, const ThermalCore* core);

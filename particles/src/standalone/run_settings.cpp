@@ -19,7 +19,7 @@ RunSettings RunSettings::from_scene(const SceneFile& scene) {
   RunSettings s;
   s.end_time_s = run.number("end_time_s", quantity::duration_s);
   s.window_s = run.number("window_s", Range::left_open(0.0, s.end_time_s));
-  s.output_interval_s = run.number_or("output_interval_s", s.window_s, Range::at_least(s.window_s));
+  s.output_interval_s = run.number_or("output_interval_s", s.window_s, Range::closed(s.window_s, quantity::duration_s.hi));
   if (s.end_time_s / s.window_s > quantity::max_windows)
     run.fail("window_s", fmt::format("{:g} s makes {:.3g} windows of the end time {:g} s, more than {:g}; choose a "
                                      "longer window", s.window_s, s.end_time_s / s.window_s, s.end_time_s,

@@ -310,5 +310,41 @@ TEST(CoupledRun, APeerThatDiesMidRunEndsTheRunWithinSeconds) {
   std::printf("the run ended %.2f s after it started: %s\n", seconds, message.c_str());
 }
 
+// The scene error of a coupled run that the fluid's cells reveal (issue 13, items 3 and 9): a fixed
+// particle outside the announced block, and a block whose every cell is solid (that was exit 1).
+std::string scene_error_against(const Folder& f, const std::string& name, const bridge::CartesianBlock& cells,
+                                const std::string& position) {
+  const std::string scene = std::string("[run]\nmode = \"coupled\"\nend_time_s = 2.0\nwindow_s = 1.0\n") + kCoupling +
+                            "[particles]\ncount = 1\ndiameter_m = 2e-3\ntemperature_K = 300.0\npositions_m = " + position +
+                            "\n" + kThermal;
+  auto peer = std::async(std::launch::async, [&] { return testing::serve_uniform_gas(f.endpoint(name), cells, UniformGas{}); });
+  const auto options = f.options(scene, name);
+  std::string message = "no scene error";
+  try {
+    (void)run_coupled(SceneFile::load(options.scene_file), options);
+  } catch (const SceneError& e) {
+    message = e.what();
+  }
+  (void)peer.get();
+  return message;
+}
+
+TEST(CoupledRun, AFixedParticleOutsideTheFluidsCellsIsASceneError) {
+  Folder f;
+  const auto m = scene_error_against(f, "outside", bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2}),
+                                     "[0.5, 0.01, 0.01]");
+  EXPECT_NE(m.find("particle 1 at (0.5, 0.01, 0.01) m is outside the cells"), std::string::npos) << m;
+  EXPECT_NE(m.find("x 0..0.02"), std::string::npos) << m;
+}
+
+TEST(CoupledRun, AllSolidCellsAreASceneError) {
+  Folder f;
+  auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2});
+  std::fill(cells.solid.begin(), cells.solid.end(), std::uint8_t{1});
+  const auto m = scene_error_against(f, "solid", cells, "[0.01, 0.01, 0.01]");
+  EXPECT_NE(m.find("all 8 cells"), std::string::npos) << m;
+  EXPECT_NE(m.find("no fluid cell is left"), std::string::npos) << m;
+}
+
 }  // namespace
 }  // namespace kiln::particles
