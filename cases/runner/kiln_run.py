@@ -4,7 +4,10 @@
 Usage (normally through ./kiln run / ./kiln check):
     kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S] [--continue]
 
-The scene's [run] mode decides which processes run:
+Before anything else the scene is checked by the executables themselves (kiln-particles --check,
+then kiln-fluid --check for a coupled kiln-fluid run): a scene they refuse ends with their one
+file:line error line and exit status 2, and no process starts. The scene's [run] mode decides which
+processes run:
     prescribed_gas, dem   kiln-particles alone
     coupled               kiln-particles and kiln-fluid joined by the bridge
 Logs of each process go to the terminal and to DIR/<process>.log. Every few seconds the runner
