@@ -9,8 +9,6 @@ boundary; trim_outputs() drops the rows and snapshots the continued run will wri
     output time of each side's restart file, which drops the extra row a stop between output times
     writes, so that the continued run's files read as those of an uninterrupted run.
 """
-import h5py
-
 PARTICLES_RESTART = "particles_restart.h5"
 FLUID_RESTART = "fluid_restart.h5"
 WINDOW_FILES = {"particles": ("ledger.csv",), "fluid": ("balance.csv", "probes.csv")}
@@ -23,6 +21,7 @@ class CannotContinue(Exception):
 
 def stamp(path):
     """(window, time_s, regular_output_s) of a restart file."""
+    import h5py  # here, not at the top: every ./kiln check imports this module, few continue a run
     if not path.exists():
         raise CannotContinue(f"no {path.name} in {path.parent}: only a coupled run that stopped (Ctrl-C, or "
                              f"[run] restart_interval_s) can be continued")
@@ -67,6 +66,7 @@ def trim_csv(path, limit):
 
 def trim_particles_h5(path, limit):
     """particles.h5: snapshot groups (moving particles) or rows of the series (fixed ones) after `limit`."""
+    import h5py
     if not path.exists():
         return
     with h5py.File(path, "r+") as f:
@@ -82,6 +82,7 @@ def trim_particles_h5(path, limit):
 
 
 def trim_fields_h5(path, limit):
+    import h5py
     if not path.exists():
         return
     with h5py.File(path, "r+") as f:

@@ -64,7 +64,6 @@ PLOTS = HERE.parent / "plots"
 sys.path.insert(0, str(HERE))
 import continue_run  # noqa: E402
 import coupled_ledger  # noqa: E402
-import run_xdmf  # noqa: E402
 
 # One script per figure family, drawn when its input exists: (script, input file, output).
 PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
@@ -405,6 +404,7 @@ def plot(out):
 def after_coupled(out, outcome):
     """run.xmf and the cross-process ledger; returns the ledger's exit status (0 when it closes or a
     failed run was not checked)."""
+    import run_xdmf  # h5py and numpy: imported by the runs that need them, not by every ./kiln check
     try:
         path, frames, notes = run_xdmf.write(out)
         say(f"{path.name}: {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))

@@ -201,8 +201,11 @@ void read_boundary_patches(const Params& fluid, const Grid& grid, const Boundary
       y[d] = std::clamp(y[d], region.min_m[d], region.max_m[d]);
       return std::abs(y[d] - x[d]) <= 1e-9 * (1.0 + std::abs(x[d])) && region.contains(y);
     });
-    if (faces == 0) t.fail("min_m", fmt::format("the patch's box covers the centre of no face of {}: {}", side_name,
-                                                describe_side(grid, side)));
+    if (faces == 0)
+      t.fail("min_m", fmt::format("the patch's box x {:g}..{:g}, y {:g}..{:g}, z {:g}..{:g} m covers the centre of no "
+                                  "face of {}: {}",
+                                  region.min_m[0], region.max_m[0], region.min_m[1], region.max_m[1], region.min_m[2],
+                                  region.max_m[2], side_name, describe_side(grid, side)));
   }
   require_outlet(b, boundaries);
 }

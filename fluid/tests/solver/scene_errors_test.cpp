@@ -84,8 +84,10 @@ TEST(SceneErrors, APatchOrAProbeOutsideTheGridIsRefusedWithTheGridsExtent) {
   std::string text = testing::cavity_scene(8, 100, 1.0);
   const auto patch = error_of(text + "[[fluid.boundaries.patch]]\nside = \"x_min\"\nmin_m = [0, 2, 0]\n"
                                      "max_m = [0, 3, 1]\ntype = \"wall\"\n");
-  EXPECT_NE(patch.find("covers the centre of no face of x_min: the grid spans x 0..1, y 0..1, z 0..0.125 m"),
-            std::string::npos) << patch;
+  EXPECT_NE(patch.find("box x 0..0, y 2..3, z 0..1 m covers the centre of no face of x_min: "
+                       "the grid spans x 0..1, y 0..1, z 0..0.125 m"),
+            std::string::npos)
+      << patch;
   const auto scene = SceneFile::parse(text + "[[fluid.output.probe]]\nposition_m = [0.5, 5.0, 0.05]\n", "probe.toml");
   const FluidSolver solver(scene);
   try {

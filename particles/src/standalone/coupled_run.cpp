@@ -203,6 +203,7 @@ class CoupledRun {
   void start_particles();
   // after it attaches
   void attach();
+  void check_block(const bridge::CartesianBlock& block) const;
   void start_books();
   void start_pending();
   // one window
@@ -343,21 +344,25 @@ void CoupledRun::attach() {
   spdlog::info("fluid attached: {}; exchanged: particles -> fluid [{}], fluid -> particles [{}]",
                controller_->peer().describe(), field_list(controller_->schema().controller_writes),
                field_list(controller_->schema().fluid_writes));
-  if (const auto* block = std::get_if<bridge::CartesianBlock>(&controller_->cells())) {
-    const Vec3 lo{block->origin[0], block->origin[1], block->origin[2]};
-    const Vec3 size{block->spacing[0] * static_cast<double>(block->counts[0]),
-                    block->spacing[1] * static_cast<double>(block->counts[1]),
-                    block->spacing[2] * static_cast<double>(block->counts[2])};
-    // The fluid's scene made every cell solid: a scene error (exit 2), not a failure of the run.
-    if (std::ranges::all_of(block->solid, [](std::uint8_t s) { return s != 0; }))
-      throw SceneError({options_.scene_file.string(), 0},
-                       fmt::format("all {} cells {} announced are solid: no fluid cell is left for the gas; check the "
-                                   "fluid's solid regions", block->solid.size(), controller_->peer().describe()));
-    particles_.check_inside(scene_, lo, lo + size, fmt::format("the cells {} announced", controller_->peer().describe()));
-  }
+  if (const auto* block = std::get_if<bridge::CartesianBlock>(&controller_->cells())) check_block(*block);
   locator_ = coupling::make_locator(controller_->cells());
   wc_.emplace(*locator_, drag_.options, thermal_ ? coupling::default_thermal_samples : 0);
   parallel_ = controller_->schema().scheme == bridge::Scheme::parallel;
+}
+
+// The block the fluid announced must hold gas, and hold it where the fixed particles are: both are
+// scene errors (exit status 2), of the fluid's scene or of this one, not failures of the run.
+void CoupledRun::check_block(const bridge::CartesianBlock& block) const {
+  const std::string peer = controller_->peer().describe();
+  if (std::ranges::all_of(block.solid, [](std::uint8_t s) { return s != 0; }))
+    throw SceneError({options_.scene_file.string(), 0},
+                     fmt::format("all {} cells {} announced are solid: no fluid cell is left for the gas; check the "
+                                 "fluid's solid regions", block.solid.size(), peer));
+  const Vec3 lo{block.origin[0], block.origin[1], block.origin[2]};
+  const Vec3 size{block.spacing[0] * static_cast<double>(block.counts[0]),
+                  block.spacing[1] * static_cast<double>(block.counts[1]),
+                  block.spacing[2] * static_cast<double>(block.counts[2])};
+  particles_.check_inside(scene_, lo, lo + size, fmt::format("the cells {} announced", peer));
 }
 
 // The output files and books: appended to when continuing, else started with the row at t = 0.
