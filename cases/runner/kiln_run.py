@@ -4,7 +4,10 @@
 Usage (normally through ./kiln run / ./kiln check):
     kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S] [--continue]
 
-The scene's [run] mode decides which processes run:
+Before anything else the scene is checked by the executables themselves (kiln-particles --check,
+then kiln-fluid --check for a coupled kiln-fluid run): a scene they refuse ends with their one
+file:line error line and exit status 2, and no process starts. The scene's [run] mode decides which
+processes run:
     prescribed_gas, dem   kiln-particles alone
     coupled               kiln-particles and kiln-fluid joined by the bridge
 Logs of each process go to the terminal and to DIR/<process>.log. Every few seconds the runner
@@ -65,7 +68,6 @@ PLOTS = HERE.parent / "plots"
 sys.path.insert(0, str(HERE))
 import continue_run  # noqa: E402
 import coupled_ledger  # noqa: E402
-import run_xdmf  # noqa: E402
 
 # One script per figure family, drawn when its input exists: (script, input file, output).
 PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
@@ -90,17 +92,56 @@ def fail(message, code=1):
     sys.exit(code)
 
 
+MODES = ("prescribed_gas", "dem", "coupled")
+
+
 def read_scene(scene):
+    """The scene's [run] mode and its tables. The solvers have checked the scene first (solver_check),
+    so this reads a valid TOML file; whatever it still finds wrong is refused in one line too."""
     try:
         with open(scene, "rb") as f:
             data = tomllib.load(f)
-    except tomllib.TOMLDecodeError as e:
-        fail(f"{scene}: TOML syntax error: {e}", 2)
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        fail(f"{scene}: not a readable TOML scene: {e}", 2)
     except OSError as e:
         fail(f"{scene}: {e.strerror}", 2)
-    mode = data.get("run", {}).get("mode")
-    if mode is None:
-        fail(f"{scene}: [run] mode is missing (prescribed_gas, dem or coupled)", 2)
+    for table in ("run", "coupling"):
+        if not isinstance(data.setdefault(table, {}), dict):
+            fail(f"{scene}: {table} must be a table ([{table}])", 2)
+    mode = data["run"].get("mode")
+    if mode not in MODES:
+        fail(f"{scene}: [run] mode must be one of {', '.join(MODES)}", 2)
+    if not isinstance(data["coupling"].get("fluid", "kiln-fluid"), str):
+        fail(f"{scene}: [coupling] fluid must be a string (kiln-fluid or a path)", 2)
+    return mode, data
+
+
+def solver_check(build, scene, threads, quiet, solver_args=()):
+    """kiln-particles --check, then for a coupled run kiln-fluid --check (or that the fluid code named
+    by [coupling] fluid exists): the solvers own the scene's keys and refuse a bad scene with file:line
+    before the runner reads it. Quiet (before a run): their output only when they refuse. Exits with
+    the status of the first that refuses; returns (mode, data)."""
+    if not scene.is_file():
+        fail(f"{scene}: {'not a file' if scene.exists() else 'no such file'}; expected a scene (TOML)", 2)
+
+    def check(command):
+        command = command + [str(scene), "--threads", str(threads), *solver_args, "--check"]
+        if not quiet:
+            return subprocess.run(command, stdin=subprocess.DEVNULL).returncode
+        done = subprocess.run(command + ["--log-level", "error"], capture_output=True, text=True, errors="replace",
+                              stdin=subprocess.DEVNULL)
+        if done.returncode:
+            sys.stderr.write(done.stdout + done.stderr)
+        return done.returncode
+
+    code = check([str(build / "particles" / "kiln-particles")])
+    if code:
+        sys.exit(code)
+    mode, data = read_scene(scene)
+    if mode == "coupled":
+        fluid = fluid_command(build, scene, data)  # refuses a fluid code that is not there
+        if fluid == [str(build / "fluid" / "kiln-fluid")] and (code := check(fluid)):
+            sys.exit(code)
     return mode, data
 
 
@@ -489,6 +530,7 @@ def plot(out, scene):
 def after_coupled(out, outcome):
     """run.xmf and the cross-process ledger; returns the ledger's exit status (0 when it closes or a
     failed run was not checked)."""
+    import run_xdmf  # h5py and numpy: imported by the runs that need them, not by every ./kiln check
     try:
         path, frames, notes = run_xdmf.write(out)
         say(f"{path.name}: {frames} output times" + (f" ({'; '.join(notes)})" if notes else ""))
@@ -610,19 +652,14 @@ def main():
 
     scene = args.scene.resolve()
     build = args.build.resolve()
-    mode, data = read_scene(scene)
+    mode, data = solver_check(build, scene, args.threads, quiet=not args.check, solver_args=solver_args)
+    if args.check:
+        sys.exit(0)
     set_openmp_spins(mode, data)
     particles = build / "particles" / "kiln-particles"
     out = (args.out or pathlib.Path("runs") / scene.parent.name).resolve()
     common = [str(scene), "--threads", str(args.threads)] + solver_args
-    if args.check:
-        code = subprocess.run([str(particles)] + common + ["--check"]).returncode
-        if code == 0 and mode == "coupled" and data.get("coupling", {}).get("fluid", "kiln-fluid") == "kiln-fluid":
-            code = subprocess.run([str(build / "fluid" / "kiln-fluid")] + common + ["--check"]).returncode
-        sys.exit(code)
-    if mode not in ("prescribed_gas", "dem", "coupled"):
-        fail(f"{scene}: [run] mode '{mode}' is not one of prescribed_gas, dem, coupled", 2)
-    run = data.get("run", {})
+    run = data["run"]
     started = time.monotonic()
     if args.resume and not out.is_dir():  # nothing to continue: create nothing
         fail(f"--continue: there is no run in {out} to continue" + ("" if args.out else " (give its folder with --out DIR)"),

@@ -1,7 +1,12 @@
 #include "grid/grid.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include "grid/ghosts.hpp"
 #include "grid/shapes.hpp"
+#include "kiln/scene/quantities.hpp"
+#include "kiln/scene/vectors.hpp"
 
 namespace kiln::fluid {
 
@@ -15,6 +20,19 @@ void Grid::set_solid(int i, int j, int k, bool s) { solid_[static_cast<std::size
 void Grid::finish_solids() {
   // Ghost cells beyond a non-periodic side are not solid (the boundary condition decides there).
   fill_ghosts(layout_, periodic_, solid_, GhostRule::zero);
+}
+
+bool Grid::contains(const std::array<double, 3>& x) const {
+  for (int d = 0; d < 3; ++d)
+    if (!(x[d] >= origin_[d] && x[d] <= origin_[d] + layout_.n[d] * spacing_[d])) return false;
+  return true;
+}
+
+std::string Grid::extent() const {
+  std::string span;
+  for (int d = 0; d < 3; ++d)
+    span += fmt::format("{}{} {:g}..{:g}", d == 0 ? "" : ", ", "xyz"[d], origin_[d], origin_[d] + layout_.n[d] * spacing_[d]);
+  return span + " m";
 }
 
 CartesianBlock Grid::block() const {
@@ -31,10 +49,31 @@ std::size_t Grid::fluid_cells() const {
   return count;
 }
 
+namespace {
+
+// kiln-fluid holds about 660 bytes per cell (fields, face arrays, multigrid levels, sources; measured:
+// a 100 x 100 x 100 grid checks with 662 MB of resident memory, 50 x 50 x 50 with 103 MB).
+constexpr double bytes_per_cell = 700.0;
+
+double physical_memory_bytes() {
+  return static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+}
+
+// A grid the machine cannot hold is refused here, not by std::bad_alloc (or the kernel) later.
+void require_memory_for(const Params& g, double cells) {
+  const double needed = cells * bytes_per_cell, memory = physical_memory_bytes();
+  if (memory > 0 && needed > memory)
+    g.fail("cells", fmt::format("{:.3g} cells need about {:.3g} GB ({:g} bytes each), more than this machine's {:.3g} GB of "
+                                "memory; use fewer cells",
+                                cells, 1e-9 * needed, bytes_per_cell, 1e-9 * memory));
+}
+
+}  // namespace
+
 Grid read_grid(const Params& fluid, std::array<bool, 3> periodic) {
   const auto g = fluid.table("grid");
-  const auto origin = g.numbers_or("origin_m", {0.0, 0.0, 0.0}, Range::any(), 3);
-  const auto size = g.numbers("size_m", Range::positive(), 3);
+  const auto origin = read_point_or(g, "origin_m", {0.0, 0.0, 0.0});
+  const auto size = g.numbers("size_m", quantity::length_m, 3);
   const auto cells = g.numbers("cells", Range::closed(1, 1 << 14), 3);
   std::array<int, 3> n{};
   std::array<double, 3> h{};
@@ -45,7 +84,9 @@ Grid read_grid(const Params& fluid, std::array<bool, 3> periodic) {
     h[d] = size[d] / n[d];
     o[d] = origin[d];
   }
-  if (static_cast<double>(n[0]) * n[1] * n[2] > 2.0e8) g.fail("cells", "more than 2e8 cells do not fit this solver");
+  const double count = static_cast<double>(n[0]) * n[1] * n[2];
+  if (count > 2.0e8) g.fail("cells", "more than 2e8 cells do not fit this solver");
+  require_memory_for(g, count);
   Grid grid(o, h, n, periodic);
   for (const auto& t : fluid.tables("solid")) {
     const Shape s = read_shape(t);

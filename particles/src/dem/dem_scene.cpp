@@ -2,6 +2,7 @@
 
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
+#include "kiln/scene/quantities.hpp"
 #include "walls/registry.hpp"
 
 namespace kiln::particles::dem {
@@ -19,7 +20,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   DemScene d;
   const auto dem_table = scene.table("dem");
   auto settings = DemSettings::from_scene(dem_table);
-  d.restart_interval_s = dem_table.number_or("restart_interval_s", 0.0, Range::non_negative());
+  d.restart_interval_s = dem_table.number_or("restart_interval_s", 0.0, quantity::time_s);
   if (dem_table.has("restart_from")) {
     std::filesystem::path p = dem_table.string("restart_from");
     if (p.is_relative()) p = scene.directory() / p;
@@ -31,7 +32,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   const bool has_material = scene.has("material");
   if (has_material) {
     const auto m = scene.table("material");
-    d.density_kg_per_m3 = m.number("dry_density_kg_per_m3", Range::positive());
+    d.density_kg_per_m3 = m.number("dry_density_kg_per_m3", Range::left_open(0.0, quantity::dry_density_kg_per_m3.hi));
   }
   if (scene.has("contact_heat")) {
     heat = select<contact_heat::ContactHeatModel>(contact_heat::contact_heat_models(), "contact_heat",
@@ -61,6 +62,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   }
   d.outlets = outlets::outlets_from_scene(scene);
   d.system = std::make_unique<DemSystem>(settings, std::move(contact), std::move(walls), std::move(heat));
+  for (const auto& ins : d.inserters) ins->check_walls(d.system->walls());
   return d;
 }
 

@@ -20,6 +20,7 @@
 #include "kiln/log/progress.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "standalone/dem_step_check.hpp"
+#include "standalone/particle_batch.hpp"
 #include "standalone/run_modes.hpp"
 #include "standalone/run_output.hpp"
 #include "standalone/run_settings.hpp"
@@ -42,11 +43,11 @@ struct DemThermal {
   std::optional<ThermalLedger> ledger;  // from the particles present at the start on
   std::unique_ptr<CsvWriter> ledger_csv;
 
-  void append(DemScene& d, const std::vector<std::size_t>& added, double moisture) {
+  void append(DemScene& d, const std::vector<std::size_t>& added, const insertion::StartState& start) {
     if (!core) return;
     auto& sys = *d.system;
     for (std::size_t i : added) {
-      core->append({2 * sys.radius(i), sys.temperature(i), moisture});
+      append_inserted(*core, {2 * sys.radius(i), sys.temperature(i), start.moisture_dry_basis}, start.moisture_where);
       sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
       if (ledger) ledger->record_insertion(*core, i);
     }
@@ -107,7 +108,7 @@ struct DemThermal {
 void insert(DemScene& d, DemThermal& thermal, double t, double dt) {
   for (auto& ins : d.inserters) {
     const auto added = ins->insert(*d.system, t, dt);
-    thermal.append(d, added, ins->start().moisture_dry_basis);
+    thermal.append(d, added, ins->start());
   }
 }
 
