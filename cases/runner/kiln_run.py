@@ -116,7 +116,7 @@ def read_scene(scene):
     return mode, data
 
 
-def solver_check(build, scene, threads, quiet, solver_args=()):
+def solver_check(build, scene, threads, quiet):
     """kiln-particles --check, then for a coupled run kiln-fluid --check (or that the fluid code named
     by [coupling] fluid exists): the solvers own the scene's keys and refuse a bad scene with file:line
     before the runner reads it. Quiet (before a run): their output only when they refuse. Exits with
@@ -125,7 +125,7 @@ def solver_check(build, scene, threads, quiet, solver_args=()):
         fail(f"{scene}: {'not a file' if scene.exists() else 'no such file'}; expected a scene (TOML)", 2)
 
     def check(command):
-        command = command + [str(scene), "--threads", str(threads), *solver_args, "--check"]
+        command = command + [str(scene), "--threads", str(threads), "--check"]
         if not quiet:
             return subprocess.run(command, stdin=subprocess.DEVNULL).returncode
         done = subprocess.run(command + ["--log-level", "error"], capture_output=True, text=True, errors="replace",
@@ -652,7 +652,7 @@ def main():
 
     scene = args.scene.resolve()
     build = args.build.resolve()
-    mode, data = solver_check(build, scene, args.threads, quiet=not args.check, solver_args=solver_args)
+    mode, data = solver_check(build, scene, args.threads, quiet=not args.check)
     if args.check:
         sys.exit(0)
     set_openmp_spins(mode, data)
