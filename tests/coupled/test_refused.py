@@ -2,11 +2,12 @@
 """A coupled run refused at its start leaves no files that look like a run (issue 13, item 14).
 
   scene-error    the particle side rejects the scene ([drying] model that does not exist) while the
-                 fluid accepts it: the fluid must not have created fields.h5 (a kill left it corrupt)
+                 fluid accepts it: the runner's check refuses it before either process starts, with
+                 status 2 and one line at file:line, and creates no run folder at all
   first-window   the fluid refuses the first window's sources (a 40 mm particle in a 30 mm cell: solid
                  volume fraction 1.24) after both sides wrote their t = 0 rows and snapshots
 
-Either way the runner must exit non-zero with one error line naming the process that refused, keep
+After the first window's refusal the runner must exit non-zero with one error line naming the process that refused, keep
 both logs, and leave none of the output files (summary.csv, ledger.csv, particles.h5, fields.h5,
 balance.csv, probes.csv, zones.csv, run.xmf, plots, restart files) in the folder.
 
@@ -38,6 +39,19 @@ def refused_scene(case, path):
     return who
 
 
+def scene_error(code, stderr, took, out):
+    errors = [line for line in stderr.splitlines() if "error" in line]
+    print(f"status {code} after {took:.1f} s: {errors}")
+    problems = []
+    if code != 2:
+        problems.append(f"expected the scene error's status 2, got {code}")
+    if len(errors) != 1 or not re.search(r"scene\.toml:\d+: \[drying\] model", errors[0]):
+        problems.append(f"expected one error line at scene.toml:LINE naming [drying] model: {errors}")
+    if out.exists():
+        problems.append(f"a scene refused by the check created {out} ({sorted(p.name for p in out.iterdir())})")
+    harness.verdict(problems)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", type=pathlib.Path)
@@ -51,6 +65,9 @@ def main():
         code, stderr, took = harness.run_runner(args.build.resolve(), work / "scene.toml", out, timeout=90)
     except subprocess.TimeoutExpired:
         raise SystemExit("the runner did not end within 90 s")
+    if args.case == "scene-error":
+        scene_error(code, stderr, took, out)
+        return
     errors = [line for line in stderr.splitlines() if line.startswith("kiln: error:")]
     print(f"status {code} after {took:.1f} s: {errors}")
     print("left in the folder:", sorted(p.name for p in out.iterdir()))

@@ -303,7 +303,6 @@ rtol = 1e-8
 count = 3
 diameter_m = 49.2e-6
 temperature_K = 293.15
-moisture_dry_basis = 0.0
 region_min_m = [0.002, 0.002, 0.002]
 region_max_m = [0.018, 0.018, 0.018]
 )";

@@ -174,7 +174,6 @@ relative_humidity = 0.025
 count = 1
 diameter_m = 49.2e-6
 temperature_K = 293.15
-moisture_dry_basis = 0.0
 [material]
 dry_density_kg_per_m3 = 0.0
 [heat_transfer]
