@@ -3,8 +3,8 @@
 #include <cerrno>
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <regex>
 #include <stdexcept>
+#include <string_view>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utility>
@@ -28,15 +28,27 @@ struct StackCause {
   int error_number = 0;  // errno of a failed system call, when the stack holds one
 };
 
+// The errno HDF5 writes into a failed system call's description ("... errno = 28, ..."), or 0.
+// (A scan by hand: std::regex trips GCC 12's -Wmaybe-uninitialized in the sanitizer build.)
+int errno_in(const std::string& desc) {
+  static constexpr std::string_view key = "errno = ";
+  const auto at = desc.find(key);
+  if (at == std::string::npos) return 0;
+  int number = 0;
+  for (auto i = at + key.size(); i < desc.size() && desc[i] >= '0' && desc[i] <= '9'; ++i) {
+    number = number * 10 + (desc[i] - '0');
+    if (number > 100000) return 0;  // no errno is this large: not a number HDF5 wrote
+  }
+  return number;
+}
+
 StackCause stack_cause() {
   StackCause cause;
   auto visit = [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
     auto& c = *static_cast<StackCause*>(data);
     const std::string desc = e->desc ? e->desc : "";
     if (c.text.empty()) c.text = desc;
-    static const std::regex errno_re(R"(errno = (\d+))");
-    std::smatch m;
-    if (c.error_number == 0 && std::regex_search(desc, m, errno_re)) c.error_number = std::stoi(m[1]);
+    if (c.error_number == 0) c.error_number = errno_in(desc);
     return 0;
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, visit, &cause);
