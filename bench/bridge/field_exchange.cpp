@@ -211,7 +211,9 @@ int run_peer(const std::string& mode, const std::string& raw_endpoint, const std
     };
     auto bridge_window = [&] {
       if (!bridge.next_window()) throw std::runtime_error("GOODBYE too early");
-      bridge.send(bridge.outbox(Outbox::Init::none));
+      // zeros: every value must be finite (the bridge checks both ways); Init::none would send
+      // whatever the pooled buffer held
+      bridge.send(bridge.outbox(Outbox::Init::zero));
       (void)bridge.receive();
     };
     // The schedule the controller follows: a warm-up window of each, then per trial W raw, W bridge.
@@ -233,7 +235,9 @@ int run_peer(const std::string& mode, const std::string& raw_endpoint, const std
   bridge.connect({catalogue_fields({"gas_temperature"}), catalogue_reads({"heat_source"})}, cells_of(1));
   auto bridge_window = [&] {
     if (!bridge.next_window()) throw std::runtime_error("GOODBYE too early");
-    bridge.send(bridge.outbox(Outbox::Init::none));
+    Outbox gas = bridge.outbox(Outbox::Init::none);
+    gas["gas_temperature"][0] = 300.0;  // a gas temperature (the bridge refuses what no gas can be)
+    bridge.send(std::move(gas));
     (void)bridge.receive();
   };
   std::vector<double> cpu;  // per trial: raw, bridge (seconds of this process)
@@ -281,7 +285,7 @@ void exchange(const std::string& transport, std::uint64_t cells, int trials, con
     bridge.begin_window({k, static_cast<double>(k), 1.0, 0});
     ++k;
     (void)bridge.receive();
-    bridge.send(bridge.outbox(Outbox::Init::none));
+    bridge.send(bridge.outbox(Outbox::Init::zero));  // finite values, as the bridge checks
   };
   window_bridge();  // warm up: pools, connections
   raw.send(64);
@@ -341,7 +345,7 @@ void round_trip(const std::string& transport, const RoundTrip& rt, const std::fi
         } else {
           bridge.begin_window({k, static_cast<double>(k), 1.0, 0});
           ++k;
-          bridge.send(bridge.outbox(Outbox::Init::none));
+          bridge.send(bridge.outbox(Outbox::Init::zero));  // heat_source 0: finite, as the bridge checks
           (void)bridge.receive();
         }
       }

@@ -69,7 +69,7 @@ PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.
 REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
-BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+BRIDGE_STATUS = range(65, 64 + 21)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
 
 
 def say(message):

@@ -52,3 +52,14 @@ foreach(case serial parallel dem signals mismatch)
   set_tests_properties(coupled.runner.continue_${case} PROPERTIES LABELS integration TIMEOUT 180
                        ENVIRONMENT "${coupled_env}")
 endforeach()
+
+# Impossible values from the peer and a fluid that runs away (issue 13): the real solvers against
+# bridge/tests/faults/fault_peer.py; each stops within seconds naming field, cell and value.
+foreach(case "gas:gas_temperature=nan" "gas:gas_velocity=inf" "gas:gas_temperature=1e5" "gas:gas_velocity=1e200"
+             "gas:vapour_mass_fraction=1.5" "gas:gas_pressure=-1" "gas:gas_temperature=-50"
+             "source:heat_source=nan" "source:solid_volume_fraction=1" "source:drag_coefficient=-1" "heat-runaway")
+  string(REGEX REPLACE "[:=]" "_" name "${case}")
+  add_test(NAME coupled.bad_values.${name}
+           COMMAND /usr/bin/python3 ${coupled_dir}/test_bad_values.py ${CMAKE_BINARY_DIR} ${coupled_work}/bad_values ${case})
+  set_tests_properties(coupled.bad_values.${name} PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "${coupled_env}")
+endforeach()

@@ -29,7 +29,7 @@ extern "C" {
 
 typedef struct kiln_bridge kiln_bridge_t;
 
-/* 1..19 are the protocol's error codes (PROTOCOL.md section 8); 100.. are API misuse. */
+/* 1..20 are the protocol's error codes (PROTOCOL.md section 8); 100.. are API misuse. */
 typedef enum kiln_bridge_status {
   KILN_BRIDGE_OK = 0,
   KILN_BRIDGE_VERSION_MISMATCH = 1,
@@ -51,6 +51,7 @@ typedef enum kiln_bridge_status {
   KILN_BRIDGE_TRACE_MISMATCH = 17,
   KILN_BRIDGE_INTERNAL = 18,
   KILN_BRIDGE_AUTH_FAILED = 19,
+  KILN_BRIDGE_BAD_VALUE = 20,
   KILN_BRIDGE_INVALID_ARGUMENT = 100, /* NULL pointer, unknown field, wrong length */
   KILN_BRIDGE_INVALID_STATE = 101,    /* call out of order */
   KILN_BRIDGE_OUT_OF_MEMORY = 102
@@ -69,6 +70,7 @@ typedef struct kiln_bridge_fluid_settings {
   const char* curve_server_key; /* CURVE (tcp): the controller's public key, Z85; NULL: no CURVE */
   const char* curve_public_key; /* own keys, Z85; NULL: a fresh pair */
   const char* curve_secret_key;
+  double progress_timeout_s;    /* the controller's STATUS progress standing still this long: stall; default 120 */
 } kiln_bridge_fluid_settings;
 
 typedef struct kiln_bridge_window {
@@ -124,6 +126,8 @@ kiln_bridge_status kiln_bridge_receive(kiln_bridge_t* h);
 /* A received field: *values stays valid until the next kiln_bridge_receive or destroy. */
 kiln_bridge_status kiln_bridge_get_field(kiln_bridge_t* h, const char* name, const double** values, size_t* n);
 
+/* This window's fraction done (simulated time), in [0, 1]; a negative value: not measured. Once a code
+ * reports progress it must keep it moving (or report -1) while it computes (PROTOCOL.md section 9). */
 kiln_bridge_status kiln_bridge_progress(kiln_bridge_t* h, double fraction);
 /* KILN_BRIDGE_OK, or the failure that happened since the last call (peer lost, ABORT, ...). */
 kiln_bridge_status kiln_bridge_check(kiln_bridge_t* h);

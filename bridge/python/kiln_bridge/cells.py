@@ -30,6 +30,10 @@ class CartesianBlock:
     def cells(self):
         return self.solid.size
 
+    def describe(self, cell):
+        nx, ny = self.counts[0], self.counts[1]
+        return f"cell {cell} (i = {cell % nx}, j = {cell // nx % ny}, k = {cell // (nx * ny)})"
+
     def put_summary(self, w):
         w.u8(1)
         w.u64(self.cells)
@@ -57,6 +61,9 @@ class CellCloud:
     @property
     def cells(self):
         return self.volumes.size
+
+    def describe(self, cell):
+        return f"cell {cell}"
 
     def put_summary(self, w):
         w.u8(2)

@@ -23,16 +23,23 @@ class ErrorCode(IntEnum):
     TRACE_MISMATCH = 17
     INTERNAL = 18
     AUTH_FAILED = 19
+    BAD_VALUE = 20
 
     @classmethod
     def from_wire(cls, value):
+        """The code, or the plain number of a code a later version added (PROTOCOL.md section 8)."""
         try:
             return cls(value)
         except ValueError:
-            raise BridgeError(cls.MALFORMED_MESSAGE, "", f"unknown error code {value}") from None
+            return int(value)
 
     def text(self):
         return self.name.lower().replace("_", " ")
+
+
+def code_text(code):
+    """"bad value" for a known code, "code 42" for one a later version added."""
+    return code.text() if isinstance(code, ErrorCode) else f"code {code}"
 
 
 class BridgeError(RuntimeError):

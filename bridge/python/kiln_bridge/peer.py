@@ -28,8 +28,8 @@ import numpy as np
 import zmq
 from zmq.utils.monitor import recv_monitor_message
 
-from . import wire
-from .errors import BridgeError, ErrorCode
+from . import catalogue, wire
+from .errors import BridgeError, ErrorCode, code_text
 from .wire import Header, MessageType, PeerState, Role, Scheme
 
 _wake_ids = itertools.count()
@@ -71,9 +71,10 @@ class _View:
 class _Inbound:
     """What the fluid accepts from the controller after WELCOME (mirror of wire::Inbound)."""
 
-    def __init__(self, schema, cells):
+    def __init__(self, schema, layout):
         self.specs = schema.controller_writes
-        self.cells = cells
+        self.layout = layout
+        self.cells = layout.cells
         self.expected = 2
         self.window = None
         self.fields_done = True
@@ -136,7 +137,9 @@ class _Inbound:
                                              self.cells * spec.components, 8)
         self.chunks.accept(h)
         if payload is not None:
-            self.parts.append((h.offset, np.frombuffer(payload.buffer, dtype="<f8")))
+            part = np.frombuffer(payload.buffer, dtype="<f8")
+            catalogue.check_values(spec, part, h.offset, self.layout, w.index, "sent")
+            self.parts.append((h.offset, part))
         if not self.chunks.complete:
             return None
         if len(self.parts) == 1:
@@ -161,10 +164,11 @@ class FluidPeer:
                  exit_grace_s=5.0, max_frame_bytes=4 << 20, schemes=(Scheme.SERIAL, Scheme.PARALLEL),
                  heartbeat_s=1.0, peer_timeout_s=10.0, version_min=wire.PROTOCOL_VERSION_MIN,
                  version_max=wire.PROTOCOL_VERSION_MAX, curve_server_key=None, curve_public_key=None,
-                 curve_secret_key=None):
+                 curve_secret_key=None, progress_timeout_s=120.0):
         self.endpoint = endpoint
         self.code_name, self.code_version = code_name, code_version
         self.connect_timeout_s, self.exit_grace_s = connect_timeout_s, exit_grace_s
+        self.progress_timeout_s = progress_timeout_s
         self.max_frame_bytes = int(max_frame_bytes)
         self.schemes = [Scheme(s) for s in schemes]
         self.version_min, self.version_max = version_min, version_max
@@ -213,12 +217,16 @@ class FluidPeer:
         self._closing = False
         self._state = (PeerState.HANDSHAKING, 0, -1.0)
         self._peer_status = None
+        self._peer_progress_at = time.monotonic()  # a message other than STATUS, or a STATUS that changed
         self._note = ""
         self._adopt = None
         # I/O thread only
         self._pending = collections.deque()
         self._inbound = None
         self._adopted = False
+        self._answer_seen = False  # the answer to HELLO went to the solver thread
+        self._held = False         # a message after it waits for the adoption
+        self._held_frames = None
         self._version = 1  # negotiated: every message after WELCOME carries it
         self._seq = 0
         self._last_sent = self._last_heard = time.monotonic()
@@ -275,6 +283,8 @@ class FluidPeer:
             if h.type == MessageType.REJECT:
                 code, reason, _, _ = wire.decode_reject(body)
                 self._finished = True
+                if not isinstance(code, ErrorCode):  # a later version's reason: no exit status of ours for it
+                    raise BridgeError(ErrorCode.UNSUPPORTED, self.peer, f"rejected this fluid ({code_text(code)}): {reason}")
                 raise BridgeError(code, self.peer, f"rejected this fluid: {reason}")
             if h.type != MessageType.WELCOME or h.sequence != 1:
                 raise BridgeError(ErrorCode.UNEXPECTED_MESSAGE, "", f"{h.type.name} (sequence {h.sequence}) in answer to HELLO")
@@ -289,10 +299,11 @@ class FluidPeer:
         self.schema = Schema(welcome.version, welcome.scheme, welcome.controller_writes, welcome.fluid_writes,
                              welcome.liveness)
         self._cells = cells.cells
+        self._layout = cells
         self._writes = list(writes)
         self._chunk_bytes = min(self.max_frame_bytes, welcome.max_frame_bytes) // 8 * 8
         with self._lock:
-            self._adopt = (_Inbound(self.schema, self._cells), welcome.liveness, welcome.version)
+            self._adopt = (_Inbound(self.schema, cells), welcome.liveness, welcome.version)
         self._wake()
         for array, element, data in cells.arrays():
             self._send_array(Header(MessageType.CELLS, array=array), data, element)
@@ -339,6 +350,10 @@ class FluidPeer:
                 raise ValueError(f"bridge: field '{spec.name}' needs {self._cells * spec.components} values "
                                  f"({self._cells} cells x {spec.components}), got {values.size}")
             w = self._window
+            try:  # nothing impossible leaves this process: this side's failure, named here (PROTOCOL.md 5)
+                catalogue.check_values(spec, values, 0, self._layout, w.index, f"{self.code_name} computed")
+            except BridgeError as e:
+                self._fail(e.code, e.cause, peer="")
             self._send_array(Header(MessageType.FIELD, window=w.index, t=w.t, dT=w.dT, iteration=w.iteration,
                                     array=fid), memoryview(values).cast("B"), 8)
         self._sent = True
@@ -360,8 +375,11 @@ class FluidPeer:
         return value
 
     def progress(self, fraction):
+        """The fraction of this window done, in [0, 1]; a negative or non-finite value: not measured.
+        A side that reports progress must keep it moving (progress_timeout_s, PROTOCOL.md section 9)."""
+        f = float(fraction)
         with self._lock:
-            self._state = (self._state[0], self._state[1], min(max(float(fraction), 0.0), 1.0))
+            self._state = (self._state[0], self._state[1], min(f, 1.0) if math.isfinite(f) and f >= 0 else -1.0)
 
     def check(self):
         with self._lock:
@@ -460,17 +478,33 @@ class FluidPeer:
 
     def _await(self, what):
         timeout = self.schema.liveness.stall_timeout_s
-        event = self._next_event(time.monotonic() + timeout)
-        if event is None:
-            st = self._peer_status
-            note = "(no STATUS received from it)" if st is None else \
-                f"(it last reported: {st[0][0].name.lower()} window {st[0][1]}, {time.monotonic() - st[1]:.1f} s ago)"
-            self._fail(ErrorCode.STALL_TIMEOUT, f"no {what} within {timeout} s {note}; raise stall_timeout_s if "
-                                                "its windows take longer")
-        return event
+        deadline = time.monotonic() + timeout
+        while True:
+            event = self._next_event(min(deadline, time.monotonic() + 0.25))
+            if event is not None:
+                return event
+            if time.monotonic() >= deadline:
+                break
+            stuck = self._no_progress()
+            if stuck:
+                self._fail(ErrorCode.STALL_TIMEOUT, f"no {what}: {stuck}")
+        st = self._peer_status
+        note = "(no STATUS received from it)" if st is None else \
+            f"(it last reported: {st[0][0].name.lower()} window {st[0][1]}, {time.monotonic() - st[1]:.1f} s ago)"
+        self._fail(ErrorCode.STALL_TIMEOUT, f"no {what} within {timeout} s {note}; raise stall_timeout_s if "
+                                            "its windows take longer")
 
-    def _fail(self, code, cause):
-        e = BridgeError(code, self.peer, cause)
+    def _no_progress(self):
+        """Why the peer counts as stuck (computing, measured progress unchanged for progress_timeout_s), or ""."""
+        st, since = self._peer_status, time.monotonic() - self._peer_progress_at
+        if st is None or st[0][0] != PeerState.COMPUTING or st[0][2] < 0 or since <= self.progress_timeout_s:
+            return ""
+        return (f"it has made no progress for {since:.1f} s, longer than progress_timeout_s = {self.progress_timeout_s} s "
+                f"(it keeps reporting computing window {st[0][1]}, {100 * st[0][2]:.0f} % done): the peer is alive but "
+                "stuck or running away")
+
+    def _fail(self, code, cause, peer=None):
+        e = BridgeError(code, self.peer if peer is None else peer, cause)
         with self._lock:
             if self._failure is None:
                 self._failure = e
@@ -510,6 +544,10 @@ class FluidPeer:
                 self._inbound, self._live, self._version = adopt
                 self._adopted = True
                 self._last_heard = time.monotonic()
+                if self._held:  # what came after WELCOME now goes through the session's checks
+                    self._held = False
+                    poller.modify(self._sock, zmq.POLLIN)
+                    self._receive()
             self._pending.extend(fresh)
             if not self._send_pending():
                 retry_at = time.monotonic() + 0.002
@@ -525,6 +563,8 @@ class FluidPeer:
                         break
             if self._sock in events:
                 self._receive()
+                if self._held:  # until the solver has judged the answer to HELLO
+                    poller.modify(self._sock, 0)
             if self._monitor in events:
                 self._monitor_events()
             self._timers()
@@ -572,11 +612,21 @@ class FluidPeer:
 
     def _receive(self):
         for _ in range(64):
-            try:
-                frames = self._sock.recv_multipart(zmq.NOBLOCK, copy=False)
-            except zmq.Again:
-                return
+            if self._held_frames is not None:
+                frames, self._held_frames = self._held_frames, None
+            else:
+                try:
+                    frames = self._sock.recv_multipart(zmq.NOBLOCK, copy=False)
+                except zmq.Again:
+                    return
             if not self._adopted:
+                # Only the answer to HELLO goes to the solver raw; what follows it waits for the
+                # adoption (WELCOME accepted), so that it is checked as the session's.
+                if self._answer_seen:
+                    self._held = True
+                    self._held_frames = frames
+                    return
+                self._answer_seen = True
                 self._events.put(("raw", frames))
                 continue
             self._last_heard = time.monotonic()
@@ -589,9 +639,13 @@ class FluidPeer:
                         break
                     h = wire.decode_header(header, len(payload.buffer) if payload is not None else None,
                                            self.max_frame_bytes, self.version_min, self.version_max)
+                    if h.type != MessageType.STATUS:
+                        self._peer_progress_at = time.monotonic()  # data (or any numbered message) is progress
                     self._on_event(self._inbound.accept(h, payload))
             except BridgeError as e:
-                self._io_fail(e.code, f"sent a message that breaks the protocol: {e.cause}", True)
+                # A bad value is a well-formed message with an impossible number in it: its cause says so.
+                self._io_fail(e.code, e.cause if e.code == ErrorCode.BAD_VALUE else
+                              f"sent a message that breaks the protocol: {e.cause}", True)
 
     def _messages_of(self, frames):
         """[(header bytes, payload with .buffer or None)]: one message, or the records of a packed frame."""
@@ -605,10 +659,12 @@ class FluidPeer:
         if event is None:
             return
         if event[0] == "status":
+            if self._peer_status is None or self._peer_status[0] != event[1]:
+                self._peer_progress_at = time.monotonic()  # its state, window or progress moved
             self._peer_status = (event[1], time.monotonic())
         elif event[0] == "abort":
             _, _, code, reason = event[1]
-            self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code.text()}]", False)
+            self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code_text(code)}]", False)
         else:
             if event[0] == "goodbye":
                 with self._lock:

@@ -77,6 +77,7 @@ void kiln_bridge_fluid_settings_init(kiln_bridge_fluid_settings* s) {
   s->code_name = "c-fluid";
   s->connect_timeout_s = 60.0;
   s->exit_grace_s = 5.0;
+  s->progress_timeout_s = kiln::bridge::default_progress_timeout_s;
   s->max_frame_bytes = default_max_frame_bytes;
   s->offer_serial = 1;
   s->offer_parallel = 1;
@@ -94,6 +95,7 @@ kiln_bridge_status kiln_bridge_fluid_create(const kiln_bridge_fluid_settings* s,
     f.code_version = s->code_version ? s->code_version : "";
     f.connect_timeout_s = s->connect_timeout_s;
     f.exit_grace_s = s->exit_grace_s;
+    f.progress_timeout_s = s->progress_timeout_s;
     f.max_frame_bytes = s->max_frame_bytes;
     f.schemes.clear();
     if (s->offer_serial) f.schemes.push_back(Scheme::serial);

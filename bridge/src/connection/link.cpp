@@ -166,14 +166,15 @@ void Link::set_state(wire::PeerState state, std::uint64_t window) noexcept {
 
 void Link::set_progress(double fraction) noexcept {
   std::lock_guard lock(impl_->m);
-  impl_->progress = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : -1.0;
+  impl_->progress = std::isfinite(fraction) && fraction >= 0.0 ? std::min(fraction, 1.0) : -1.0;
 }
 
 std::optional<Link::PeerStatusAge> Link::peer_status() const {
   std::lock_guard lock(impl_->m);
   if (!impl_->peer_status) return std::nullopt;
-  return PeerStatusAge{*impl_->peer_status,
-                       std::chrono::duration<double>(Clock::now() - impl_->peer_status_at).count()};
+  const auto now = Clock::now();
+  return PeerStatusAge{*impl_->peer_status, std::chrono::duration<double>(now - impl_->peer_status_at).count(),
+                       std::chrono::duration<double>(now - impl_->peer_progress_at).count()};
 }
 
 void Link::fail(const BridgeError& error, bool tell_peer) noexcept {

@@ -91,11 +91,13 @@ class Link {
 
   /// What STATUS tells the peer about this side.
   void set_state(wire::PeerState state, std::uint64_t window) noexcept;
+  /// The fraction of the window done, in [0, 1]; a negative or non-finite value: not measured (-1).
   void set_progress(double fraction) noexcept;
 
   struct PeerStatusAge {
     wire::Status status;
-    double age_s;
+    double age_s;           // since this STATUS arrived
+    double progress_age_s;  // since the peer last showed progress (PROTOCOL.md section 9)
   };
   [[nodiscard]] std::optional<PeerStatusAge> peer_status() const;
 

@@ -94,6 +94,7 @@ struct Link::Impl {
   double progress = -1.0;
   std::optional<wire::Status> peer_status;
   Clock::time_point peer_status_at;
+  Clock::time_point peer_progress_at = Clock::now();  // a message other than STATUS, or a STATUS that changed
   std::string peer_desc;
   std::string note;
 

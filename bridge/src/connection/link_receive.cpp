@@ -175,7 +175,7 @@ void Link::Impl::from_peer(const std::vector<wire::Payload>& frames) {
     if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::abort) && frames.size() == 2) {
       try {
         const auto a = wire::decode_abort(frames[1].bytes);
-        fail_locked(ErrorCode::peer_aborted, fmt::format("aborted the run: {} [{}]", a.reason, to_string(a.code)), false);
+        fail_locked(ErrorCode::peer_aborted, fmt::format("aborted the run: {} [{}]", a.reason, code_text(a.code)), false);
       } catch (const BridgeError&) {
       }
       return;
@@ -192,16 +192,22 @@ void Link::Impl::from_peer(const std::vector<wire::Payload>& frames) {
     const auto h = wire::decode_header(frames[0].bytes, payload_size, s.max_frame_bytes, s.version_min, s.version_max);
     const wire::Payload payload = frames.size() == 2 ? frames[1] : wire::Payload{};
     auto event = inbound->accept(h, payload);
+    const auto now = Clock::now();
+    if (h.type != wire::MessageType::status) {
+      std::lock_guard lock(m);
+      peer_progress_at = now;  // data (or any numbered message) is progress
+    }
     if (!event) return;
     if (auto* st = std::get_if<wire::PeerStatus>(&*event)) {
       std::lock_guard lock(m);
+      if (!peer_status || !(*peer_status == st->status)) peer_progress_at = now;  // its state, window or progress moved
       peer_status = st->status;
-      peer_status_at = Clock::now();
+      peer_status_at = now;
       return;
     }
     if (auto* a = std::get_if<wire::PeerAbort>(&*event)) {
       fail_locked(ErrorCode::peer_aborted,
-                  fmt::format("aborted the run: {} [{}]", a->abort.reason, to_string(a->abort.code)), false);
+                  fmt::format("aborted the run: {} [{}]", a->abort.reason, code_text(a->abort.code)), false);
       return;
     }
     if (std::holds_alternative<wire::PeerGoodbye>(*event)) {
@@ -210,7 +216,11 @@ void Link::Impl::from_peer(const std::vector<wire::Payload>& frames) {
     }
     deliver(std::move(*event));
   } catch (const BridgeError& e) {
-    fail_locked(e.code(), fmt::format("sent a message that breaks the protocol: {}", e.cause()), true);
+    // A bad value is a well-formed message with an impossible number in it: its cause says so itself.
+    fail_locked(e.code(),
+                e.code() == ErrorCode::bad_value ? e.cause()
+                                                 : fmt::format("sent a message that breaks the protocol: {}", e.cause()),
+                true);
   }
 }
 

@@ -67,11 +67,8 @@ Role get_role(Reader& r) {
   return static_cast<Role>(v);
 }
 
-ErrorCode get_code(Reader& r) {
-  const auto v = r.u16();
-  if (v > static_cast<std::uint16_t>(ErrorCode::auth_failed)) r.fail(fmt::format("unknown error code {}", v));
-  return static_cast<ErrorCode>(v);
-}
+// Any code: a later version may add codes (PROTOCOL.md section 8), which are reported by number.
+ErrorCode get_code(Reader& r) { return static_cast<ErrorCode>(r.u16()); }
 
 double get_positive(Reader& r, std::string_view name) {
   const double v = r.f64();

@@ -68,6 +68,7 @@ struct Status {
   PeerState state = PeerState::computing;
   std::uint64_t window = 0;
   double progress = -1.0;  // [0, 1], or -1 when unknown
+  friend bool operator==(const Status&, const Status&) = default;
 };
 
 struct Goodbye {

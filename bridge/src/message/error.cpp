@@ -26,8 +26,15 @@ std::string_view to_string(ErrorCode code) noexcept {
     case ErrorCode::trace_mismatch: return "trace mismatch";
     case ErrorCode::internal: return "internal error";
     case ErrorCode::auth_failed: return "authentication failed";
+    case ErrorCode::bad_value: return "bad value";
   }
   return "unknown";
+}
+
+bool is_known(ErrorCode code) noexcept { return static_cast<std::uint16_t>(code) <= static_cast<std::uint16_t>(ErrorCode::bad_value); }
+
+std::string code_text(ErrorCode code) {
+  return is_known(code) ? std::string(to_string(code)) : fmt::format("code {}", static_cast<std::uint16_t>(code));
 }
 
 int exit_status(ErrorCode code) noexcept { return 64 + static_cast<int>(code); }

@@ -1,5 +1,7 @@
 #include "message/inbound.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -69,7 +71,9 @@ Inbound::Inbound(Config config)
     : config_(std::move(config)),
       cells_(config_.cells),
       expected_sequence_(config_.first_sequence),
-      cells_done_(config_.local == Role::fluid) {}
+      cells_done_(config_.local == Role::fluid) {
+  for (const auto& f : incoming_fields()) incoming_ranges_.push_back(value_range(f.name));
+}
 
 const std::vector<FieldSpec>& Inbound::incoming_fields() const {
   return config_.local == Role::controller ? config_.schema.fluid_writes : config_.schema.controller_writes;
@@ -155,7 +159,10 @@ std::optional<InboundEvent> Inbound::accept_field(const Header& h, const Payload
       return fmt::format("field '{}' ({} cells x {})", spec->name, cells, spec->components);
     }, cells_.cells * spec.components, sizeof(double));
   field_chunks_->accept(h);
-  if (!payload.empty()) chunks_.push_back(as_doubles(payload, h.offset));
+  if (!payload.empty()) {
+    chunks_.push_back(as_doubles(payload, h.offset));
+    check_values({&spec, incoming_ranges_[field_], &cells_, window_->index}, chunks_.back().values, h.offset, "sent");
+  }
   if (!field_chunks_->complete()) return std::nullopt;
   fields_.emplace_back(spec, static_cast<std::size_t>(cells_.cells * spec.components), std::move(chunks_));
   chunks_.clear();
@@ -206,6 +213,28 @@ std::optional<InboundEvent> Inbound::accept_cells(const Header& h, const Payload
   CellLayout layout = block ? CellLayout(std::move(block_)) : CellLayout(std::move(cloud_));
   validate_cells(layout, cells_.cells);
   return CellsReceived{std::move(layout)};
+}
+
+std::string describe_cell(const CellSummary& cells, std::uint64_t cell) {
+  if (cells.kind != CellSummary::Kind::block || cells.counts[0] == 0 || cells.counts[1] == 0)
+    return fmt::format("cell {}", cell);
+  const auto nx = cells.counts[0], ny = cells.counts[1];
+  return fmt::format("cell {} (i = {}, j = {}, k = {})", cell, cell % nx, cell / nx % ny, cell / (nx * ny));
+}
+
+void check_values(const ValueCheck& c, std::span<const double> values, std::uint64_t first_element, std::string_view what) {
+  const auto bad = first_value_outside(values, c.range);
+  if (!bad) return;
+  const std::uint64_t element = first_element + *bad;
+  const std::uint64_t comps = std::max<std::uint64_t>(c.spec->components, 1);
+  const std::uint64_t component = element % comps;
+  constexpr std::array<char, 3> xyz{'x', 'y', 'z'};
+  const std::string name = comps == 1   ? c.spec->name
+                           : comps == 3 ? fmt::format("{}[{}]", c.spec->name, xyz[component])
+                                        : fmt::format("{}[{}]", c.spec->name, component);
+  throw BridgeError(ErrorCode::bad_value, "",
+                    fmt::format("{} {} = {} at {} in window {}, which must be {}", what, name, values[*bad],
+                                describe_cell(*c.cells, element / comps), c.window, c.range.describe(c.spec->unit)));
 }
 
 CellSummary summarize(const CellLayout& cells) {

@@ -82,6 +82,7 @@ class Inbound {
   std::optional<InboundEvent> accept_window(const Header& h);
   void start_fields();
   [[nodiscard]] const std::vector<FieldSpec>& incoming_fields() const;
+  std::vector<ValueRange> incoming_ranges_;  // of incoming_fields(), in the same order
   [[noreturn]] void unexpected(const Header& h, std::string_view why) const;
 
   Config config_;
@@ -103,6 +104,23 @@ class Inbound {
   std::vector<Field> fields_;
   bool sent_goodbye_ = false;
 };
+
+/// "cell 17 (i = 1, j = 1, k = 0)" in a block, "cell 17" in a cloud.
+[[nodiscard]] std::string describe_cell(const CellSummary& cells, std::uint64_t cell);
+
+/// Where a field's values sit in the whole array (for messages), and what they are.
+struct ValueCheck {
+  const FieldSpec* spec;
+  ValueRange range;
+  const CellSummary* cells;
+  std::uint64_t window;
+};
+/// Throws BridgeError{bad_value} when one of `values`, elements `first_element` on of the field,
+/// is not finite or outside the field's range, naming field, component, cell, value and window:
+/// "{what} gas_temperature = nan at cell 17 (i = 1, j = 1, k = 0) in window 3, which must be finite
+/// and in [50, 10000] K". `what` is "sent" for the peer's values, "<code> computed" for this side's.
+void check_values(const ValueCheck& c, std::span<const double> values, std::uint64_t first_element,
+                  std::string_view what);
 
 /// Checks a cell layout: counts, spacing, finite coordinates, positive volumes, mask of 0 and 1.
 /// Throws BridgeError{bad_cells}.

@@ -42,6 +42,7 @@ Settings common_settings(const CouplingScene& c, std::string code_name, std::str
   s.code_version = std::move(code_version);
   s.connect_timeout_s = c.connect_timeout_s;
   s.liveness = c.liveness;
+  s.progress_timeout_s = c.progress_timeout_s;
   return s;
 }
 
@@ -65,6 +66,7 @@ CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& 
   if (c.liveness.peer_timeout_s <= c.liveness.heartbeat_s)
     t->fail("peer_timeout_s", "must be longer than heartbeat_s (" + std::to_string(c.liveness.heartbeat_s) + " s)");
   c.liveness.stall_timeout_s = t->number_or("stall_timeout_s", c.liveness.stall_timeout_s, Range::closed(0.1, 1e7));
+  c.progress_timeout_s = t->number_or("progress_timeout_s", c.progress_timeout_s, Range::closed(0.1, 1e7));
   c.record_trace = t->boolean_or("record_trace", false);
   c.allow_remote = t->boolean_or("allow_remote", false);
   c.curve_server_keys = read_key_file(*t, scene, "curve_server_keys_file");

@@ -19,7 +19,7 @@ namespace {
 
 detail::LinkSettings link_settings(const ControllerSettings& s) {
   if (!(s.connect_timeout_s > 0) || !(s.liveness.heartbeat_s > 0) || !(s.liveness.peer_timeout_s > s.liveness.heartbeat_s) ||
-      !(s.liveness.stall_timeout_s > 0))
+      !(s.liveness.stall_timeout_s > 0) || !(s.progress_timeout_s > 0))
     throw BridgeError(ErrorCode::bad_settings, "",
                       "timeouts must be > 0 and peer_timeout_s larger than heartbeat_s");
   if (s.max_frame_bytes < 4096 || s.max_frame_bytes > (std::size_t{1} << 30))
@@ -46,7 +46,9 @@ struct Controller::Impl {
   detail::SessionCore core;
   CellLayout cells;
 
-  explicit Impl(ControllerSettings s) : settings(std::move(s)), core(Role::controller, link_settings(settings)) {}
+  explicit Impl(ControllerSettings s) : settings(std::move(s)), core(Role::controller, link_settings(settings)) {
+    core.progress_timeout_s = settings.progress_timeout_s;
+  }
 
   /// Answers `rid` with REJECT and throws the same reason as this side's error.
   [[noreturn]] void reject(const std::string& rid, const std::string& who, ErrorCode code, const std::string& reason) {
@@ -112,6 +114,7 @@ struct Controller::Impl {
     core.schema = schema;
     core.peer = peer;
     core.cells = hello.cells.cells;
+    core.cell_summary = hello.cells;
     core.chunk_bytes = std::min<std::size_t>(settings.max_frame_bytes, hello.max_frame_bytes) / 8 * 8;
     wire::Welcome w{version, settings.code_name, settings.code_version, detail::host_name(), detail::process_id(),
                     static_cast<std::uint32_t>(settings.max_frame_bytes), settings.scheme, settings.liveness,

@@ -22,6 +22,7 @@ namespace {
 
 detail::LinkSettings link_settings(const FluidSettings& s) {
   if (!(s.connect_timeout_s > 0)) throw BridgeError(ErrorCode::bad_settings, "", "connect_timeout_s must be > 0");
+  if (!(s.progress_timeout_s > 0)) throw BridgeError(ErrorCode::bad_settings, "", "progress_timeout_s must be > 0");
   if (s.max_frame_bytes < 4096 || s.max_frame_bytes > (std::size_t{1} << 30))
     throw BridgeError(ErrorCode::bad_settings, "", fmt::format("max_frame_bytes = {} (4 KiB .. 1 GiB)", s.max_frame_bytes));
   if (s.schemes.empty()) throw BridgeError(ErrorCode::bad_settings, "", "the fluid offers no coupling scheme");
@@ -60,7 +61,9 @@ wire::Payload payload_copy(const std::vector<T>& v) {
 struct FluidPeer::Impl {
   FluidSettings settings;
   detail::SessionCore core;
-  explicit Impl(FluidSettings s) : settings(std::move(s)), core(Role::fluid, link_settings(settings)) {}
+  explicit Impl(FluidSettings s) : settings(std::move(s)), core(Role::fluid, link_settings(settings)) {
+    core.progress_timeout_s = settings.progress_timeout_s;
+  }
 
   void check_welcome(const wire::Welcome& w, const FieldOffer& offer, const std::string& who) {
     auto fail = [&](ErrorCode code, const std::string& why) { core.fail(code, why); };
@@ -128,6 +131,8 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
     if (wh.type == wire::MessageType::reject) {
       const auto r = wire::decode_reject(body);
       core.finished = true;
+      if (!is_known(r.code))  // a later version's reason: no exit status of ours stands for it
+        throw BridgeError(ErrorCode::unsupported, who, fmt::format("rejected this fluid ({}): {}", code_text(r.code), r.reason));
       throw BridgeError(r.code, who, fmt::format("rejected this fluid: {}", r.reason));
     }
     if (wh.type != wire::MessageType::welcome || wh.sequence != 1)
@@ -142,6 +147,7 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
   core.peer = PeerInfo{Role::controller, welcome.code_name, welcome.code_version, welcome.host, welcome.pid};
   core.schema = Schema{welcome.version, welcome.scheme, welcome.controller_writes, welcome.fluid_writes, welcome.liveness};
   core.cells = hello.cells.cells;
+  core.cell_summary = hello.cells;
   core.chunk_bytes = std::min<std::size_t>(s.max_frame_bytes, welcome.max_frame_bytes) / 8 * 8;
   core.link->adopt("", core.peer, wire::Inbound::Config{Role::fluid, core.schema, hello.cells, 2}, welcome.liveness,
                    welcome.version);

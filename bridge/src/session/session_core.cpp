@@ -11,6 +11,7 @@ namespace kiln::bridge::detail {
 
 namespace {
 constexpr auto flush_on_exit = std::chrono::seconds(1);
+constexpr auto progress_poll = std::chrono::milliseconds(250);  // how often a wait looks at the peer's progress
 }
 
 wire::Header window_header(wire::MessageType type, const Window& w) {
@@ -24,7 +25,10 @@ wire::Header window_header(wire::MessageType type, const Window& w) {
 }
 
 SessionCore::SessionCore(Role r, LinkSettings link_settings)
-    : role(r), max_frame_bytes(link_settings.max_frame_bytes), link(std::make_unique<Link>(std::move(link_settings))) {}
+    : role(r),
+      code_name(link_settings.code_name),
+      max_frame_bytes(link_settings.max_frame_bytes),
+      link(std::make_unique<Link>(std::move(link_settings))) {}
 
 SessionCore::~SessionCore() {
   if (!finished) {
@@ -98,6 +102,17 @@ void SessionCore::send(Outbox&& out) {
   if (!out.specs_ || out.specs_ != outbox_specs || out.items_ != cells)
     throw std::logic_error("bridge: send() with an outbox that was not made by this session's outbox()");
   link->check();
+  // Nothing impossible leaves this process (PROTOCOL.md section 5): a NaN or out-of-range value is
+  // this side's failure, named here, not the peer's when it arrives there.
+  for (std::size_t f = 0; f < out.specs_->size(); ++f) {
+    const auto& spec = (*out.specs_)[f];
+    try {
+      wire::check_values({&spec, value_range(spec.name), &cell_summary, window->index},
+                         {out.buffers_[f].get(), out.sizes_[f]}, 0, fmt::format("{} computed", code_name));
+    } catch (const BridgeError& e) {
+      fail_here(e);
+    }
+  }
   Batch batch;
   if (staged_window) batch.emplace_back(*std::exchange(staged_window, std::nullopt), wire::Payload{});
   batch.reserve(1 + out.specs_->size());
@@ -156,8 +171,16 @@ RawFrames SessionCore::await_handshake(Clock::time_point deadline, const std::st
 wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, ErrorCode code,
                                       std::optional<std::uint64_t> window_index) {
   const auto deadline = deadline_in(timeout_s);
+  const bool watch_progress = code == ErrorCode::stall_timeout;
   for (;;) {
-    auto e = link->next(deadline);
+    const auto wake = watch_progress ? std::min(deadline, Clock::now() + progress_poll) : deadline;
+    auto e = link->next(wake);
+    if (!e && Clock::now() >= wake && Clock::now() < deadline) {  // (before `wake`: the link closed)
+      if (const auto stuck = no_progress(); !stuck.empty())
+        fail(ErrorCode::stall_timeout,
+             fmt::format("no {}{}: {}", what, window_index ? fmt::format(" {}", *window_index) : std::string(), stuck));
+      continue;
+    }
     if (!e) {
       fail(code, fmt::format("no {}{} within {} s {}{}", what, window_index ? fmt::format(" {}", *window_index) : std::string(),
                              timeout_s, peer_state_note(),
@@ -177,8 +200,26 @@ std::string SessionCore::peer_state_note() const {
                      s.progress >= 0 ? fmt::format(", {:.0f} % done", 100 * s.progress) : std::string(), st->age_s);
 }
 
+std::string SessionCore::no_progress() const {
+  const auto st = link->peer_status();
+  if (!st || st->status.state != wire::PeerState::computing || st->status.progress < 0 ||
+      st->progress_age_s <= progress_timeout_s)
+    return "";
+  return fmt::format("it has made no progress for {:.1f} s, longer than progress_timeout_s = {} s (it keeps reporting "
+                     "computing window {}, {:.0f} % done): the peer is alive but stuck or running away",
+                     st->progress_age_s, progress_timeout_s, st->status.window, 100 * st->status.progress);
+}
+
 void SessionCore::fail(ErrorCode code, const std::string& cause) {
   const BridgeError e(code, link->peer_description(), cause);
+  link->fail(e, true);
+  link->flush(Clock::now() + flush_on_exit);
+  link->close();
+  finished = true;
+  throw e;
+}
+
+void SessionCore::fail_here(const BridgeError& e) {
   link->fail(e, true);
   link->flush(Clock::now() + flush_on_exit);
   link->close();

@@ -19,12 +19,15 @@ struct SessionCore {
   ~SessionCore();
 
   Role role;
+  std::string code_name;  // this side, as named in its own bad-value messages
   std::size_t max_frame_bytes;
   std::unique_ptr<Link> link;
   Schema schema;
   PeerInfo peer;
   std::uint64_t cells = 0;
+  wire::CellSummary cell_summary;  // as in HELLO: names cells (i, j, k) in messages
   std::size_t chunk_bytes = default_max_frame_bytes;  // min of both sides' max_frame_bytes
+  double progress_timeout_s = default_progress_timeout_s;
   std::shared_ptr<BufferPool> pool = BufferPool::create();
   std::shared_ptr<const std::vector<FieldSpec>> outbox_specs;  // writes(), shared by every Outbox
   bool connected = false;
@@ -59,10 +62,14 @@ struct SessionCore {
                            std::optional<std::uint64_t> window_index = std::nullopt);
   /// Throws a failure of this side (and ABORTs the peer).
   [[noreturn]] void fail(ErrorCode code, const std::string& cause);
+  /// The same for `e`, an error of this side that names no peer (a value this side computed).
+  [[noreturn]] void fail_here(const BridgeError& e);
   void abort(std::string_view reason, ErrorCode code) noexcept;
   void require_connected(std::string_view call) const;
   /// "(it last reported: computing window 3, 40 % done, 0.2 s ago)" or "(no STATUS received)".
   [[nodiscard]] std::string peer_state_note() const;
+  /// A peer that reports a measured progress which has not moved for progress_timeout_s: why, else "".
+  [[nodiscard]] std::string no_progress() const;
 };
 
 /// WINDOW header for window w.

@@ -149,7 +149,9 @@ TEST(InProcess, MisuseIsALogicErrorNotAHang) {
     f.connect({catalogue_fields({"gas_temperature"}), catalogue_reads({"heat_source"})},
               make_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
     while (auto w = f.next_window()) {
-      f.send(f.outbox());
+      Outbox gas = f.outbox();
+      std::ranges::fill(gas["gas_temperature"], 300.0);  // zeros are no gas temperature (bad_value)
+      f.send(std::move(gas));
       (void)f.receive();
     }
   });

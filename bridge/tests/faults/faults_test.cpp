@@ -46,8 +46,10 @@ Child python_fluid(const TempDir& dir, std::vector<std::string> extra = {}) {
   return Child(argv, dir.path() / "python_fluid.log", {testing::python_path()});
 }
 
-Child fault_peer(const TempDir& dir, const std::string& role, const std::string& mode) {
-  return Child({testing::python(), testing::fault_peer(), role, dir.ipc(), mode}, dir.path() / "fault_peer.log");
+Child fault_peer(const TempDir& dir, const std::string& role, const std::string& mode, std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{testing::python(), testing::fault_peer(), role, dir.ipc(), mode};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return Child(argv, dir.path() / "fault_peer.log");
 }
 
 /// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
@@ -213,6 +215,93 @@ TEST(Faults, SilentControllerIsLost) {
   std::this_thread::sleep_for(200ms);
   auto f = python_fluid(dir);
   expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'fault-controller'", "nothing heard"});
+  expect_answered(p);
+}
+
+// ---- values that no gas (or source) can have, and peers that stop making progress (issue 13) -----
+
+struct BadValue {
+  std::string bad;    // FIELD=VALUE, sent in cell 4 (i = 4, j = 0, k = 0 of the toy block)
+  std::string shown;  // how the message shows field and value
+};
+
+class BadGasValue : public ::testing::TestWithParam<BadValue> {};
+
+TEST_P(BadGasValue, ControllerAbortsNamingFieldCellAndValue) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "bad-value", {"--bad", GetParam().bad, "--bad-window", "0"});
+  expect_clean_failure(c, ErrorCode::bad_value,
+                       {"fluid 'fault-peer'", GetParam().shown + " at cell 4 (i = 4, j = 0, k = 0) in window 0", "must be finite"});
+  expect_answered(p);  // it got ABORT(bad_value)
+}
+
+INSTANTIATE_TEST_SUITE_P(Bridge, BadGasValue,
+                         ::testing::Values(BadValue{"gas_temperature=nan", "gas_temperature = nan"},
+                                           BadValue{"gas_velocity=inf", "gas_velocity[x] = inf"},
+                                           BadValue{"gas_temperature=1e5", "gas_temperature = 100000"},
+                                           BadValue{"gas_velocity=1e200", "gas_velocity[x] = 1e+200"},
+                                           BadValue{"gas_temperature=-50", "gas_temperature = -50"}),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.bad;
+                           std::erase_if(n, [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); });
+                           return n;
+                         });
+
+/// The C++ (FluidPeer) or the Python (kiln_bridge) toy fluid.
+Child toy_fluid(const TempDir& dir, bool python, std::vector<std::string> extra = {}) {
+  return python ? python_fluid(dir, std::move(extra)) : cpp_fluid(dir, std::move(extra));
+}
+
+class EachFluidClient : public ::testing::TestWithParam<bool> {};  // true: the Python client
+
+TEST_P(EachFluidClient, BadSourceValueStopsTheFluidNamingFieldCellAndValue) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "bad-value", {"--bad", "heat_source=nan", "--bad-window", "0"});
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam());
+  expect_clean_failure(f, ErrorCode::bad_value,
+                       {"controller 'fault-controller'", "heat_source = nan at cell 4 (i = 4, j = 0, k = 0) in window 0",
+                        "which must be finite"});
+  expect_answered(p);
+}
+
+TEST_P(EachFluidClient, StuckControllerWhoseStatusShowsNoProgressIsStopped) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "stuck");
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam(), {"--progress-timeout", "1.5"});
+  expect_clean_failure(f, ErrorCode::stall_timeout, {"controller 'fault-controller'", "no progress for", "50 % done"});
+  expect_answered(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bridge, EachFluidClient, ::testing::Values(false, true),
+                         [](const auto& param_info) { return std::string(param_info.param ? "Python" : "Cpp"); });
+
+TEST(Faults, AFluidThatComputesNaNStopsItselfAndSendsNothing) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = cpp_fluid(dir, {"--fault", "nan", "--fault-window", "1"});
+  expect_clean_failure(f, ErrorCode::bad_value, {"toy-fluid computed gas_velocity[x] = nan at cell 7 (i = 7, j = 0, k = 0) in window 1"});
+  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid'", "toy-fluid computed gas_velocity[x] = nan"});
+}
+
+TEST(Faults, APythonFluidThatComputesNaNStopsItself) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = python_fluid(dir, {"--nan-in-window", "1"});
+  expect_clean_failure(f, ErrorCode::bad_value, {"toy-fluid-py computed gas_temperature = nan at cell 7"});
+  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid-py'", "computed gas_temperature = nan"});
+}
+
+TEST(Faults, RunawayFluidWhoseStatusShowsNoProgressIsStopped) {
+  // STATUS keeps it alive (no peer_lost) but its progress does not move: stall after progress_timeout_s,
+  // long before stall_timeout_s.
+  TempDir dir;
+  auto c = controller(dir, {"--progress-timeout", "1.5", "--stall-timeout", "60"});
+  auto p = fault_peer(dir, "fluid", "runaway");
+  expect_clean_failure(c, ErrorCode::stall_timeout,
+                       {"fluid 'fault-peer'", "no progress for", "progress_timeout_s = 1.5 s", "computing window 0, 25 % done"});
   expect_answered(p);
 }
 

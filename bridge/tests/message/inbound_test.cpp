@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <numeric>
 
 #include "message/inbound.hpp"
@@ -88,6 +89,35 @@ TEST(Inbound, AssemblesCellsAndChunkedFieldsInSchemaOrder) {
   const auto v = fields["gas_velocity"].values();  // joined from two chunks
   EXPECT_EQ(std::vector<double>(v.begin(), v.end()), velocity);
   EXPECT_EQ(fields["gas_velocity"].items(), 6u);
+}
+
+TEST(Inbound, ANonFiniteOrImpossibleValueIsABadValueNamingFieldCellAndValue) {
+  // issue 13 item 2: NaN, inf and impossible gas states are refused where they arrive.
+  auto refused = [](std::uint32_t field, std::vector<double> values) -> std::string {
+    ControllerSide c;
+    c.send_cells();
+    c.in.sent_window(Window{0, 0.0, 0.5, 0});
+    if (field == 1) c.feed(field_chunk(0, 6, 0, 0, 1), bytes_of({300, 301, 302, 303, 304, 305}));
+    try {
+      c.feed(field_chunk(field, values.size(), 0, 0, 1), bytes_of(values));
+    } catch (const BridgeError& e) {
+      EXPECT_EQ(e.code(), ErrorCode::bad_value);
+      return e.cause();
+    }
+    return "accepted";
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::string T = refused(0, {300, 301, 302, nan, 304, 305});
+  EXPECT_NE(T.find("gas_temperature = nan at cell 3 (i = 1, j = 1, k = 0) in window 0"), std::string::npos) << T;
+  EXPECT_NE(T.find("[50, 10000] K"), std::string::npos) << T;
+  EXPECT_NE(refused(0, {300, 301, 302, 303, 1e5, 305}).find("gas_temperature = 100000 at cell 4"), std::string::npos);
+  EXPECT_NE(refused(0, {300, -50, 302, 303, 304, 305}).find("gas_temperature = -50 at cell 1"), std::string::npos);
+  std::vector<double> u(18, 1.0);
+  u[3 * 5 + 1] = 1e200;
+  const std::string U = refused(1, u);
+  EXPECT_NE(U.find("gas_velocity[y] = 1e+200 at cell 5 (i = 1, j = 2, k = 0)"), std::string::npos) << U;
+  u[3 * 5 + 1] = std::numeric_limits<double>::infinity();
+  EXPECT_NE(refused(1, u).find("gas_velocity[y] = inf"), std::string::npos);
 }
 
 TEST(Inbound, WrongLengthsOffsetsAndOrderAreBadArrays) {

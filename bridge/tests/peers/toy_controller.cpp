@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--stall-timeout", s.liveness.stall_timeout_s);
   app.add_option("--heartbeat", s.liveness.heartbeat_s);
   app.add_option("--peer-timeout", s.liveness.peer_timeout_s);
+  app.add_option("--progress-timeout", s.progress_timeout_s);
   app.add_option("--exit-grace", s.exit_grace_s);
   app.add_option("--max-frame", s.max_frame_bytes);
   app.add_option("--trace", s.trace);

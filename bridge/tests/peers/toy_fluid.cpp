@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -28,13 +29,14 @@ int main(int argc, char** argv) {
   app.add_option("--result", result);
   app.add_option("--connect-timeout", s.connect_timeout_s);
   app.add_option("--exit-grace", s.exit_grace_s);
+  app.add_option("--progress-timeout", s.progress_timeout_s);
   app.add_option("--max-frame", s.max_frame_bytes);
   app.add_option("--trace", s.trace);
   app.add_option("--curve-server", s.curve_server_key);
   app.add_option("--curve-public", curve_public);
   app.add_option("--curve-secret", curve_secret);
-  app.add_option("--fault", fault, "version | require-missing | abort | stall | wrong-result")
-      ->check(CLI::IsMember({"", "version", "require-missing", "abort", "stall", "wrong-result"}));
+  app.add_option("--fault", fault, "version | require-missing | abort | stall | wrong-result | nan")
+      ->check(CLI::IsMember({"", "version", "require-missing", "abort", "stall", "wrong-result", "nan"}));
   app.add_option("--fault-window", fault_window);
   app.add_option("--version-max", s.version_max, "offer protocol versions up to this one");
   CLI11_PARSE(app, argc, argv);
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
     };
     const auto tamper = [&](std::int64_t k, std::span<double> u) {
       if (fault == "wrong-result" && k == fault_window) u[7] += 0.25;
+      if (fault == "nan" && k == fault_window) u[3 * 7] = std::numeric_limits<double>::quiet_NaN();
     };
     std::vector<double> T;
     const std::string mismatch = toy::run_fluid(bridge, T, hook, tamper);

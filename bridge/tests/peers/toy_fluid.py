@@ -26,6 +26,8 @@ def main():
                     help="offer this protocol version range")
     ap.add_argument("--require", action="append", default=[], help="also require this catalogue field")
     ap.add_argument("--stall-in-window", type=int, default=-1, help="stop calling the bridge in this window")
+    ap.add_argument("--nan-in-window", type=int, default=-1, help="send a NaN temperature in cell 7 in this window")
+    ap.add_argument("--progress-timeout", type=float, default=120.0)
     args = ap.parse_args()
 
     i = np.arange(CELLS)
@@ -37,14 +39,18 @@ def main():
     try:
         with FluidPeer(args.endpoint, code_name="toy-fluid-py", max_frame_bytes=args.max_frame,
                        connect_timeout_s=args.connect_timeout, exit_grace_s=args.exit_grace,
-                       version_min=args.version[0], version_max=args.version[1]) as bridge:
+                       version_min=args.version[0], version_max=args.version[1],
+                       progress_timeout_s=args.progress_timeout) as bridge:
             bridge.connect(writes, reads, cells)
             lag = 1 if bridge.schema.scheme == 2 else 0
             T = 300.0 + i.astype(np.float64)
             while (w := bridge.next_window()) is not None:
                 k = w.index
                 u = np.stack([i.astype(np.float64), -0.5 * i, np.full(CELLS, float(k))], axis=1)
-                bridge.send({"gas_temperature": T, "gas_velocity": u, "gas_pressure": np.full(CELLS, 101325.0)})
+                sent_T = T.copy()
+                if k == args.nan_in_window:
+                    sent_T[7] = np.nan
+                bridge.send({"gas_temperature": sent_T, "gas_velocity": u, "gas_pressure": np.full(CELLS, 101325.0)})
                 if k == args.stall_in_window:
                     import time
                     time.sleep(3600)

@@ -222,6 +222,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       window_dT = w->dT;
       if (windows == 0) clock.lap(kOutput);
       const AdvanceReport rep = solver.advance(w->t, w->dT);
+      peer.progress(-1.0);  // the outputs that follow are not measured: STATUS progress must move or say -1
       clock.lap(kFluid);
       ++windows;
       steps += rep.steps;

@@ -10,6 +10,7 @@
 #include "equations/projection.hpp"
 #include "equations/scalar_transport.hpp"
 #include "grid/ghosts.hpp"
+#include "kiln/bridge/fields.hpp"
 #include "kiln/properties/water.hpp"
 #include "kiln/units/constants.hpp"
 
@@ -102,6 +103,7 @@ void FluidSolver::set_particle_source(std::string_view name, std::span<const dou
   if (!values.empty() && values.size() != n * comps)
     throw FluidError(fmt::format("particle source '{}' has {} values; the fluid has {} cells x {} components", name,
                                  values.size(), n, comps));
+  check_source_values(name, values, comps);
   auto scatter = [&](std::vector<double>& dst, std::size_t comp) {
     for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t p) {
       dst[static_cast<std::size_t>(p)] = values.empty() ? 0.0 : values[comps * l.compact(i, j, k) + comp];
@@ -110,12 +112,7 @@ void FluidSolver::set_particle_source(std::string_view name, std::span<const dou
   if (name == "solid_volume_fraction") {
     if (values.empty()) return;  // unchanged
     for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t p) {
-      const double phi = values[l.compact(i, j, k)];
-      if (!(phi >= 0.0 && phi < 1.0))
-        throw FluidError(fmt::format("solid_volume_fraction {} at cell ({}, {}, {}) is outside [0, 1): the gas needs a "
-                                     "volume fraction above 0",
-                                     phi, i, j, k));
-      eps_window_end_[static_cast<std::size_t>(p)] = 1.0 - phi;
+      eps_window_end_[static_cast<std::size_t>(p)] = 1.0 - values[l.compact(i, j, k)];
     });
     fill_ghosts(l, bc_.periodic_directions(), eps_window_end_, GhostRule::copy_nearest);
   } else if (name == "drag_coefficient") {
@@ -132,6 +129,24 @@ void FluidSolver::set_particle_source(std::string_view name, std::span<const dou
   } else {
     scatter(state_.vapour_enthalpy_source, 0);
   }
+}
+
+// Every source a run takes (from the particles through the bridge, or prescribed in the scene or a
+// file) is checked against the range of its field in the bridge catalogue (PROTOCOL.md section 5),
+// so that both paths refuse the same values with the same words.
+void FluidSolver::check_source_values(std::string_view name, std::span<const double> values, std::size_t comps) const {
+  const auto bad = bridge::first_value_outside(values, bridge::value_range(name));
+  if (!bad) return;
+  const auto& l = grid_.layout();
+  const std::size_t c = *bad / comps;
+  const int i = static_cast<int>(c % static_cast<std::size_t>(l.n[0]));
+  const int j = static_cast<int>(c / static_cast<std::size_t>(l.n[0]) % static_cast<std::size_t>(l.n[1]));
+  const int k = static_cast<int>(c / (static_cast<std::size_t>(l.n[0]) * static_cast<std::size_t>(l.n[1])));
+  const auto unit = bridge::catalogue_field(name).unit;
+  throw FluidError(fmt::format("particle source {}{} = {} at cell {} ({}, {}, {}), which must be {}{}", name,
+                               comps == 3 ? fmt::format("[{}]", "xyz"[*bad % 3]) : std::string(), values[*bad], c, i, j,
+                               k, bridge::value_range(name).describe(unit),
+                               name == "solid_volume_fraction" ? ": the gas needs a volume fraction above 0" : ""));
 }
 
 void FluidSolver::set_particle_sources(const ParticleSources& s) {
@@ -458,6 +473,10 @@ void FluidSolver::step(double dt, double fraction_end) {
   if (observer_) observer_(r);
 }
 
+// After every step: a state no gas can be in (the ranges of the bridge catalogue, PROTOCOL.md section
+// 5, which the particles would refuse anyway) stops the run here, at the step and cell where it first
+// appears, instead of spinning on (a runaway heat source makes the diffusion sub-steps grow without
+// bound) or sending it on.
 void FluidSolver::check_state(const StepRecord& r) const {
   const auto& l = grid_.layout();
   auto where = [&](std::ptrdiff_t p) {
@@ -468,26 +487,48 @@ void FluidSolver::check_state(const StepRecord& r) const {
     const auto x = grid_.centre(i, j, k);
     return fmt::format("cell ({}, {}, {}) at ({:.4g}, {:.4g}, {:.4g}) m", i, j, k, x[0], x[1], x[2]);
   };
+  static const bridge::ValueRange velocity = bridge::value_range("gas_velocity"),
+                                  temperature = bridge::value_range("gas_temperature"),
+                                  vapour = bridge::value_range("vapour_mass_fraction"),
+                                  pressure = bridge::value_range("gas_pressure");
   std::string problem;
-  for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
+  for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t pp) {
     if (!problem.empty() || grid_.is_solid(pp)) return;
     const auto p = static_cast<std::size_t>(pp);
     for (int d = 0; d < 3; ++d)
-      if (!std::isfinite(state_.u[d][p])) problem = fmt::format("the gas velocity is not finite at {}", where(pp));
-    if (!std::isfinite(state_.p[p])) problem = fmt::format("the pressure is not finite at {}", where(pp));
-    if (settings_.energy && !(state_.T[p] > 0.0))
-      problem = fmt::format("the gas temperature reached {:.4g} K at {}: the heat_source there removes more heat than "
-                            "the gas holds in one step",
-                            state_.T[p], where(pp));
-    if (settings_.vapour && !(state_.Y[p] >= -1e-9 && state_.Y[p] <= 1.0 + 1e-9))
-      problem = fmt::format("the vapour mass fraction reached {:.6g} at {}: the vapour_source there is larger than the "
-                            "gas can hold (a negative source removes more vapour than is present)",
-                            state_.Y[p], where(pp));
+      if (!velocity.contains(state_.u[d][p]))
+        problem = fmt::format("the gas velocity reached {:.4g} m/s at the lower {} face of {}, which must be {}: the "
+                              "flow ran away",
+                              state_.u[d][p], "xyz"[d], where(pp), velocity.describe("m/s"));
+    if (problem.empty() && !pressure.contains(absolute_pressure(i, j, k, p)))
+      problem = fmt::format("the absolute pressure reached {:.4g} Pa at {}, which must be {}: the flow ran away",
+                            absolute_pressure(i, j, k, p), where(pp), pressure.describe("Pa"));
+    if (problem.empty() && settings_.energy && !temperature.contains(state_.T[p]))
+      problem = fmt::format("the gas temperature reached {:.4g} K at {}, which must be {}: the heat_source there "
+                            "({:.4g} W/m3) {} more heat than the gas can take in one step",
+                            state_.T[p], where(pp), temperature.describe("K"), state_.heat_source[p],
+                            state_.T[p] < temperature.lowest ? "removes" : "adds");
+    if (problem.empty() && settings_.vapour && !vapour.contains(state_.Y[p]))
+      problem = fmt::format("the vapour mass fraction reached {:.6g} at {}, which must be {}: the vapour_source there is "
+                            "larger than the gas can hold (a negative source removes more vapour than is present)",
+                            state_.Y[p], where(pp), vapour.describe(""));
   });
   if (!problem.empty())
-    throw FluidError(fmt::format("fluid step to t = {:.6g} s (dt = {:.3g} s, Courant number {:.3g}): {}. If the "
-                                 "Courant number is large, lower [fluid.time] courant or time_step_s",
-                                 r.time_s, r.dt_s, r.courant, problem));
+    throw FluidError(fmt::format("fluid step to t = {:.6g} s (dt = {:.3g} s, Courant number {:.3g}): {}{}", r.time_s,
+                                 r.dt_s, r.courant, problem,
+                                 r.courant > 1.0 ? ". The Courant number is large: lower [fluid.time] courant or time_step_s" : ""));
+}
+
+// p_ref + the solved pressure + the hydrostatic part of a gas of the reference density, which the
+// solved pressure leaves out (momentum.hpp).
+double FluidSolver::absolute_pressure(int i, int j, int k, std::size_t p) const {
+  std::array<double, 3> g = settings_.gravity_m_s2;
+  for (int d = 0; d < 3; ++d)
+    if (grid_.periodic(d)) g[d] = 0.0;
+  const auto x = grid_.centre(i, j, k);
+  double hydro = 0.0;
+  for (int e = 0; e < 3; ++e) hydro += gas_->density() * g[e] * (x[e] - grid_.origin()[e]);
+  return gas_->pressure() + state_.p[p] + hydro;
 }
 
 namespace {
@@ -616,14 +657,11 @@ GasFields FluidSolver::gas_fields() const {
       }
       out_[1][3 * c + static_cast<std::size_t>(d)] = (count > 0 ? sum / count : 0.0) + rho_ref * g[d];
     }
-    const auto x = grid_.centre(i, j, k);
-    double hydro = 0.0;
-    for (int e = 0; e < 3; ++e) hydro += rho_ref * g[e] * (x[e] - grid_.origin()[e]);
     out_[2][c] = state_.T[p];
     out_[3][c] = state_.Y[p];
     out_[4][c] = state_.rho[p];
     out_[5][c] = state_.mu[p];
-    out_[6][c] = p0 + state_.p[p] + hydro;
+    out_[6][c] = absolute_pressure(i, j, k, p);
   });
   return {out_[0], out_[1], out_[2], out_[3], out_[4], out_[5], out_[6]};
 }

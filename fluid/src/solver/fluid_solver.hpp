@@ -125,6 +125,8 @@ class FluidSolver {
   StepRecord storage() const;
   void add_latent_heat_to_energy_books(StepRecord& r, double dt) const;
   void check_state(const StepRecord& r) const;
+  void check_source_values(std::string_view name, std::span<const double> values, std::size_t comps) const;
+  [[nodiscard]] double absolute_pressure(int i, int j, int k, std::size_t p) const;
 
   FluidSettings settings_;
   std::unique_ptr<GasModel> gas_;

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <string_view>
 
 #include "support/cases.hpp"
 
@@ -102,6 +105,80 @@ TEST(Extremes, HeatSinkThatWouldFreezeTheGasIsAClearError) {
   } catch (const FluidError& e) {
     EXPECT_NE(std::string(e.what()).find("heat_source"), std::string::npos) << e.what();
   }
+}
+
+
+// ---- a gas that leaves every range a gas can be in, and sources no particle can send (issue 13) ----
+
+std::string heated_box(const std::string& prescribed) {
+  return fmt::format(R"(
+[fluid.grid]
+size_m = [0.15, 0.09, 0.09]
+cells = [5, 3, 3]
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = 373.15
+[fluid.initial]
+velocity_m_s = [0.5, 0.0, 0.0]
+temperature_K = 373.15
+[fluid.time]
+courant = 0.8
+[fluid.prescribed]
+{prescribed}
+[fluid.boundaries]
+x_min = {{ type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 373.15 }}
+x_max = {{ type = "outlet", pressure_Pa = 101325.0 }}
+y_min = {{ type = "symmetry" }}
+y_max = {{ type = "symmetry" }}
+z_min = {{ type = "symmetry" }}
+z_max = {{ type = "symmetry" }}
+)",
+                     fmt::arg("prescribed", prescribed));
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const FluidError& e) {
+    return e.what();
+  }
+  return "no FluidError";
+}
+
+TEST(Extremes, ARunawayHeatSourceStopsAtTheFirstStepNamingCellAndTemperature) {
+  // 1e12 W/m3 heats the gas by ~3e7 K in one 0.05 s step. On main the run went on, its diffusion
+  // sub-steps growing with the temperature, for minutes without a line of output.
+  FluidSolver s(SceneFile::parse(heated_box("heat_source_W_m3 = 1e12")));
+  const std::string why = error_of([&] { s.advance(0.0, 0.05); });
+  EXPECT_NE(why.find("the gas temperature reached"), std::string::npos) << why;
+  EXPECT_NE(why.find("at cell (0, 0, 0)"), std::string::npos) << why;
+  EXPECT_NE(why.find("which must be finite and in [50, 10000] K"), std::string::npos) << why;
+  EXPECT_NE(why.find("heat_source there (1e+12 W/m3) adds more heat"), std::string::npos) << why;
+  // 1e6 W/m3 (0.05 s: +50 K) is a strong but possible source: no error
+  FluidSolver mild(SceneFile::parse(heated_box("heat_source_W_m3 = 1e6")));
+  EXPECT_NO_THROW(mild.advance(0.0, 0.05));
+}
+
+TEST(Extremes, EverySourceIsCheckedAgainstTheCatalogueRangeNamingCellAndValue) {
+  FluidSolver s(SceneFile::parse(heated_box("")));
+  const std::size_t n = s.cells().cell_count();
+  auto refused = [&](std::string_view name, std::size_t comps, double bad) {
+    std::vector<double> v(comps * n, 0.0);
+    v[comps * 4] = bad;  // cell 4 = (4, 0, 0)
+    return error_of([&] { s.set_particle_source(name, v); });
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_NE(refused("heat_source", 1, nan).find("particle source heat_source = nan at cell 4 (4, 0, 0), which must be finite"),
+            std::string::npos);
+  EXPECT_NE(refused("vapour_source", 1, inf).find("vapour_source = inf at cell 4"), std::string::npos);
+  EXPECT_NE(refused("vapour_enthalpy_source", 1, -inf).find("vapour_enthalpy_source = -inf"), std::string::npos);
+  EXPECT_NE(refused("drag_momentum_explicit", 3, nan).find("drag_momentum_explicit[x] = nan at cell 4"), std::string::npos);
+  EXPECT_NE(refused("drag_coefficient", 1, -1.0).find("drag_coefficient = -1 at cell 4 (4, 0, 0), which must be finite and >= 0"),
+            std::string::npos);
+  EXPECT_NE(refused("solid_volume_fraction", 1, 1.0).find("solid_volume_fraction = 1 at cell 4 (4, 0, 0), which must be "
+                                                          "finite and in [0, 1): the gas needs a volume fraction above 0"),
+            std::string::npos);
+  EXPECT_EQ(refused("heat_source", 1, -1e9), "no FluidError");  // cooling: a sign is no error
 }
 
 }  // namespace

@@ -439,6 +439,7 @@ bool CoupledRun::run_window(long w) {
   wc_->begin_window(gas_cells, x_, d_, n_steps);
   clock_.lap(kCoupling);
   advance_dem(t, n_steps, particles_.dem ? dt_dem_ : dT);
+  controller_->progress(-1.0);  // the thermal core's progress is not measured (STATUS: -1, PROTOCOL.md 9)
   if (thermal_) advance_thermal(t, dT);
   books_->add_window(wc_->totals(), thermal_);
   send_sources(dT, gas_cells.velocity);
@@ -475,7 +476,8 @@ void CoupledRun::advance_dem(double t, long n_steps, double dt) {
     for (std::ptrdiff_t p = 0; p < count; ++p) sys.set_external_force(static_cast<std::size_t>(p), force_[static_cast<std::size_t>(p)]);
     sys.step();
     outlets::remove_departed(sys, particles_.dem->outlets, view_, [this](std::size_t i) { remove_particle(i); });
-    if (k % 64 == 63) controller_->progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
+    // every step: a side that reports progress must keep it moving (progress_timeout_s, PROTOCOL.md 9)
+    controller_->progress(static_cast<double>(k + 1) / static_cast<double>(n_steps));
     clock_.lap(kDem);
   }
 }

@@ -30,10 +30,15 @@ enum class ErrorCode : std::uint16_t {
   trace_mismatch = 17,     // replay: the tested side sent something else than the recording
   internal = 18,           // a bug in the bridge
   auth_failed = 19,        // CURVE authentication refused
+  bad_value = 20,          // a field value that is not finite or outside its range (fields.hpp ValueRange)
 };
 
 [[nodiscard]] std::string_view to_string(ErrorCode code) noexcept;
-/// Process exit status for a bridge failure: 64 + code (65..83), so scripts can tell causes apart.
+/// A code this library knows (REJECT and ABORT may carry later versions' codes).
+[[nodiscard]] bool is_known(ErrorCode code) noexcept;
+/// to_string for a known code, "code 42" for another.
+[[nodiscard]] std::string code_text(ErrorCode code);
+/// Process exit status for a bridge failure: 64 + code (65..84), so scripts can tell causes apart.
 [[nodiscard]] int exit_status(ErrorCode code) noexcept;
 
 class BridgeError : public std::runtime_error {

@@ -1,6 +1,9 @@
 #pragma once
 // Field descriptions for schema negotiation and the canonical catalogue (PROTOCOL.md section 5).
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -31,12 +34,28 @@ struct FieldRead {
 /// Which side writes a catalogue field.
 enum class Direction : std::uint8_t { fluid_to_particles, particles_to_fluid };
 
+/// The values a field may take (every component of every cell): finite, and within [lowest,
+/// highest], either end excluded when marked open. An infinite end means "finite" only. Outside it a
+/// value is no state of a gas (or of a source) that any dryer reaches: PROTOCOL.md section 5.
+struct ValueRange {
+  double lowest = -std::numeric_limits<double>::infinity();
+  double highest = std::numeric_limits<double>::infinity();
+  bool lowest_open = false;
+  bool highest_open = false;
+  [[nodiscard]] bool contains(double v) const noexcept {
+    return std::isfinite(v) && (lowest_open ? v > lowest : v >= lowest) && (highest_open ? v < highest : v <= highest);
+  }
+  /// "finite and in [50, 10000] K", "finite and >= 0 kg/(m3 s)", "finite".
+  [[nodiscard]] std::string describe(std::string_view unit) const;
+};
+
 struct CatalogueEntry {
   std::string_view name{};
   std::uint16_t components{};
   std::string_view unit{};
   Direction direction;
   std::string_view meaning{};
+  ValueRange range{};
 };
 
 /// The canonical fields (all located on cells). Foreign codes use exactly these names and units.
@@ -48,6 +67,12 @@ struct CatalogueEntry {
 /// Reads of catalogue fields with one need.
 [[nodiscard]] std::vector<FieldRead> catalogue_reads(std::initializer_list<std::string_view> names,
                                                      Need need = Need::required);
+
+/// The range of a field's values: the catalogue's for a catalogue field, finite for any other.
+[[nodiscard]] ValueRange value_range(std::string_view name) noexcept;
+/// The index of the first value outside `range` (NaN and infinities included), if any.
+[[nodiscard]] std::optional<std::size_t> first_value_outside(std::span<const double> values,
+                                                             const ValueRange& range) noexcept;
 
 /// "gas_velocity [3 x m/s, cell]" for messages.
 [[nodiscard]] std::string describe(const FieldSpec& f);

@@ -22,6 +22,7 @@ struct CouplingScene {
   std::string endpoint{};
   double connect_timeout_s = 60.0;
   Liveness liveness{};
+  double progress_timeout_s = default_progress_timeout_s;
   bool record_trace = false;
   bool allow_remote = false;
   std::filesystem::path run_folder{};

@@ -30,6 +30,11 @@ struct Window {
   friend bool operator==(const Window&, const Window&) = default;
 };
 
+/// While this side waits for the peer's data, a peer whose STATUS says it is computing with a
+/// measured progress (>= 0) that has not moved for this long has stalled (PROTOCOL.md section 9).
+/// Local to each side, like connect_timeout_s.
+inline constexpr double default_progress_timeout_s = 120.0;
+
 /// Timeouts of a session. The controller's values are sent in WELCOME and both sides use them.
 struct Liveness {
   double heartbeat_s = 1.0;        // ZMTP heartbeat interval and STATUS interval
@@ -82,6 +87,7 @@ struct ControllerSettings {
   Scheme scheme = Scheme::serial;
   double connect_timeout_s = 60.0;  // wait this long for the fluid's HELLO and its cells
   Liveness liveness{};
+  double progress_timeout_s = default_progress_timeout_s;
   /// If the solver thread has not picked up a failure (by calling into the bridge) this long after
   /// it happened, the I/O thread prints it and ends the process with exit_status(code). < 0: never.
   double exit_grace_s = 5.0;
@@ -104,6 +110,7 @@ struct FluidSettings {
   double connect_timeout_s = 60.0;  // wait this long for WELCOME
   /// ZMTP heartbeats of this side; the app-level timeouts come from the controller's WELCOME.
   Liveness liveness{};
+  double progress_timeout_s = default_progress_timeout_s;
   double exit_grace_s = 5.0;        // as in ControllerSettings
   std::size_t max_frame_bytes = default_max_frame_bytes;
   std::vector<Scheme> schemes{Scheme::serial, Scheme::parallel};
