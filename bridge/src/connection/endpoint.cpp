@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "kiln/bridge/error.hpp"
 
@@ -59,7 +60,34 @@ Endpoint parse_endpoint(std::string_view text) {
   bad(text, "the bridge speaks ipc://<path> (default, same machine) or tcp://<host>:<port>");
 }
 
-void check_bind_endpoint(const Endpoint& e, std::string_view text, bool allow_remote) {
+bool reaches_beyond_this_machine(const Endpoint& e) noexcept { return e.transport == Transport::tcp && !is_loopback(e.host); }
+
+std::string plain_text_refusal(std::string_view text, bool bind) {
+  return fmt::format("'{}' {} beyond this machine without CURVE keys: anyone who can reach the port could {} the "
+                     "run and read or change its fields in plain text. Give curve_server_keys_file (and "
+                     "curve_client_keys_file; kiln-bridge-keygen, bridge/README.md), or set insecure = true to "
+                     "accept plain text on a network you trust",
+                     text, bind ? "opens a port" : "connects", bind ? "join" : "intercept");
+}
+
+namespace {
+
+void warn_plain_text(std::string_view text, bool bind) {
+  spdlog::warn("bridge: {} '{}' beyond this machine WITHOUT CURVE (insecure = true): anyone who can reach the port "
+               "can {} the run and read or change its fields in plain text",
+               bind ? "binding" : "connecting to", text, bind ? "join" : "intercept");
+}
+
+}  // namespace
+
+void check_connect_endpoint(const Endpoint& e, std::string_view text, const RemoteAccess& access) {
+  if (!reaches_beyond_this_machine(e) || access.curve) return;
+  if (!access.insecure) throw BridgeError(ErrorCode::bad_settings, "", plain_text_refusal(text, false));
+  warn_plain_text(text, false);
+}
+
+void check_bind_endpoint(const Endpoint& e, std::string_view text, const RemoteAccess& access) {
+  const bool allow_remote = access.allowed;
   if (e.transport == Transport::ipc) {
     const auto folder = std::filesystem::path(e.host).parent_path();
     if (!folder.empty() && !std::filesystem::is_directory(folder))
@@ -72,6 +100,9 @@ void check_bind_endpoint(const Endpoint& e, std::string_view text, bool allow_re
     bad(text, fmt::format("binding to '{}' opens a port beyond this machine; use 127.0.0.1, or set allow_remote "
                           "(with CURVE keys) when the fluid runs on another machine",
                           e.host));
+  if (!reaches_beyond_this_machine(e) || access.curve) return;
+  if (!access.insecure) throw BridgeError(ErrorCode::bad_settings, "", plain_text_refusal(text, true));
+  warn_plain_text(text, true);
 }
 
 }  // namespace kiln::bridge::detail

@@ -41,6 +41,7 @@ struct LinkSettings {
   std::string endpoint;
   std::string code_name;         // origin named in ABORT
   bool allow_remote = false;
+  bool insecure = false;  // plain-text tcp beyond this machine was asked for (with a warning)
   std::size_t max_frame_bytes = default_max_frame_bytes;
   Liveness liveness;             // ZMTP heartbeats; app-level timeouts until adopt() brings the session's
   double exit_grace_s = 5.0;

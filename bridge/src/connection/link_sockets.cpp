@@ -19,7 +19,11 @@ constexpr int linger_ms = 1000;
 void Link::Impl::open_socket() {
   const Endpoint ep = parse_endpoint(s.endpoint);
   const bool router = s.role == Role::controller;
-  if (router) check_bind_endpoint(ep, s.endpoint, s.allow_remote);
+  const RemoteAccess access{s.allow_remote, s.curve.has_value(), s.insecure};
+  if (router)
+    check_bind_endpoint(ep, s.endpoint, access);
+  else
+    check_connect_endpoint(ep, s.endpoint, {false, !s.curve_server_key.empty(), s.insecure});
   try {
     sock.emplace(ctx, router ? zmq::socket_type::router : zmq::socket_type::dealer);
     sock->set(zmq::sockopt::linger, linger_ms);

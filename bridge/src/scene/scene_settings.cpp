@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "connection/endpoint.hpp"
 #include "kiln/bridge/error.hpp"
 
 namespace kiln::bridge {
@@ -73,6 +74,18 @@ CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& 
   c.curve_client_keys = read_key_file(*t, scene, "curve_client_keys_file");
   if (c.curve_client_keys && !c.curve_server_keys)
     t->fail("curve_client_keys_file", "needs curve_server_keys_file (CURVE is configured by the server's keys)");
+  c.insecure = t->boolean_or("insecure", false);
+  // Refused here, with the file and line, as at the bind and the connect (PROTOCOL.md section 1).
+  if (c.endpoint.rfind("tcp://", 0) == 0) {
+    detail::Endpoint ep;
+    try {
+      ep = detail::parse_endpoint(c.endpoint);
+    } catch (const BridgeError& e) {
+      t->fail("endpoint", e.cause());
+    }
+    if (detail::reaches_beyond_this_machine(ep) && !c.curve_server_keys && !c.insecure)
+      t->fail("endpoint", detail::plain_text_refusal(c.endpoint, c.allow_remote));
+  }
   t->reject_unread_keys();
   return c;
 }
@@ -81,6 +94,7 @@ ControllerSettings CouplingScene::controller(std::string code_name, std::string 
   auto s = common_settings<ControllerSettings>(*this, std::move(code_name), std::move(code_version));
   s.scheme = scheme;
   s.allow_remote = allow_remote;
+  s.insecure = insecure;
   if (record_trace) s.trace = run_folder / "trace_controller.h5";
   if (curve_server_keys) {
     s.curve = with_secret(curve_server_keys, "curve_server_keys_file");
@@ -92,6 +106,7 @@ ControllerSettings CouplingScene::controller(std::string code_name, std::string 
 FluidSettings CouplingScene::fluid(std::string code_name, std::string code_version) const {
   auto s = common_settings<FluidSettings>(*this, std::move(code_name), std::move(code_version));
   s.schemes = {scheme};
+  s.insecure = insecure;
   if (record_trace) s.trace = run_folder / "trace_fluid.h5";
   if (curve_server_keys) {
     if (!curve_client_keys)

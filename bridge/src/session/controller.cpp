@@ -29,6 +29,7 @@ detail::LinkSettings link_settings(const ControllerSettings& s) {
   l.endpoint = s.endpoint;
   l.code_name = s.code_name;
   l.allow_remote = s.allow_remote;
+  l.insecure = s.insecure;
   l.max_frame_bytes = s.max_frame_bytes;
   l.liveness = s.liveness;
   l.exit_grace_s = s.exit_grace_s;

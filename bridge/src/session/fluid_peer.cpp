@@ -35,6 +35,7 @@ detail::LinkSettings link_settings(const FluidSettings& s) {
   l.liveness = s.liveness;
   l.curve = s.curve;
   l.curve_server_key = s.curve_server_key;
+  l.insecure = s.insecure;
   l.trace = s.trace;
   l.tune_malloc = s.tune_malloc;
   l.version_min = s.version_min;

@@ -74,5 +74,46 @@ TEST(Curve, WrongServerKeyNeverConnects) {
   expect_exit(c, exit_status(ErrorCode::connect_timeout));
 }
 
+// ---- binding beyond this machine (issue 13 item 11) ---------------------------------------------
+
+Child remote_controller(const TempDir& dir, std::vector<std::string> extra) {
+  std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", "tcp://0.0.0.0:*", "--endpoint-file",
+                                (dir.path() / "endpoint").string(), "--allow-remote", "--connect-timeout", "4"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return Child(argv, dir.path() / "controller.log");
+}
+
+TEST(Security, AllowRemoteWithoutCurveKeysIsRefused) {
+  // On main this bound 0.0.0.0 in plain text without a word.
+  TempDir dir;
+  auto c = remote_controller(dir, {});
+  expect_exit(c, exit_status(ErrorCode::bad_settings),
+              {"tcp://0.0.0.0:*", "beyond this machine without CURVE keys", "curve_server_keys_file", "insecure = true"});
+}
+
+TEST(Security, InsecureTrueBindsInPlainTextWithAWarning) {
+  TempDir dir;
+  auto c = remote_controller(dir, {"--insecure"});
+  const std::string ep = testing::wait_for_line(dir.path() / "endpoint", 10s);
+  const std::string port = ep.substr(ep.rfind(':') + 1);
+  Child f({testing::toy_fluid_exe(), "--endpoint", "tcp://127.0.0.1:" + port, "--connect-timeout", "4"},
+          dir.path() / "fluid.log");
+  expect_exit(f, 0);
+  expect_exit(c, 0, {"[warning]", "WITHOUT CURVE (insecure = true)", "plain text"});
+}
+
+TEST(Security, AllowRemoteWithCurveKeysBindsWithoutWarning) {
+  TempDir dir;
+  const Keys server = keypair(), client = keypair();
+  auto c = remote_controller(dir, {"--curve-public", server.pub, "--curve-secret", server.sec});
+  const std::string ep = testing::wait_for_line(dir.path() / "endpoint", 10s);
+  Child f({testing::toy_fluid_exe(), "--endpoint", "tcp://127.0.0.1:" + ep.substr(ep.rfind(':') + 1), "--curve-server",
+           server.pub, "--curve-public", client.pub, "--curve-secret", client.sec, "--connect-timeout", "4"},
+          dir.path() / "fluid.log");
+  expect_exit(f, 0);
+  expect_exit(c, 0);
+  EXPECT_EQ(c.log().find("WITHOUT CURVE"), std::string::npos) << c.log();
+}
+
 }  // namespace
 }  // namespace kiln::bridge

@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--curve-public", curve_public);
   app.add_option("--curve-secret", curve_secret);
   app.add_option("--allow-client", s.curve_allowed_clients);
+  app.add_flag("--allow-remote", s.allow_remote, "bind beyond loopback");
+  app.add_flag("--insecure", s.insecure, "beyond loopback without CURVE keys");
   CLI11_PARSE(app, argc, argv);
   s.scheme = scheme == "parallel" ? Scheme::parallel : Scheme::serial;
   if (!curve_public.empty()) s.curve = CurveKeyPair{curve_public, curve_secret};

@@ -64,6 +64,33 @@ TEST(CouplingSettings, ErrorsNameTheKey) {
   EXPECT_NE(error_of("[coupling]\nstal_timeout_s = 1\n").find("stall_timeout_s"), std::string::npos);  // did you mean
 }
 
+TEST(CouplingSettings, PlainTextBeyondThisMachineNeedsInsecureInSoManyWords) {
+  // issue 13 item 11: allow_remote without keys bound 0.0.0.0 in plain text without a warning.
+  auto error_of = [](const std::string& text) {
+    try {
+      (void)controller_settings_from_scene(SceneFile::parse(text, "s.toml"), "out");
+      (void)fluid_settings_from_scene(SceneFile::parse(text, "s.toml"), "out");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string remote = "[coupling]\nendpoint = \"tcp://0.0.0.0:5555\"\nallow_remote = true\n";
+  const std::string refused = error_of(remote);
+  EXPECT_NE(refused.find("s.toml:2: [coupling] endpoint"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("without CURVE keys"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("insecure = true"), std::string::npos) << refused;
+  // the fluid's side of it: connecting to another host in plain text
+  EXPECT_NE(error_of("[coupling]\nendpoint = \"tcp://particles-host:5555\"\n").find("connects beyond this machine"),
+            std::string::npos);
+  EXPECT_EQ(error_of(remote + "insecure = true\n"), "no error");
+  const auto s = controller_settings_from_scene(SceneFile::parse(remote + "insecure = true\n", "s.toml"), "out");
+  EXPECT_TRUE(s.insecure && s.allow_remote);
+  EXPECT_EQ(error_of("[coupling]\nendpoint = \"tcp://127.0.0.1:5555\"\n"), "no error");  // loopback: no keys needed
+  EXPECT_NE(error_of("[coupling]\nendpoint = \"tcp://127.0.0.1:port\"\n").find("s.toml:2: [coupling] endpoint"),
+            std::string::npos);
+}
+
 TEST(CouplingSettings, CurveKeyFilesGiveEachSideWhatItNeeds) {
   const auto dir = std::filesystem::temp_directory_path() / ("kiln_curve_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

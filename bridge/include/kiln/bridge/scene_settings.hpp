@@ -25,6 +25,7 @@ struct CouplingScene {
   double progress_timeout_s = default_progress_timeout_s;
   bool record_trace = false;
   bool allow_remote = false;
+  bool insecure = false;  // tcp beyond this machine without CURVE keys, in plain text (a warning then)
   std::filesystem::path run_folder{};
   /// Which fluid code the runner (./kiln run) starts: "kiln-fluid" or a path relative to the scene
   /// file. The solvers only validate it (the runner reads it).

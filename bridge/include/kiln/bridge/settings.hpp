@@ -94,6 +94,9 @@ struct ControllerSettings {
   std::size_t max_frame_bytes = default_max_frame_bytes;  // largest payload frame accepted and sent
   std::uint64_t max_cells = std::uint64_t{1} << 31;       // refuse larger layouts before allocating
   bool allow_remote = false;  // tcp: bind beyond loopback only when the scene asks for it
+  /// Beyond loopback the controller needs CURVE keys, unless this says plain text is wanted (a warning
+  /// is logged then). PROTOCOL.md section 1.
+  bool insecure = false;
   std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
   std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
   std::filesystem::path trace{};                      // record every message to this HDF5 file
@@ -118,6 +121,7 @@ struct FluidSettings {
   std::uint16_t version_max = protocol_version_max;
   std::optional<CurveKeyPair> curve{};  // own keys, with curve_server_key
   std::string curve_server_key{};       // the controller's public key (Z85)
+  bool insecure = false;                // connect beyond loopback without CURVE (a warning is logged)
   std::filesystem::path trace{};
   bool tune_malloc = true;              // as in ControllerSettings
 };
