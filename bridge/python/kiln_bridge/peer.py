@@ -33,6 +33,18 @@ from .errors import BridgeError, ErrorCode, code_text
 from .wire import Header, MessageType, PeerState, Role, Scheme
 
 _wake_ids = itertools.count()
+
+
+def _process_state(pid):
+    """"gone", "stopped", "running" or "unknown" for a process of this machine (/proc/<pid>/stat)."""
+    if not pid:
+        return "unknown"
+    try:
+        stat = open(f"/proc/{pid}/stat").read()
+    except OSError:
+        return "gone"
+    letter = stat[stat.rfind(")") + 2:stat.rfind(")") + 3]
+    return "gone" if letter in ("Z", "X") else "stopped" if letter in ("T", "t") else "running"
 _PACK_BELOW = 4096        # payloads below this many bytes go into packed frames (version 2)
 _PACK_MAX_MESSAGES = 15   # so a packed frame stays below 64 KiB
 
@@ -181,6 +193,9 @@ class FluidPeer:
         self._sent = self._received = True
         self._connected = self._finished = False
         self._live = wire.Liveness(heartbeat_s, peer_timeout_s)
+        self._curve = bool(curve_server_key)
+        self._controller = (0, "")  # pid, host from WELCOME
+        self._peer_max_frame = 0
 
         self._ctx = zmq.Context(1)
         s = self._ctx.socket(zmq.DEALER)
@@ -225,6 +240,8 @@ class FluidPeer:
         self._inbound = None
         self._adopted = False
         self._answer_seen = False  # the answer to HELLO went to the solver thread
+        self._hello_delivered = False  # a ZMTP handshake succeeded before adoption
+        self._largest_sent = 0     # payload bytes of the largest frame sent after WELCOME
         self._held = False         # a message after it waits for the adoption
         self._held_frames = None
         self._version = 1  # negotiated: every message after WELCOME carries it
@@ -302,6 +319,8 @@ class FluidPeer:
         self._layout = cells
         self._writes = list(writes)
         self._chunk_bytes = min(self.max_frame_bytes, welcome.max_frame_bytes) // 8 * 8
+        self._controller = (welcome.pid, welcome.host)
+        self._peer_max_frame = welcome.max_frame_bytes
         with self._lock:
             self._adopt = (_Inbound(self.schema, cells), welcome.liveness, welcome.version)
         self._wake()
@@ -592,14 +611,19 @@ class FluidPeer:
                 seq = self._stamp(header, payload, seq)
             try:
                 if run:
-                    self._sock.send(wire.pack(messages), zmq.NOBLOCK)
+                    frame = wire.pack(messages)
+                    self._sock.send(frame, zmq.NOBLOCK)
                 elif len(messages[0][1]):
                     self._sock.send(messages[0][0].encode(), zmq.SNDMORE | zmq.NOBLOCK)
                     self._sock.send(messages[0][1], copy=False)
+                    frame = messages[0][1]
                 else:
                     self._sock.send(messages[0][0].encode(), zmq.NOBLOCK)
+                    frame = b""
             except zmq.Again:
                 return False
+            if self._adopted:
+                self._largest_sent = max(self._largest_sent, len(frame))
             self._seq = seq
             self._last_sent = time.monotonic()
             for header, _ in messages:
@@ -684,18 +708,68 @@ class FluidPeer:
                 self._note = f"nothing listens at {where} (connection refused; retrying)"
             elif kind == zmq.EVENT_CONNECTED:
                 self._note = f"connected to {where}, but no answer to HELLO"
+            elif kind == zmq.EVENT_HANDSHAKE_SUCCEEDED:
+                if not self._adopted:  # the ZMTP handshake is done: libzmq writes the queued HELLO now
+                    self._hello_delivered = True
+                    self._note = f"connected to {where} and sent HELLO, but no answer came"
             elif kind == zmq.EVENT_HANDSHAKE_FAILED_AUTH:
                 self._io_fail(ErrorCode.AUTH_FAILED, "CURVE authentication refused by the controller "
                                                      "(is this client's public key allowed?)", False)
             elif kind in (zmq.EVENT_HANDSHAKE_FAILED_PROTOCOL, zmq.EVENT_HANDSHAKE_FAILED_NO_DETAIL):
-                self._note = f"the ZMTP handshake with {where} failed (CURVE settings differ?)"
+                self._on_failed_handshake(kind, ev["value"], where)
             elif kind == zmq.EVENT_DISCONNECTED and self._adopted:
                 self._receive()  # an ABORT or GOODBYE that came just before the close explains it
                 with self._lock:
                     closing = self._closing
                 if not closing:
-                    self._io_fail(ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed, "
-                                                       "or heartbeats stopped", False)
+                    self._io_fail(*self._lost_connection(), False)
+            elif kind == zmq.EVENT_DISCONNECTED and self._hello_delivered and not self._answer_seen:
+                self._receive()
+                if not self._answer_seen:
+                    self._io_fail(ErrorCode.PEER_LOST, f"the controller at {where} took the connection and this fluid's "
+                                  "HELLO, then closed it without an answer: it exited or was killed (see its log)", False)
+
+    def _on_failed_handshake(self, kind, value, where):
+        """The fluid looks for one controller: a failed handshake with it does not heal by retrying
+        (libzmq does not even retry after a protocol error), so say why at once (as link_sockets.cpp)."""
+        if self._adopted:
+            return
+        if kind == zmq.EVENT_HANDSHAKE_FAILED_PROTOCOL and value == zmq.PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH:
+            self._io_fail(ErrorCode.BAD_SETTINGS, f"the controller at {where} does not use CURVE, but this fluid does "
+                          "(curve_server_key)" if self._curve else f"the controller at {where} requires CURVE keys: give "
+                          "curve_server_keys_file and curve_client_keys_file", False)
+        elif self._curve:
+            self._io_fail(ErrorCode.AUTH_FAILED, f"the controller at {where} closed the CURVE handshake: "
+                          "curve_server_key is most likely not its public key (the public= line of its "
+                          "curve_server_keys_file)", False)
+        else:
+            self._io_fail(ErrorCode.BAD_SETTINGS, f"the ZMTP handshake with {where} failed: it is not a kiln bridge, or "
+                          "it requires CURVE keys (curve_server_keys_file, curve_client_keys_file)", False)
+
+    def _lost_connection(self):
+        """(code, cause) of a closed connection, as in the C++ library (link_liveness.cpp): the
+        controller's process gone, stopped, or alive (then libzmq closed it: a frame too large)."""
+        pid, host = self._controller
+        if not (self.endpoint.startswith("ipc://") or host in (socket.gethostname(), "localhost")):
+            return (ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed, its host or the "
+                    "network went down, or libzmq dropped a frame above the receiver's size limit (ZMQ_MAXMSGSIZE)")
+        state = _process_state(pid)
+        for _ in range(30):  # a killed process closes its sockets before it becomes a zombie
+            if state != "running":
+                break
+            time.sleep(0.01)
+            state = _process_state(pid)
+        if state == "stopped":
+            return (ErrorCode.PEER_LOST, f"the connection closed: the process (pid {pid}) is stopped (SIGSTOP or a "
+                    "debugger), so its heartbeats stopped")
+        if state != "running":
+            return (ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed")
+        return (ErrorCode.FRAME_TOO_LARGE,
+                f"the connection closed although its process (pid {pid}) is still running. libzmq closes a connection "
+                "when one side sends a frame above the other's ZMQ_MAXMSGSIZE (kiln: max_frame_bytes + 65536): this "
+                f"side accepts frames up to {self.max_frame_bytes + 65536} bytes and sent frames of up to "
+                f"{self._largest_sent} bytes; the peer announced max_frame_bytes = {self._peer_max_frame}. Chunks "
+                "must not exceed the smaller max_frame_bytes of the two sides (PROTOCOL.md section 3.2)")
 
     def _timers(self):
         now = time.monotonic()

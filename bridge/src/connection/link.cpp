@@ -155,6 +155,11 @@ void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbo
 
 void Link::close() noexcept { impl_->close(); }
 
+void Link::set_peer_max_frame_bytes(std::size_t bytes) noexcept {
+  std::lock_guard sl(impl_->sock_m);
+  impl_->peer_max_frame_bytes = bytes;
+}
+
 std::optional<LinkEvent> Link::next(Clock::time_point deadline) { return impl_->next(deadline); }
 
 void Link::set_state(wire::PeerState state, std::uint64_t window) noexcept {

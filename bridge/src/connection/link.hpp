@@ -87,6 +87,9 @@ class Link {
   void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
              Liveness liveness, std::uint16_t version, wire::Header first, wire::Payload first_payload);
 
+  /// The largest payload frame the session peer said it accepts (for messages about lost connections).
+  void set_peer_max_frame_bytes(std::size_t bytes) noexcept;
+
   /// The next event, or nullopt at the deadline. Throws the pending failure.
   std::optional<LinkEvent> next(Clock::time_point deadline);
 

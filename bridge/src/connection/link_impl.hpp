@@ -78,6 +78,10 @@ struct Link::Impl {
   std::vector<std::array<std::uint8_t, 32>> allowed_keys;
   std::vector<zmq::message_t> rx_parts;  // receive()'s frames, reused
   bool delivered = false;                // deliver() ran since drain_until_event() began
+  bool hello_delivered = false;          // fluid: a ZMTP handshake succeeded before adoption
+  PeerInfo peer_info;                    // the session peer, for the lost-connection diagnosis
+  std::size_t largest_frame_sent = 0;    // payload bytes of the largest frame sent to the session peer
+  std::size_t peer_max_frame_bytes = 0;  // what the session peer announced (HELLO or WELCOME)
 
   // ---- Guarded by m (taken after sock_m, never before): what the solver thread reads.
   mutable std::mutex m;
@@ -206,6 +210,17 @@ struct Link::Impl {
 
   void monitor_events();
   void on_event(std::uint16_t event, int value, const std::string& where);
+  void on_failed_handshake(std::uint16_t event, int value, const std::string& where);
+  /// The answer to HELLO (or anything) reached the solver's inbox before adoption.
+  bool delivered_answer() const;
+
+  struct Lost {
+    ErrorCode code;
+    std::string cause;
+  };
+  /// Why the session peer's connection closed, as far as this side can tell (PROTOCOL.md section 9):
+  /// its process gone, stopped, or alive (then libzmq closed it: a frame above ZMQ_MAXMSGSIZE).
+  Lost lost_connection();
   void answer_zap();
 
   // ---- timers (I/O thread, holding sock_m) ----------------------------------------------------------

@@ -2,9 +2,14 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include "connection/endpoint.hpp"
+#include "session/local_host.hpp"
 
 namespace kiln::bridge::detail {
 
@@ -46,6 +51,71 @@ std::string Link::Impl::peer_description() const {
 void Link::Impl::set_note(std::string text) {
   std::lock_guard lock(m);
   note = std::move(text);
+}
+
+bool Link::Impl::delivered_answer() const {
+  std::lock_guard lock(m);
+  return !inbox.empty();
+}
+
+namespace {
+
+enum class ProcessState { gone, stopped, running, unknown };
+
+/// The state of process `pid` on this machine from /proc/<pid>/stat (the letter after "(comm)").
+ProcessState process_state(std::uint32_t pid) {
+  if (pid == 0) return ProcessState::unknown;
+  std::ifstream in(fmt::format("/proc/{}/stat", pid));
+  std::string stat;
+  if (!in || !std::getline(in, stat)) return ProcessState::gone;
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos || close + 2 >= stat.size()) return ProcessState::unknown;
+  switch (stat[close + 2]) {
+    case 'Z':
+    case 'X': return ProcessState::gone;
+    case 'T':
+    case 't': return ProcessState::stopped;
+    default: return ProcessState::running;
+  }
+}
+
+}  // namespace
+
+Link::Impl::Lost Link::Impl::lost_connection() {
+  const std::string limit =
+      fmt::format("ZMQ_MAXMSGSIZE = max_frame_bytes + 65536 = {} bytes", s.max_frame_bytes + 65536);
+  const bool here = parse_endpoint(s.endpoint).transport == Transport::ipc || peer_info.host == host_name() ||
+                    peer_info.host == "localhost";
+  if (!here)
+    return {ErrorCode::peer_lost,
+            fmt::format("the connection closed: the process exited or was killed, its host or the network went down, or "
+                        "libzmq dropped a frame above the receiver's size limit (here {})",
+                        limit)};
+  // A killed process closes its sockets before it becomes a zombie: give it a moment to get there.
+  ProcessState st = process_state(peer_info.pid);
+  for (int i = 0; i < 30 && st == ProcessState::running; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    st = process_state(peer_info.pid);
+  }
+  switch (st) {
+    case ProcessState::gone:
+    case ProcessState::unknown:
+      return {ErrorCode::peer_lost, "the connection closed: the process exited or was killed"};
+    case ProcessState::stopped:
+      return {ErrorCode::peer_lost, fmt::format("the connection closed: the process (pid {}) is stopped (SIGSTOP or a "
+                                                "debugger), so its heartbeats stopped",
+                                                peer_info.pid)};
+    case ProcessState::running: break;
+  }
+  // Alive and running, yet libzmq closed the connection: what libzmq does with a frame above a
+  // receiver's ZMQ_MAXMSGSIZE (the only ZMTP failure a working peer causes, PROTOCOL.md section 1).
+  return {ErrorCode::frame_too_large,
+          fmt::format("the connection closed although its process (pid {}) is still running. libzmq closes a connection "
+                      "when one side sends a frame above the other's ZMQ_MAXMSGSIZE (kiln: max_frame_bytes + 65536): "
+                      "this side accepts frames up to {} bytes and sent frames of up to {} bytes; the peer announced "
+                      "max_frame_bytes = {}. Chunks must not exceed the smaller max_frame_bytes of the two sides "
+                      "(PROTOCOL.md section 3.2)",
+                      peer_info.pid, s.max_frame_bytes + 65536, largest_frame_sent, peer_max_frame_bytes)};
 }
 
 bool Link::Impl::has_failed() const {

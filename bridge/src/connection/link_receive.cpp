@@ -38,6 +38,7 @@ void Link::Impl::adopt_now(Adoption a) {
   fd_of.clear();
   live = a.liveness;
   version = a.version;
+  peer_info = a.peer;
   if (a.validation) inbound.emplace(std::move(*a.validation));
   last_heard = last_sent = Clock::now();
   if (a.first) pending.push_back(std::move(*a.first));

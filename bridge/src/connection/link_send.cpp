@@ -51,8 +51,10 @@ Link::Impl::Sent Link::Impl::transmit(bool session, const std::string& rid, std:
       fail_locked(ErrorCode::internal, fmt::format("send failed: {}", e.what()), false);
     } else if (session && !is_closing()) {
       drain();
-      if (!has_failed())
-        fail_locked(ErrorCode::peer_lost, "the connection closed: the process exited or was killed", false);
+      if (!has_failed()) {
+        const auto lost = lost_connection();
+        fail_locked(lost.code, lost.cause, false);
+      }
     }
     return Sent::dropped;
   }
@@ -68,7 +70,10 @@ void Link::Impl::stamp(bool session, wire::Header& h, std::uint64_t& seq, std::s
 }
 
 void Link::Impl::sent(bool session, const wire::Header& h, const wire::Payload& payload) {
-  if (session) after_sent(h);
+  if (session) {
+    after_sent(h);
+    largest_frame_sent = std::max(largest_frame_sent, payload.size());
+  }
   if (recorder) recorder->record(trace::Direction::sent, session, wire::encode(h), payload.bytes);
   last_sent = Clock::now();
 }

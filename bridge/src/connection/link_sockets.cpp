@@ -112,32 +112,91 @@ void Link::Impl::on_event(std::uint16_t event, int value, const std::string& whe
   switch (event) {
     case ZMQ_EVENT_ACCEPTED: set_note(fmt::format("a peer connected to {} but sent no valid HELLO", where)); break;
     case ZMQ_EVENT_CONNECTED: set_note(fmt::format("connected to {}, but no answer to HELLO", where)); break;
+    case ZMQ_EVENT_HANDSHAKE_SUCCEEDED:
+      if (!router && !adopted) {
+        hello_delivered = true;  // the ZMTP handshake is done: libzmq writes the queued HELLO now
+        set_note(fmt::format("connected to {} and sent HELLO, but no answer came", where));
+      }
+      break;
     case ZMQ_EVENT_CONNECT_RETRIED:
       if (!adopted) set_note(fmt::format("nothing listens at {} (connection refused; retrying)", where));
       break;
     case ZMQ_EVENT_HANDSHAKE_FAILED_AUTH:
-      if (router)
-        set_note("a peer failed CURVE authentication (its public key is not allowed)");
-      else
+      if (!router)
         fail_locked(ErrorCode::auth_failed,
                     "CURVE authentication refused by the controller (is this client's public key allowed?)", false);
+      else if (!adopted)  // most likely the fluid this controller was started for (section 7): say so now
+        fail_locked(ErrorCode::auth_failed,
+                    fmt::format("the fluid that connected to {} was refused by CURVE authentication: its public key "
+                                "is not the allowed one (curve_client_keys_file)",
+                                where),
+                    false);
+      else
+        set_note("a peer failed CURVE authentication (its public key is not allowed)");
       break;
     case ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL:
     case ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL:
-      if (router)
-        set_note(fmt::format("a connection to {} failed the ZMTP handshake (not a ZeroMQ peer, or CURVE settings differ)", where));
-      else
-        set_note(fmt::format("the ZMTP handshake with {} failed (not a kiln bridge, or CURVE settings differ: "
-                             "check the server key)", where));
+      on_failed_handshake(event, value, where);
       break;
     case ZMQ_EVENT_DISCONNECTED:
       drain();  // an ABORT or GOODBYE that arrived just before the close explains it
-      if (adopted && !is_closing() && !has_failed() && (!router || value == peer_fd))
+      if (adopted && !is_closing() && !has_failed() && (!router || value == peer_fd)) {
+        const auto lost = lost_connection();
+        fail_locked(lost.code, lost.cause, false);
+      } else if (!router && !adopted && hello_delivered && !has_failed() && !delivered_answer()) {
         fail_locked(ErrorCode::peer_lost,
-                    "the connection closed: the process exited or was killed, or heartbeats stopped", false);
+                    fmt::format("the controller at {} took the connection and this fluid's HELLO, then closed it "
+                                "without an answer: it exited or was killed (see its log)",
+                                where),
+                    false);
+      }
       break;
     default: break;
   }
+}
+
+void Link::Impl::on_failed_handshake(std::uint16_t event, int value, const std::string& where) {
+  const bool router = s.role == Role::controller;
+  if (router) {
+    // A CURVE client with another server key, or a peer with(out) CURVE when this side is the other
+    // way: before a fluid is attached it is most likely the fluid this controller was started for.
+    const bool crypto = event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL && value == ZMQ_PROTOCOL_ERROR_ZMTP_CRYPTOGRAPHIC;
+    const bool mechanism = event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL && value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH;
+    if (!adopted && (crypto || mechanism))
+      fail_locked(ErrorCode::auth_failed,
+                  crypto ? fmt::format("the fluid that connected to {} failed the CURVE handshake: it does not use this "
+                                       "controller's public key (curve_server_keys_file) as its server key",
+                                       where)
+                         : fmt::format("the fluid that connected to {} {} CURVE, this controller {}", where,
+                                       s.curve ? "does not use" : "uses", s.curve ? "requires it" : "has no keys"),
+                  false);
+    else
+      set_note(fmt::format("a connection to {} failed the ZMTP handshake (not a ZeroMQ peer, or CURVE settings differ)", where));
+    return;
+  }
+  if (adopted) return;
+  // The fluid looks for one controller: a handshake with it that fails does not heal by retrying
+  // (libzmq does not even retry after a protocol error), so say why at once.
+  const bool mechanism = event == ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL && value == ZMQ_PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH;
+  if (mechanism)
+    fail_locked(ErrorCode::bad_settings,
+                s.curve ? fmt::format("the controller at {} does not use CURVE, but this fluid does (curve_server_key)", where)
+                        : fmt::format("the controller at {} requires CURVE keys: give curve_server_keys_file and "
+                                      "curve_client_keys_file",
+                                      where),
+                false);
+  else if (s.curve)
+    fail_locked(ErrorCode::auth_failed,
+                fmt::format("the controller at {} closed the CURVE handshake: curve_server_key is most likely not its "
+                            "public key (the public= line of its curve_server_keys_file)",
+                            where),
+                false);
+  else
+    fail_locked(ErrorCode::bad_settings,
+                fmt::format("the ZMTP handshake with {} failed: it is not a kiln bridge, or it requires CURVE keys "
+                            "(curve_server_keys_file, curve_client_keys_file)",
+                            where),
+                false);
 }
 
 void Link::Impl::answer_zap() {

@@ -116,6 +116,7 @@ struct Controller::Impl {
     core.peer = peer;
     core.cells = hello.cells.cells;
     core.cell_summary = hello.cells;
+    core.link->set_peer_max_frame_bytes(hello.max_frame_bytes);
     core.chunk_bytes = std::min<std::size_t>(settings.max_frame_bytes, hello.max_frame_bytes) / 8 * 8;
     wire::Welcome w{version, settings.code_name, settings.code_version, detail::host_name(), detail::process_id(),
                     static_cast<std::uint32_t>(settings.max_frame_bytes), settings.scheme, settings.liveness,

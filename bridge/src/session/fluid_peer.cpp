@@ -149,6 +149,7 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
   core.schema = Schema{welcome.version, welcome.scheme, welcome.controller_writes, welcome.fluid_writes, welcome.liveness};
   core.cells = hello.cells.cells;
   core.cell_summary = hello.cells;
+  core.link->set_peer_max_frame_bytes(welcome.max_frame_bytes);
   core.chunk_bytes = std::min<std::size_t>(s.max_frame_bytes, welcome.max_frame_bytes) / 8 * 8;
   core.link->adopt("", core.peer, wire::Inbound::Config{Role::fluid, core.schema, hello.cells, 2}, welcome.liveness,
                    welcome.version);

@@ -34,10 +34,11 @@ struct CurveRun {
   Keys server = keypair(), client = keypair();
   std::string endpoint;
 
+  // Connect timeouts of 20 s: a refusal must be told within seconds, not found out by a timeout.
   Child controller(const std::vector<std::string>& allow) {
     std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", "tcp://127.0.0.1:*", "--endpoint-file",
                                   (dir.path() / "endpoint").string(), "--curve-public", server.pub, "--curve-secret",
-                                  server.sec, "--connect-timeout", "4"};
+                                  server.sec, "--connect-timeout", "20"};
     for (const auto& a : allow) argv.insert(argv.end(), {"--allow-client", a});
     Child c(argv, dir.path() / "controller.log");
     endpoint = testing::wait_for_line(dir.path() / "endpoint", 10s);
@@ -45,10 +46,18 @@ struct CurveRun {
   }
   Child fluid(const std::string& server_key, const Keys& own) {
     return Child({testing::toy_fluid_exe(), "--endpoint", endpoint, "--curve-server", server_key, "--curve-public", own.pub,
-                  "--curve-secret", own.sec, "--connect-timeout", "3"},
+                  "--curve-secret", own.sec, "--connect-timeout", "20"},
                  dir.path() / "fluid.log");
   }
 };
+
+/// The process ended with `code` and `words` well before any timeout (a generous bound: 5 s).
+void expect_refused_at_once(Child& c, ErrorCode code, std::initializer_list<std::string> words) {
+  expect_exit(c, exit_status(code), words);
+  const auto exit = c.wait_for(0s);
+  ASSERT_TRUE(exit);
+  EXPECT_LT(exit->seconds, 5.0) << "refused after " << exit->seconds << " s:\n" << c.log();
+}
 
 TEST(Curve, AllowedClientCompletesTheExchange) {
   CurveRun run;
@@ -58,20 +67,31 @@ TEST(Curve, AllowedClientCompletesTheExchange) {
   expect_exit(c, 0);
 }
 
-TEST(Curve, UnlistedClientKeyIsRefused) {
+TEST(Curve, UnlistedClientKeyIsRefusedOnBothSidesAtOnce) {
+  // On main the controller found out by its connect timeout (exit 75).
   CurveRun run;
   auto c = run.controller({keypair().pub});  // some other client is allowed, not this one
   auto f = run.fluid(run.server.pub, run.client);
-  expect_exit(f, exit_status(ErrorCode::auth_failed), {"CURVE authentication refused"});
-  expect_exit(c, exit_status(ErrorCode::connect_timeout), {"failed CURVE authentication"});
+  expect_refused_at_once(f, ErrorCode::auth_failed, {"CURVE authentication refused"});
+  expect_refused_at_once(c, ErrorCode::auth_failed, {"refused by CURVE authentication", "curve_client_keys_file"});
 }
 
-TEST(Curve, WrongServerKeyNeverConnects) {
+TEST(Curve, WrongServerKeyIsAnAuthenticationFailureOnBothSidesAtOnce) {
   CurveRun run;
   auto c = run.controller({});
   auto f = run.fluid(keypair().pub, run.client);
-  expect_exit(f, exit_status(ErrorCode::connect_timeout), {"no answer to HELLO"});
-  expect_exit(c, exit_status(ErrorCode::connect_timeout));
+  expect_refused_at_once(c, ErrorCode::auth_failed, {"failed the CURVE handshake", "curve_server_keys_file"});
+  expect_refused_at_once(f, ErrorCode::auth_failed, {"closed the CURVE handshake", "curve_server_key"});
+}
+
+TEST(Curve, AFluidWithoutKeysIsToldTheControllerRequiresThem) {
+  // Whichever side sees the mechanism mismatch first closes; the fluid says why at once either way
+  // (the controller then too, or at its connect timeout when the fluid closed first).
+  CurveRun run;
+  auto c = run.controller({});
+  Child f({testing::toy_fluid_exe(), "--endpoint", run.endpoint, "--connect-timeout", "20"}, run.dir.path() / "fluid.log");
+  expect_refused_at_once(f, ErrorCode::bad_settings, {"CURVE keys", "curve_server_keys_file"});
+  c.signal(SIGTERM);
 }
 
 // ---- binding beyond this machine (issue 13 item 11) ---------------------------------------------

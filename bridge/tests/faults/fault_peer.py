@@ -22,11 +22,13 @@ As a controller (binds):  fault_peer.py controller ENDPOINT MODE [--bad FIELD=VA
   stuck: after the fluid's fields of window 0 only STATUS "computing window 0, 50 % done"
                                                                   -> expects ABORT (stall: no progress)
   small-maxmsgsize: ZMQ_MAXMSGSIZE 1000 bytes but max_frame_bytes 4 MiB in WELCOME, so libzmq drops
-    the fluid's first field frame (exits 0 once the connection is gone)
+    the fluid's cells frame (exits 0 after 3 s)
+  exit-after-hello: takes the HELLO and exits without an answer (exits 0)
 """
 import argparse
 import math
 import os
+import socket
 import sys
 import time
 
@@ -119,7 +121,7 @@ def hello(reads_extra=(), versions=(1, 1), cells=None, writes=None, reads=None):
         reads = catalogue.reads("heat_source") + catalogue.reads("solid_volume_fraction", required=False)
         reads += catalogue.reads(*reads_extra)
     writes = catalogue.fields("gas_temperature", "gas_velocity") if writes is None else writes
-    return wire.encode_hello(versions[0], versions[1], "fault-peer", "", "localhost", os.getpid(), 1 << 22,
+    return wire.encode_hello(versions[0], versions[1], "fault-peer", "", socket.gethostname(), os.getpid(), 1 << 22,
                              ["status", "scheme:serial", "scheme:parallel"], writes, reads,
                              block() if cells is None else cells)
 
@@ -272,7 +274,16 @@ def as_controller(endpoint, mode, args):
     if mode == "garbage-welcome":
         raw.frames([os.urandom(80)])
         return answer(raw, mode)
-    if mode in ("bad-value", "heat-runaway", "stuck", "small-maxmsgsize"):
+    if mode == "exit-after-hello":
+        print("fault_peer exit-after-hello: got HELLO, leaving without an answer")
+        return 0  # the socket closes with the process
+    if mode == "small-maxmsgsize":
+        _, writes, reads = decode_hello(body)
+        raw.send(Header(MessageType.WELCOME), welcome([r.field for r in reads], writes, 4 << 20))
+        time.sleep(3.0)  # the fluid's cells (1920 bytes > 1000) make libzmq drop the connection
+        print("fault_peer small-maxmsgsize: sent WELCOME, ZMQ_MAXMSGSIZE 1000 bytes")
+        return 0
+    if mode in ("bad-value", "heat-runaway", "stuck"):
         return correct_controller(raw, decode_hello(body), mode, args)
     w = wire.Writer()
     w.u16(1)
@@ -315,7 +326,7 @@ def decode_hello(body):
 def welcome(controller_writes, fluid_writes, max_frame=1 << 22):
     w = wire.Writer()
     w.u16(1)
-    for s in ("fault-controller", "", "localhost"):
+    for s in ("fault-controller", "", socket.gethostname()):
         w.str(s)
     w.u32(os.getpid())
     w.u32(max_frame)
@@ -334,7 +345,7 @@ def correct_controller(raw, hello_fields, mode, args):
     except args.bad in window 1 (bad-value) or 1e12 W/m3 heat (heat-runaway)."""
     cells, writes, reads = hello_fields
     sources = [r.field for r in reads]
-    raw.send(Header(MessageType.WELCOME), welcome(sources, writes, 4 << 20 if mode == "small-maxmsgsize" else 1 << 22))
+    raw.send(Header(MessageType.WELCOME), welcome(sources, writes))
     bad = parse_bad(args.bad) if mode == "bad-value" else None
     while True:  # the cells first (PROTOCOL.md section 7)
         h, body = raw.recv(10.0)
@@ -347,9 +358,6 @@ def correct_controller(raw, hello_fields, mode, args):
         got = 0
         while got < len(writes):  # the fluid's fields
             h, body = raw.recv(10.0)
-            if mode == "small-maxmsgsize" and h is None:
-                print("fault_peer small-maxmsgsize: the fluid's field frame never arrived (libzmq dropped it)")
-                return 0
             if h is None or h.type == MessageType.ABORT:
                 return answer_of(h, body, mode)
             got += h.type == MessageType.FIELD and h.chunk_index + 1 == h.chunk_count

@@ -305,6 +305,39 @@ TEST(Faults, RunawayFluidWhoseStatusShowsNoProgressIsStopped) {
   expect_answered(p);
 }
 
+// ---- what really happened, not a guess (issue 13 item 9) ------------------------------------------
+
+TEST(Faults, AFrameAboveTheReceiversLimitIsNamedAsSuch) {
+  // An 8 MiB FIELD in one frame: libzmq drops the connection (ZMQ_MAXMSGSIZE). On main: "the process
+  // exited or was killed", although the sender still ran.
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "huge-frame");
+  expect_clean_failure(c, ErrorCode::frame_too_large,
+                       {"fluid 'fault-peer'", "still running", "ZMQ_MAXMSGSIZE", "accepts frames up to 131072 bytes"});
+  expect_answered(p);
+}
+
+TEST_P(EachFluidClient, ASenderWhoseFramesThePeerDropsIsToldSo) {
+  // The other end: a controller that announces 4 MiB but drops anything above 1000 bytes.
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "small-maxmsgsize");
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam());
+  expect_clean_failure(f, ErrorCode::frame_too_large,
+                       {"controller 'fault-controller'", "still running", "sent frames of up to", "max_frame_bytes = 4194304"});
+}
+
+TEST_P(EachFluidClient, AControllerThatTookTheHelloAndLeftIsNamedAtOnce) {
+  // On main: "no answer to HELLO within 20 s (nothing listens at ...)" although HELLO was delivered.
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "exit-after-hello");
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam(), {"--connect-timeout", "20"});
+  expect_clean_failure(f, ErrorCode::peer_lost, {"took the connection and this fluid's HELLO", "without an answer"});
+  expect_answered(p);
+}
+
 // ---- processes that die, stall or never come ---------------------------------------------------
 
 /// Waits until the log of `c` says the session is attached (so a kill lands mid-run).
