@@ -35,6 +35,28 @@ from .wire import Header, MessageType, PeerState, Role, Scheme
 _wake_ids = itertools.count()
 
 
+def _resolved_endpoint(endpoint, endpoint_file, timeout_s):
+    """"tcp://host:*": the port the controller got, read from its endpoint file (one line, the
+    endpoint it bound), waiting up to timeout_s for the file (PROTOCOL.md section 1)."""
+    if not (endpoint.startswith("tcp://") and endpoint.endswith(":*")):
+        return endpoint
+    if not endpoint_file:
+        raise BridgeError(ErrorCode.BAD_SETTINGS, "", f"'{endpoint}': a fluid needs the port the controller got; it "
+                          "reads it from the controller's endpoint file (endpoint_file=), or give the port")
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            line = open(endpoint_file).readline().strip()
+        except OSError:
+            line = ""
+        if line.startswith("tcp://") and ":" in line[6:]:
+            return endpoint[:-1] + line.rsplit(":", 1)[1]
+        if time.monotonic() >= deadline:
+            raise BridgeError(ErrorCode.CONNECT_TIMEOUT, "", f"'{endpoint}' has no port, and no controller wrote the "
+                              f"one it got to '{endpoint_file}' within {timeout_s} s")
+        time.sleep(0.05)
+
+
 def _process_state(pid):
     """"gone", "stopped", "running" or "unknown" for a process of this machine (/proc/<pid>/stat)."""
     if not pid:
@@ -176,8 +198,8 @@ class FluidPeer:
                  exit_grace_s=5.0, max_frame_bytes=4 << 20, schemes=(Scheme.SERIAL, Scheme.PARALLEL),
                  heartbeat_s=1.0, peer_timeout_s=10.0, version_min=wire.PROTOCOL_VERSION_MIN,
                  version_max=wire.PROTOCOL_VERSION_MAX, curve_server_key=None, curve_public_key=None,
-                 curve_secret_key=None, progress_timeout_s=120.0):
-        self.endpoint = endpoint
+                 curve_secret_key=None, progress_timeout_s=120.0, endpoint_file=None):
+        self.endpoint = _resolved_endpoint(endpoint, endpoint_file, connect_timeout_s)
         self.code_name, self.code_version = code_name, code_version
         self.connect_timeout_s, self.exit_grace_s = connect_timeout_s, exit_grace_s
         self.progress_timeout_s = progress_timeout_s
@@ -203,7 +225,9 @@ class FluidPeer:
         s.setsockopt(zmq.MAXMSGSIZE, self.max_frame_bytes + 65536)
         s.setsockopt(zmq.HEARTBEAT_IVL, int(heartbeat_s * 1000))
         s.setsockopt(zmq.HEARTBEAT_TIMEOUT, int(peer_timeout_s * 1000))
-        s.setsockopt(zmq.HEARTBEAT_TTL, min(int(peer_timeout_s * 1000), 6553500))
+        # libzmq caps the TTL at 6553.5 s: above it no TTL (0), HEARTBEAT_TIMEOUT alone (PROTOCOL.md 1)
+        ttl = int(round(peer_timeout_s * 1000))
+        s.setsockopt(zmq.HEARTBEAT_TTL, ttl if ttl <= 6553500 else 0)
         if curve_server_key:
             if not (curve_public_key and curve_secret_key):
                 curve_public_key, curve_secret_key = (k.decode() for k in zmq.curve_keypair())
@@ -213,7 +237,7 @@ class FluidPeer:
         if not (endpoint.startswith("ipc://") or endpoint.startswith("tcp://")):
             raise BridgeError(ErrorCode.BAD_SETTINGS, "", f"endpoint '{endpoint}': use ipc://<path> or tcp://<host>:<port>")
         self._monitor = s.get_monitor_socket()
-        s.connect(endpoint)
+        s.connect(self.endpoint)
         self._sock = s
         address = f"inproc://kiln-bridge-wake-{next(_wake_ids)}"
         self._wake_in = self._ctx.socket(zmq.PAIR)
@@ -306,6 +330,9 @@ class FluidPeer:
             if h.type != MessageType.WELCOME or h.sequence != 1:
                 raise BridgeError(ErrorCode.UNEXPECTED_MESSAGE, "", f"{h.type.name} (sequence {h.sequence}) in answer to HELLO")
             welcome = wire.decode_welcome(body)
+            if h.version != welcome.version:
+                wire.malformed(f"WELCOME with header version {h.version} but version {welcome.version} in its body: "
+                               "both carry the negotiated version")
         except BridgeError as e:
             if self._finished:
                 raise
@@ -661,8 +688,9 @@ class FluidPeer:
                 for header, payload in self._messages_of(frames):
                     if self._failure is not None:  # an ABORT earlier in a packed frame ended the session
                         break
+                    # after WELCOME every message carries the negotiated version (PROTOCOL.md section 2)
                     h = wire.decode_header(header, len(payload.buffer) if payload is not None else None,
-                                           self.max_frame_bytes, self.version_min, self.version_max)
+                                           self.max_frame_bytes, self._version, self._version)
                     if h.type != MessageType.STATUS:
                         self._peer_progress_at = time.monotonic()  # data (or any numbered message) is progress
                     self._on_event(self._inbound.accept(h, payload))

@@ -112,6 +112,7 @@ def decode_header(frame, payload_size, max_frame_bytes, version_min=1, version_m
                   "packed frame in protocol version 2 and later")
     if not (math.isfinite(h.t) and math.isfinite(h.dT)):
         malformed(f"{name} with non-finite t = {h.t} or dT = {h.dT}")
+    check_unused_fields(h)
     if h.payload_bytes > max_frame_bytes:
         raise BridgeError(ErrorCode.FRAME_TOO_LARGE, "",
                           f"{name} announces a payload of {h.payload_bytes} bytes, above the limit of {max_frame_bytes} bytes")
@@ -125,6 +126,29 @@ def decode_header(frame, payload_size, max_frame_bytes, version_min=1, version_m
         malformed(f"{name} {'truncated' if payload_size < h.payload_bytes else 'oversized'} frame: header announces "
                   f"{h.payload_bytes} payload bytes, frame has {payload_size}")
     return h
+
+
+# Which header fields a type uses (PROTOCOL.md section 3.1): (window, t, dT, iteration), (array), (chunks).
+_USES = {MessageType.WINDOW: (True, False, False), MessageType.FIELD: (True, True, True),
+         MessageType.CELLS: (False, True, True)}
+
+
+def check_unused_fields(h):
+    """The fields a type does not use must be 0 (REJECT, frozen across versions, excepted); a non-zero
+    iteration is unsupported where a type carries it (reserved), malformed elsewhere."""
+    if h.type == MessageType.REJECT:
+        return
+    window, array, chunks = _USES.get(h.type, (False, False, False))
+    if h.iteration:
+        raise BridgeError(ErrorCode.UNSUPPORTED if window else ErrorCode.MALFORMED_MESSAGE, "",
+                          f"{h.type.name} with iteration {h.iteration}: the iteration field is reserved for the "
+                          "implicit scheme and 0 in protocol versions 1 and 2")
+    extra = [n for n, used, v in (("window", window, h.window), ("t", window, h.t), ("dT", window, h.dT),
+                                  ("array", array, h.array), ("total", chunks, h.total), ("offset", chunks, h.offset),
+                                  ("chunk_index", chunks, h.chunk_index), ("chunk_count", chunks, h.chunk_count))
+             if not used and v != 0]
+    if extra:
+        malformed(f"{h.type.name} with non-zero header fields it does not use ({', '.join(extra)}): they must be 0")
 
 
 def packed_record_bytes(payload_bytes):

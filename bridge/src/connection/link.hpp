@@ -14,6 +14,7 @@
 // releases the frame); smaller payloads are copied into the frame, which is cheaper than lending,
 // and from protocol version 2 on, consecutive small messages share one packed frame.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -34,6 +35,15 @@ using Clock = std::chrono::steady_clock;
 
 inline Clock::time_point deadline_in(double seconds) {
   return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+/// ZMQ_HEARTBEAT_TTL for a peer timeout: the timeout itself, or 0 (no TTL) above libzmq's cap of
+/// 6553.5 s (the TTL travels in deciseconds in a u16): a capped TTL would make the peer drop this side
+/// after 6553.5 s of silence whatever peer_timeout_s says, while ZMQ_HEARTBEAT_TIMEOUT (no cap) and
+/// the silence timer already hold it to peer_timeout_s (PROTOCOL.md section 1).
+inline int zmtp_heartbeat_ttl_ms(double peer_timeout_s) {
+  const double ms = peer_timeout_s * 1000.0;
+  return ms <= 6553500.0 ? static_cast<int>(std::lround(ms)) : 0;
 }
 
 struct LinkSettings {

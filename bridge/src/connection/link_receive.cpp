@@ -160,6 +160,7 @@ void Link::Impl::from_stranger(const std::string& rid, const std::vector<wire::P
                    fmt::format("the fluid role is taken by {}", peer_description()), s.version_min, s.version_max};
     wire::Header h;
     h.type = wire::MessageType::reject;
+    h.version = s.version_max;  // REJECT carries the rejecting side's highest version (section 2)
     pending.push_back({false, rid, h, wire::Payload::own(wire::encode(r)), false});
     send_pending();
   } else {
@@ -190,7 +191,8 @@ void Link::Impl::from_peer(const std::vector<wire::Payload>& frames) {
                         fmt::format("message of {} frames (a header and at most one payload)", frames.size()));
     const std::optional<std::size_t> payload_size =
         frames.size() == 2 ? std::optional<std::size_t>(frames[1].size()) : std::nullopt;
-    const auto h = wire::decode_header(frames[0].bytes, payload_size, s.max_frame_bytes, s.version_min, s.version_max);
+    // After WELCOME every message carries the negotiated version (section 2).
+    const auto h = wire::decode_header(frames[0].bytes, payload_size, s.max_frame_bytes, version, version);
     const wire::Payload payload = frames.size() == 2 ? frames[1] : wire::Payload{};
     auto event = inbound->accept(h, payload);
     const auto now = Clock::now();

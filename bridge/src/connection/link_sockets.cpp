@@ -30,7 +30,7 @@ void Link::Impl::open_socket() {
     sock->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(s.max_frame_bytes + 65536));
     sock->set(zmq::sockopt::heartbeat_ivl, ms(s.liveness.heartbeat_s));
     sock->set(zmq::sockopt::heartbeat_timeout, ms(s.liveness.peer_timeout_s));
-    sock->set(zmq::sockopt::heartbeat_ttl, std::min(ms(s.liveness.peer_timeout_s), 6553500));
+    sock->set(zmq::sockopt::heartbeat_ttl, zmtp_heartbeat_ttl_ms(s.liveness.peer_timeout_s));
     if (ep.ipv6()) sock->set(zmq::sockopt::ipv6, 1);
     if (router) sock->set(zmq::sockopt::router_mandatory, 1);
     if (s.curve) set_up_curve(router);

@@ -25,6 +25,45 @@ T get(std::span<const std::byte> in, std::size_t at) noexcept {
 
 [[noreturn]] void malformed(const std::string& what) { throw BridgeError(ErrorCode::malformed_message, "", what); }
 
+// Which header fields a type uses (PROTOCOL.md section 3.1); the others must be 0. REJECT is frozen
+// across versions (a later version may use more of its header), so it is not held to this.
+struct Uses {
+  bool window = false, array = false, chunks = false;  // window: window, t, dT (and iteration)
+};
+Uses uses(MessageType t) noexcept {
+  switch (t) {
+    case MessageType::window: return {true, false, false};
+    case MessageType::field: return {true, true, true};
+    case MessageType::cells: return {false, true, true};
+    default: return {};
+  }
+}
+
+void check_unused_fields(const Header& h) {
+  if (h.type == MessageType::reject) return;
+  const Uses u = uses(h.type);
+  // iteration is reserved (the implicit scheme): where a type may carry it, it is unsupported, not malformed
+  if (h.iteration != 0)
+    throw BridgeError(u.window ? ErrorCode::unsupported : ErrorCode::malformed_message, "",
+                      fmt::format("{} with iteration {}: the iteration field is reserved for the implicit scheme and "
+                                  "0 in protocol versions 1 and 2",
+                                  to_string(h.type), h.iteration));
+  std::string extra;
+  auto unused = [&](bool used, std::string_view name, bool non_zero) {
+    if (!used && non_zero) extra += fmt::format("{}{}", extra.empty() ? "" : ", ", name);
+  };
+  unused(u.window, "window", h.window != 0);
+  unused(u.window, "t", h.t != 0.0);
+  unused(u.window, "dT", h.dT != 0.0);
+  unused(u.array, "array", h.array != 0);
+  unused(u.chunks, "total", h.total != 0);
+  unused(u.chunks, "offset", h.offset != 0);
+  unused(u.chunks, "chunk_index", h.chunk_index != 0);
+  unused(u.chunks, "chunk_count", h.chunk_count != 0);
+  if (!extra.empty())
+    malformed(fmt::format("{} with non-zero header fields it does not use ({}): they must be 0", to_string(h.type), extra));
+}
+
 }  // namespace
 
 std::string_view to_string(MessageType t) noexcept {
@@ -108,6 +147,7 @@ Header decode_header(std::span<const std::byte> frame, std::optional<std::size_t
                           "in protocol version 2 and later", to_string(h.type), h.flags));
   if (!std::isfinite(h.t) || !std::isfinite(h.dT))
     malformed(fmt::format("{} with non-finite t = {} or dT = {}", to_string(h.type), h.t, h.dT));
+  check_unused_fields(h);
   if (h.payload_bytes > max_frame_bytes)
     throw BridgeError(ErrorCode::frame_too_large, "",
                       fmt::format("{} announces a payload of {} bytes, above the limit of {} bytes", to_string(h.type),

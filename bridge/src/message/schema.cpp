@@ -35,7 +35,11 @@ std::vector<FieldSpec> match(const std::vector<FieldRead>& reads, const std::vec
       continue;
     }
     if (it->location != r.field.location || it->components != r.field.components || it->unit != r.field.unit) {
-      p.mismatched.push_back(fmt::format("{} reads {} but {} writes {}", reader, describe(r.field), writer, describe(*it)));
+      p.mismatched.push_back(fmt::format("{} reads {} but {} writes {}{}", reader, describe(r.field), writer, describe(*it),
+                                         it->unit != r.field.unit
+                                             ? " (unit texts are compared byte for byte: the catalogue spells powers "
+                                               "as digits, kg/m3, kg/(m3 s), PROTOCOL.md section 5)"
+                                             : ""));
       continue;
     }
     if (it->location != Location::cell) {

@@ -95,6 +95,7 @@ ControllerSettings CouplingScene::controller(std::string code_name, std::string 
   s.scheme = scheme;
   s.allow_remote = allow_remote;
   s.insecure = insecure;
+  s.endpoint_file = run_folder / "kiln-bridge.endpoint";  // used with a tcp port "*" only
   if (record_trace) s.trace = run_folder / "trace_controller.h5";
   if (curve_server_keys) {
     s.curve = with_secret(curve_server_keys, "curve_server_keys_file");
@@ -107,6 +108,7 @@ FluidSettings CouplingScene::fluid(std::string code_name, std::string code_versi
   auto s = common_settings<FluidSettings>(*this, std::move(code_name), std::move(code_version));
   s.schemes = {scheme};
   s.insecure = insecure;
+  s.endpoint_file = run_folder / "kiln-bridge.endpoint";  // used with a tcp port "*" only
   if (record_trace) s.trace = run_folder / "trace_fluid.h5";
   if (curve_server_keys) {
     if (!curve_client_keys)

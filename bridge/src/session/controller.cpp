@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -49,6 +51,30 @@ struct Controller::Impl {
 
   explicit Impl(ControllerSettings s) : settings(std::move(s)), core(Role::controller, link_settings(settings)) {
     core.progress_timeout_s = settings.progress_timeout_s;
+    publish_endpoint();
+  }
+  ~Impl() {
+    std::error_code ignored;
+    if (published) std::filesystem::remove(settings.endpoint_file, ignored);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  bool published = false;
+
+  /// The port the OS picked, for a fluid started with the same "*" endpoint (PROTOCOL.md section 1).
+  void publish_endpoint() {
+    if (settings.endpoint_file.empty() || !settings.endpoint.starts_with("tcp://") || !settings.endpoint.ends_with(":*")) return;
+    const auto tmp = settings.endpoint_file.string() + ".tmp";
+    std::ofstream(tmp) << core.link->endpoint() << "\n";
+    std::error_code failed;
+    std::filesystem::rename(tmp, settings.endpoint_file, failed);
+    if (failed)
+      throw BridgeError(ErrorCode::bad_settings, "",
+                        fmt::format("cannot write the bound endpoint to '{}': {}", settings.endpoint_file.string(),
+                                    failed.message()));
+    published = true;
+    spdlog::info("bridge: listening on {} (written to {})", core.link->endpoint(), settings.endpoint_file.string());
   }
 
   /// Answers `rid` with REJECT and throws the same reason as this side's error.
@@ -56,6 +82,7 @@ struct Controller::Impl {
     wire::Reject r{code, reason, protocol_version_min, protocol_version_max};
     wire::Header h;
     h.type = wire::MessageType::reject;
+    h.version = protocol_version_max;  // REJECT carries the rejecting side's highest version (section 2)
     core.link->send_to(rid, h, wire::Payload::own(wire::encode(r)));
     core.link->flush(Clock::now() + std::chrono::seconds(1));
     core.link->close();
@@ -80,6 +107,11 @@ struct Controller::Impl {
         throw BridgeError(ErrorCode::unexpected_message, "", fmt::format("{} before HELLO", wire::to_string(h.type)));
       if (h.sequence != 1) throw BridgeError(ErrorCode::malformed_message, "", fmt::format("HELLO with sequence {} (must be 1)", h.sequence));
       hello = wire::decode_hello(body);
+      if (h.version != hello.version_max)
+        throw BridgeError(ErrorCode::malformed_message, "",
+                          fmt::format("HELLO with header version {} but versions {}..{} in its body: the header carries "
+                                      "the fluid's highest version",
+                                      h.version, hello.version_min, hello.version_max));
     } catch (const BridgeError& e) {
       const auto range = wire::peek_hello_versions(body);
       const auto prefix = wire::peek_prefix(frames[0].bytes);

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -20,6 +22,35 @@ using detail::Clock;
 
 namespace {
 
+/// "tcp://host:*": the port the controller got, from its endpoint file, waiting up to connect_timeout_s
+/// for the file (PROTOCOL.md section 1). Any other endpoint as it is.
+std::string resolved_endpoint(const FluidSettings& s) {
+  if (!s.endpoint.starts_with("tcp://") || !s.endpoint.ends_with(":*")) return s.endpoint;
+  if (s.endpoint_file.empty())
+    throw BridgeError(ErrorCode::bad_settings, "",
+                      fmt::format("'{}': a fluid needs the port the controller got; it reads it from the controller's "
+                                  "endpoint file (FluidSettings::endpoint_file), or give the port",
+                                  s.endpoint));
+  const auto deadline = detail::deadline_in(s.connect_timeout_s);
+  for (;;) {
+    std::ifstream in(s.endpoint_file);
+    std::string line;
+    if (in && std::getline(in, line) && line.starts_with("tcp://") && line.rfind(':') != std::string::npos) {
+      const std::string port = line.substr(line.rfind(':') + 1);
+      const std::string endpoint = s.endpoint.substr(0, s.endpoint.size() - 1) + port;
+      spdlog::info("bridge: the controller listens on {} (read from {}); connecting to {}", line, s.endpoint_file.string(),
+                   endpoint);
+      return endpoint;
+    }
+    if (detail::Clock::now() >= deadline)
+      throw BridgeError(ErrorCode::connect_timeout, "",
+                        fmt::format("'{}' has no port, and no controller wrote the one it got to '{}' within {} s; is "
+                                    "the controller (kiln-particles) running with this endpoint and run folder?",
+                                    s.endpoint, s.endpoint_file.string(), s.connect_timeout_s));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 detail::LinkSettings link_settings(const FluidSettings& s) {
   if (!(s.connect_timeout_s > 0)) throw BridgeError(ErrorCode::bad_settings, "", "connect_timeout_s must be > 0");
   if (!(s.progress_timeout_s > 0)) throw BridgeError(ErrorCode::bad_settings, "", "progress_timeout_s must be > 0");
@@ -28,7 +59,7 @@ detail::LinkSettings link_settings(const FluidSettings& s) {
   if (s.schemes.empty()) throw BridgeError(ErrorCode::bad_settings, "", "the fluid offers no coupling scheme");
   detail::LinkSettings l;
   l.role = Role::fluid;
-  l.endpoint = s.endpoint;
+  l.endpoint = resolved_endpoint(s);
   l.code_name = s.code_name;
   l.max_frame_bytes = s.max_frame_bytes;
   l.exit_grace_s = s.exit_grace_s;
@@ -140,6 +171,11 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
       throw BridgeError(ErrorCode::unexpected_message, "",
                         fmt::format("{} (sequence {}) in answer to HELLO", wire::to_string(wh.type), wh.sequence));
     welcome = wire::decode_welcome(body);
+    if (wh.version != welcome.version)
+      throw BridgeError(ErrorCode::malformed_message, "",
+                        fmt::format("WELCOME with header version {} but version {} in its body: both carry the "
+                                    "negotiated version",
+                                    wh.version, welcome.version));
   } catch (const BridgeError& err) {
     if (core.finished) throw;
     core.fail(err.code(), fmt::format("answered HELLO with a bad message: {}", err.cause()));

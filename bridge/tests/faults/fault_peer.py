@@ -5,6 +5,10 @@ and breaks it in one chosen way. Exits 0 when the side under test answered as PR
 
 As a fluid (connects):   fault_peer.py fluid ENDPOINT MODE [--block ...] [--bad FIELD=VALUE]
   wrong-version missing-field garbage-hello duplicate            -> expects REJECT
+  hello-version-77 (header version 77, body 1..1), hello-iteration-3 -> expects REJECT (malformed)
+  field-version-2: a version-1 session, then FIELD in version 2   -> expects ABORT (version mismatch)
+  cells-with-window: CELLS with window = 5 (a field it does not use) -> expects ABORT (malformed)
+  Every REJECT must carry the controller's highest version in its header (PROTOCOL.md section 2).
   wrong-length truncated-header truncated-payload oversized-frame
   garbage sequence-gap                                            -> expects ABORT (after WINDOW 0)
   silent status-only                                              -> expects ABORT (peer lost / stall)
@@ -57,6 +61,10 @@ EXPECT = {
     "status-only": (MessageType.ABORT, ErrorCode.STALL_TIMEOUT),
     "garbage-welcome": (MessageType.ABORT, ErrorCode.MALFORMED_MESSAGE),
     "runaway": (MessageType.ABORT, ErrorCode.STALL_TIMEOUT),
+    "hello-version-77": (MessageType.REJECT, ErrorCode.MALFORMED_MESSAGE),
+    "hello-iteration-3": (MessageType.REJECT, ErrorCode.MALFORMED_MESSAGE),
+    "field-version-2": (MessageType.ABORT, ErrorCode.VERSION_MISMATCH),
+    "cells-with-window": (MessageType.ABORT, ErrorCode.MALFORMED_MESSAGE),
     "stuck": (MessageType.ABORT, ErrorCode.STALL_TIMEOUT),
     "bad-value": (MessageType.ABORT, ErrorCode.BAD_VALUE),
     "heat-runaway": (MessageType.ABORT, ErrorCode.LOCAL_FAILURE),
@@ -162,7 +170,10 @@ def answer(raw, mode, timeout_s=8.0):
         if h is None:
             break
         if h.type == MessageType.REJECT:
-            code, reason, _, _ = wire.decode_reject(body)
+            code, reason, _, vmax = wire.decode_reject(body)
+            if h.version != vmax or h.version != wire.PROTOCOL_VERSION_MAX:
+                return report(None, None, f"REJECT with header version {h.version}, body max {vmax}: the header "
+                              "must carry the rejecting side's highest version", mode)
             return report(MessageType.REJECT, code, reason, mode)
         if h.type == MessageType.ABORT:
             _, _, code, reason = wire.decode_abort(body)
@@ -183,6 +194,12 @@ def as_fluid(endpoint, mode, args):
     if mode == "missing-field":
         raw.send(Header(MessageType.HELLO), hello(reads_extra=("drag_coefficient",)))
         return answer(raw, mode)
+    if mode == "hello-version-77":
+        raw.send(Header(MessageType.HELLO, version=77), hello())
+        return answer(raw, mode)
+    if mode == "hello-iteration-3":
+        raw.send(Header(MessageType.HELLO, iteration=3), hello())
+        return answer(raw, mode)
     raw.send(Header(MessageType.HELLO), hello())
     if mode == "duplicate":
         return answer(raw, mode)
@@ -190,7 +207,10 @@ def as_fluid(endpoint, mode, args):
     if h is None or h.type != MessageType.WELCOME:
         return report(None, None, f"no WELCOME ({h})", mode)
     welcome = wire.decode_welcome(body)
-    raw.send(Header(MessageType.CELLS, array=0, total=CELLS, chunk_count=1), bytes(block().solid))
+    raw.send(Header(MessageType.CELLS, array=0, total=CELLS, chunk_count=1, window=5 if mode == "cells-with-window" else 0),
+             bytes(block().solid))
+    if mode == "cells-with-window":
+        return answer(raw, mode)
     h, _ = raw.recv(8.0)
     if h is None or h.type != MessageType.WINDOW:
         return report(None, None, f"no WINDOW ({h})", mode)
@@ -207,6 +227,8 @@ def as_fluid(endpoint, mode, args):
         raw.send(Header(total=len(big) // 8, **field), big)
     elif mode == "garbage":
         raw.frames([os.urandom(80)])
+    elif mode == "field-version-2":
+        raw.send(Header(version=2, total=CELLS, **field), values)
     elif mode == "sequence-gap":
         raw.seq += 1
         raw.send(Header(total=CELLS, **field), values)

@@ -52,6 +52,13 @@ Child fault_peer(const TempDir& dir, const std::string& role, const std::string&
   return Child(argv, dir.path() / "fault_peer.log");
 }
 
+/// The C++ (FluidPeer) or the Python (kiln_bridge) toy fluid.
+Child toy_fluid(const TempDir& dir, bool python, std::vector<std::string> extra = {}) {
+  return python ? python_fluid(dir, std::move(extra)) : cpp_fluid(dir, std::move(extra));
+}
+
+class EachFluidClient : public ::testing::TestWithParam<bool> {};  // true: the Python client
+
 /// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
 /// that contains every word.
 void expect_clean_failure(Child& c, ErrorCode code, std::initializer_list<std::string> words) {
@@ -110,6 +117,58 @@ TEST(Faults, MissingRequiredFieldFromARawPeer) {
   auto p = fault_peer(dir, "fluid", "missing-field");
   expect_clean_failure(c, ErrorCode::missing_field, {"drag_coefficient"});
   expect_answered(p);
+}
+
+// ---- what the spec says of a HELLO, and of a session's versions and unused header fields (item 12) --
+
+struct HandshakeRule {
+  std::string mode;
+  ErrorCode code;
+  std::string words;
+};
+
+class SpecRule : public ::testing::TestWithParam<HandshakeRule> {};
+
+TEST_P(SpecRule, ControllerRefusesWhatTheSpecRefuses) {
+  // The fault peer also checks that a REJECT carries the controller's highest version (not 1).
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", GetParam().mode);
+  expect_clean_failure(c, GetParam().code, {GetParam().words});
+  expect_answered(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Bridge, SpecRule,
+    ::testing::Values(
+        HandshakeRule{"hello-version-77", ErrorCode::malformed_message, "HELLO with header version 77 but versions 1..1"},
+        HandshakeRule{"hello-iteration-3", ErrorCode::malformed_message, "HELLO with iteration 3"},
+        HandshakeRule{"field-version-2", ErrorCode::version_mismatch, "message in protocol version 2, this side speaks 1..1"},
+        HandshakeRule{"cells-with-window", ErrorCode::malformed_message, "CELLS with non-zero header fields it does not use (window)"},
+        HandshakeRule{"missing-field", ErrorCode::missing_field, "drag_coefficient"}),
+    [](const auto& param_info) {
+      std::string n = param_info.param.mode;
+      std::erase(n, '-');
+      return n;
+    });
+
+TEST_P(EachFluidClient, AControllerOnATcpPortTheOsPickedIsFoundThroughItsEndpointFile) {
+  // tcp://127.0.0.1:* : the controller writes the endpoint it bound, the fluid reads the port there.
+  TempDir dir;
+  const std::string file = (dir.path() / "kiln-bridge.endpoint").string();
+  std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", "tcp://127.0.0.1:*", "--publish-endpoint", file};
+  argv.insert(argv.end(), quick.begin(), quick.end());
+  Child c(argv, dir.path() / "controller.log");
+  std::vector<std::string> fluid{"--endpoint", "tcp://127.0.0.1:*", "--endpoint-file", file};
+  Child f = GetParam() ? Child({testing::python(), testing::python_toy_fluid(), fluid[0], fluid[1], fluid[2], fluid[3],
+                                "--connect-timeout", "4"},
+                               dir.path() / "fluid.log", {testing::python_path()})
+                       : Child({testing::toy_fluid_exe(), fluid[0], fluid[1], fluid[2], fluid[3], "--connect-timeout", "4"},
+                               dir.path() / "fluid.log");
+  expect_success(f);
+  expect_success(c);
+  EXPECT_NE(c.log().find("listening on tcp://127.0.0.1:"), std::string::npos) << c.log();
+  EXPECT_FALSE(std::filesystem::exists(file)) << "the controller removes its endpoint file when it closes";
 }
 
 TEST(Faults, DuplicateRoleIsRejectedAndTheRunGoesOn) {
@@ -247,13 +306,6 @@ INSTANTIATE_TEST_SUITE_P(Bridge, BadGasValue,
                            std::erase_if(n, [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); });
                            return n;
                          });
-
-/// The C++ (FluidPeer) or the Python (kiln_bridge) toy fluid.
-Child toy_fluid(const TempDir& dir, bool python, std::vector<std::string> extra = {}) {
-  return python ? python_fluid(dir, std::move(extra)) : cpp_fluid(dir, std::move(extra));
-}
-
-class EachFluidClient : public ::testing::TestWithParam<bool> {};  // true: the Python client
 
 TEST_P(EachFluidClient, BadSourceValueStopsTheFluidNamingFieldCellAndValue) {
   TempDir dir;

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "connection/link.hpp"
 #include "message/header.hpp"
 #include "support/error_code.hpp"
 
@@ -83,6 +84,53 @@ TEST(Header, ChecksVersionFlagsAndReservedTypes) {
   h.version = 9;
   b = encode(h);
   EXPECT_EQ(decode_header(as_span(b), 320, 1 << 20, 1, 1).version, 9);
+}
+
+TEST(Header, FieldsATypeDoesNotUseMustBeZero) {
+  // PROTOCOL.md section 3.1 (issue 13 item 12: a HELLO with iteration 3 was accepted).
+  auto code = [](Header h) {
+    const auto b = encode(h);
+    return code_of([&] { (void)decode_header(as_span(b), std::nullopt, 1 << 20, 1, 2); });
+  };
+  Header hello;
+  hello.type = MessageType::hello;
+  EXPECT_EQ(code(hello), ErrorCode::none);
+  hello.iteration = 3;
+  EXPECT_EQ(code(hello), ErrorCode::malformed_message);
+  hello.iteration = 0;
+  hello.window = 4;
+  EXPECT_EQ(code(hello), ErrorCode::malformed_message);
+  Header window;
+  window.type = MessageType::window;
+  window.window = 4;
+  window.t = 2.0;
+  window.dT = 0.5;
+  EXPECT_EQ(code(window), ErrorCode::none);
+  window.iteration = 1;  // reserved for the implicit scheme: unsupported, not malformed
+  EXPECT_EQ(code(window), ErrorCode::unsupported);
+  window.iteration = 0;
+  window.total = 9;
+  EXPECT_EQ(code(window), ErrorCode::malformed_message);
+  Header cells;
+  cells.type = MessageType::cells;
+  cells.total = 6;
+  cells.chunk_count = 1;
+  EXPECT_EQ(code(cells), ErrorCode::none);
+  cells.t = 1.0;
+  EXPECT_EQ(code(cells), ErrorCode::malformed_message);
+  Header status;
+  status.type = MessageType::status;
+  status.array = 1;
+  EXPECT_EQ(code(status), ErrorCode::malformed_message);
+}
+
+TEST(Header, TheHeartbeatTtlIsThePeerTimeoutOrNoneAboveLibzmqsCap) {
+  // ZMQ_HEARTBEAT_TTL travels in deciseconds in a u16: at most 6553.5 s. Above it no TTL, so that the
+  // peer does not drop this side after 6553.5 s whatever peer_timeout_s says (PROTOCOL.md section 1).
+  EXPECT_EQ(detail::zmtp_heartbeat_ttl_ms(10.0), 10000);
+  EXPECT_EQ(detail::zmtp_heartbeat_ttl_ms(6553.5), 6553500);
+  EXPECT_EQ(detail::zmtp_heartbeat_ttl_ms(6553.6), 0);
+  EXPECT_EQ(detail::zmtp_heartbeat_ttl_ms(86400.0), 0);
 }
 
 }  // namespace

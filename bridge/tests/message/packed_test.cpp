@@ -18,8 +18,8 @@ std::uint32_t u32_at(const std::vector<std::byte>& b, std::size_t at) {
   return v;
 }
 
-/// WINDOW (no payload) then FIELD with a 12-byte payload: 80 + (80 + 12 + 4 padding) = 176 bytes.
-std::vector<std::pair<Header, Payload>> window_and_field() {
+/// WINDOW 3 of a version-2 session, message 5.
+Header window_3() {
   Header w;
   w.version = 2;
   w.type = MessageType::window;
@@ -27,6 +27,12 @@ std::vector<std::pair<Header, Payload>> window_and_field() {
   w.window = 3;
   w.t = 1.5;
   w.dT = 0.5;
+  return w;
+}
+
+/// WINDOW (no payload) then FIELD with a 12-byte payload: 80 + (80 + 12 + 4 padding) = 176 bytes.
+std::vector<std::pair<Header, Payload>> window_and_field() {
+  const Header w = window_3();
   Header f = w;
   f.type = MessageType::field;
   f.sequence = 6;
@@ -97,6 +103,23 @@ TEST(Packed, BrokenRecordStructureIsMalformed) {
   const std::uint32_t announced = 0xfffffff0u;
   std::memcpy(huge.data() + 80 + 72, &announced, 4);
   EXPECT_EQ(code(huge), ErrorCode::malformed_message);                                       // no overflow, no allocation
+}
+
+TEST(Packed, AOneFrameMessageIsPackedExactlyWhenItsFirstHeaderHasThePackedFlag) {
+  // PROTOCOL.md 3.4: an 80-byte single record (payload 0) and an 80-byte header frame differ only in
+  // bit 0 of the flags at byte 76; a single-record packed frame is a packed frame like any other.
+  const Header w = window_3();
+  std::vector<std::pair<Header, Payload>> one{{w, Payload{}}};
+  std::vector<std::byte> frame(packed_record_bytes(0));
+  pack_into(one, frame);
+  ASSERT_EQ(frame.size(), header_bytes);
+  EXPECT_TRUE(is_packed(frame));
+  const auto plain = encode(w);
+  EXPECT_FALSE(is_packed(plain));
+  std::vector<std::byte> headers;
+  const auto records = unpack(frame, headers);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(decode_header(records[0].header, std::nullopt, 1 << 20, 2, 2), w);
 }
 
 TEST(Packed, ARecordHeaderOutsideAPackedFrameIsMalformed) {

@@ -59,6 +59,19 @@ TEST(Schema, DisagreeingComponentsOrUnitsAreAMismatch) {
   } catch (const BridgeError& e) {
     EXPECT_EQ(e.code(), ErrorCode::schema_mismatch);
   }
+  // units are compared byte for byte, and the message says how the catalogue spells them
+  FieldOffer caret = fluid;
+  caret.writes[4].unit = "kg/m^3";  // gas_density
+  FieldOffer dense = particles_without_drying;
+  dense.reads.push_back({catalogue_field("gas_density"), Need::required});
+  try {
+    (void)negotiate({dense, caret}, Scheme::serial, 1, {});
+    FAIL();
+  } catch (const BridgeError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::schema_mismatch);
+    EXPECT_NE(e.cause().find("kg/m^3"), std::string::npos) << e.cause();
+    EXPECT_NE(e.cause().find("byte for byte"), std::string::npos) << e.cause();
+  }
   FieldOffer twice = fluid;
   twice.writes.push_back(catalogue_field("gas_velocity"));
   EXPECT_THROW(check_offer(twice, "the fluid"), BridgeError);

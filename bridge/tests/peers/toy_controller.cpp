@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   std::string scheme = "serial", endpoint_file, fault;
   int windows = 6, fault_window = 2, window_delay_ms = 0;
   app.add_option("--endpoint", s.endpoint)->required();
-  app.add_option("--endpoint-file", endpoint_file, "write the bound endpoint here");
+  app.add_option("--endpoint-file", endpoint_file, "write the bound endpoint here (the test's own copy)");
+  app.add_option("--publish-endpoint", s.endpoint_file, "ControllerSettings::endpoint_file (with a tcp port *)");
   app.add_option("--scheme", scheme)->check(CLI::IsMember({"serial", "parallel"}));
   app.add_option("--windows", windows);
   app.add_option("--connect-timeout", s.connect_timeout_s);

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   app.add_option("--progress-timeout", s.progress_timeout_s);
   app.add_option("--max-frame", s.max_frame_bytes);
   app.add_option("--trace", s.trace);
+  app.add_option("--endpoint-file", s.endpoint_file, "with a tcp port *: read the controller's endpoint here");
   app.add_option("--curve-server", s.curve_server_key);
   app.add_option("--curve-public", curve_public);
   app.add_option("--curve-secret", curve_secret);

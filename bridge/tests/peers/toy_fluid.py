@@ -28,6 +28,7 @@ def main():
     ap.add_argument("--stall-in-window", type=int, default=-1, help="stop calling the bridge in this window")
     ap.add_argument("--nan-in-window", type=int, default=-1, help="send a NaN temperature in cell 7 in this window")
     ap.add_argument("--progress-timeout", type=float, default=120.0)
+    ap.add_argument("--endpoint-file", help="with a tcp port *: read the controller's endpoint here")
     args = ap.parse_args()
 
     i = np.arange(CELLS)
@@ -40,7 +41,7 @@ def main():
         with FluidPeer(args.endpoint, code_name="toy-fluid-py", max_frame_bytes=args.max_frame,
                        connect_timeout_s=args.connect_timeout, exit_grace_s=args.exit_grace,
                        version_min=args.version[0], version_max=args.version[1],
-                       progress_timeout_s=args.progress_timeout) as bridge:
+                       progress_timeout_s=args.progress_timeout, endpoint_file=args.endpoint_file) as bridge:
             bridge.connect(writes, reads, cells)
             lag = 1 if bridge.schema.scheme == 2 else 0
             T = 300.0 + i.astype(np.float64)

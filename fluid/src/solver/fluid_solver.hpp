@@ -46,7 +46,7 @@ struct GasFields {
   std::span<const double> gas_pressure_gradient;  // Pa/m (3 per cell)
   std::span<const double> gas_temperature;        // K
   std::span<const double> vapour_mass_fraction;   // kg/kg
-  std::span<const double> gas_density;            // kg/m^3
+  std::span<const double> gas_density;            // kg/m3
   std::span<const double> gas_viscosity;          // Pa s (molecular)
   std::span<const double> gas_pressure;           // Pa (absolute)
   /// The field of that canonical name (empty span for an unknown name).

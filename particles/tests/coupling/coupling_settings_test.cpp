@@ -91,6 +91,13 @@ TEST(CouplingSettings, PlainTextBeyondThisMachineNeedsInsecureInSoManyWords) {
             std::string::npos);
 }
 
+TEST(CouplingSettings, ATcpPortTheOsPicksTravelsThroughTheRunFolder) {
+  // tcp://127.0.0.1:* : both sides are pointed at <run folder>/kiln-bridge.endpoint (PROTOCOL.md 1).
+  const auto scene = SceneFile::parse("[coupling]\nendpoint = \"tcp://127.0.0.1:*\"\n", "s.toml");
+  EXPECT_EQ(controller_settings_from_scene(scene, "out").endpoint_file, std::filesystem::path("out") / "kiln-bridge.endpoint");
+  EXPECT_EQ(fluid_settings_from_scene(scene, "out").endpoint_file, std::filesystem::path("out") / "kiln-bridge.endpoint");
+}
+
 TEST(CouplingSettings, CurveKeyFilesGiveEachSideWhatItNeeds) {
   const auto dir = std::filesystem::temp_directory_path() / ("kiln_curve_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -100,6 +100,9 @@ struct ControllerSettings {
   std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
   std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
   std::filesystem::path trace{};                      // record every message to this HDF5 file
+  /// With a tcp endpoint whose port is "*": the endpoint bound (port filled in) is written here, one
+  /// line, for the fluid to read (FluidSettings::endpoint_file); removed when the controller closes.
+  std::filesystem::path endpoint_file{};
   /// Raise glibc's mmap and trim thresholds once per process (M_MMAP_THRESHOLD 32 MiB,
   /// M_TRIM_THRESHOLD 512 MiB), so the receive buffers freed every window are reused instead of
   /// being returned to the kernel and faulted in again. Off: leave the process's malloc alone.
@@ -123,6 +126,10 @@ struct FluidSettings {
   std::string curve_server_key{};       // the controller's public key (Z85)
   bool insecure = false;                // connect beyond loopback without CURVE (a warning is logged)
   std::filesystem::path trace{};
+  /// With a tcp endpoint whose port is "*" (the controller let the OS pick one): the port is read from
+  /// this file, which the controller writes (ControllerSettings::endpoint_file), waiting for it up to
+  /// connect_timeout_s. PROTOCOL.md section 1.
+  std::filesystem::path endpoint_file{};
   bool tune_malloc = true;              // as in ControllerSettings
 };
 
