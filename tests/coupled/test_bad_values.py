@@ -2,7 +2,8 @@
 """Impossible values from the peer, and a fluid that runs away (issue 13, item 2), with the real solvers:
 
   gas:<FIELD>=<VALUE>     kiln-particles (cases/single_particle_coupled) against bridge/tests/faults/
-                          fault_peer.py as a fluid that sends plausible gas, and in window 1 VALUE in cell 4
+                          fault_peer.py as a fluid that sends plausible gas, and in window 1 VALUE in cell
+                          22 (2, 1, 1), the particle's
   source:<FIELD>=<VALUE>  kiln-fluid (the same scene) against fault_peer.py as a controller that sends no
                           sources, and in window 1 VALUE in cell 4
   heat-runaway            kiln-fluid against a controller that sends 1e12 W/m3 of heat everywhere
@@ -10,7 +11,8 @@
 The solver must stop within seconds with one line naming field, cell (index and i, j, k) and value
 (runaway: the gas temperature it reached), a non-zero exit (64 + 20, bad_value; 3 for the fluid's own
 blow-up), the peer must get ABORT with the matching code, and every CSV written so far must hold
-finite numbers only. On main the particle side took every value and ended with exit 0 and NaN books.
+finite numbers only. On main the particle side took every value and ended with exit 0 (NaN gas: NaN
+in summary.csv and ledger.csv).
 
 Usage: test_bad_values.py BUILD_DIR WORK_DIR CASE
 """
@@ -80,8 +82,9 @@ def main():
     field, _, value = bad.partition("=")
     if kind == "gas":
         solver = [str(build / "particles" / "kiln-particles"), scene, "--out", str(out), "--threads", "1"]
-        peer = ["/usr/bin/python3", str(FAULT_PEER), "fluid", endpoint, "bad-value", "--block", BLOCK, "--bad", bad]
-        want_status, want_words = BAD_VALUE_STATUS, [field, "at cell 4 (i = 4, j = 0, k = 0) in window 1", "must be finite"]
+        peer = ["/usr/bin/python3", str(FAULT_PEER), "fluid", endpoint, "bad-value", "--block", BLOCK, "--bad", bad,
+                "--bad-cell", "22"]
+        want_status, want_words = BAD_VALUE_STATUS, [field, "at cell 22 (i = 2, j = 1, k = 1) in window 1", "must be finite"]
     elif kind == "source":
         solver = [str(build / "fluid" / "kiln-fluid"), scene, "--out", str(out), "--threads", "1"]
         peer = ["/usr/bin/python3", str(FAULT_PEER), "controller", endpoint, "bad-value", "--bad", bad]

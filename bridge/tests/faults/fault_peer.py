@@ -15,13 +15,13 @@ As a fluid (connects):   fault_peer.py fluid ENDPOINT MODE [--block ...] [--bad 
   runaway: after WINDOW 0 only STATUS "computing window 0, 25 % done", never more
                                                                   -> expects ABORT (stall: no progress)
   bad-value: a correct fluid writing every gas field of the catalogue, until window
-    --bad-window (1), where --bad FIELD=VALUE (e.g. gas_temperature=nan) is sent in cell 4 -> expects ABORT (bad value)
+    --bad-window (1), where --bad FIELD=VALUE (e.g. gas_temperature=nan) is sent in cell --bad-cell (4) -> expects ABORT (bad value)
   huge-frame: an 8 MiB FIELD in one frame after WINDOW 0: above every receiver's ZMQ_MAXMSGSIZE,
     libzmq drops the connection (no answer can come; exits 0 once sent)
 As a controller (binds):  fault_peer.py controller ENDPOINT MODE [--bad FIELD=VALUE]
   garbage-welcome wrong-length silent                             -> expects ABORT from the fluid
   bad-value: a correct controller that welcomes whatever the fluid offers, until window
-    --bad-window (1), where --bad FIELD=VALUE (e.g. heat_source=nan) is sent in cell 4   -> expects ABORT (bad value)
+    --bad-window (1), where --bad FIELD=VALUE (e.g. heat_source=nan) is sent in cell --bad-cell (4)   -> expects ABORT (bad value)
   heat-runaway: sources of 1e12 W/m3 heat everywhere              -> expects ABORT (local failure)
   stuck: after the fluid's fields of window 0 only STATUS "computing window 0, 50 % done"
                                                                   -> expects ABORT (stall: no progress)
@@ -141,19 +141,19 @@ def report(kind, code, reason, mode):
     return 0 if ok else 1
 
 
-def parse_bad(text):
-    """"gas_temperature=nan" -> ("gas_temperature", nan)."""
-    name, _, value = text.partition("=")
-    return name, float(value)
+def parse_bad(args):
+    """--bad gas_temperature=nan --bad-cell 4 -> ("gas_temperature", nan, 4)."""
+    name, _, value = args.bad.partition("=")
+    return name, float(value), args.bad_cell
 
 
 def field_values(spec, cells, value, bad=None):
-    """One window's array of `spec`: `value` everywhere (a number or a vector), and bad = (name, v)
-    in the first component of cell BAD_CELL when it names this field."""
+    """One window's array of `spec`: `value` everywhere (a number or a vector), and bad = (name, v, cell)
+    in the first component of that cell when it names this field."""
     v = np.asarray(value, dtype="<f8").reshape(-1)
     a = np.tile(v if v.size == spec.components else np.repeat(v, spec.components), cells)
     if bad is not None and bad[0] == spec.name:
-        a[BAD_CELL * spec.components] = bad[1]
+        a[bad[2] * spec.components] = bad[1]
     return a
 
 
@@ -273,7 +273,7 @@ def correct_fluid(endpoint, args):
         return report(None, None, f"no WELCOME ({h})", "bad-value")
     welcome = wire.decode_welcome(body)
     raw.send(Header(MessageType.CELLS, array=0, total=cells.cells, chunk_count=1), bytes(cells.solid))
-    bad = parse_bad(args.bad)
+    bad = parse_bad(args)
     while True:
         h, body = raw.recv(20.0)
         if h is None or h.type in (MessageType.ABORT, MessageType.GOODBYE):
@@ -285,6 +285,10 @@ def correct_fluid(endpoint, args):
     if h is not None and h.type == MessageType.ABORT:
         _, _, code, reason = wire.decode_abort(body)
         return report(MessageType.ABORT, code, reason, "bad-value")
+    if h is not None and h.type == MessageType.GOODBYE:  # the controller took the bad value and finished
+        raw.send(Header(MessageType.GOODBYE), wire.encode_goodbye(h.window, "fault peer done"))
+        time.sleep(0.5)
+        return report(None, None, "the controller took the bad value and said GOODBYE", "bad-value")
     return report(None, None, f"no ABORT ({h})", "bad-value")
 
 
@@ -368,7 +372,7 @@ def correct_controller(raw, hello_fields, mode, args):
     cells, writes, reads = hello_fields
     sources = [r.field for r in reads]
     raw.send(Header(MessageType.WELCOME), welcome(sources, writes))
-    bad = parse_bad(args.bad) if mode == "bad-value" else None
+    bad = parse_bad(args) if mode == "bad-value" else None
     while True:  # the cells first (PROTOCOL.md section 7)
         h, body = raw.recv(10.0)
         if h is None or h.type == MessageType.ABORT:
@@ -416,5 +420,6 @@ if __name__ == "__main__":
     ap.add_argument("--block", help="ox,oy,oz,sx,sy,sz,nx,ny,nz (default: the toy block)")
     ap.add_argument("--bad", default="gas_temperature=nan", help="FIELD=VALUE sent in cell 4 (bad-value)")
     ap.add_argument("--bad-window", type=int, default=1, help="the window of --bad")
+    ap.add_argument("--bad-cell", type=int, default=BAD_CELL, help="the cell of --bad")
     a = ap.parse_args()
     sys.exit(as_fluid(a.endpoint, a.mode, a) if a.role == "fluid" else as_controller(a.endpoint, a.mode, a))
