@@ -291,8 +291,24 @@ std::int64_t Group::int_attribute(const std::string& name) const {
 
 File::File(Handle file) : file_(std::move(file)), root_(Handle(check(H5Gopen2(file_.get(), "/", H5P_DEFAULT), "open /"), H5Gclose)) {}
 
+namespace {
+
+// File access for the files a run writes all along (fields.h5, particles.h5): the metadata of an
+// object (its header, attributes) leaves HDF5's metadata cache when the object is closed. Without
+// this the cache kept every snapshot's groups and datasets (about 50 kB a snapshot for a 45-cell
+// grid), so a process grew for as long as it wrote (issue 13 item 14). Nothing here reopens old
+// objects, so nothing is read back for it.
+Handle writing_access() {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"), H5Pclose);
+  check_status(H5Pset_evict_on_close(fapl.get(), 1), "H5Pset_evict_on_close");
+  return fapl;
+}
+
+}  // namespace
+
 File File::create(const std::filesystem::path& path) {
-  return File(Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+  const Handle fapl = writing_access();
+  return File(Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
                            fmt::format("create '{}'", path.string())),
                      H5Fclose));
 }
@@ -303,7 +319,8 @@ File File::open_read(const std::filesystem::path& path) {
 }
 
 File File::open_write(const std::filesystem::path& path) {
-  return File(Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), fmt::format("open '{}'", path.string())),
+  const Handle fapl = writing_access();
+  return File(Handle(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), fmt::format("open '{}'", path.string())),
                      H5Fclose));
 }
 

@@ -242,6 +242,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   if (!stopped && solver.time() < end_time * (1.0 - 1e-12)) save_restart();
   outputs.finish(solver);
   progress.finish(solver.time(), windows - start.window);
+  solver.report_capped_solves();
   clock.lap(kOutput);
   spdlog::info("{}", clock.summary(solver.time() - start.time_s));  // the time this run advanced
   const double worst = coupling::CoupledBalance::worst_relative_imbalance(solver, received);

@@ -157,8 +157,15 @@ SolveReport MomentumPredictor::predict(FlowState& s, const std::array<std::vecto
                                                    settings_.max_iterations);
     set_upper_outlet_faces(d, s.face[d], s.u[d]);
     worst.iterations = std::max(worst.iterations, r.iterations);
-    worst.residual = std::max(worst.residual, r.residual);
+    // Gauss-Seidel's measure is the last sweep's largest change (m/s): relative to the velocity scale
+    // (before or after the solve, so that a flow starting from rest does not divide by nothing), as
+    // BiCGSTAB's relative residual is, so that one number says how far from converged a step stopped.
+    double after = 0.0;
+    for (const double v : s.u[d]) after = std::max(after, std::abs(v));
+    const double rel = settings_.krylov || !std::isfinite(r.residual) ? r.residual : r.residual / std::max(scale, after);
+    worst.residual = std::isfinite(rel) ? std::max(worst.residual, rel) : rel;
     worst.converged = worst.converged && r.converged;
+    if (!std::isfinite(rel)) break;
   }
   return worst;
 }

@@ -36,7 +36,8 @@ class MomentumPredictor {
  public:
   MomentumPredictor(const Grid& grid, const Boundaries& boundaries, MomentumSettings settings);
   /// Replaces state.u[d] by the predicted velocities u* for every direction; `u_old` holds u^n.
-  /// Returns the worst solver report over the directions.
+  /// Returns the worst solver report over the directions; its residual is relative (Gauss-Seidel: the
+  /// last sweep's largest change over the velocity scale), non-finite when a solve broke down.
   /// Gravity acts through (rho - rho_ref) g: the pressure solved for is p - rho_ref g.(x - origin)
   /// (the hydrostatic part of a gas of density rho_ref is taken out, so pressure outlets on vertical
   /// sides do not drive a flow). Along a periodic direction no hydrostatic pressure can build up, so

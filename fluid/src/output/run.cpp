@@ -57,6 +57,7 @@ int run_prescribed(const SceneFile& scene, const RunOptions& options) {
                    tot.energy.imbalance(solver.initial().energy.stored));
     }
   }
+  solver.report_capped_solves();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   spdlog::info("{} {} steps in {:.3g} s ({:.3g} cell-steps/s); results in {}", stopped ? "stopped after" : "done:", steps, wall,
                static_cast<double>(steps) * static_cast<double>(solver.cells().cell_count()) / wall,

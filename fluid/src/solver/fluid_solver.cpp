@@ -398,14 +398,17 @@ void FluidSolver::step(double dt, double fraction_end) {
     std::copy(state_.u[d].begin() + static_cast<std::ptrdiff_t>(planes.begin),
               state_.u[d].begin() + static_cast<std::ptrdiff_t>(planes.end),
               u_old_[d].begin() + static_cast<std::ptrdiff_t>(planes.begin));
+  ++capped_.steps;
   const SolveReport mom = momentum_->predict(state_, u_old_, dt, settings_.gravity_m_s2, gas_->density());
   r.momentum_iterations = mom.iterations;
+  note_solve("momentum", mom, settings_.momentum.max_iterations, settings_.momentum.tolerance, capped_.momentum,
+             capped_.momentum_worst);
   if (mass_source_on_) mass_source_ = state_.vapour_source;
   const SolveReport pr = projection_->project(state_, dt, mass_source_on_ ? &mass_source_ : nullptr);
   r.pressure_iterations = pr.iterations;
   r.continuity_error = projection_->continuity_error();
-  if (!pr.converged)
-    spdlog::warn("fluid: pressure solver stopped after {} iterations at relative residual {:.2e}", pr.iterations, pr.residual);
+  note_solve("pressure", pr, settings_.pressure.max_iterations, settings_.pressure.relative_tolerance, capped_.pressure,
+             capped_.pressure_worst);
 
   // boundary mass flows of this step
   for (int d = 0; d < 3; ++d) {
@@ -471,6 +474,38 @@ void FluidSolver::step(double dt, double fraction_end) {
   totals_.courant = std::max(totals_.courant, r.courant);
   last_ = r;
   if (observer_) observer_(r);
+}
+
+void FluidSolver::note_solve(const char* what, const SolveReport& r, int cap, double tolerance, long& count,
+                             double& worst) {
+  const bool momentum = std::string_view(what) == "momentum";
+  if (!std::isfinite(r.residual) || (momentum && r.residual > 1.0))
+    throw FluidError(fmt::format("the {} solver diverged in the step from t = {:.6g} s: relative residual {:.3g} after {} "
+                                 "iterations{}",
+                                 what, time_, r.residual, r.iterations,
+                                 momentum ? " (the velocity changed by more than its own size in one sweep)" : ""));
+  // A flow starting from rest has no velocity scale before its first solve, so Gauss-Seidel's absolute
+  // criterion runs to the cap although the change is tiny against the velocity it reached: only a
+  // residual above the tolerance, relative to the velocity after the solve too, counts as capped.
+  if (r.converged || r.residual <= tolerance) return;
+  if (count == 0)
+    spdlog::warn("fluid: the {} solver stopped at its cap of {} iterations in the step from t = {:.6g} s, at relative "
+                 "residual {:.2e} (tolerance {:g}); the step goes on with that solution. Later capped steps are "
+                 "counted and reported at the end of the run",
+                 what, cap, time_, r.residual, tolerance);
+  ++count;
+  worst = std::max(worst, r.residual);
+}
+
+void FluidSolver::report_capped_solves() const {
+  const auto& c = capped_;
+  if (c.momentum == 0 && c.pressure == 0) return;
+  spdlog::warn("fluid: linear solves that stopped at their iteration cap: momentum in {} of {} steps (worst relative "
+               "residual {:.2e}, cap {}), pressure in {} (worst {:.2e}, cap {}); raise [fluid.numerics] "
+               "momentum_max_iterations or pressure_max_iterations, or shorten the time step, if the results matter at "
+               "that level",
+               c.momentum, c.steps, c.momentum_worst, settings_.momentum.max_iterations, c.pressure, c.pressure_worst,
+               settings_.pressure.max_iterations);
 }
 
 // After every step: a state no gas can be in (the ranges of the bridge catalogue, PROTOCOL.md section

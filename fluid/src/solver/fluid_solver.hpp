@@ -53,6 +53,17 @@ struct GasFields {
   [[nodiscard]] std::span<const double> field(std::string_view name) const;
 };
 
+/// Linear solves that stopped at their iteration cap without reaching their tolerance. Such a step
+/// goes on with the solution reached (the projection still enforces continuity); the first one is
+/// logged as a warning, the rest counted for report_capped_solves(). A solve that diverges (a
+/// non-finite residual, or a momentum change larger than the velocity itself) stops the run.
+struct CappedSolves {
+  long steps = 0;        // steps taken
+  long momentum = 0;     // of them, with the momentum predictor at its cap
+  long pressure = 0;     // with the pressure solver at its cap
+  double momentum_worst = 0.0, pressure_worst = 0.0;  // the largest relative residual left
+};
+
 struct AdvanceReport {
   int steps = 0;
   double max_courant = 0.0;
@@ -88,6 +99,9 @@ class FluidSolver {
   [[nodiscard]] const StepRecord& totals() const { return totals_; }
   [[nodiscard]] const StepRecord& initial() const { return initial_; }
   void on_step(std::function<void(const StepRecord&)> observer) { observer_ = std::move(observer); }
+  [[nodiscard]] const CappedSolves& capped_solves() const { return capped_; }
+  /// One warning line with the counts of capped solves since the start, when there were any.
+  void report_capped_solves() const;
 
   // Standalone and test access.
   [[nodiscard]] const Grid& grid() const { return grid_; }
@@ -146,6 +160,8 @@ class FluidSolver {
   double time_ = 0.0;
   double last_dt_ = 0.0;
   StepRecord last_, totals_, initial_;
+  CappedSolves capped_;
+  void note_solve(const char* what, const SolveReport& r, int cap, double tolerance, long& count, double& worst);
   std::function<void(const StepRecord&)> observer_;
   mutable std::array<std::vector<double>, 7> out_;
 };

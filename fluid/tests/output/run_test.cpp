@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/spdlog.h>
+
 #include "kiln/io/hdf5.hpp"
 #include "output/run.hpp"
 #include "support/cases.hpp"
@@ -48,6 +51,32 @@ TEST(StandaloneRun, ShortRunWritesFieldsXdmfProbesAndBalance) {
   std::getline(b, header);
   EXPECT_EQ(header.substr(0, 14), "time_s,dt_s,co");
   EXPECT_TRUE(std::filesystem::exists(out / "probes.csv"));
+}
+
+TEST(StandaloneRun, LinearSolvesStoppedAtTheirCapAreWarnedOnceAndCounted) {
+  // issue 13 item 14: the momentum solver hit its 200-iteration cap with nothing in the log. With a
+  // cap of 2 every step is capped: one warning at the first, one count at the end, nothing between.
+  const auto out = std::filesystem::temp_directory_path() / "kiln_fluid_capped";
+  std::filesystem::remove_all(out);
+  std::string text = testing::read_text(source_dir() / "silo_slot.toml");
+  text.replace(text.find("end_time_s = 2.0"), 16, "end_time_s = 0.02");
+  text += "\n[fluid.numerics]\nmomentum_max_iterations = 2\n";
+  auto sink = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(1000);
+  auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("capture", sink));
+  RunOptions o{"silo_slot.toml", out, false, {}};
+  const int status = run_prescribed(SceneFile::parse(text, "silo_slot.toml"), o);
+  spdlog::set_default_logger(previous);
+  ASSERT_EQ(status, 0);
+  int first = 0, summary = 0;
+  std::string lines;
+  for (const auto& l : sink->last_formatted()) {
+    lines += l;
+    first += l.find("the momentum solver stopped at its cap of 2 iterations") != std::string::npos;
+    summary += l.find("linear solves that stopped at their iteration cap: momentum in") != std::string::npos;
+  }
+  EXPECT_EQ(first, 1) << lines;
+  EXPECT_EQ(summary, 1) << lines;
 }
 
 TEST(StandaloneRun, PorosityAndSourcesFromAnHdf5File) {
