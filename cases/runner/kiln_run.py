@@ -78,7 +78,8 @@ STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", 
 # What the processes write into a run folder (their logs and scene.toml aside): removed again when a
 # run is refused before its first window ends, so that a refused run does not look like one.
 OUTPUTS = STALE + ("fields.h5", "fields.xmf", "particles.h5", "particles.xmf", "dem_summary.csv", "restart.h5")
-BRIDGE_STATUS = range(65, 64 + 20)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+BRIDGE_STATUS = range(65, 64 + 21)  # 64 + bridge error code (bridge/PROTOCOL.md section 8)
+PEER_ABORTED = 64 + 12  # the peer sent ABORT: the one that sent it is the cause
 PEER_SILENT = (64 + 9, 64 + 10)  # peer_lost, stall_timeout: the peer stopped answering or delivering
 OUTPUT_ERROR = 4  # the run folder cannot be used: another run holds it, or a write failed (as the solvers)
 
@@ -465,14 +466,16 @@ def supervise(processes, monitor=None, grace_s=3.0):
         interrupted.append(True)
     failed = [p for p in processes if codes[p.name] != 0]
     # The root cause ended first; a process that only reports its peer's failure (bridge status) or
-    # was stopped by the runner comes after one that failed on its own. But when a process lost its
+    # was stopped by the runner comes after one that failed on its own, and one that received the
+    # peer's ABORT after the one that sent it (which may exit a moment later, writing its outputs). But when a process lost its
     # peer or waited in vain for it while that peer still ran (stopped by SIGSTOP, stuck, busy), the
     # peer is the cause, stopped ones first.
     silent = sorted((p for p in processes if p.state_at_failure), key=lambda p: p.state_at_failure not in ("T", "t"))
     if silent:
         root = silent[0]
     else:
-        root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.ended_at)) if failed else None
+        root = min(failed, key=lambda p: (p.signalled, p.code in BRIDGE_STATUS, p.code == PEER_ABORTED, p.ended_at)) \
+            if failed else None
     return Outcome(bool(interrupted), codes, root, processes)
 
 

@@ -4,8 +4,9 @@
   scene-error    the particle side rejects the scene ([drying] model that does not exist) while the
                  fluid accepts it: the runner's check refuses it before either process starts, with
                  status 2 and one line at file:line, and creates no run folder at all
-  first-window   the fluid refuses the first window's sources (a 40 mm particle in a 30 mm cell: solid
-                 volume fraction 1.24) after both sides wrote their t = 0 rows and snapshots
+  first-window   the first window's sources cannot be sent (a 40 mm particle in a 30 mm cell: solid volume
+                 fraction 1.24): kiln-particles checks them before they leave and aborts, after both sides
+                 wrote their t = 0 rows and snapshots; kiln-fluid, which receives the ABORT, may exit first
 
 After the first window's refusal the runner must exit non-zero with one error line naming the process that refused, keep
 both logs, and leave none of the output files (summary.csv, ledger.csv, particles.h5, fields.h5,
@@ -32,7 +33,7 @@ def refused_scene(case, path):
         who = "kiln-particles"
     else:
         text, n = re.subn(r"(?m)^diameter_m = 3\.0e-3", "diameter_m = 0.04", text)
-        who = "kiln-fluid"
+        who = "kiln-particles"
     if n != 1:
         raise SystemExit(f"{harness.COUPLED_SCENE}: no line to change for {case}")
     path.write_text(text)

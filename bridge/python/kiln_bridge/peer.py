@@ -28,11 +28,45 @@ import numpy as np
 import zmq
 from zmq.utils.monitor import recv_monitor_message
 
-from . import wire
-from .errors import BridgeError, ErrorCode
+from . import catalogue, wire
+from .errors import BridgeError, ErrorCode, code_text
 from .wire import Header, MessageType, PeerState, Role, Scheme
 
 _wake_ids = itertools.count()
+
+
+def _resolved_endpoint(endpoint, endpoint_file, timeout_s):
+    """"tcp://host:*": the port the controller got, read from its endpoint file (one line, the
+    endpoint it bound), waiting up to timeout_s for the file (PROTOCOL.md section 1)."""
+    if not (endpoint.startswith("tcp://") and endpoint.endswith(":*")):
+        return endpoint
+    if not endpoint_file:
+        raise BridgeError(ErrorCode.BAD_SETTINGS, "", f"'{endpoint}': a fluid needs the port the controller got; it "
+                          "reads it from the controller's endpoint file (endpoint_file=), or give the port")
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            line = open(endpoint_file).readline().strip()
+        except OSError:
+            line = ""
+        if line.startswith("tcp://") and ":" in line[6:]:
+            return endpoint[:-1] + line.rsplit(":", 1)[1]
+        if time.monotonic() >= deadline:
+            raise BridgeError(ErrorCode.CONNECT_TIMEOUT, "", f"'{endpoint}' has no port, and no controller wrote the "
+                              f"one it got to '{endpoint_file}' within {timeout_s} s")
+        time.sleep(0.05)
+
+
+def _process_state(pid):
+    """"gone", "stopped", "running" or "unknown" for a process of this machine (/proc/<pid>/stat)."""
+    if not pid:
+        return "unknown"
+    try:
+        stat = open(f"/proc/{pid}/stat").read()
+    except OSError:
+        return "gone"
+    letter = stat[stat.rfind(")") + 2:stat.rfind(")") + 3]
+    return "gone" if letter in ("Z", "X") else "stopped" if letter in ("T", "t") else "running"
 _PACK_BELOW = 4096        # payloads below this many bytes go into packed frames (version 2)
 _PACK_MAX_MESSAGES = 15   # so a packed frame stays below 64 KiB
 
@@ -71,9 +105,10 @@ class _View:
 class _Inbound:
     """What the fluid accepts from the controller after WELCOME (mirror of wire::Inbound)."""
 
-    def __init__(self, schema, cells):
+    def __init__(self, schema, layout):
         self.specs = schema.controller_writes
-        self.cells = cells
+        self.layout = layout
+        self.cells = layout.cells
         self.expected = 2
         self.window = None
         self.fields_done = True
@@ -136,7 +171,9 @@ class _Inbound:
                                              self.cells * spec.components, 8)
         self.chunks.accept(h)
         if payload is not None:
-            self.parts.append((h.offset, np.frombuffer(payload.buffer, dtype="<f8")))
+            part = np.frombuffer(payload.buffer, dtype="<f8")
+            catalogue.check_values(spec, part, h.offset, self.layout, w.index, "sent")
+            self.parts.append((h.offset, part))
         if not self.chunks.complete:
             return None
         if len(self.parts) == 1:
@@ -161,10 +198,11 @@ class FluidPeer:
                  exit_grace_s=5.0, max_frame_bytes=4 << 20, schemes=(Scheme.SERIAL, Scheme.PARALLEL),
                  heartbeat_s=1.0, peer_timeout_s=10.0, version_min=wire.PROTOCOL_VERSION_MIN,
                  version_max=wire.PROTOCOL_VERSION_MAX, curve_server_key=None, curve_public_key=None,
-                 curve_secret_key=None):
-        self.endpoint = endpoint
+                 curve_secret_key=None, progress_timeout_s=120.0, endpoint_file=None):
+        self.endpoint = _resolved_endpoint(endpoint, endpoint_file, connect_timeout_s)
         self.code_name, self.code_version = code_name, code_version
         self.connect_timeout_s, self.exit_grace_s = connect_timeout_s, exit_grace_s
+        self.progress_timeout_s = progress_timeout_s
         self.max_frame_bytes = int(max_frame_bytes)
         self.schemes = [Scheme(s) for s in schemes]
         self.version_min, self.version_max = version_min, version_max
@@ -177,6 +215,9 @@ class FluidPeer:
         self._sent = self._received = True
         self._connected = self._finished = False
         self._live = wire.Liveness(heartbeat_s, peer_timeout_s)
+        self._curve = bool(curve_server_key)
+        self._controller = (0, "")  # pid, host from WELCOME
+        self._peer_max_frame = 0
 
         self._ctx = zmq.Context(1)
         s = self._ctx.socket(zmq.DEALER)
@@ -184,7 +225,9 @@ class FluidPeer:
         s.setsockopt(zmq.MAXMSGSIZE, self.max_frame_bytes + 65536)
         s.setsockopt(zmq.HEARTBEAT_IVL, int(heartbeat_s * 1000))
         s.setsockopt(zmq.HEARTBEAT_TIMEOUT, int(peer_timeout_s * 1000))
-        s.setsockopt(zmq.HEARTBEAT_TTL, min(int(peer_timeout_s * 1000), 6553500))
+        # libzmq caps the TTL at 6553.5 s: above it no TTL (0), HEARTBEAT_TIMEOUT alone (PROTOCOL.md 1)
+        ttl = int(round(peer_timeout_s * 1000))
+        s.setsockopt(zmq.HEARTBEAT_TTL, ttl if ttl <= 6553500 else 0)
         if curve_server_key:
             if not (curve_public_key and curve_secret_key):
                 curve_public_key, curve_secret_key = (k.decode() for k in zmq.curve_keypair())
@@ -194,7 +237,7 @@ class FluidPeer:
         if not (endpoint.startswith("ipc://") or endpoint.startswith("tcp://")):
             raise BridgeError(ErrorCode.BAD_SETTINGS, "", f"endpoint '{endpoint}': use ipc://<path> or tcp://<host>:<port>")
         self._monitor = s.get_monitor_socket()
-        s.connect(endpoint)
+        s.connect(self.endpoint)
         self._sock = s
         address = f"inproc://kiln-bridge-wake-{next(_wake_ids)}"
         self._wake_in = self._ctx.socket(zmq.PAIR)
@@ -213,12 +256,18 @@ class FluidPeer:
         self._closing = False
         self._state = (PeerState.HANDSHAKING, 0, -1.0)
         self._peer_status = None
+        self._peer_progress_at = time.monotonic()  # a message other than STATUS, or a STATUS that changed
         self._note = ""
         self._adopt = None
         # I/O thread only
         self._pending = collections.deque()
         self._inbound = None
         self._adopted = False
+        self._answer_seen = False  # the answer to HELLO went to the solver thread
+        self._hello_delivered = False  # a ZMTP handshake succeeded before adoption
+        self._largest_sent = 0     # payload bytes of the largest frame sent after WELCOME
+        self._held = False         # a message after it waits for the adoption
+        self._held_frames = None
         self._version = 1  # negotiated: every message after WELCOME carries it
         self._seq = 0
         self._last_sent = self._last_heard = time.monotonic()
@@ -275,10 +324,15 @@ class FluidPeer:
             if h.type == MessageType.REJECT:
                 code, reason, _, _ = wire.decode_reject(body)
                 self._finished = True
+                if not isinstance(code, ErrorCode):  # a later version's reason: no exit status of ours for it
+                    raise BridgeError(ErrorCode.UNSUPPORTED, self.peer, f"rejected this fluid ({code_text(code)}): {reason}")
                 raise BridgeError(code, self.peer, f"rejected this fluid: {reason}")
             if h.type != MessageType.WELCOME or h.sequence != 1:
                 raise BridgeError(ErrorCode.UNEXPECTED_MESSAGE, "", f"{h.type.name} (sequence {h.sequence}) in answer to HELLO")
             welcome = wire.decode_welcome(body)
+            if h.version != welcome.version:
+                wire.malformed(f"WELCOME with header version {h.version} but version {welcome.version} in its body: "
+                               "both carry the negotiated version")
         except BridgeError as e:
             if self._finished:
                 raise
@@ -289,10 +343,13 @@ class FluidPeer:
         self.schema = Schema(welcome.version, welcome.scheme, welcome.controller_writes, welcome.fluid_writes,
                              welcome.liveness)
         self._cells = cells.cells
+        self._layout = cells
         self._writes = list(writes)
         self._chunk_bytes = min(self.max_frame_bytes, welcome.max_frame_bytes) // 8 * 8
+        self._controller = (welcome.pid, welcome.host)
+        self._peer_max_frame = welcome.max_frame_bytes
         with self._lock:
-            self._adopt = (_Inbound(self.schema, self._cells), welcome.liveness, welcome.version)
+            self._adopt = (_Inbound(self.schema, cells), welcome.liveness, welcome.version)
         self._wake()
         for array, element, data in cells.arrays():
             self._send_array(Header(MessageType.CELLS, array=array), data, element)
@@ -339,6 +396,10 @@ class FluidPeer:
                 raise ValueError(f"bridge: field '{spec.name}' needs {self._cells * spec.components} values "
                                  f"({self._cells} cells x {spec.components}), got {values.size}")
             w = self._window
+            try:  # nothing impossible leaves this process: this side's failure, named here (PROTOCOL.md 5)
+                catalogue.check_values(spec, values, 0, self._layout, w.index, f"{self.code_name} computed")
+            except BridgeError as e:
+                self._fail(e.code, e.cause, peer="")
             self._send_array(Header(MessageType.FIELD, window=w.index, t=w.t, dT=w.dT, iteration=w.iteration,
                                     array=fid), memoryview(values).cast("B"), 8)
         self._sent = True
@@ -360,8 +421,11 @@ class FluidPeer:
         return value
 
     def progress(self, fraction):
+        """The fraction of this window done, in [0, 1]; a negative or non-finite value: not measured.
+        A side that reports progress must keep it moving (progress_timeout_s, PROTOCOL.md section 9)."""
+        f = float(fraction)
         with self._lock:
-            self._state = (self._state[0], self._state[1], min(max(float(fraction), 0.0), 1.0))
+            self._state = (self._state[0], self._state[1], min(f, 1.0) if math.isfinite(f) and f >= 0 else -1.0)
 
     def check(self):
         with self._lock:
@@ -460,17 +524,33 @@ class FluidPeer:
 
     def _await(self, what):
         timeout = self.schema.liveness.stall_timeout_s
-        event = self._next_event(time.monotonic() + timeout)
-        if event is None:
-            st = self._peer_status
-            note = "(no STATUS received from it)" if st is None else \
-                f"(it last reported: {st[0][0].name.lower()} window {st[0][1]}, {time.monotonic() - st[1]:.1f} s ago)"
-            self._fail(ErrorCode.STALL_TIMEOUT, f"no {what} within {timeout} s {note}; raise stall_timeout_s if "
-                                                "its windows take longer")
-        return event
+        deadline = time.monotonic() + timeout
+        while True:
+            event = self._next_event(min(deadline, time.monotonic() + 0.25))
+            if event is not None:
+                return event
+            if time.monotonic() >= deadline:
+                break
+            stuck = self._no_progress()
+            if stuck:
+                self._fail(ErrorCode.STALL_TIMEOUT, f"no {what}: {stuck}")
+        st = self._peer_status
+        note = "(no STATUS received from it)" if st is None else \
+            f"(it last reported: {st[0][0].name.lower()} window {st[0][1]}, {time.monotonic() - st[1]:.1f} s ago)"
+        self._fail(ErrorCode.STALL_TIMEOUT, f"no {what} within {timeout} s {note}; raise stall_timeout_s if "
+                                            "its windows take longer")
 
-    def _fail(self, code, cause):
-        e = BridgeError(code, self.peer, cause)
+    def _no_progress(self):
+        """Why the peer counts as stuck (computing, measured progress unchanged for progress_timeout_s), or ""."""
+        st, since = self._peer_status, time.monotonic() - self._peer_progress_at
+        if st is None or st[0][0] != PeerState.COMPUTING or st[0][2] < 0 or since <= self.progress_timeout_s:
+            return ""
+        return (f"it has made no progress for {since:.1f} s, longer than progress_timeout_s = {self.progress_timeout_s} s "
+                f"(it keeps reporting computing window {st[0][1]}, {100 * st[0][2]:.0f} % done): the peer is alive but "
+                "stuck or running away")
+
+    def _fail(self, code, cause, peer=None):
+        e = BridgeError(code, self.peer if peer is None else peer, cause)
         with self._lock:
             if self._failure is None:
                 self._failure = e
@@ -510,6 +590,10 @@ class FluidPeer:
                 self._inbound, self._live, self._version = adopt
                 self._adopted = True
                 self._last_heard = time.monotonic()
+                if self._held:  # what came after WELCOME now goes through the session's checks
+                    self._held = False
+                    poller.modify(self._sock, zmq.POLLIN)
+                    self._receive()
             self._pending.extend(fresh)
             if not self._send_pending():
                 retry_at = time.monotonic() + 0.002
@@ -525,6 +609,8 @@ class FluidPeer:
                         break
             if self._sock in events:
                 self._receive()
+                if self._held:  # until the solver has judged the answer to HELLO
+                    poller.modify(self._sock, 0)
             if self._monitor in events:
                 self._monitor_events()
             self._timers()
@@ -552,14 +638,19 @@ class FluidPeer:
                 seq = self._stamp(header, payload, seq)
             try:
                 if run:
-                    self._sock.send(wire.pack(messages), zmq.NOBLOCK)
+                    frame = wire.pack(messages)
+                    self._sock.send(frame, zmq.NOBLOCK)
                 elif len(messages[0][1]):
                     self._sock.send(messages[0][0].encode(), zmq.SNDMORE | zmq.NOBLOCK)
                     self._sock.send(messages[0][1], copy=False)
+                    frame = messages[0][1]
                 else:
                     self._sock.send(messages[0][0].encode(), zmq.NOBLOCK)
+                    frame = b""
             except zmq.Again:
                 return False
+            if self._adopted:
+                self._largest_sent = max(self._largest_sent, len(frame))
             self._seq = seq
             self._last_sent = time.monotonic()
             for header, _ in messages:
@@ -572,11 +663,21 @@ class FluidPeer:
 
     def _receive(self):
         for _ in range(64):
-            try:
-                frames = self._sock.recv_multipart(zmq.NOBLOCK, copy=False)
-            except zmq.Again:
-                return
+            if self._held_frames is not None:
+                frames, self._held_frames = self._held_frames, None
+            else:
+                try:
+                    frames = self._sock.recv_multipart(zmq.NOBLOCK, copy=False)
+                except zmq.Again:
+                    return
             if not self._adopted:
+                # Only the answer to HELLO goes to the solver raw; what follows it waits for the
+                # adoption (WELCOME accepted), so that it is checked as the session's.
+                if self._answer_seen:
+                    self._held = True
+                    self._held_frames = frames
+                    return
+                self._answer_seen = True
                 self._events.put(("raw", frames))
                 continue
             self._last_heard = time.monotonic()
@@ -587,11 +688,16 @@ class FluidPeer:
                 for header, payload in self._messages_of(frames):
                     if self._failure is not None:  # an ABORT earlier in a packed frame ended the session
                         break
+                    # after WELCOME every message carries the negotiated version (PROTOCOL.md section 2)
                     h = wire.decode_header(header, len(payload.buffer) if payload is not None else None,
-                                           self.max_frame_bytes, self.version_min, self.version_max)
+                                           self.max_frame_bytes, self._version, self._version)
+                    if h.type != MessageType.STATUS:
+                        self._peer_progress_at = time.monotonic()  # data (or any numbered message) is progress
                     self._on_event(self._inbound.accept(h, payload))
             except BridgeError as e:
-                self._io_fail(e.code, f"sent a message that breaks the protocol: {e.cause}", True)
+                # A bad value is a well-formed message with an impossible number in it: its cause says so.
+                self._io_fail(e.code, e.cause if e.code == ErrorCode.BAD_VALUE else
+                              f"sent a message that breaks the protocol: {e.cause}", True)
 
     def _messages_of(self, frames):
         """[(header bytes, payload with .buffer or None)]: one message, or the records of a packed frame."""
@@ -605,10 +711,12 @@ class FluidPeer:
         if event is None:
             return
         if event[0] == "status":
+            if self._peer_status is None or self._peer_status[0] != event[1]:
+                self._peer_progress_at = time.monotonic()  # its state, window or progress moved
             self._peer_status = (event[1], time.monotonic())
         elif event[0] == "abort":
             _, _, code, reason = event[1]
-            self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code.text()}]", False)
+            self._io_fail(ErrorCode.PEER_ABORTED, f"aborted the run: {reason} [{code_text(code)}]", False)
         else:
             if event[0] == "goodbye":
                 with self._lock:
@@ -628,18 +736,68 @@ class FluidPeer:
                 self._note = f"nothing listens at {where} (connection refused; retrying)"
             elif kind == zmq.EVENT_CONNECTED:
                 self._note = f"connected to {where}, but no answer to HELLO"
+            elif kind == zmq.EVENT_HANDSHAKE_SUCCEEDED:
+                if not self._adopted:  # the ZMTP handshake is done: libzmq writes the queued HELLO now
+                    self._hello_delivered = True
+                    self._note = f"connected to {where} and sent HELLO, but no answer came"
             elif kind == zmq.EVENT_HANDSHAKE_FAILED_AUTH:
                 self._io_fail(ErrorCode.AUTH_FAILED, "CURVE authentication refused by the controller "
                                                      "(is this client's public key allowed?)", False)
             elif kind in (zmq.EVENT_HANDSHAKE_FAILED_PROTOCOL, zmq.EVENT_HANDSHAKE_FAILED_NO_DETAIL):
-                self._note = f"the ZMTP handshake with {where} failed (CURVE settings differ?)"
+                self._on_failed_handshake(kind, ev["value"], where)
             elif kind == zmq.EVENT_DISCONNECTED and self._adopted:
                 self._receive()  # an ABORT or GOODBYE that came just before the close explains it
                 with self._lock:
                     closing = self._closing
                 if not closing:
-                    self._io_fail(ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed, "
-                                                       "or heartbeats stopped", False)
+                    self._io_fail(*self._lost_connection(), False)
+            elif kind == zmq.EVENT_DISCONNECTED and self._hello_delivered and not self._answer_seen:
+                self._receive()
+                if not self._answer_seen:
+                    self._io_fail(ErrorCode.PEER_LOST, f"the controller at {where} took the connection and this fluid's "
+                                  "HELLO, then closed it without an answer: it exited or was killed (see its log)", False)
+
+    def _on_failed_handshake(self, kind, value, where):
+        """The fluid looks for one controller: a failed handshake with it does not heal by retrying
+        (libzmq does not even retry after a protocol error), so say why at once (as link_sockets.cpp)."""
+        if self._adopted:
+            return
+        if kind == zmq.EVENT_HANDSHAKE_FAILED_PROTOCOL and value == zmq.PROTOCOL_ERROR_ZMTP_MECHANISM_MISMATCH:
+            self._io_fail(ErrorCode.BAD_SETTINGS, f"the controller at {where} does not use CURVE, but this fluid does "
+                          "(curve_server_key)" if self._curve else f"the controller at {where} requires CURVE keys: give "
+                          "curve_server_keys_file and curve_client_keys_file", False)
+        elif self._curve:
+            self._io_fail(ErrorCode.AUTH_FAILED, f"the controller at {where} closed the CURVE handshake: "
+                          "curve_server_key is most likely not its public key (the public= line of its "
+                          "curve_server_keys_file)", False)
+        else:
+            self._io_fail(ErrorCode.BAD_SETTINGS, f"the ZMTP handshake with {where} failed: it is not a kiln bridge, or "
+                          "it requires CURVE keys (curve_server_keys_file, curve_client_keys_file)", False)
+
+    def _lost_connection(self):
+        """(code, cause) of a closed connection, as in the C++ library (link_liveness.cpp): the
+        controller's process gone, stopped, or alive (then libzmq closed it: a frame too large)."""
+        pid, host = self._controller
+        if not (self.endpoint.startswith("ipc://") or host in (socket.gethostname(), "localhost")):
+            return (ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed, its host or the "
+                    "network went down, or libzmq dropped a frame above the receiver's size limit (ZMQ_MAXMSGSIZE)")
+        state = _process_state(pid)
+        for _ in range(30):  # a killed process closes its sockets before it becomes a zombie
+            if state != "running":
+                break
+            time.sleep(0.01)
+            state = _process_state(pid)
+        if state == "stopped":
+            return (ErrorCode.PEER_LOST, f"the connection closed: the process (pid {pid}) is stopped (SIGSTOP or a "
+                    "debugger), so its heartbeats stopped")
+        if state != "running":
+            return (ErrorCode.PEER_LOST, "the connection closed: the process exited or was killed")
+        return (ErrorCode.FRAME_TOO_LARGE,
+                f"the connection closed although its process (pid {pid}) is still running. libzmq closes a connection "
+                "when one side sends a frame above the other's ZMQ_MAXMSGSIZE (kiln: max_frame_bytes + 65536): this "
+                f"side accepts frames up to {self.max_frame_bytes + 65536} bytes and sent frames of up to "
+                f"{self._largest_sent} bytes; the peer announced max_frame_bytes = {self._peer_max_frame}. Chunks "
+                "must not exceed the smaller max_frame_bytes of the two sides (PROTOCOL.md section 3.2)")
 
     def _timers(self):
         now = time.monotonic()

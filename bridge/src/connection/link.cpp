@@ -155,6 +155,11 @@ void Link::adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbo
 
 void Link::close() noexcept { impl_->close(); }
 
+void Link::set_peer_max_frame_bytes(std::size_t bytes) noexcept {
+  std::lock_guard sl(impl_->sock_m);
+  impl_->peer_max_frame_bytes = bytes;
+}
+
 std::optional<LinkEvent> Link::next(Clock::time_point deadline) { return impl_->next(deadline); }
 
 void Link::set_state(wire::PeerState state, std::uint64_t window) noexcept {
@@ -166,14 +171,15 @@ void Link::set_state(wire::PeerState state, std::uint64_t window) noexcept {
 
 void Link::set_progress(double fraction) noexcept {
   std::lock_guard lock(impl_->m);
-  impl_->progress = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 1.0) : -1.0;
+  impl_->progress = std::isfinite(fraction) && fraction >= 0.0 ? std::min(fraction, 1.0) : -1.0;
 }
 
 std::optional<Link::PeerStatusAge> Link::peer_status() const {
   std::lock_guard lock(impl_->m);
   if (!impl_->peer_status) return std::nullopt;
-  return PeerStatusAge{*impl_->peer_status,
-                       std::chrono::duration<double>(Clock::now() - impl_->peer_status_at).count()};
+  const auto now = Clock::now();
+  return PeerStatusAge{*impl_->peer_status, std::chrono::duration<double>(now - impl_->peer_status_at).count(),
+                       std::chrono::duration<double>(now - impl_->peer_progress_at).count()};
 }
 
 void Link::fail(const BridgeError& error, bool tell_peer) noexcept {

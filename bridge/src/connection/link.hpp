@@ -14,6 +14,7 @@
 // releases the frame); smaller payloads are copied into the frame, which is cheaper than lending,
 // and from protocol version 2 on, consecutive small messages share one packed frame.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -36,11 +37,21 @@ inline Clock::time_point deadline_in(double seconds) {
   return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
+/// ZMQ_HEARTBEAT_TTL for a peer timeout: the timeout itself, or 0 (no TTL) above libzmq's cap of
+/// 6553.5 s (the TTL travels in deciseconds in a u16): a capped TTL would make the peer drop this side
+/// after 6553.5 s of silence whatever peer_timeout_s says, while ZMQ_HEARTBEAT_TIMEOUT (no cap) and
+/// the silence timer already hold it to peer_timeout_s (PROTOCOL.md section 1).
+inline int zmtp_heartbeat_ttl_ms(double peer_timeout_s) {
+  const double ms = peer_timeout_s * 1000.0;
+  return ms <= 6553500.0 ? static_cast<int>(std::lround(ms)) : 0;
+}
+
 struct LinkSettings {
   Role role = Role::controller;  // controller: ROUTER that binds; fluid: DEALER that connects
   std::string endpoint;
   std::string code_name;         // origin named in ABORT
   bool allow_remote = false;
+  bool insecure = false;  // plain-text tcp beyond this machine was asked for (with a warning)
   std::size_t max_frame_bytes = default_max_frame_bytes;
   Liveness liveness;             // ZMTP heartbeats; app-level timeouts until adopt() brings the session's
   double exit_grace_s = 5.0;
@@ -86,16 +97,21 @@ class Link {
   void adopt(std::string routing_id, PeerInfo peer, std::optional<wire::Inbound::Config> validation,
              Liveness liveness, std::uint16_t version, wire::Header first, wire::Payload first_payload);
 
+  /// The largest payload frame the session peer said it accepts (for messages about lost connections).
+  void set_peer_max_frame_bytes(std::size_t bytes) noexcept;
+
   /// The next event, or nullopt at the deadline. Throws the pending failure.
   std::optional<LinkEvent> next(Clock::time_point deadline);
 
   /// What STATUS tells the peer about this side.
   void set_state(wire::PeerState state, std::uint64_t window) noexcept;
+  /// The fraction of the window done, in [0, 1]; a negative or non-finite value: not measured (-1).
   void set_progress(double fraction) noexcept;
 
   struct PeerStatusAge {
     wire::Status status;
-    double age_s;
+    double age_s;           // since this STATUS arrived
+    double progress_age_s;  // since the peer last showed progress (PROTOCOL.md section 9)
   };
   [[nodiscard]] std::optional<PeerStatusAge> peer_status() const;
 

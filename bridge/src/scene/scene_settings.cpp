@@ -43,6 +43,7 @@ Settings common_settings(const CouplingScene& c, std::string code_name, std::str
   s.code_version = std::move(code_version);
   s.connect_timeout_s = c.connect_timeout_s;
   s.liveness = c.liveness;
+  s.progress_timeout_s = c.progress_timeout_s;
   return s;
 }
 
@@ -71,12 +72,25 @@ CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& 
   if (c.liveness.peer_timeout_s <= c.liveness.heartbeat_s)
     t->fail("peer_timeout_s", "must be longer than heartbeat_s (" + std::to_string(c.liveness.heartbeat_s) + " s)");
   c.liveness.stall_timeout_s = t->number_or("stall_timeout_s", c.liveness.stall_timeout_s, Range::closed(0.1, 1e7));
+  c.progress_timeout_s = t->number_or("progress_timeout_s", c.progress_timeout_s, Range::closed(0.1, 1e7));
   c.record_trace = t->boolean_or("record_trace", false);
   c.allow_remote = t->boolean_or("allow_remote", false);
   c.curve_server_keys = read_key_file(*t, scene, "curve_server_keys_file");
   c.curve_client_keys = read_key_file(*t, scene, "curve_client_keys_file");
   if (c.curve_client_keys && !c.curve_server_keys)
     t->fail("curve_client_keys_file", "needs curve_server_keys_file (CURVE is configured by the server's keys)");
+  c.insecure = t->boolean_or("insecure", false);
+  // Refused here, with the file and line, as at the bind and the connect (PROTOCOL.md section 1).
+  if (c.endpoint.rfind("tcp://", 0) == 0) {
+    detail::Endpoint ep;
+    try {
+      ep = detail::parse_endpoint(c.endpoint);
+    } catch (const BridgeError& e) {
+      t->fail("endpoint", e.cause());
+    }
+    if (detail::reaches_beyond_this_machine(ep) && !c.curve_server_keys && !c.insecure)
+      t->fail("endpoint", detail::plain_text_refusal(c.endpoint, c.allow_remote));
+  }
   t->reject_unread_keys();
   return c;
 }
@@ -85,6 +99,8 @@ ControllerSettings CouplingScene::controller(std::string code_name, std::string 
   auto s = common_settings<ControllerSettings>(*this, std::move(code_name), std::move(code_version));
   s.scheme = scheme;
   s.allow_remote = allow_remote;
+  s.insecure = insecure;
+  s.endpoint_file = run_folder / "kiln-bridge.endpoint";  // used with a tcp port "*" only
   if (record_trace) s.trace = run_folder / "trace_controller.h5";
   if (curve_server_keys) {
     s.curve = with_secret(curve_server_keys, "curve_server_keys_file");
@@ -96,6 +112,8 @@ ControllerSettings CouplingScene::controller(std::string code_name, std::string 
 FluidSettings CouplingScene::fluid(std::string code_name, std::string code_version) const {
   auto s = common_settings<FluidSettings>(*this, std::move(code_name), std::move(code_version));
   s.schemes = {scheme};
+  s.insecure = insecure;
+  s.endpoint_file = run_folder / "kiln-bridge.endpoint";  // used with a tcp port "*" only
   if (record_trace) s.trace = run_folder / "trace_fluid.h5";
   if (curve_server_keys) {
     if (!curve_client_keys)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -19,7 +21,7 @@ namespace {
 
 detail::LinkSettings link_settings(const ControllerSettings& s) {
   if (!(s.connect_timeout_s > 0) || !(s.liveness.heartbeat_s > 0) || !(s.liveness.peer_timeout_s > s.liveness.heartbeat_s) ||
-      !(s.liveness.stall_timeout_s > 0))
+      !(s.liveness.stall_timeout_s > 0) || !(s.progress_timeout_s > 0))
     throw BridgeError(ErrorCode::bad_settings, "",
                       "timeouts must be > 0 and peer_timeout_s larger than heartbeat_s");
   if (s.max_frame_bytes < 4096 || s.max_frame_bytes > (std::size_t{1} << 30))
@@ -29,6 +31,7 @@ detail::LinkSettings link_settings(const ControllerSettings& s) {
   l.endpoint = s.endpoint;
   l.code_name = s.code_name;
   l.allow_remote = s.allow_remote;
+  l.insecure = s.insecure;
   l.max_frame_bytes = s.max_frame_bytes;
   l.liveness = s.liveness;
   l.exit_grace_s = s.exit_grace_s;
@@ -46,13 +49,40 @@ struct Controller::Impl {
   detail::SessionCore core;
   CellLayout cells;
 
-  explicit Impl(ControllerSettings s) : settings(std::move(s)), core(Role::controller, link_settings(settings)) {}
+  explicit Impl(ControllerSettings s) : settings(std::move(s)), core(Role::controller, link_settings(settings)) {
+    core.progress_timeout_s = settings.progress_timeout_s;
+    publish_endpoint();
+  }
+  ~Impl() {
+    std::error_code ignored;
+    if (published) std::filesystem::remove(settings.endpoint_file, ignored);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  bool published = false;
+
+  /// The port the OS picked, for a fluid started with the same "*" endpoint (PROTOCOL.md section 1).
+  void publish_endpoint() {
+    if (settings.endpoint_file.empty() || !settings.endpoint.starts_with("tcp://") || !settings.endpoint.ends_with(":*")) return;
+    const auto tmp = settings.endpoint_file.string() + ".tmp";
+    std::ofstream(tmp) << core.link->endpoint() << "\n";
+    std::error_code failed;
+    std::filesystem::rename(tmp, settings.endpoint_file, failed);
+    if (failed)
+      throw BridgeError(ErrorCode::bad_settings, "",
+                        fmt::format("cannot write the bound endpoint to '{}': {}", settings.endpoint_file.string(),
+                                    failed.message()));
+    published = true;
+    spdlog::info("bridge: listening on {} (written to {})", core.link->endpoint(), settings.endpoint_file.string());
+  }
 
   /// Answers `rid` with REJECT and throws the same reason as this side's error.
   [[noreturn]] void reject(const std::string& rid, const std::string& who, ErrorCode code, const std::string& reason) {
     wire::Reject r{code, reason, protocol_version_min, protocol_version_max};
     wire::Header h;
     h.type = wire::MessageType::reject;
+    h.version = protocol_version_max;  // REJECT carries the rejecting side's highest version (section 2)
     core.link->send_to(rid, h, wire::Payload::own(wire::encode(r)));
     core.link->flush(Clock::now() + std::chrono::seconds(1));
     core.link->close();
@@ -77,6 +107,11 @@ struct Controller::Impl {
         throw BridgeError(ErrorCode::unexpected_message, "", fmt::format("{} before HELLO", wire::to_string(h.type)));
       if (h.sequence != 1) throw BridgeError(ErrorCode::malformed_message, "", fmt::format("HELLO with sequence {} (must be 1)", h.sequence));
       hello = wire::decode_hello(body);
+      if (h.version != hello.version_max)
+        throw BridgeError(ErrorCode::malformed_message, "",
+                          fmt::format("HELLO with header version {} but versions {}..{} in its body: the header carries "
+                                      "the fluid's highest version",
+                                      h.version, hello.version_min, hello.version_max));
     } catch (const BridgeError& e) {
       const auto range = wire::peek_hello_versions(body);
       const auto prefix = wire::peek_prefix(frames[0].bytes);
@@ -112,6 +147,8 @@ struct Controller::Impl {
     core.schema = schema;
     core.peer = peer;
     core.cells = hello.cells.cells;
+    core.cell_summary = hello.cells;
+    core.link->set_peer_max_frame_bytes(hello.max_frame_bytes);
     core.chunk_bytes = std::min<std::size_t>(settings.max_frame_bytes, hello.max_frame_bytes) / 8 * 8;
     wire::Welcome w{version, settings.code_name, settings.code_version, detail::host_name(), detail::process_id(),
                     static_cast<std::uint32_t>(settings.max_frame_bytes), settings.scheme, settings.liveness,

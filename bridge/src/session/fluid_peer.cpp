@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -20,20 +22,51 @@ using detail::Clock;
 
 namespace {
 
+/// "tcp://host:*": the port the controller got, from its endpoint file, waiting up to connect_timeout_s
+/// for the file (PROTOCOL.md section 1). Any other endpoint as it is.
+std::string resolved_endpoint(const FluidSettings& s) {
+  if (!s.endpoint.starts_with("tcp://") || !s.endpoint.ends_with(":*")) return s.endpoint;
+  if (s.endpoint_file.empty())
+    throw BridgeError(ErrorCode::bad_settings, "",
+                      fmt::format("'{}': a fluid needs the port the controller got; it reads it from the controller's "
+                                  "endpoint file (FluidSettings::endpoint_file), or give the port",
+                                  s.endpoint));
+  const auto deadline = detail::deadline_in(s.connect_timeout_s);
+  for (;;) {
+    std::ifstream in(s.endpoint_file);
+    std::string line;
+    if (in && std::getline(in, line) && line.starts_with("tcp://") && line.rfind(':') != std::string::npos) {
+      const std::string port = line.substr(line.rfind(':') + 1);
+      const std::string endpoint = s.endpoint.substr(0, s.endpoint.size() - 1) + port;
+      spdlog::info("bridge: the controller listens on {} (read from {}); connecting to {}", line, s.endpoint_file.string(),
+                   endpoint);
+      return endpoint;
+    }
+    if (detail::Clock::now() >= deadline)
+      throw BridgeError(ErrorCode::connect_timeout, "",
+                        fmt::format("'{}' has no port, and no controller wrote the one it got to '{}' within {} s; is "
+                                    "the controller (kiln-particles) running with this endpoint and run folder?",
+                                    s.endpoint, s.endpoint_file.string(), s.connect_timeout_s));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 detail::LinkSettings link_settings(const FluidSettings& s) {
   if (!(s.connect_timeout_s > 0)) throw BridgeError(ErrorCode::bad_settings, "", "connect_timeout_s must be > 0");
+  if (!(s.progress_timeout_s > 0)) throw BridgeError(ErrorCode::bad_settings, "", "progress_timeout_s must be > 0");
   if (s.max_frame_bytes < 4096 || s.max_frame_bytes > (std::size_t{1} << 30))
     throw BridgeError(ErrorCode::bad_settings, "", fmt::format("max_frame_bytes = {} (4 KiB .. 1 GiB)", s.max_frame_bytes));
   if (s.schemes.empty()) throw BridgeError(ErrorCode::bad_settings, "", "the fluid offers no coupling scheme");
   detail::LinkSettings l;
   l.role = Role::fluid;
-  l.endpoint = s.endpoint;
+  l.endpoint = resolved_endpoint(s);
   l.code_name = s.code_name;
   l.max_frame_bytes = s.max_frame_bytes;
   l.exit_grace_s = s.exit_grace_s;
   l.liveness = s.liveness;
   l.curve = s.curve;
   l.curve_server_key = s.curve_server_key;
+  l.insecure = s.insecure;
   l.trace = s.trace;
   l.tune_malloc = s.tune_malloc;
   l.version_min = s.version_min;
@@ -60,7 +93,9 @@ wire::Payload payload_copy(const std::vector<T>& v) {
 struct FluidPeer::Impl {
   FluidSettings settings;
   detail::SessionCore core;
-  explicit Impl(FluidSettings s) : settings(std::move(s)), core(Role::fluid, link_settings(settings)) {}
+  explicit Impl(FluidSettings s) : settings(std::move(s)), core(Role::fluid, link_settings(settings)) {
+    core.progress_timeout_s = settings.progress_timeout_s;
+  }
 
   void check_welcome(const wire::Welcome& w, const FieldOffer& offer, const std::string& who) {
     auto fail = [&](ErrorCode code, const std::string& why) { core.fail(code, why); };
@@ -128,12 +163,19 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
     if (wh.type == wire::MessageType::reject) {
       const auto r = wire::decode_reject(body);
       core.finished = true;
+      if (!is_known(r.code))  // a later version's reason: no exit status of ours stands for it
+        throw BridgeError(ErrorCode::unsupported, who, fmt::format("rejected this fluid ({}): {}", code_text(r.code), r.reason));
       throw BridgeError(r.code, who, fmt::format("rejected this fluid: {}", r.reason));
     }
     if (wh.type != wire::MessageType::welcome || wh.sequence != 1)
       throw BridgeError(ErrorCode::unexpected_message, "",
                         fmt::format("{} (sequence {}) in answer to HELLO", wire::to_string(wh.type), wh.sequence));
     welcome = wire::decode_welcome(body);
+    if (wh.version != welcome.version)
+      throw BridgeError(ErrorCode::malformed_message, "",
+                        fmt::format("WELCOME with header version {} but version {} in its body: both carry the "
+                                    "negotiated version",
+                                    wh.version, welcome.version));
   } catch (const BridgeError& err) {
     if (core.finished) throw;
     core.fail(err.code(), fmt::format("answered HELLO with a bad message: {}", err.cause()));
@@ -142,6 +184,8 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
   core.peer = PeerInfo{Role::controller, welcome.code_name, welcome.code_version, welcome.host, welcome.pid};
   core.schema = Schema{welcome.version, welcome.scheme, welcome.controller_writes, welcome.fluid_writes, welcome.liveness};
   core.cells = hello.cells.cells;
+  core.cell_summary = hello.cells;
+  core.link->set_peer_max_frame_bytes(welcome.max_frame_bytes);
   core.chunk_bytes = std::min<std::size_t>(s.max_frame_bytes, welcome.max_frame_bytes) / 8 * 8;
   core.link->adopt("", core.peer, wire::Inbound::Config{Role::fluid, core.schema, hello.cells, 2}, welcome.liveness,
                    welcome.version);

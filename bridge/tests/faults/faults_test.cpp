@@ -46,9 +46,18 @@ Child python_fluid(const TempDir& dir, std::vector<std::string> extra = {}) {
   return Child(argv, dir.path() / "python_fluid.log", {testing::python_path()});
 }
 
-Child fault_peer(const TempDir& dir, const std::string& role, const std::string& mode) {
-  return Child({testing::python(), testing::fault_peer(), role, dir.ipc(), mode}, dir.path() / "fault_peer.log");
+Child fault_peer(const TempDir& dir, const std::string& role, const std::string& mode, std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{testing::python(), testing::fault_peer(), role, dir.ipc(), mode};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return Child(argv, dir.path() / "fault_peer.log");
 }
+
+/// The C++ (FluidPeer) or the Python (kiln_bridge) toy fluid.
+Child toy_fluid(const TempDir& dir, bool python, std::vector<std::string> extra = {}) {
+  return python ? python_fluid(dir, std::move(extra)) : cpp_fluid(dir, std::move(extra));
+}
+
+class EachFluidClient : public ::testing::TestWithParam<bool> {};  // true: the Python client
 
 /// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
 /// that contains every word.
@@ -108,6 +117,58 @@ TEST(Faults, MissingRequiredFieldFromARawPeer) {
   auto p = fault_peer(dir, "fluid", "missing-field");
   expect_clean_failure(c, ErrorCode::missing_field, {"drag_coefficient"});
   expect_answered(p);
+}
+
+// ---- what the spec says of a HELLO, and of a session's versions and unused header fields (item 12) --
+
+struct HandshakeRule {
+  std::string mode;
+  ErrorCode code;
+  std::string words;
+};
+
+class SpecRule : public ::testing::TestWithParam<HandshakeRule> {};
+
+TEST_P(SpecRule, ControllerRefusesWhatTheSpecRefuses) {
+  // The fault peer also checks that a REJECT carries the controller's highest version (not 1).
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", GetParam().mode);
+  expect_clean_failure(c, GetParam().code, {GetParam().words});
+  expect_answered(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Bridge, SpecRule,
+    ::testing::Values(
+        HandshakeRule{"hello-version-77", ErrorCode::malformed_message, "HELLO with header version 77 but versions 1..1"},
+        HandshakeRule{"hello-iteration-3", ErrorCode::malformed_message, "HELLO with iteration 3"},
+        HandshakeRule{"field-version-2", ErrorCode::version_mismatch, "message in protocol version 2, this side speaks 1..1"},
+        HandshakeRule{"cells-with-window", ErrorCode::malformed_message, "CELLS with non-zero header fields it does not use (window)"},
+        HandshakeRule{"missing-field", ErrorCode::missing_field, "drag_coefficient"}),
+    [](const auto& param_info) {
+      std::string n = param_info.param.mode;
+      std::erase(n, '-');
+      return n;
+    });
+
+TEST_P(EachFluidClient, AControllerOnATcpPortTheOsPickedIsFoundThroughItsEndpointFile) {
+  // tcp://127.0.0.1:* : the controller writes the endpoint it bound, the fluid reads the port there.
+  TempDir dir;
+  const std::string file = (dir.path() / "kiln-bridge.endpoint").string();
+  std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", "tcp://127.0.0.1:*", "--publish-endpoint", file};
+  argv.insert(argv.end(), quick.begin(), quick.end());
+  Child c(argv, dir.path() / "controller.log");
+  std::vector<std::string> fluid{"--endpoint", "tcp://127.0.0.1:*", "--endpoint-file", file};
+  Child f = GetParam() ? Child({testing::python(), testing::python_toy_fluid(), fluid[0], fluid[1], fluid[2], fluid[3],
+                                "--connect-timeout", "4"},
+                               dir.path() / "fluid.log", {testing::python_path()})
+                       : Child({testing::toy_fluid_exe(), fluid[0], fluid[1], fluid[2], fluid[3], "--connect-timeout", "4"},
+                               dir.path() / "fluid.log");
+  expect_success(f);
+  expect_success(c);
+  EXPECT_NE(c.log().find("listening on tcp://127.0.0.1:"), std::string::npos) << c.log();
+  EXPECT_FALSE(std::filesystem::exists(file)) << "the controller removes its endpoint file when it closes";
 }
 
 TEST(Faults, DuplicateRoleIsRejectedAndTheRunGoesOn) {
@@ -213,6 +274,119 @@ TEST(Faults, SilentControllerIsLost) {
   std::this_thread::sleep_for(200ms);
   auto f = python_fluid(dir);
   expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'fault-controller'", "nothing heard"});
+  expect_answered(p);
+}
+
+// ---- values that no gas (or source) can have, and peers that stop making progress (issue 13) -----
+
+struct BadValue {
+  std::string bad;    // FIELD=VALUE, sent in cell 4 (i = 4, j = 0, k = 0 of the toy block)
+  std::string shown;  // how the message shows field and value
+};
+
+class BadGasValue : public ::testing::TestWithParam<BadValue> {};
+
+TEST_P(BadGasValue, ControllerAbortsNamingFieldCellAndValue) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "bad-value", {"--bad", GetParam().bad, "--bad-window", "0"});
+  expect_clean_failure(c, ErrorCode::bad_value,
+                       {"fluid 'fault-peer'", GetParam().shown + " at cell 4 (i = 4, j = 0, k = 0) in window 0", "must be finite"});
+  expect_answered(p);  // it got ABORT(bad_value)
+}
+
+INSTANTIATE_TEST_SUITE_P(Bridge, BadGasValue,
+                         ::testing::Values(BadValue{"gas_temperature=nan", "gas_temperature = nan"},
+                                           BadValue{"gas_velocity=inf", "gas_velocity[x] = inf"},
+                                           BadValue{"gas_temperature=1e5", "gas_temperature = 100000"},
+                                           BadValue{"gas_velocity=1e200", "gas_velocity[x] = 1e+200"},
+                                           BadValue{"gas_temperature=-50", "gas_temperature = -50"}),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.bad;
+                           std::erase_if(n, [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); });
+                           return n;
+                         });
+
+TEST_P(EachFluidClient, BadSourceValueStopsTheFluidNamingFieldCellAndValue) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "bad-value", {"--bad", "heat_source=nan", "--bad-window", "0"});
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam());
+  expect_clean_failure(f, ErrorCode::bad_value,
+                       {"controller 'fault-controller'", "heat_source = nan at cell 4 (i = 4, j = 0, k = 0) in window 0",
+                        "which must be finite"});
+  expect_answered(p);
+}
+
+TEST_P(EachFluidClient, StuckControllerWhoseStatusShowsNoProgressIsStopped) {
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "stuck");
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam(), {"--progress-timeout", "1.5"});
+  expect_clean_failure(f, ErrorCode::stall_timeout, {"controller 'fault-controller'", "no progress for", "50 % done"});
+  expect_answered(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bridge, EachFluidClient, ::testing::Values(false, true),
+                         [](const auto& param_info) { return std::string(param_info.param ? "Python" : "Cpp"); });
+
+TEST(Faults, AFluidThatComputesNaNStopsItselfAndSendsNothing) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = cpp_fluid(dir, {"--fault", "nan", "--fault-window", "1"});
+  expect_clean_failure(f, ErrorCode::bad_value, {"toy-fluid computed gas_velocity[x] = nan at cell 7 (i = 7, j = 0, k = 0) in window 1"});
+  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid'", "toy-fluid computed gas_velocity[x] = nan"});
+}
+
+TEST(Faults, APythonFluidThatComputesNaNStopsItself) {
+  TempDir dir;
+  auto c = controller(dir);
+  auto f = python_fluid(dir, {"--nan-in-window", "1"});
+  expect_clean_failure(f, ErrorCode::bad_value, {"toy-fluid-py computed gas_temperature = nan at cell 7"});
+  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid-py'", "computed gas_temperature = nan"});
+}
+
+TEST(Faults, RunawayFluidWhoseStatusShowsNoProgressIsStopped) {
+  // STATUS keeps it alive (no peer_lost) but its progress does not move: stall after progress_timeout_s,
+  // long before stall_timeout_s.
+  TempDir dir;
+  auto c = controller(dir, {"--progress-timeout", "1.5", "--stall-timeout", "60"});
+  auto p = fault_peer(dir, "fluid", "runaway");
+  expect_clean_failure(c, ErrorCode::stall_timeout,
+                       {"fluid 'fault-peer'", "no progress for", "progress_timeout_s = 1.5 s", "computing window 0, 25 % done"});
+  expect_answered(p);
+}
+
+// ---- what really happened, not a guess (issue 13 item 9) ------------------------------------------
+
+TEST(Faults, AFrameAboveTheReceiversLimitIsNamedAsSuch) {
+  // An 8 MiB FIELD in one frame: libzmq drops the connection (ZMQ_MAXMSGSIZE). On main: "the process
+  // exited or was killed", although the sender still ran.
+  TempDir dir;
+  auto c = controller(dir);
+  auto p = fault_peer(dir, "fluid", "huge-frame");
+  expect_clean_failure(c, ErrorCode::frame_too_large,
+                       {"fluid 'fault-peer'", "still running", "ZMQ_MAXMSGSIZE", "accepts frames up to 131072 bytes"});
+  expect_answered(p);
+}
+
+TEST_P(EachFluidClient, ASenderWhoseFramesThePeerDropsIsToldSo) {
+  // The other end: a controller that announces 4 MiB but drops anything above 1000 bytes.
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "small-maxmsgsize");
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam());
+  expect_clean_failure(f, ErrorCode::frame_too_large,
+                       {"controller 'fault-controller'", "still running", "sent frames of up to", "max_frame_bytes = 4194304"});
+}
+
+TEST_P(EachFluidClient, AControllerThatTookTheHelloAndLeftIsNamedAtOnce) {
+  // On main: "no answer to HELLO within 20 s (nothing listens at ...)" although HELLO was delivered.
+  TempDir dir;
+  auto p = fault_peer(dir, "controller", "exit-after-hello");
+  std::this_thread::sleep_for(200ms);
+  auto f = toy_fluid(dir, GetParam(), {"--connect-timeout", "20"});
+  expect_clean_failure(f, ErrorCode::peer_lost, {"took the connection and this fluid's HELLO", "without an answer"});
   expect_answered(p);
 }
 

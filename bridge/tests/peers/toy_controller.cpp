@@ -26,13 +26,15 @@ int main(int argc, char** argv) {
   std::string scheme = "serial", endpoint_file, fault;
   int windows = 6, fault_window = 2, window_delay_ms = 0;
   app.add_option("--endpoint", s.endpoint)->required();
-  app.add_option("--endpoint-file", endpoint_file, "write the bound endpoint here");
+  app.add_option("--endpoint-file", endpoint_file, "write the bound endpoint here (the test's own copy)");
+  app.add_option("--publish-endpoint", s.endpoint_file, "ControllerSettings::endpoint_file (with a tcp port *)");
   app.add_option("--scheme", scheme)->check(CLI::IsMember({"serial", "parallel"}));
   app.add_option("--windows", windows);
   app.add_option("--connect-timeout", s.connect_timeout_s);
   app.add_option("--stall-timeout", s.liveness.stall_timeout_s);
   app.add_option("--heartbeat", s.liveness.heartbeat_s);
   app.add_option("--peer-timeout", s.liveness.peer_timeout_s);
+  app.add_option("--progress-timeout", s.progress_timeout_s);
   app.add_option("--exit-grace", s.exit_grace_s);
   app.add_option("--max-frame", s.max_frame_bytes);
   app.add_option("--trace", s.trace);
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
   app.add_option("--curve-public", curve_public);
   app.add_option("--curve-secret", curve_secret);
   app.add_option("--allow-client", s.curve_allowed_clients);
+  app.add_flag("--allow-remote", s.allow_remote, "bind beyond loopback");
+  app.add_flag("--insecure", s.insecure, "beyond loopback without CURVE keys");
   CLI11_PARSE(app, argc, argv);
   s.scheme = scheme == "parallel" ? Scheme::parallel : Scheme::serial;
   if (!curve_public.empty()) s.curve = CurveKeyPair{curve_public, curve_secret};

@@ -399,9 +399,25 @@ File::~File() {
   if (reserved_ && ::stat(path_.c_str(), &st) == 0) (void)::truncate(path_.c_str(), st.st_size);
 }
 
+namespace {
+
+// File access for the files a run writes all along (fields.h5, particles.h5): the metadata of an
+// object (its header, attributes) leaves HDF5's metadata cache when the object is closed. Without
+// this the cache kept every snapshot's groups and datasets (about 50 kB a snapshot for a 45-cell
+// grid), so a process grew for as long as it wrote (issue 13 item 14). Nothing here reopens old
+// objects, so nothing is read back for it.
+Handle writing_access() {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"), H5Pclose);
+  check_status(H5Pset_evict_on_close(fapl.get(), 1), "H5Pset_evict_on_close");
+  return fapl;
+}
+
+}  // namespace
+
 File File::create(const std::filesystem::path& path) {
   quiet_error_stack();
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const Handle fapl = writing_access();
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (id < 0) fail(fmt::format("create '{}'", path.string()), true, path);
   return File(Handle(id, H5Fclose), path);
 }
@@ -415,7 +431,8 @@ File File::open_read(const std::filesystem::path& path) {
 
 File File::open_write(const std::filesystem::path& path) {
   quiet_error_stack();
-  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const Handle fapl = writing_access();
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
   if (id < 0) fail(fmt::format("open '{}' for writing", path.string()), true, path);
   return File(Handle(id, H5Fclose), path);
 }

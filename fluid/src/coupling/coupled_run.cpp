@@ -226,6 +226,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
       window_dT = w->dT;
       if (windows == 0) clock.lap(kOutput);
       const AdvanceReport rep = solver.advance(w->t, w->dT);
+      peer.progress(-1.0);  // the outputs that follow are not measured: STATUS progress must move or say -1
       clock.lap(kFluid);
       ++windows;
       steps += rep.steps;
@@ -245,6 +246,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
   if (!stopped && solver.time() < end_time * (1.0 - 1e-12)) save_restart();
   outputs.finish(solver);
   progress.finish(solver.time(), windows - start.window);
+  solver.report_capped_solves();
   clock.lap(kOutput);
   spdlog::info("{}", clock.summary(solver.time() - start.time_s));  // the time this run advanced
   const double worst = coupling::CoupledBalance::worst_relative_imbalance(solver, received);

@@ -47,11 +47,22 @@ struct GasFields {
   std::span<const double> gas_pressure_gradient;  // Pa/m (3 per cell)
   std::span<const double> gas_temperature;        // K
   std::span<const double> vapour_mass_fraction;   // kg/kg
-  std::span<const double> gas_density;            // kg/m^3
+  std::span<const double> gas_density;            // kg/m3
   std::span<const double> gas_viscosity;          // Pa s (molecular)
   std::span<const double> gas_pressure;           // Pa (absolute)
   /// The field of that canonical name (empty span for an unknown name).
   [[nodiscard]] std::span<const double> field(std::string_view name) const;
+};
+
+/// Linear solves that stopped at their iteration cap without reaching their tolerance. Such a step
+/// goes on with the solution reached (the projection still enforces continuity); the first one is
+/// logged as a warning, the rest counted for report_capped_solves(). A solve that diverges (a
+/// non-finite residual, or a momentum change larger than the velocity itself) stops the run.
+struct CappedSolves {
+  long steps = 0;        // steps taken
+  long momentum = 0;     // of them, with the momentum predictor at its cap
+  long pressure = 0;     // with the pressure solver at its cap
+  double momentum_worst = 0.0, pressure_worst = 0.0;  // the largest relative residual left
 };
 
 struct AdvanceReport {
@@ -89,6 +100,9 @@ class FluidSolver {
   [[nodiscard]] const StepRecord& totals() const { return totals_; }
   [[nodiscard]] const StepRecord& initial() const { return initial_; }
   void on_step(std::function<void(const StepRecord&)> observer) { observer_ = std::move(observer); }
+  [[nodiscard]] const CappedSolves& capped_solves() const { return capped_; }
+  /// One warning line with the counts of capped solves since the start, when there were any.
+  void report_capped_solves() const;
 
   // Standalone and test access.
   [[nodiscard]] const Grid& grid() const { return grid_; }
@@ -128,6 +142,8 @@ class FluidSolver {
   void check_state(const StepRecord& r) const;
   void warn_out_of_model_range(double t_s);
   [[nodiscard]] std::string describe_cell(std::ptrdiff_t padded_index) const;
+  void check_source_values(std::string_view name, std::span<const double> values, std::size_t comps) const;
+  [[nodiscard]] double absolute_pressure(int i, int j, int k, std::size_t p) const;
 
   FluidSettings settings_;
   std::unique_ptr<GasModel> gas_;
@@ -148,6 +164,8 @@ class FluidSolver {
   double time_ = 0.0;
   double last_dt_ = 0.0;
   StepRecord last_, totals_, initial_;
+  CappedSolves capped_;
+  void note_solve(const char* what, const SolveReport& r, int cap, double tolerance, long& count, double& worst);
   std::function<void(const StepRecord&)> observer_;
   mutable std::array<std::vector<double>, 7> out_;
 };

@@ -30,6 +30,11 @@ struct Window {
   friend bool operator==(const Window&, const Window&) = default;
 };
 
+/// While this side waits for the peer's data, a peer whose STATUS says it is computing with a
+/// measured progress (>= 0) that has not moved for this long has stalled (PROTOCOL.md section 9).
+/// Local to each side, like connect_timeout_s.
+inline constexpr double default_progress_timeout_s = 120.0;
+
 /// Timeouts of a session. The controller's values are sent in WELCOME and both sides use them.
 struct Liveness {
   double heartbeat_s = 1.0;        // ZMTP heartbeat interval and STATUS interval
@@ -82,15 +87,22 @@ struct ControllerSettings {
   Scheme scheme = Scheme::serial;
   double connect_timeout_s = 60.0;  // wait this long for the fluid's HELLO and its cells
   Liveness liveness{};
+  double progress_timeout_s = default_progress_timeout_s;
   /// If the solver thread has not picked up a failure (by calling into the bridge) this long after
   /// it happened, the I/O thread prints it and ends the process with exit_status(code). < 0: never.
   double exit_grace_s = 5.0;
   std::size_t max_frame_bytes = default_max_frame_bytes;  // largest payload frame accepted and sent
   std::uint64_t max_cells = std::uint64_t{1} << 31;       // refuse larger layouts before allocating
   bool allow_remote = false;  // tcp: bind beyond loopback only when the scene asks for it
+  /// Beyond loopback the controller needs CURVE keys, unless this says plain text is wanted (a warning
+  /// is logged then). PROTOCOL.md section 1.
+  bool insecure = false;
   std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
   std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
   std::filesystem::path trace{};                      // record every message to this HDF5 file
+  /// With a tcp endpoint whose port is "*": the endpoint bound (port filled in) is written here, one
+  /// line, for the fluid to read (FluidSettings::endpoint_file); removed when the controller closes.
+  std::filesystem::path endpoint_file{};
   /// Raise glibc's mmap and trim thresholds once per process (M_MMAP_THRESHOLD 32 MiB,
   /// M_TRIM_THRESHOLD 512 MiB), so the receive buffers freed every window are reused instead of
   /// being returned to the kernel and faulted in again. Off: leave the process's malloc alone.
@@ -104,6 +116,7 @@ struct FluidSettings {
   double connect_timeout_s = 60.0;  // wait this long for WELCOME
   /// ZMTP heartbeats of this side; the app-level timeouts come from the controller's WELCOME.
   Liveness liveness{};
+  double progress_timeout_s = default_progress_timeout_s;
   double exit_grace_s = 5.0;        // as in ControllerSettings
   std::size_t max_frame_bytes = default_max_frame_bytes;
   std::vector<Scheme> schemes{Scheme::serial, Scheme::parallel};
@@ -111,7 +124,12 @@ struct FluidSettings {
   std::uint16_t version_max = protocol_version_max;
   std::optional<CurveKeyPair> curve{};  // own keys, with curve_server_key
   std::string curve_server_key{};       // the controller's public key (Z85)
+  bool insecure = false;                // connect beyond loopback without CURVE (a warning is logged)
   std::filesystem::path trace{};
+  /// With a tcp endpoint whose port is "*" (the controller let the OS pick one): the port is read from
+  /// this file, which the controller writes (ControllerSettings::endpoint_file), waiting for it up to
+  /// connect_timeout_s. PROTOCOL.md section 1.
+  std::filesystem::path endpoint_file{};
   bool tune_malloc = true;              // as in ControllerSettings
 };
 
