@@ -29,7 +29,7 @@ if(KILN_BUILD_TESTS)
     kiln_add_tests(particles_tests SOURCES ${PARTICLES_TEST_SOURCES} LIBS kiln::particles)
     target_include_directories(particles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     # Minutes and gigabytes: label slow (the books of ten million beads).
-    kiln_add_tests(particles_slow_tests SOURCES tests/standalone/ledger_scale_slow_test.cpp LIBS kiln::particles
+    kiln_add_tests(particles_slow_tests SOURCES tests/runs/ledger_scale_slow_test.cpp LIBS kiln::particles
                    LABELS slow)
     target_include_directories(particles_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   endif()

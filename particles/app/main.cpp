@@ -12,8 +12,8 @@
 #include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/scene/scene_file.hpp"
-#include "standalone/model_catalogue.hpp"
-#include "standalone/run_modes.hpp"
+#include "runs/model_catalogue.hpp"
+#include "runs/run_modes.hpp"
 
 namespace {
 

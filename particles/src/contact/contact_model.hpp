@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dem/force_context.hpp"
+#include "core/force_context.hpp"
 
 namespace kiln::particles::contact {
 

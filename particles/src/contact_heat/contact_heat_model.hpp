@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "dem/force_context.hpp"
+#include "core/force_context.hpp"
 #include "walls/wall.hpp"
 
 namespace kiln::particles::contact_heat {

@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-#include "dem/vec3.hpp"
+#include "core/vec3.hpp"
 #include "kiln/bridge/cells.hpp"
 
 namespace kiln::particles::coupling {

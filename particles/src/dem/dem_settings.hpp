@@ -1,7 +1,7 @@
 #pragma once
 // The [dem] table: time step, gravity, neighbour skin, periodic box and the time-step guard.
 #include "contact/contact_model.hpp"
-#include "dem/domain.hpp"
+#include "core/domain.hpp"
 #include "kiln/scene/params.hpp"
 
 namespace kiln::particles::dem {

@@ -22,8 +22,8 @@
 #include "contact/contact_model.hpp"
 #include "contact_heat/contact_heat_model.hpp"
 #include "dem/dem_settings.hpp"
-#include "dem/force_context.hpp"
-#include "dem/neighbour_list.hpp"
+#include "core/force_context.hpp"
+#include "core/neighbour_list.hpp"
 #include "walls/wall.hpp"
 
 namespace kiln::particles::dem {

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "dem/scene_vectors.hpp"
+#include "core/scene_vectors.hpp"
 #include "kiln/scene/quantities.hpp"
 
 namespace kiln::particles::insertion {

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "kiln/scene/scene_file.hpp"
-#include "dem/scene_vectors.hpp"
+#include "core/scene_vectors.hpp"
 
 namespace kiln::particles::outlets {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/scene_vectors.hpp"
+#include "core/scene_vectors.hpp"
 #include "kiln/scene/quantities.hpp"
 
 namespace kiln::particles::walls {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/scene_vectors.hpp"
+#include "core/scene_vectors.hpp"
 #include "kiln/io/text_numbers.hpp"
 #include "kiln/scene/quantities.hpp"
 

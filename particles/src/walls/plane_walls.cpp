@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-#include "dem/scene_vectors.hpp"
+#include "core/scene_vectors.hpp"
 
 namespace kiln::particles::walls {
 

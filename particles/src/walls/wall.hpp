@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/force_context.hpp"
+#include "core/force_context.hpp"
 #include "kiln/scene/params.hpp"
 
 namespace kiln::particles::walls {

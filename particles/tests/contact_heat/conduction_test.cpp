@@ -8,7 +8,7 @@
 #include <random>
 
 #include "contact_heat/conduction.hpp"
-#include "dem/dem_scene.hpp"
+#include "runs/dem_scene.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "thermal/thermal_core.hpp"
 

@@ -24,7 +24,7 @@
 #include "kiln/properties/humid_air.hpp"
 #include "kiln/properties/water.hpp"
 #include "kiln/units/constants.hpp"
-#include "standalone/run_modes.hpp"
+#include "runs/run_modes.hpp"
 #include "support/hot_drum_scene.hpp"
 #include "support/uniform_gas_peer.hpp"
 

@@ -13,8 +13,8 @@
 #include "kiln/io/hdf5.hpp"
 #include "kiln/scene/scene_error.hpp"
 #include "kiln/scene/scene_file.hpp"
-#include "standalone/coupled_particles.hpp"
-#include "standalone/run_modes.hpp"
+#include "runs/coupled_particles.hpp"
+#include "runs/run_modes.hpp"
 
 namespace kiln::particles {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "dem/dem_scene.hpp"
-#include "dem/restart.hpp"
+#include "runs/dem_scene.hpp"
+#include "runs/restart.hpp"
 #include "kiln/scene/scene_file.hpp"
 
 namespace kiln::particles::dem {

@@ -8,7 +8,7 @@
 
 #include "kiln/io/hdf5.hpp"
 #include "kiln/scene/scene_file.hpp"
-#include "standalone/run_modes.hpp"
+#include "runs/run_modes.hpp"
 
 namespace kiln::particles {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "dem/dem_scene.hpp"
+#include "runs/dem_scene.hpp"
 #include "kiln/scene/scene_file.hpp"
 
 namespace kiln::particles::dem {

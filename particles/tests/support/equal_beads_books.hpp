@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "standalone/thermal_ledger.hpp"
+#include "runs/thermal_ledger.hpp"
 #include "support/drying_scene.hpp"
 #include "support/run_core.hpp"
 

@@ -4,7 +4,7 @@
 // and the Euler methods keep exactly; round-off is what remains).
 #include <gtest/gtest.h>
 
-#include "standalone/thermal_ledger.hpp"
+#include "runs/thermal_ledger.hpp"
 #include "support/drying_scene.hpp"
 #include "support/run_core.hpp"
 

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "kiln/properties/humid_air.hpp"
-#include "standalone/thermal_ledger.hpp"
+#include "runs/thermal_ledger.hpp"
 #include "support/droplet_oracle.hpp"
 #include "support/drying_scene.hpp"
 #include "support/run_core.hpp"

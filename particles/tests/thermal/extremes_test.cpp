@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "standalone/thermal_ledger.hpp"
+#include "runs/thermal_ledger.hpp"
 #include "support/drying_scene.hpp"
 #include "support/run_core.hpp"
 

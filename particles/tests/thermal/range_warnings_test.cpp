@@ -6,7 +6,7 @@
 
 #include "kiln/log/log_capture.hpp"
 #include "kiln/properties/water.hpp"
-#include "standalone/thermal_ledger.hpp"
+#include "runs/thermal_ledger.hpp"
 #include "support/droplet_oracle.hpp"
 #include "support/drying_scene.hpp"
 #include "support/run_core.hpp"

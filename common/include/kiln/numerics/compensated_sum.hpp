@@ -4,7 +4,7 @@
 // the rounding error of every addition is kept in a second double and added back at the end, so
 // that the total of n terms is within about two roundings of the exact sum of the terms whatever
 // n and whatever their order and signs (a plain sum drifts by up to n roundings). The books of a
-// run add up millions of particles and windows with it (standalone/thermal_ledger).
+// run add up millions of particles and windows with it (particles/src/runs/thermal_ledger).
 #include <cmath>
 
 namespace kiln {

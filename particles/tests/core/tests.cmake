@@ -1,0 +1,2 @@
+list(APPEND PARTICLES_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/neighbour_list_test.cpp)
