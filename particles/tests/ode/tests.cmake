@@ -1,0 +1,1 @@
+list(APPEND PARTICLES_TEST_SOURCES ${CMAKE_CURRENT_LIST_DIR}/integrators_test.cpp)

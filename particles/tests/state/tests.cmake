@@ -1,0 +1,1 @@
+list(APPEND PARTICLES_TEST_SOURCES ${CMAKE_CURRENT_LIST_DIR}/distribution_test.cpp)
