@@ -13,11 +13,12 @@ if(KILN_SANITIZE)
 endif()
 
 # kiln_add_tests(<target> SOURCES ... LIBS ... [LABELS ...])
-# One GoogleTest executable per component; every TEST() becomes a ctest entry.
+# One GoogleTest executable per component; every TEST() becomes a ctest entry. Every test executable
+# links kiln::test_support (common/tests/support/kiln/testing).
 function(kiln_add_tests target)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest_main kiln_warnings)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} kiln::test_support GTest::gtest_main kiln_warnings)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()

@@ -28,6 +28,13 @@ target_link_libraries(kiln_common PUBLIC toml11::toml11 fmt::fmt spdlog::spdlog 
 target_compile_definitions(kiln_common PUBLIC KILN_VERSION="${PROJECT_VERSION}")
 
 if(KILN_BUILD_TESTS)
+  # What the tests of every component share (kiln_add_tests links it): child processes with bounded
+  # waits, temporary folders, the message of a refused scene.
+  add_library(kiln_test_support STATIC tests/support/kiln/testing/process.cpp)
+  add_library(kiln::test_support ALIAS kiln_test_support)
+  target_include_directories(kiln_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/support)
+  target_link_libraries(kiln_test_support PUBLIC kiln::common GTest::gtest PRIVATE kiln_warnings)
+
   kiln_add_tests(common_tests
     SOURCES
       tests/scene/params_test.cpp

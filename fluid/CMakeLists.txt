@@ -38,7 +38,6 @@ if(KILN_BUILD_TESTS)
     tests/equations/cavity_test.cpp
     tests/equations/channel_flow_test.cpp
     tests/equations/scalar_transport_test.cpp
-    tests/equations/turbulent_diffusion_test.cpp
     tests/sources/packed_bed_test.cpp
     tests/solver/balance_test.cpp
     tests/solver/extremes_test.cpp
@@ -47,16 +46,21 @@ if(KILN_BUILD_TESTS)
     tests/solver/coupling_api_test.cpp
     tests/solver/inlet_schedule_test.cpp
     tests/output/run_test.cpp
-    tests/coupling/exchange_test.cpp)
+    tests/coupling/exchange_test.cpp
+    tests/grid/grid_test.cpp
+    tests/boundaries/boundaries_test.cpp
+    tests/gas_properties/gas_models_test.cpp
+    tests/turbulence/eddy_viscosity_test.cpp
+    tests/turbulence/turbulent_diffusion_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # Coupled runs: kiln-fluid (in-process and as a process) and the plug-flow example against
   # scripted controllers over real sockets.
   kiln_add_tests(fluid_coupled_tests
     SOURCES tests/support/scripted_controller.cpp tests/coupling/coupled_run_test.cpp
-            tests/coupling/coupled_process_test.cpp ${PROJECT_SOURCE_DIR}/bridge/tests/support/process.cpp
+            tests/coupling/coupled_process_test.cpp
     LIBS kiln::fluid LABELS integration)
-  target_include_directories(fluid_coupled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/bridge/tests)
+  target_include_directories(fluid_coupled_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_compile_definitions(fluid_coupled_tests PRIVATE KILN_FLUID_EXE="$<TARGET_FILE:kiln-fluid>"
     KILN_PLUG_FLOW="${PROJECT_SOURCE_DIR}/examples/plug_flow_fluid/plug_flow.py"
     KILN_BRIDGE_PYTHON="${PROJECT_SOURCE_DIR}/bridge/python")

@@ -32,7 +32,6 @@ target_compile_definitions(bridge_tests PRIVATE KILN_BRIDGE_FUZZ_CORPUS="${BRIDG
 # Real processes over real sockets: conformance, faults, record/replay.
 kiln_add_tests(bridge_process_tests
   SOURCES
-    ${BRIDGE_TEST_DIR}/support/process.cpp
     ${BRIDGE_TEST_DIR}/conformance/conformance_test.cpp
     ${BRIDGE_TEST_DIR}/conformance/curve_test.cpp
     ${BRIDGE_TEST_DIR}/conformance/in_process_test.cpp

@@ -9,13 +9,13 @@
 
 #include "peers/toy_exchange.hpp"
 #include "support/paths.hpp"
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
 namespace kiln::bridge {
 namespace {
 
-using testing::Child;
-using testing::TempDir;
+using kiln::testing::Child;
+using kiln::testing::TempDir;
 
 enum class Peer { cpp, c_api, python };
 struct Case {

@@ -7,16 +7,16 @@
 #include <array>
 
 #include "kiln/bridge/error.hpp"
-#include "support/expect_exit.hpp"
+#include "kiln/testing/expect_exit.hpp"
 #include "support/paths.hpp"
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
 namespace kiln::bridge {
 namespace {
 
-using testing::Child;
-using testing::expect_exit;
-using testing::TempDir;
+using kiln::testing::Child;
+using kiln::testing::expect_exit;
+using kiln::testing::TempDir;
 using namespace std::chrono_literals;
 
 struct Keys {
@@ -41,7 +41,7 @@ struct CurveRun {
                                   server.sec, "--connect-timeout", "20"};
     for (const auto& a : allow) argv.insert(argv.end(), {"--allow-client", a});
     Child c(argv, dir.path() / "controller.log");
-    endpoint = testing::wait_for_line(dir.path() / "endpoint", 10s);
+    endpoint = kiln::testing::wait_for_line(dir.path() / "endpoint", 10s);
     return c;
   }
   Child fluid(const std::string& server_key, const Keys& own) {
@@ -114,7 +114,7 @@ TEST(Security, AllowRemoteWithoutCurveKeysIsRefused) {
 TEST(Security, InsecureTrueBindsInPlainTextWithAWarning) {
   TempDir dir;
   auto c = remote_controller(dir, {"--insecure"});
-  const std::string ep = testing::wait_for_line(dir.path() / "endpoint", 10s);
+  const std::string ep = kiln::testing::wait_for_line(dir.path() / "endpoint", 10s);
   const std::string port = ep.substr(ep.rfind(':') + 1);
   Child f({testing::toy_fluid_exe(), "--endpoint", "tcp://127.0.0.1:" + port, "--connect-timeout", "4"},
           dir.path() / "fluid.log");
@@ -126,7 +126,7 @@ TEST(Security, AllowRemoteWithCurveKeysBindsWithoutWarning) {
   TempDir dir;
   const Keys server = keypair(), client = keypair();
   auto c = remote_controller(dir, {"--curve-public", server.pub, "--curve-secret", server.sec});
-  const std::string ep = testing::wait_for_line(dir.path() / "endpoint", 10s);
+  const std::string ep = kiln::testing::wait_for_line(dir.path() / "endpoint", 10s);
   Child f({testing::toy_fluid_exe(), "--endpoint", "tcp://127.0.0.1:" + ep.substr(ep.rfind(':') + 1), "--curve-server",
            server.pub, "--curve-public", client.pub, "--curve-secret", client.sec, "--connect-timeout", "4"},
           dir.path() / "fluid.log");

@@ -8,13 +8,13 @@
 #include "kiln/bridge/controller.hpp"
 #include "kiln/bridge/fluid_peer.hpp"
 #include "support/error_code.hpp"
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
 namespace kiln::bridge {
 namespace {
 
 using testing::code_of;
-using testing::TempDir;
+using kiln::testing::TempDir;
 
 ControllerSettings controller_settings(const TempDir& dir) {
   ControllerSettings s{.endpoint = dir.ipc(), .code_name = "in-process-controller", .connect_timeout_s = 10,

@@ -10,15 +10,15 @@
 
 #include "kiln/bridge/error.hpp"
 #include "kiln/bridge/settings.hpp"
-#include "support/expect_exit.hpp"
+#include "kiln/testing/expect_exit.hpp"
 #include "support/paths.hpp"
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
 namespace kiln::bridge {
 namespace {
 
-using testing::Child;
-using testing::TempDir;
+using kiln::testing::Child;
+using kiln::testing::TempDir;
 using namespace std::chrono_literals;
 
 // Short timeouts so that every fault resolves in a few seconds.
@@ -62,12 +62,12 @@ class EachFluidClient : public ::testing::TestWithParam<bool> {};  // true: the 
 /// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
 /// that contains every word.
 void expect_clean_failure(Child& c, ErrorCode code, std::initializer_list<std::string> words) {
-  testing::expect_exit(c, exit_status(code), words);
+  kiln::testing::expect_exit(c, exit_status(code), words);
 }
 
 /// A fault peer that saw the expected REJECT or ABORT exits 0.
-void expect_answered(Child& peer) { testing::expect_exit(peer, 0); }
-void expect_success(Child& c) { testing::expect_exit(c, 0); }
+void expect_answered(Child& peer) { kiln::testing::expect_exit(peer, 0); }
+void expect_success(Child& c) { kiln::testing::expect_exit(c, 0); }
 
 // ---- handshake faults --------------------------------------------------------------------------
 
@@ -204,13 +204,13 @@ TEST(Faults, GarbageInsteadOfHello) {
 TEST(Faults, JunkOnTheTcpPortIsIgnored) {
   // Bytes that are not ZMTP (a port scanner, a browser) end in libzmq's handshake; the run goes on.
   TempDir dir;
-  const int port = testing::free_tcp_port();
+  const int port = kiln::testing::free_tcp_port();
   const std::string ep = "tcp://127.0.0.1:" + std::to_string(port);
   std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", ep};
   argv.insert(argv.end(), quick.begin(), quick.end());
   Child c(argv, dir.path() / "controller.log");
   std::this_thread::sleep_for(300ms);
-  EXPECT_TRUE(testing::send_tcp_junk(port, "GET / HTTP/1.0\r\n\r\n\x00\xff garbage"));
+  EXPECT_TRUE(kiln::testing::send_tcp_junk(port, "GET / HTTP/1.0\r\n\r\n\x00\xff garbage"));
   Child f({testing::toy_fluid_exe(), "--endpoint", ep, "--connect-timeout", "4"}, dir.path() / "fluid.log");
   expect_success(f);
   expect_success(c);

@@ -6,19 +6,19 @@
 
 #include "kiln/bridge/error.hpp"
 #include "kiln/bridge/trace.hpp"
-#include "support/expect_exit.hpp"
+#include "kiln/testing/expect_exit.hpp"
 #include "support/paths.hpp"
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
 namespace kiln::bridge {
 namespace {
 
-using testing::Child;
-using testing::expect_exit;
-using testing::TempDir;
+using kiln::testing::Child;
+using kiln::testing::expect_exit;
+using kiln::testing::TempDir;
 using namespace std::chrono_literals;
 
-std::string bytes_of(const std::filesystem::path& f) { return testing::read_file(f); }
+std::string bytes_of(const std::filesystem::path& f) { return kiln::testing::read_file(f); }
 
 Child toy_controller(const TempDir& d, const std::string& scheme, std::vector<std::string> extra, const std::string& log) {
   std::vector<std::string> argv{testing::toy_controller_exe(), "--endpoint", d.ipc(), "--scheme", scheme,

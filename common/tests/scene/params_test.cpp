@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kiln/properties/humid_air.hpp"
+#include "kiln/testing/error_of.hpp"
 #include "kiln/properties/water.hpp"
 #include "kiln/registry/model_registry.hpp"
 #include "kiln/scene/humidity.hpp"
@@ -33,14 +34,7 @@ time_s = 0
 temperature_K = 300
 )";
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using kiln::testing::error_of;
 
 TEST(Params, ReadsNumbersAndAcceptsIntegersAsFloats) {
   const auto scene = SceneFile::parse(kScene, "a.toml");
@@ -52,7 +46,7 @@ TEST(Params, ReadsNumbersAndAcceptsIntegersAsFloats) {
 
 TEST(Params, OutOfRangeNamesFileLineKeyAndRange) {
   const auto scene = SceneFile::parse(kScene, "a.toml");
-  const std::string m = message_of([&] { (void)scene.table("drying").number("crust_porosity", Range::open(0, 1)); });
+  const std::string m = error_of([&] { (void)scene.table("drying").number("crust_porosity", Range::open(0, 1)); });
   EXPECT_NE(m.find("a.toml:9"), std::string::npos) << m;
   EXPECT_NE(m.find("[drying] crust_porosity"), std::string::npos) << m;
   EXPECT_NE(m.find("(0, 1)"), std::string::npos) << m;
@@ -60,14 +54,14 @@ TEST(Params, OutOfRangeNamesFileLineKeyAndRange) {
 
 TEST(Params, WrongTypeIsReported) {
   const auto scene = SceneFile::parse(kScene, "a.toml");
-  const std::string m = message_of([&] { (void)scene.table("drying").number("model"); });
+  const std::string m = error_of([&] { (void)scene.table("drying").number("model"); });
   EXPECT_NE(m.find("a.toml:8"), std::string::npos) << m;
   EXPECT_NE(m.find("got a string"), std::string::npos) << m;
 }
 
 TEST(Params, MissingKeyPointsAtTheTable) {
   const auto scene = SceneFile::parse(kScene, "a.toml");
-  const std::string m = message_of([&] { (void)scene.table("gas").number("velocity_m_per_s"); });
+  const std::string m = error_of([&] { (void)scene.table("gas").number("velocity_m_per_s"); });
   EXPECT_NE(m.find("a.toml:2"), std::string::npos) << m;
   EXPECT_NE(m.find("missing"), std::string::npos) << m;
 }
@@ -75,7 +69,7 @@ TEST(Params, MissingKeyPointsAtTheTable) {
 TEST(Params, UnreadKeySuggestsTheClosestKnownKey) {
   const auto scene = SceneFile::parse("[gas]\ntemperature_K = 300\ntemprature_K = 310\n", "b.toml");
   (void)scene.table("gas").number("temperature_K");
-  const std::string m = message_of([&] { scene.check_unread(); });
+  const std::string m = error_of([&] { scene.check_unread(); });
   EXPECT_NE(m.find("b.toml:3"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean 'temperature_K'"), std::string::npos) << m;
 }
@@ -83,7 +77,7 @@ TEST(Params, UnreadKeySuggestsTheClosestKnownKey) {
 TEST(Params, UnknownTopLevelTableIsRejected) {
   const auto scene = SceneFile::parse("[gass]\nx = 1\n", "c.toml");
   (void)scene.has("gas");
-  const std::string m = message_of([&] { scene.check_unread(); });
+  const std::string m = error_of([&] { scene.check_unread(); });
   EXPECT_NE(m.find("unknown table"), std::string::npos) << m;
   EXPECT_NE(m.find("'gas'"), std::string::npos) << m;
 }
@@ -102,7 +96,7 @@ TEST(Params, ArrayOfTablesHasIndexedPaths) {
 }
 
 TEST(Params, SyntaxErrorHasLine) {
-  const std::string m = message_of([] { (void)SceneFile::parse("[gas]\ntemperature_K = = 3\n", "e.toml"); });
+  const std::string m = error_of([] { (void)SceneFile::parse("[gas]\ntemperature_K = = 3\n", "e.toml"); });
   EXPECT_NE(m.find("e.toml:2"), std::string::npos) << m;
   EXPECT_NE(m.find("TOML syntax error"), std::string::npos) << m;
 }
@@ -110,7 +104,7 @@ TEST(Params, SyntaxErrorHasLine) {
 TEST(Params, ChoiceListsAlternatives) {
   const auto scene = SceneFile::parse("[drag]\nmodel = \"shiller_naumann\"\n", "f.toml");
   const std::string m =
-      message_of([&] { (void)scene.table("drag").choice("model", {"schiller_naumann", "gidaspow"}); });
+      error_of([&] { (void)scene.table("drag").choice("model", {"schiller_naumann", "gidaspow"}); });
   EXPECT_NE(m.find("did you mean 'schiller_naumann'"), std::string::npos) << m;
   EXPECT_NE(m.find("gidaspow"), std::string::npos) << m;
 }
@@ -132,7 +126,7 @@ TEST(Registry, SelectBuildsAndRejectsMisspeltCoefficients) {
   const auto good = SceneFile::parse("[toy]\nmodel = \"toy_a\"\ncoefficient = 3\n");
   EXPECT_DOUBLE_EQ(kiln::select<Toy>(toys, "toy", good.table("toy"))->value(), 3.0);
   const auto bad = SceneFile::parse("[toy]\nmodel = \"toy_a\"\ncoeficient = 3\n", "g.toml");
-  const std::string m = message_of([&] { (void)kiln::select<Toy>(toys, "toy", bad.table("toy")); });
+  const std::string m = error_of([&] { (void)kiln::select<Toy>(toys, "toy", bad.table("toy")); });
   EXPECT_NE(m.find("g.toml:3"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean 'coefficient'"), std::string::npos) << m;
 }
@@ -156,15 +150,15 @@ TEST(SceneValues, NoRangeAcceptsInfOrNan) {
     EXPECT_TRUE(r.contains(1e300) || r.lo > 0 || r.hi < 1e300) << r.describe();
   }
   const auto t = table_of("end_time_s = inf\nwindow_s = nan\n");
-  const std::string m = message_of([&] { (void)t.number("end_time_s", Range::positive()); });
+  const std::string m = error_of([&] { (void)t.number("end_time_s", Range::positive()); });
   EXPECT_NE(m.find("v.toml:2"), std::string::npos) << m;
   EXPECT_NE(m.find("inf is not a finite number"), std::string::npos) << m;
-  EXPECT_NE(message_of([&] { (void)t.number("window_s"); }).find("nan is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of([&] { (void)t.number("window_s"); }).find("nan is not a finite number"), std::string::npos);
 }
 
 TEST(SceneValues, ArrayElementsAreFiniteToo) {
   const auto t = table_of("g = [0, 0, -inf]\n");
-  const std::string m = message_of([&] { (void)t.numbers("g", Range::any(), 3); });
+  const std::string m = error_of([&] { (void)t.numbers("g", Range::any(), 3); });
   EXPECT_NE(m.find("array element 2: -inf is not a finite number"), std::string::npos) << m;
 }
 
@@ -172,7 +166,7 @@ TEST(SceneValues, ArrayElementsAreFiniteToo) {
 // 1.55 MPa (IAPWS), 15 times the gas pressure; refused with the numbers.
 TEST(SceneValues, RelativeHumidityWhoseVapourPressureExceedsThePressureIsRefused) {
   const auto t = table_of("relative_humidity = 1.0\n");
-  const std::string m = message_of([&] { (void)kiln::read_vapour_mass_fraction(t, 473.0, 101325.0, 0.0); });
+  const std::string m = error_of([&] { (void)kiln::read_vapour_mass_fraction(t, 473.0, 101325.0, 0.0); });
   EXPECT_NE(m.find("relative_humidity = 1 at 473 K"), std::string::npos) << m;
   EXPECT_NE(m.find("1550 kPa"), std::string::npos) << m;  // p_sat(473 K) = 1.5537 MPa (IAPWS-95)
   EXPECT_NE(m.find("101.3 kPa"), std::string::npos) << m;
@@ -182,10 +176,10 @@ TEST(SceneValues, RelativeHumidityWhoseVapourPressureExceedsThePressureIsRefused
 }
 
 TEST(SceneValues, RelativeHumidityAboveOneAndBothHumidityKeysAreRefused) {
-  EXPECT_NE(message_of([&] { (void)kiln::read_vapour_mass_fraction(table_of("relative_humidity = 2\n"), 300, 1e5, 0); })
+  EXPECT_NE(error_of([&] { (void)kiln::read_vapour_mass_fraction(table_of("relative_humidity = 2\n"), 300, 1e5, 0); })
                 .find("[0, 1]"),
             std::string::npos);
-  const std::string both = message_of([&] {
+  const std::string both = error_of([&] {
     (void)kiln::read_vapour_mass_fraction(table_of("relative_humidity = 0.5\nvapour_mass_fraction = 0.01\n"), 300, 1e5, 0);
   });
   EXPECT_NE(both.find("alternatives: give one, not both"), std::string::npos) << both;
@@ -194,24 +188,24 @@ TEST(SceneValues, RelativeHumidityAboveOneAndBothHumidityKeysAreRefused) {
 
 TEST(SceneValues, VelocitiesAreBoundedByTheirSpeed) {
   const auto t = table_of("u = [1e308, 1e308, 0]\nv = [600, 0, 800]\nw = [0, 0, 0]\n");
-  EXPECT_NE(message_of([&] { (void)kiln::read_velocity(t, "u"); }).find("a speed of 1.41421e+308 m/s is out of range"), std::string::npos);
+  EXPECT_NE(error_of([&] { (void)kiln::read_velocity(t, "u"); }).find("a speed of 1.41421e+308 m/s is out of range"), std::string::npos);
   EXPECT_EQ(kiln::read_velocity(t, "v")[2], 800.0);  // |v| = 1000 m/s, the limit
-  EXPECT_NE(message_of([&] { (void)kiln::read_direction(t, "w"); }).find("must not be zero"), std::string::npos);
+  EXPECT_NE(error_of([&] { (void)kiln::read_direction(t, "w"); }).find("must not be zero"), std::string::npos);
 }
 
 TEST(SceneValues, TheSceneFileMustBeUtf8Text) {
-  EXPECT_NE(message_of([] { (void)SceneFile::parse("\xFF\xFE[\0r\0", "u.toml"); }).find("UTF-16"), std::string::npos);
-  const std::string latin1 = message_of([] { (void)SceneFile::parse("# ok\n# temp\xE9rature\n[run]\n", "l.toml"); });
+  EXPECT_NE(error_of([] { (void)SceneFile::parse("\xFF\xFE[\0r\0", "u.toml"); }).find("UTF-16"), std::string::npos);
+  const std::string latin1 = error_of([] { (void)SceneFile::parse("# ok\n# temp\xE9rature\n[run]\n", "l.toml"); });
   EXPECT_NE(latin1.find("l.toml:2"), std::string::npos) << latin1;
   EXPECT_NE(latin1.find("0xE9"), std::string::npos) << latin1;
-  EXPECT_NE(message_of([] { (void)SceneFile::parse(std::string("[run]\n\0", 7), "n.toml"); }).find("NUL"), std::string::npos);
+  EXPECT_NE(error_of([] { (void)SceneFile::parse(std::string("[run]\n\0", 7), "n.toml"); }).find("NUL"), std::string::npos);
   EXPECT_NO_THROW((void)SceneFile::parse("# temp\xC3\xA9rature: UTF-8 is fine\n[run]\n", "ok.toml"));
 }
 
 // [heat_transfr] was blamed on [drying] model (the table it was meant to be was missing).
 TEST(SceneValues, AMisspeltTableIsNamedBeforeAnythingIsRead) {
   const auto scene = SceneFile::parse("[run]\nmode = \"dem\"\n[heat_transfr]\nmodel = \"gunn\"\n", "m.toml");
-  const std::string m = message_of([&] { scene.check_tables(); });
+  const std::string m = error_of([&] { scene.check_tables(); });
   EXPECT_NE(m.find("m.toml:3"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean [heat_transfer]?"), std::string::npos) << m;
   EXPECT_NO_THROW(SceneFile::parse("[run]\n[fluid.grid]\n[[walls]]\n", "ok.toml").check_tables());

@@ -9,15 +9,15 @@
 #include "kiln/bridge/scene_settings.hpp"
 #include "kiln/io/hdf5.hpp"
 #include "kiln/log/stop_request.hpp"
-#include "support/expect_exit.hpp"
+#include "kiln/testing/expect_exit.hpp"
 #include "support/scripted_controller.hpp"
 
 namespace kiln::fluid {
 namespace {
 
-using bridge::testing::Child;
-using bridge::testing::expect_exit;
-using bridge::testing::TempDir;
+using kiln::testing::Child;
+using kiln::testing::expect_exit;
+using kiln::testing::TempDir;
 
 std::string kiln_fluid() { return KILN_FLUID_EXE; }
 

@@ -8,13 +8,13 @@
 #include "kiln/bridge/scene_settings.hpp"
 #include "kiln/io/hdf5.hpp"
 #include "kiln/properties/water.hpp"
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 #include "support/scripted_controller.hpp"
 
 namespace kiln::fluid {
 namespace {
 
-using bridge::testing::TempDir;
+using kiln::testing::TempDir;
 using testing::drive;
 using testing::fill;
 using testing::read_csv;

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "support/cases.hpp"
+#include "kiln/testing/error_of.hpp"
 
 namespace kiln::fluid {
 namespace {
@@ -136,14 +137,7 @@ z_max = {{ type = "symmetry" }}
                      fmt::arg("prescribed", prescribed));
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const FluidError& e) {
-    return e.what();
-  }
-  return "no FluidError";
-}
+std::string error_of(const std::function<void()>& f) { return kiln::testing::error_of<FluidError>(f); }
 
 TEST(Extremes, ARunawayHeatSourceStopsAtTheFirstStepNamingCellAndTemperature) {
   // 1e12 W/m3 heats the gas by ~3e7 K in one 0.05 s step. On main the run went on, its diffusion
@@ -178,7 +172,7 @@ TEST(Extremes, EverySourceIsCheckedAgainstTheCatalogueRangeNamingCellAndValue) {
   EXPECT_NE(refused("solid_volume_fraction", 1, 1.0).find("solid_volume_fraction = 1 at cell 4 (4, 0, 0), which must be "
                                                           "finite and in [0, 1): the gas needs a volume fraction above 0"),
             std::string::npos);
-  EXPECT_EQ(refused("heat_source", 1, -1e9), "no FluidError");  // cooling: a sign is no error
+  EXPECT_EQ(refused("heat_source", 1, -1e9), "no error");  // cooling: a sign is no error
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "support/cases.hpp"
+#include "kiln/testing/error_of.hpp"
 
 namespace kiln::fluid {
 namespace {
@@ -77,12 +78,7 @@ TEST(InletSchedule, AScheduleOnTheUpperSidePointsDownIntoTheDomain) {
 }
 
 std::string error_of(const std::string& inlet) {
-  try {
-    FluidSolver s(SceneFile::parse(column(inlet), "bad.toml"));
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
+  return kiln::testing::error_of([&] { FluidSolver s(SceneFile::parse(column(inlet), "bad.toml")); });
 }
 
 TEST(InletSchedule, BadSchedulesAreRefusedNamingTheKey) {

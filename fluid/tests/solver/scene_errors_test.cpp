@@ -2,20 +2,18 @@
 #include <gtest/gtest.h>
 
 #include "output/field_writer.hpp"
+#include "kiln/testing/error_of.hpp"
 #include "support/cases.hpp"
 
 namespace kiln::fluid {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
+  return kiln::testing::error_of([&] {
     const auto scene = SceneFile::parse(text, "bad.toml");
     FluidSolver s(scene);
     scene.check_unread(SceneTables::particles_only());
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 TEST(SceneErrors, NamesFileLineAndKey) {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "kiln/bridge/scene_settings.hpp"
+#include "kiln/testing/error_of.hpp"
 #include "kiln/scene/scene_error.hpp"
 
 namespace kiln::bridge {
@@ -51,12 +52,7 @@ allow_remote = false
 
 TEST(CouplingSettings, ErrorsNameTheKey) {
   auto error_of = [](const std::string& text) {
-    try {
-      (void)controller_settings_from_scene(SceneFile::parse(text, "s.toml"), "out");
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return kiln::testing::error_of([&] { (void)controller_settings_from_scene(SceneFile::parse(text, "s.toml"), "out"); });
   };
   EXPECT_NE(error_of("[coupling]\nscheme = \"implicit\"\n").find("s.toml:2: [coupling] scheme"), std::string::npos);
   EXPECT_NE(error_of("[coupling]\nheartbeat_s = 2\npeer_timeout_s = 1\n").find("peer_timeout_s"), std::string::npos);
@@ -67,13 +63,10 @@ TEST(CouplingSettings, ErrorsNameTheKey) {
 TEST(CouplingSettings, PlainTextBeyondThisMachineNeedsInsecureInSoManyWords) {
   // issue 13 item 11: allow_remote without keys bound 0.0.0.0 in plain text without a warning.
   auto error_of = [](const std::string& text) {
-    try {
+    return kiln::testing::error_of([&] {
       (void)controller_settings_from_scene(SceneFile::parse(text, "s.toml"), "out");
       (void)fluid_settings_from_scene(SceneFile::parse(text, "s.toml"), "out");
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    });
   };
   const std::string remote = "[coupling]\nendpoint = \"tcp://0.0.0.0:5555\"\nallow_remote = true\n";
   const std::string refused = error_of(remote);

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "runs/dem_scene.hpp"
+#include "kiln/testing/error_of.hpp"
 #include "kiln/scene/scene_file.hpp"
 
 namespace kiln::particles::dem {
@@ -148,14 +149,7 @@ region = {shape = "plane", point_m = [0, 0, -0.01], normal = [0, 0, -1]}
 namespace kiln::particles::dem {
 namespace {
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using kiln::testing::error_of;
 
 // Issue 13, item 3: particles packed outside the walls got no warning.
 TEST(Pack, RefusesParticlesOutsideTheWalls) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "kiln/io/hdf5.hpp"
+#include "kiln/testing/error_of.hpp"
 #include "kiln/scene/scene_error.hpp"
 #include "kiln/properties/water.hpp"
 #include "runs/run_modes.hpp"
@@ -72,12 +73,7 @@ struct RunFolder {
     return run_prescribed_gas(SceneFile::load(o.scene_file), o);
   }
   std::string error_of_run() const {
-    try {
-      (void)run();
-    } catch (const SceneError& e) {
-      return e.what();
-    }
-    return "no error";
+    return kiln::testing::error_of([&] { (void)run(); });
   }
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kiln/scene/scene_file.hpp"
+#include "kiln/testing/error_of.hpp"
 #include "state/distribution.hpp"
 
 namespace kiln::particles {
@@ -117,12 +118,7 @@ TEST(Distribution, DiscreteDrawsValuesInProportionToTheirWeights) {
 }
 
 std::string refusal(const std::string& value) {
-  try {
-    (void)read(value);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "accepted";
+  return kiln::testing::error_of([&] { (void)read(value); });
 }
 
 TEST(Distribution, RefusesInconsistentTables) {
@@ -139,7 +135,7 @@ TEST(Distribution, RefusesInconsistentTables) {
   };
   for (const auto& c : cases) {
     const auto m = refusal(c.value);
-    EXPECT_NE(m, "accepted") << c.value;
+    EXPECT_NE(m, "no error") << c.value;
     EXPECT_NE(m.find(c.message), std::string::npos) << c.value << ": " << m;
     EXPECT_NE(m.find("distribution_test.toml:2"), std::string::npos) << m;
   }

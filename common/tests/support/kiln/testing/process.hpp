@@ -1,6 +1,7 @@
 #pragma once
-// Child processes for the conformance and fault tests: spawn with output to a log file, wait with
-// a bound (a child that outlives it is killed and reported as a hang), signal, read the log.
+// Child processes for the tests that run real processes (the bridge's conformance and fault tests,
+// kiln-fluid as a process): spawn with output to a log file, wait with a bound (a child that
+// outlives it is killed and reported as a hang), signal, read the log. Part of kiln_test_support.
 #include <sys/types.h>
 
 #include <chrono>
@@ -9,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace kiln::bridge::testing {
+namespace kiln::testing {
 
 struct ExitInfo {
   bool exited = false;  // false: killed by a signal
@@ -67,4 +68,4 @@ bool send_tcp_junk(int port, const std::string& bytes);
 /// A free-looking loopback TCP port (the OS picks it; it is closed again before use).
 int free_tcp_port();
 
-}  // namespace kiln::bridge::testing
+}  // namespace kiln::testing

@@ -1,4 +1,4 @@
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace kiln::bridge::testing {
+namespace kiln::testing {
 
 Child::Child(std::vector<std::string> argv, std::filesystem::path log, std::vector<std::string> env_extra)
     : log_(std::move(log)), start_(std::chrono::steady_clock::now()) {
@@ -134,4 +134,4 @@ int free_tcp_port() {
   return ntohs(addr.sin_port);
 }
 
-}  // namespace kiln::bridge::testing
+}  // namespace kiln::testing

@@ -6,9 +6,9 @@
 #include <initializer_list>
 #include <string>
 
-#include "support/process.hpp"
+#include "kiln/testing/process.hpp"
 
-namespace kiln::bridge::testing {
+namespace kiln::testing {
 
 inline void expect_exit(Child& c, int code, std::initializer_list<std::string> words = {}) {
   const auto exit = c.wait_for(std::chrono::seconds(10));
@@ -21,4 +21,4 @@ inline void expect_exit(Child& c, int code, std::initializer_list<std::string> w
   for (const auto& w : words) EXPECT_NE(log.find(w), std::string::npos) << "no '" << w << "' in:\n" << log;
 }
 
-}  // namespace kiln::bridge::testing
+}  // namespace kiln::testing
