@@ -9,6 +9,7 @@
 #include "kiln/io/hdf5.hpp"
 #include "kiln/properties/water.hpp"
 #include "kiln/testing/process.hpp"
+#include "support/cases.hpp"
 #include "support/scripted_controller.hpp"
 
 namespace kiln::fluid {
@@ -126,24 +127,11 @@ TEST(CoupledRun, UniformBedPressureGradientIsAnalytical) {
 [run]
 mode = "coupled"
 end_time_s = 0.3
-[fluid]
-energy = false
-vapour = false
-[fluid.grid]
+)" + std::string(testing::flow_only) + R"([fluid.grid]
 size_m = [0.05, 0.05, 0.5]
 cells = [1, 1, 20]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.2
-viscosity_Pa_s = 1.8e-5
-[fluid.boundaries]
-x_min = { type = "symmetry" }
-x_max = { type = "symmetry" }
-y_min = { type = "symmetry" }
-y_max = { type = "symmetry" }
-z_min = { type = "inlet", normal_velocity_m_s = 0.2 }
-z_max = { type = "outlet", pressure_Pa = 101325.0 }
-)");
+)" + testing::constant_gas(1.2, 1.8e-5) +
+      testing::through_z(R"(type = "inlet", normal_velocity_m_s = 0.2)", R"(type = "outlet", pressure_Pa = 101325.0)"));
   bridge::Controller controller(bridge::controller_settings_from_scene(SceneFile::load(scene), dir.path()));
   testing::FluidThread fluid(scene, dir.path());
   auto offer = testing::particle_like_offer(true, false, false);

@@ -15,34 +15,22 @@ namespace {
 using std::numbers::pi;
 
 std::string channel_scene(int ny, int nz, const char* z_type) {
-  return fmt::format(R"(
-[fluid]
-energy = false
-vapour = false
-gravity_m_s2 = [8.0, 0.0, 0.0]
+  const std::string z = fmt::format(R"(type = "{}")", z_type);
+  return fmt::format(R"({flow}gravity_m_s2 = [8.0, 0.0, 0.0]
 [fluid.grid]
 size_m = [0.1, 1.0, 1.0]
 cells = [1, {ny}, {nz}]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.0
-viscosity_Pa_s = 1.0
-[fluid.time]
+{gas}[fluid.time]
 time_step_s = 1.0
 max_courant = 100.0
 [fluid.numerics]
 momentum_solver = "bicgstab"
 momentum_tolerance = 1e-12
 pressure_tolerance = 1e-12
-[fluid.boundaries]
-x_min = {{ type = "periodic" }}
-x_max = {{ type = "periodic" }}
-y_min = {{ type = "wall" }}
-y_max = {{ type = "wall" }}
-z_min = {{ type = "{zt}" }}
-z_max = {{ type = "{zt}" }}
-)",
-                     fmt::arg("ny", ny), fmt::arg("nz", nz), fmt::arg("zt", z_type));
+{bc})",
+                     fmt::arg("flow", testing::flow_only), fmt::arg("ny", ny), fmt::arg("nz", nz),
+                     fmt::arg("gas", testing::constant_gas(1.0, 1.0)),
+                     fmt::arg("bc", testing::boundaries({testing::periodic, testing::periodic, testing::wall, testing::wall, z, z})));
 }
 
 // Plane Poiseuille flow between walls at y = 0 and y = H = 1: u = G/(2 mu) y (H - y)

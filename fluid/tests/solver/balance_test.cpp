@@ -32,15 +32,10 @@ max_m = [0.05, 0.06, 1.0]
 heat_source_W_m3 = {q}
 vapour_source_kg_m3_s = {sv}
 vapour_enthalpy_source_W_m3 = {qv}
-[fluid.boundaries]
-x_min = {{ type = "wall" }}
-x_max = {{ type = "wall" }}
-y_min = {{ type = "wall" }}
-y_max = {{ type = "wall", velocity_m_s = [0.2, 0.0, 0.0] }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-)",
-                     fmt::arg("q", heat), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy));
+{bc})",
+                     fmt::arg("q", heat), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy),
+                     fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall,
+                                                    R"(type = "wall", velocity_m_s = [0.2, 0.0, 0.0])")));
 }
 
 TEST(Balance, SourcesInAClosedBoxRaiseStorageByExactlyTheIntegratedSource) {
@@ -96,14 +91,8 @@ radius_m = 0.03
 heat_source_W_m3 = -3.0e4
 vapour_source_kg_m3_s = 0.02
 vapour_enthalpy_source_W_m3 = 5.0e4
-[fluid.boundaries]
-x_min = { type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 400.0, relative_humidity = 0.05 }
-x_max = { type = "outlet" }
-y_min = { type = "wall", temperature_K = 330.0 }
-y_max = { type = "wall" }
-z_min = { type = "symmetry" }
-z_max = { type = "symmetry" }
-)";
+)" + testing::planar(R"(type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 400.0, relative_humidity = 0.05)",
+                                                  testing::outlet, R"(type = "wall", temperature_K = 330.0)", testing::wall);
   FluidSolver s(SceneFile::parse(text));
   s.advance(0.0, 0.5);
   const auto& init = s.initial();
@@ -123,7 +112,7 @@ z_max = { type = "symmetry" }
 // The enthalpy the particles send is relative to liquid water at 298.15 K (PROTOCOL.md section 5).
 // Oracle values: IAPWS-95 (Wagner & Pruss 2002, via python3-iapws), h_fg(298.15 K) = 2441.676 kJ/kg;
 // saturated vapour at 350 K minus liquid at 298.15 K: 2532.898 kJ/kg.
-std::string humid_box(double T, double vapour, double vapour_enthalpy, const char* x_min, const char* x_max) {
+std::string humid_box(double T, double vapour, double vapour_enthalpy, const std::string& x_min, const std::string& x_max) {
   return fmt::format(R"(
 [fluid]
 [fluid.initial]
@@ -146,16 +135,9 @@ min_m = [0.0, 0.0, -1.0]
 max_m = [0.1, 0.1, 1.0]
 vapour_source_kg_m3_s = {sv}
 vapour_enthalpy_source_W_m3 = {qv}
-[fluid.boundaries]
-x_min = {x_min}
-x_max = {x_max}
-y_min = {{ type = "symmetry" }}
-y_max = {{ type = "symmetry" }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-)",
-                     fmt::arg("T", T), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy), fmt::arg("x_min", x_min),
-                     fmt::arg("x_max", x_max));
+{bc})",
+                     fmt::arg("T", T), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy),
+                     fmt::arg("bc", testing::through_x(x_min, x_max)));
 }
 
 double max_temperature_change(const FluidSolver& s, double T0) {
@@ -168,7 +150,7 @@ double max_temperature_change(const FluidSolver& s, double T0) {
 
 TEST(GasEnergy, VapourAtTheReferenceTemperatureLeavesTheGasTemperatureUnchanged) {
   const double sv = 1e-3, h_fg = 2441.676e3;  // kg/(m3 s); J/kg, IAPWS-95 at 298.15 K
-  FluidSolver s(SceneFile::parse(humid_box(298.15, sv, sv * h_fg, R"({ type = "symmetry" })", R"({ type = "symmetry" })")));
+  FluidSolver s(SceneFile::parse(humid_box(298.15, sv, sv * h_fg, testing::symmetry, testing::symmetry)));
   s.advance(0.0, 1.0);
   // had the latent heat gone into the temperature: sv h_fg / (rho c_p) = 2.4 K in this second
   const double latent_rise = sv * h_fg / (1.0 * 1010.0);
@@ -181,7 +163,7 @@ TEST(GasEnergy, VapourAtTheReferenceTemperatureLeavesTheGasTemperatureUnchanged)
 
 TEST(GasEnergy, WithoutTheVapourEquationTheLatentHeatLeavesWithTheVapourAndTheBooksClose) {
   const double sv = 1e-3, h_fg = 2441.676e3;
-  std::string text = humid_box(298.15, sv, sv * h_fg, R"({ type = "symmetry" })", R"({ type = "symmetry" })");
+  std::string text = humid_box(298.15, sv, sv * h_fg, testing::symmetry, testing::symmetry);
   text.replace(text.find("[fluid]\n"), 8, "[fluid]\nvapour = false\n");
   FluidSolver s(SceneFile::parse(text));
   ASSERT_FALSE(s.solves_vapour());
@@ -202,8 +184,8 @@ TEST(GasEnergy, VapourAtTheGasTemperatureHeatsAFlowingGasOnlyByItsLargerHeatCapa
   // exceeds the gas's c_p (T - 298.15 K) = 52.4 kJ/kg, so the gas warms a little, by
   // sv (91.2 - 52.4) kJ/kg per unit volume: 1.6 % of the latent heat's 2.5 MJ/kg.
   const double sv = 1e-3, h_v = 2532.898e3, h_fg_ref = 2441.676e3;
-  const char* inlet = R"({ type = "inlet", normal_velocity_m_s = 0.05, temperature_K = 350.0, vapour_mass_fraction = 0.01 })";
-  FluidSolver s(SceneFile::parse(humid_box(350.0, sv, sv * h_v, inlet, R"({ type = "outlet" })")));
+  const char* inlet = R"(type = "inlet", normal_velocity_m_s = 0.05, temperature_K = 350.0, vapour_mass_fraction = 0.01)";
+  FluidSolver s(SceneFile::parse(humid_box(350.0, sv, sv * h_v, inlet, testing::outlet)));
   s.advance(0.0, 1.0);
   const double latent_rise = sv * h_v / (1.0 * 1010.0);  // the whole vapour enthalpy as temperature
   const double sensible_excess = sv * (h_v - h_fg_ref - 1010.0 * (350.0 - 298.15)) / 1010.0;  // K/s

@@ -11,30 +11,16 @@ namespace {
 // A periodic box of gas (no walls): with a drag coefficient beta and the explicit part beta v_p of
 // particles moving at v_p, eps rho du/dt = -beta (u - v_p), so u - v_p decays as exp(-beta t / (eps rho)).
 std::string periodic_box(const char* extra = "") {
-  return fmt::format(R"(
-[fluid]
-energy = false
-vapour = false
-{extra}
+  return fmt::format(R"({flow}{extra}
 [fluid.grid]
 size_m = [0.1, 0.1, 0.1]
 cells = [4, 4, 4]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.2
-viscosity_Pa_s = 1.8e-5
-[fluid.time]
+{gas}[fluid.time]
 time_step_s = 1e-4
 max_courant = 100.0
-[fluid.boundaries]
-x_min = {{ type = "periodic" }}
-x_max = {{ type = "periodic" }}
-y_min = {{ type = "periodic" }}
-y_max = {{ type = "periodic" }}
-z_min = {{ type = "periodic" }}
-z_max = {{ type = "periodic" }}
-)",
-                     fmt::arg("extra", extra));
+{bc})",
+                     fmt::arg("flow", testing::flow_only), fmt::arg("extra", extra),
+                     fmt::arg("gas", testing::constant_gas(1.2, 1.8e-5)), fmt::arg("bc", testing::all_sides(testing::periodic)));
 }
 
 TEST(CouplingApi, SemiImplicitDragRelaxesGasToParticleVelocity) {
@@ -92,26 +78,12 @@ TEST(CouplingApi, UnknownFieldOrWrongSizeIsRejected) {
 // p = p_out - rho g (y - y0), dp/dy = -rho g, and no flow (a uniform-pressure vertical outlet
 // would pump gas through the domain).
 TEST(CouplingApi, GasAtRestIsHydrostaticWithAVerticalOutlet) {
-  const std::string text = R"(
-[fluid]
-gravity_m_s2 = [0.0, -9.81, 0.0]
-energy = false
-vapour = false
+  const std::string text = std::string(testing::flow_only) + R"(gravity_m_s2 = [0.0, -9.81, 0.0]
 [fluid.grid]
 size_m = [1.0, 2.0, 0.1]
 cells = [8, 16, 1]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.2
-viscosity_Pa_s = 1.8e-5
-[fluid.boundaries]
-x_min = { type = "wall" }
-x_max = { type = "outlet", pressure_Pa = 100000.0 }
-y_min = { type = "wall" }
-y_max = { type = "wall" }
-z_min = { type = "symmetry" }
-z_max = { type = "symmetry" }
-)";
+)" + testing::constant_gas(1.2, 1.8e-5) +
+                           testing::planar(testing::wall, R"(type = "outlet", pressure_Pa = 100000.0)", testing::wall, testing::wall);
   FluidSolver s(SceneFile::parse(text));
   s.advance(0.0, 1.0);
   const auto g = s.gas_fields();

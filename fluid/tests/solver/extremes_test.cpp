@@ -41,14 +41,7 @@ porosity = 0.35
 [fluid.prescribed.drag]
 model = "gidaspow"
 particle_diameter_m = 0.06
-[fluid.boundaries]
-x_min = {{ type = "wall" }}
-x_max = {{ type = "wall" }}
-y_min = {{ type = "wall" }}
-y_max = {{ type = "outlet" }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-[[fluid.boundaries.patch]]
+{bc}[[fluid.boundaries.patch]]
 side = "x_min"
 min_m = [0.0, 0.35, -1.0]
 max_m = [0.0, 0.6, 1.0]
@@ -57,7 +50,8 @@ normal_velocity_m_s = 120.0
 temperature_K = 800.0
 vapour_mass_fraction = 0.05
 )",
-                     fmt::arg("time", time_table));
+                     fmt::arg("time", time_table),
+                     fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall, testing::outlet)));
 }
 
 TEST(Extremes, JetAt120MetresPerSecondIntoAPackedBedStaysFiniteAndBounded) {
@@ -126,15 +120,10 @@ temperature_K = 373.15
 courant = 0.8
 [fluid.prescribed]
 {prescribed}
-[fluid.boundaries]
-x_min = {{ type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 373.15 }}
-x_max = {{ type = "outlet", pressure_Pa = 101325.0 }}
-y_min = {{ type = "symmetry" }}
-y_max = {{ type = "symmetry" }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-)",
-                     fmt::arg("prescribed", prescribed));
+{bc})",
+                     fmt::arg("prescribed", prescribed),
+                     fmt::arg("bc", testing::through_x(R"(type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 373.15)",
+                                                        R"(type = "outlet", pressure_Pa = 101325.0)")));
 }
 
 std::string error_of(const std::function<void()>& f) { return kiln::testing::error_of<FluidError>(f); }

@@ -15,29 +15,15 @@ constexpr double rho = 1.2, A = 0.04 * 0.02;
 
 // a vertical column, the inlet at the bottom (z_min) with a hold, a ramp and a plateau
 std::string column(const std::string& bottom, const std::string& top = R"(type = "outlet", pressure_Pa = 101325.0)") {
-  return fmt::format(R"(
-[fluid]
-energy = false
-vapour = false
-[fluid.grid]
+  return fmt::format(R"({flow}[fluid.grid]
 size_m = [0.04, 0.02, 0.16]
 cells = [2, 1, 8]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.2
-viscosity_Pa_s = 1.9e-5
-[fluid.time]
+{gas}[fluid.time]
 courant = 0.5
 max_time_step_s = 2e-3
-[fluid.boundaries]
-x_min = {{ type = "symmetry" }}
-x_max = {{ type = "symmetry" }}
-y_min = {{ type = "symmetry" }}
-y_max = {{ type = "symmetry" }}
-z_min = {{ {bottom} }}
-z_max = {{ {top} }}
-)",
-                     fmt::arg("bottom", bottom), fmt::arg("top", top));
+{bc})",
+                     fmt::arg("flow", testing::flow_only), fmt::arg("gas", testing::constant_gas(1.2, 1.9e-5)),
+                     fmt::arg("bc", testing::through_z(bottom, top)));
 }
 
 // the oracle, written out independently of the solver: 0 until 0.05 s, linear to 1.5 m/s at 0.25 s, held

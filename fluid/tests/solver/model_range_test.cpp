@@ -26,15 +26,10 @@ model = "humid_air"
 reference_temperature_K = {T}
 [fluid.time]
 courant = 0.5
-[fluid.boundaries]
-x_min = {{ type = "inlet", normal_velocity_m_s = {u}, temperature_K = {T} }}
-x_max = {{ type = "outlet" }}
-y_min = {{ type = "symmetry" }}
-y_max = {{ type = "symmetry" }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-)",
-                     fmt::arg("u", speed), fmt::arg("T", temperature));
+{bc})",
+                     fmt::arg("u", speed), fmt::arg("T", temperature),
+                     fmt::arg("bc", testing::through_x(fmt::format(R"(type = "inlet", normal_velocity_m_s = {}, temperature_K = {})",
+                                                                    speed, temperature))));
 }
 
 // Runs five windows of the channel; returns what was logged.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "boundaries/boundaries.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "solver/fluid_solver.hpp"
 
@@ -19,15 +20,47 @@ inline std::string read_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// Pieces of the scene texts the fluid tests build their cases from.
+inline const std::string wall = R"(type = "wall")", symmetry = R"(type = "symmetry")",
+                         periodic = R"(type = "periodic")", outlet = R"(type = "outlet")";
+
+/// The [fluid.boundaries] table; each side the body of its inline table, x_min to z_max:
+/// boundaries({wall, wall, wall, R"(type = "wall", velocity_m_s = [1.0, 0.0, 0.0])", symmetry, symmetry}).
+inline std::string boundaries(const std::array<std::string, 6>& sides) {
+  std::string table = "[fluid.boundaries]\n";
+  for (std::size_t s = 0; s < 6; ++s) table += fmt::format("{} = {{ {} }}\n", side_names[s], sides[s]);
+  return table;
+}
+
+/// Flow along x (inlet on x_min, outlet on x_max), symmetry planes across it.
+inline std::string through_x(const std::string& inlet, const std::string& exit = outlet) {
+  return boundaries({inlet, exit, symmetry, symmetry, symmetry, symmetry});
+}
+
+/// Flow up z (inlet on z_min, outlet on z_max), symmetry planes around it.
+inline std::string through_z(const std::string& inlet, const std::string& exit = outlet) {
+  return boundaries({symmetry, symmetry, symmetry, symmetry, inlet, exit});
+}
+
+/// The x and y sides given, symmetry planes in z (a pseudo-2-D block of one cell layer).
+inline std::string planar(const std::string& x_min, const std::string& x_max, const std::string& y_min,
+                          const std::string& y_max) {
+  return boundaries({x_min, x_max, y_min, y_max, symmetry, symmetry});
+}
+
+/// Every side the same.
+inline std::string all_sides(const std::string& side) { return boundaries({side, side, side, side, side, side}); }
+
 /// [fluid.boundaries] of a one-dimensional periodic line along x (one cell across in y and z).
-inline constexpr const char* periodic_x_line_boundaries = R"([fluid.boundaries]
-x_min = { type = "periodic" }
-x_max = { type = "periodic" }
-y_min = { type = "symmetry" }
-y_max = { type = "symmetry" }
-z_min = { type = "symmetry" }
-z_max = { type = "symmetry" }
-)";
+inline const std::string periodic_x_line_boundaries = boundaries({periodic, periodic, symmetry, symmetry, symmetry, symmetry});
+
+/// [fluid.gas] of constant density [kg/m3] and viscosity [Pa s], other properties by default.
+inline std::string constant_gas(double density, double viscosity) {
+  return fmt::format("[fluid.gas]\nmodel = \"constant\"\ndensity_kg_m3 = {}\nviscosity_Pa_s = {}\n", density, viscosity);
+}
+
+/// [fluid] without the energy and vapour equations (flow only).
+inline constexpr const char* flow_only = "[fluid]\nenergy = false\nvapour = false\n";
 
 /// Lid-driven cavity: unit square, lid speed 1, density 1, viscosity 1/Re; pseudo-2-D (one z layer).
 inline std::string cavity_scene(int n, double re, double courant, double time_step = 0.0) {
@@ -50,16 +83,10 @@ max_courant = 5.0
 pressure_tolerance = 1e-8
 momentum_tolerance = 1e-6
 momentum_scheme = "central"
-[fluid.boundaries]
-x_min = {{ type = "wall" }}
-x_max = {{ type = "wall" }}
-y_min = {{ type = "wall" }}
-y_max = {{ type = "wall", velocity_m_s = [1.0, 0.0, 0.0] }}
-z_min = {{ type = "symmetry" }}
-z_max = {{ type = "symmetry" }}
-)",
+{bc})",
                      fmt::arg("n", n), fmt::arg("h", 1.0 / n), fmt::arg("mu", 1.0 / re), fmt::arg("co", courant),
-                     fmt::arg("dt", time_step));
+                     fmt::arg("dt", time_step),
+                     fmt::arg("bc", planar(wall, wall, wall, R"(type = "wall", velocity_m_s = [1.0, 0.0, 0.0])")));
 }
 
 /// u on the face line x = 0.5 (faces i = n/2) at the cell-centre heights, with the wall values

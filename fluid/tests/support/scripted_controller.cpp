@@ -7,6 +7,7 @@
 
 #include "coupling/coupled_run.hpp"
 #include "kiln/bridge/fields.hpp"
+#include "support/cases.hpp"
 
 namespace kiln::fluid::testing {
 
@@ -59,7 +60,7 @@ mode = "coupled"
 end_time_s = 0.5
 window_s = 0.1
 [coupling]
-scheme = "{}"
+scheme = "{scheme}"
 [fluid.grid]
 size_m = [0.1, 0.1, 0.1]
 cells = [4, 4, 4]
@@ -71,17 +72,10 @@ heat_capacity_J_kgK = 1006.0
 [fluid.initial]
 temperature_K = 300.0
 vapour_mass_fraction = 0.01
-[fluid.boundaries]
-x_min = {{ type = "wall" }}
-x_max = {{ type = "wall" }}
-y_min = {{ type = "wall" }}
-y_max = {{ type = "wall" }}
-z_min = {{ type = "wall" }}
-z_max = {{ type = "wall" }}
-[fluid.output]
+{bc}[fluid.output]
 interval_s = 0.2
 )",
-                     scheme);
+                     fmt::arg("scheme", scheme), fmt::arg("bc", all_sides(wall)));
 }
 
 std::filesystem::path write_scene(const std::filesystem::path& dir, const std::string& text) {
