@@ -26,6 +26,7 @@
 #include "kiln/units/constants.hpp"
 #include "runs/run_modes.hpp"
 #include "support/hot_drum_scene.hpp"
+#include "support/dem_box_scene.hpp"
 #include "support/uniform_gas_peer.hpp"
 
 namespace kiln::particles {
@@ -166,37 +167,23 @@ mode = "coupled"
 end_time_s = 0.024
 window_s = 0.004
 [coupling]
-scheme = "{}"
+scheme = "{scheme}"
 heartbeat_s = 0.2
 peer_timeout_s = 3.0
 stall_timeout_s = 60.0
 [dem]
 time_step_s = 2e-5
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.5
-friction = 0.4
-[[walls]]
-type = "box"
-min_m = [0, 0, 0]
-max_m = [0.02, 0.02, 0.04]
-[[insertion]]
-type = "pack"
-count = 80
-diameter_m = {{ distribution = "uniform", min = 2.5e-3, max = 3.5e-3 }}
-temperature_K = 300.0
-moisture_dry_basis = 0.2
-region = {{shape = "box", min_m = [0, 0, 0], max_m = [0.02, 0.02, 0.03]}}
-[drag]
+{contact}{walls}{pack}[drag]
 model = "huilin_gidaspow"
 [[zones]]
 name = "bottom"
 min_m = [0, 0, 0]
 max_m = [0.02, 0.02, 0.01]
 )",
-                     scheme) +
+                     fmt::arg("scheme", scheme), fmt::arg("contact", testing::soft_hertz_mindlin(0.5, 0.4)),
+                     fmt::arg("walls", testing::box_walls({0.02, 0.02, 0.04})),
+                     fmt::arg("pack", testing::pack(80, R"({ distribution = "uniform", min = 2.5e-3, max = 3.5e-3 })",
+                                                    {0.02, 0.02, 0.03}, "temperature_K = 300.0\nmoisture_dry_basis = 0.2\n"))) +
          kThermal + kDrying;
 }
 

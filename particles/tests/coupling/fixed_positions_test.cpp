@@ -15,6 +15,7 @@
 #include "kiln/scene/scene_file.hpp"
 #include "runs/coupled_particles.hpp"
 #include "runs/run_modes.hpp"
+#include "support/dem_box_scene.hpp"
 
 namespace kiln::particles {
 namespace {
@@ -89,22 +90,8 @@ neighbour_skin_m = 0.0005
 restart_interval_s = 0.05
 [material]
 dry_density_kg_per_m3 = 1000
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.5
-friction = 0.4
-[[walls]]
-type = "box"
-min_m = [0, 0, 0]
-max_m = [0.03, 0.03, 0.1]
-[[insertion]]
-type = "pack"
-count = 120
-diameter_m = 0.003
-region = {shape = "box", min_m = [0, 0, 0], max_m = [0.03, 0.03, 0.04]}
-)";
+)" + testing::soft_hertz_mindlin(0.5, 0.4) + testing::box_walls({0.03, 0.03, 0.1}) +
+                                            testing::pack(120, "0.003", {0.03, 0.03, 0.04});
   RunOptions o{dem_scene, dir / "dem", 1, false, {}};
   ASSERT_EQ(run_dem(SceneFile::load(dem_scene), o), 0);
   ASSERT_TRUE(fs::exists(dir / "dem" / "restart.h5"));

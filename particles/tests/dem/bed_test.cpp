@@ -9,6 +9,7 @@
 #include "runs/dem_scene.hpp"
 #include "runs/restart.hpp"
 #include "kiln/scene/scene_file.hpp"
+#include "support/dem_box_scene.hpp"
 
 namespace kiln::particles::dem {
 namespace {
@@ -29,7 +30,7 @@ double sphere_slab_volume(double zc, double r, double a, double b) {
   return below(b) - below(a);
 }
 
-constexpr const char* kBed = R"(
+const std::string kBed = R"(
 [dem]
 time_step_s = 2e-5
 neighbour_skin_m = 0.0008
@@ -38,12 +39,7 @@ domain_min_m = [0, 0, 0]
 domain_max_m = [0.032, 0.032, 1]
 [material]
 dry_density_kg_per_m3 = 2500
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.3
-friction = 0.5
+)" + testing::soft_hertz_mindlin(0.3, 0.5) + R"(
 [[walls]]
 type = "plane"
 point_m = [0, 0, 0]
@@ -76,30 +72,15 @@ TEST(SettledBed, SolidFractionOfAFrictionalRandomBedIsInTheReportedRange) {
   EXPECT_LT(phi, 0.62);
 }
 
-constexpr const char* kBox = R"(
+const std::string kBox = R"(
 [dem]
 time_step_s = 2e-5
 neighbour_skin_m = 0.0005
 [material]
 dry_density_kg_per_m3 = 2500
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.5
-friction = 0.4
-rolling_friction = 0.02
-[[walls]]
-type = "box"
-min_m = [0, 0, 0]
-max_m = [0.03, 0.03, 0.1]
-[[insertion]]
-type = "pack"
-count = 300
-diameter_m = {distribution = "uniform", min = 0.003, max = 0.004}
-seed = 5
-region = {shape = "box", min_m = [0, 0, 0], max_m = [0.03, 0.03, 0.06]}
-)";
+)" + testing::soft_hertz_mindlin(0.5, 0.4, "rolling_friction = 0.02\n") + testing::box_walls({0.03, 0.03, 0.1}) +
+                         testing::pack(300, R"({distribution = "uniform", min = 0.003, max = 0.004})", {0.03, 0.03, 0.06},
+                                       "seed = 5\n");
 
 void expect_same_state(const DemSystem& a, const DemSystem& b) {
   ASSERT_EQ(a.size(), b.size());

@@ -9,11 +9,12 @@
 #include "kiln/io/hdf5.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "runs/run_modes.hpp"
+#include "support/dem_box_scene.hpp"
 
 namespace kiln::particles {
 namespace {
 
-constexpr const char* kScene = R"(
+const std::string kScene = R"(
 [run]
 mode = "dem"
 end_time_s = 0.06
@@ -25,21 +26,8 @@ neighbour_skin_m = 0.0005
 restart_interval_s = 0.03
 [material]
 dry_density_kg_per_m3 = 2500
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.5
-friction = 0.4
-[[walls]]
-type = "box"
-min_m = [0, 0, 0]
-max_m = [0.03, 0.03, 0.1]
-[[insertion]]
-type = "pack"
-count = 150
-diameter_m = 0.003
-region = {shape = "box", min_m = [0, 0, 0], max_m = [0.03, 0.03, 0.04]}
+)" + testing::soft_hertz_mindlin(0.5, 0.4) + testing::box_walls({0.03, 0.03, 0.1}) +
+                           testing::pack(150, "0.003", {0.03, 0.03, 0.04}) + R"(
 [[insertion]]
 type = "inlet"
 origin_m = [0, 0.03, 0.09]  # edge2 points to -y: the face spans y 0..0.03, inside the box

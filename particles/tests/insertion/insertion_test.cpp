@@ -7,6 +7,7 @@
 #include "runs/dem_scene.hpp"
 #include "kiln/testing/error_of.hpp"
 #include "kiln/scene/scene_file.hpp"
+#include "support/dem_box_scene.hpp"
 
 namespace kiln::particles::dem {
 namespace {
@@ -17,13 +18,7 @@ time_step_s = 1e-5
 neighbour_skin_m = 0.0005
 [material]
 dry_density_kg_per_m3 = 1000
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.3
-friction = 0.5
-)";
+)" + testing::soft_hertz_mindlin(0.3, 0.5);
 
 DemScene build(const std::string& extra) {
   return build_dem_scene(SceneFile::parse(kBase + extra, "insertion_test.toml"));

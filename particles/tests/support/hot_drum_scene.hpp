@@ -6,26 +6,22 @@
 #include <fmt/format.h>
 #include <string>
 
+#include "support/dem_box_scene.hpp"
+
 namespace kiln::particles::testing {
 
 inline std::string soft_beads(double friction) {
   return fmt::format(R"(
 [dem]
 time_step_s = 2e-5
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 5e6
-poisson_ratio = 0.3
-restitution = 0.5
-friction = {}
-[material]
+{}[material]
 dry_density_kg_per_m3 = 1200.0
 solid_heat_capacity_J_per_kgK = 900.0
 solid_conductivity_W_per_mK = 0.5
 porosity = 0.5
 critical_moisture_dry_basis = 0.05
 )",
-                     friction);
+                     soft_hertz_mindlin(0.5, friction));
 }
 
 inline std::string hot_drum_tables(double omega, const std::string& contact_heat = "wall_conduction") {
