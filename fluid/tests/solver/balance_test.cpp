@@ -16,13 +16,7 @@ std::string closed_box(double heat, double vapour, double vapour_enthalpy) {
 [fluid.initial]
 temperature_K = 320.0
 vapour_mass_fraction = 0.005
-[fluid.grid]
-size_m = [0.1, 0.1, 0.003125]
-cells = [32, 32, 1]
-[fluid.gas]
-model = "humid_air"
-reference_temperature_K = 320.0
-[fluid.time]
+{grid}{gas}[fluid.time]
 courant = 1.0
 [fluid.prescribed]
 [[fluid.prescribed.region]]
@@ -34,6 +28,7 @@ vapour_source_kg_m3_s = {sv}
 vapour_enthalpy_source_W_m3 = {qv}
 {bc})",
                      fmt::arg("q", heat), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy),
+                     fmt::arg("grid", testing::grid({0.1, 0.1, 0.003125}, {32, 32, 1})), fmt::arg("gas", testing::humid_air_gas(320.0)),
                      fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall,
                                                     R"(type = "wall", velocity_m_s = [0.2, 0.0, 0.0])")));
 }
@@ -76,13 +71,7 @@ TEST(Balance, ThroughFlowLedgerClosesForEnergyVapourAndMass) {
 gravity_m_s2 = [0.0, -9.81, 0.0]
 [fluid.initial]
 temperature_K = 300.0
-[fluid.grid]
-size_m = [0.4, 0.1, 0.00625]
-cells = [64, 16, 1]
-[fluid.gas]
-model = "humid_air"
-reference_temperature_K = 350.0
-[fluid.prescribed]
+)" + testing::grid({0.4, 0.1, 0.00625}, {64, 16, 1}) + testing::humid_air_gas(350.0) + R"([fluid.prescribed]
 [[fluid.prescribed.region]]
 shape = "cylinder"
 axis = "z"
@@ -118,14 +107,7 @@ std::string humid_box(double T, double vapour, double vapour_enthalpy, const std
 [fluid.initial]
 temperature_K = {T}
 vapour_mass_fraction = 0.01
-[fluid.grid]
-size_m = [0.1, 0.1, 0.00625]
-cells = [16, 16, 1]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.0
-viscosity_Pa_s = 2.0e-5
-conductivity_W_mK = 0.03
+{grid}{gas}conductivity_W_mK = 0.03
 heat_capacity_J_kgK = 1010.0
 vapour_diffusivity_m2_s = 3.0e-5
 [fluid.prescribed]
@@ -137,7 +119,9 @@ vapour_source_kg_m3_s = {sv}
 vapour_enthalpy_source_W_m3 = {qv}
 {bc})",
                      fmt::arg("T", T), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy),
-                     fmt::arg("bc", testing::through_x(x_min, x_max)));
+                     fmt::arg("bc", testing::through_x(x_min, x_max)),
+                     fmt::arg("grid", testing::grid({0.1, 0.1, 0.00625}, {16, 16, 1})),
+                     fmt::arg("gas", testing::constant_gas(1.0, 2.0e-5)));
 }
 
 double max_temperature_change(const FluidSolver& s, double T0) {

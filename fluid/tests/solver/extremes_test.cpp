@@ -20,13 +20,7 @@ std::string silo_slot(const std::string& time_table) {
 vapour = true
 [fluid.initial]
 temperature_K = 300.0
-[fluid.grid]
-size_m = [2.0, 1.0, 0.24]
-cells = [40, 20, 1]
-[fluid.gas]
-model = "humid_air"
-reference_temperature_K = 500.0
-[fluid.turbulence]
+{grid}{gas}[fluid.turbulence]
 model = "constant_eddy_viscosity"
 eddy_viscosity_Pa_s = 0.01
 [fluid.time]
@@ -50,7 +44,8 @@ normal_velocity_m_s = 120.0
 temperature_K = 800.0
 vapour_mass_fraction = 0.05
 )",
-                     fmt::arg("time", time_table),
+                     fmt::arg("time", time_table), fmt::arg("grid", testing::grid({2.0, 1.0, 0.24}, {40, 20, 1})),
+                     fmt::arg("gas", testing::humid_air_gas(500.0)),
                      fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall, testing::outlet)));
 }
 
@@ -107,13 +102,7 @@ TEST(Extremes, HeatSinkThatWouldFreezeTheGasIsAClearError) {
 
 std::string heated_box(const std::string& prescribed) {
   return fmt::format(R"(
-[fluid.grid]
-size_m = [0.15, 0.09, 0.09]
-cells = [5, 3, 3]
-[fluid.gas]
-model = "humid_air"
-reference_temperature_K = 373.15
-[fluid.initial]
+{grid}{gas}[fluid.initial]
 velocity_m_s = [0.5, 0.0, 0.0]
 temperature_K = 373.15
 [fluid.time]
@@ -121,7 +110,8 @@ courant = 0.8
 [fluid.prescribed]
 {prescribed}
 {bc})",
-                     fmt::arg("prescribed", prescribed),
+                     fmt::arg("prescribed", prescribed), fmt::arg("grid", testing::grid({0.15, 0.09, 0.09}, {5, 3, 3})),
+                     fmt::arg("gas", testing::humid_air_gas(373.15)),
                      fmt::arg("bc", testing::through_x(R"(type = "inlet", normal_velocity_m_s = 0.5, temperature_K = 373.15)",
                                                         R"(type = "outlet", pressure_Pa = 101325.0)")));
 }

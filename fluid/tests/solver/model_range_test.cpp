@@ -18,16 +18,11 @@ std::string channel(double speed, double temperature) {
 [fluid.initial]
 temperature_K = {T}
 velocity_m_s = [{u}, 0.0, 0.0]
-[fluid.grid]
-size_m = [1.0, 0.1, 0.1]
-cells = [10, 1, 1]
-[fluid.gas]
-model = "humid_air"
-reference_temperature_K = {T}
-[fluid.time]
+{grid}{gas}[fluid.time]
 courant = 0.5
 {bc})",
                      fmt::arg("u", speed), fmt::arg("T", temperature),
+                     fmt::arg("grid", testing::grid({1.0, 0.1, 0.1}, {10, 1, 1})), fmt::arg("gas", testing::humid_air_gas(temperature)),
                      fmt::arg("bc", testing::through_x(fmt::format(R"(type = "inlet", normal_velocity_m_s = {}, temperature_K = {})",
                                                                     speed, temperature))));
 }

@@ -54,6 +54,17 @@ inline std::string all_sides(const std::string& side) { return boundaries({side,
 /// [fluid.boundaries] of a one-dimensional periodic line along x (one cell across in y and z).
 inline const std::string periodic_x_line_boundaries = boundaries({periodic, periodic, symmetry, symmetry, symmetry, symmetry});
 
+/// [fluid.grid] of a box from the origin: its size [m] and cells per direction.
+inline std::string grid(std::array<double, 3> size_m, std::array<int, 3> cells) {
+  return fmt::format("[fluid.grid]\nsize_m = [{}, {}, {}]\ncells = [{}, {}, {}]\n", size_m[0], size_m[1], size_m[2], cells[0],
+                     cells[1], cells[2]);
+}
+
+/// [fluid.gas] of humid air whose density and c_p are those at `reference_temperature_K`.
+inline std::string humid_air_gas(double reference_temperature_K) {
+  return fmt::format("[fluid.gas]\nmodel = \"humid_air\"\nreference_temperature_K = {}\n", reference_temperature_K);
+}
+
 /// [fluid.gas] of constant density [kg/m3] and viscosity [Pa s], other properties by default.
 inline std::string constant_gas(double density, double viscosity) {
   return fmt::format("[fluid.gas]\nmodel = \"constant\"\ndensity_kg_m3 = {}\nviscosity_Pa_s = {}\n", density, viscosity);

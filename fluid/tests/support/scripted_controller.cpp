@@ -61,21 +61,15 @@ end_time_s = 0.5
 window_s = 0.1
 [coupling]
 scheme = "{scheme}"
-[fluid.grid]
-size_m = [0.1, 0.1, 0.1]
-cells = [4, 4, 4]
-[fluid.gas]
-model = "constant"
-density_kg_m3 = 1.2
-viscosity_Pa_s = 1.8e-5
-heat_capacity_J_kgK = 1006.0
+{grid}{gas}heat_capacity_J_kgK = 1006.0
 [fluid.initial]
 temperature_K = 300.0
 vapour_mass_fraction = 0.01
 {bc}[fluid.output]
 interval_s = 0.2
 )",
-                     fmt::arg("scheme", scheme), fmt::arg("bc", all_sides(wall)));
+                     fmt::arg("scheme", scheme), fmt::arg("bc", all_sides(wall)),
+                     fmt::arg("grid", grid({0.1, 0.1, 0.1}, {4, 4, 4})), fmt::arg("gas", constant_gas(1.2, 1.8e-5)));
 }
 
 std::filesystem::path write_scene(const std::filesystem::path& dir, const std::string& text) {
