@@ -61,7 +61,7 @@ class EachFluidClient : public ::testing::TestWithParam<bool> {};  // true: the 
 
 /// The process ends within 10 s, by exit (no signal, no core), with exit_status(code) and a message
 /// that contains every word.
-void expect_clean_failure(Child& c, ErrorCode code, std::initializer_list<std::string> words) {
+void expect_clean_failure(Child& c, ErrorCode code, const std::vector<std::string>& words) {
   kiln::testing::expect_exit(c, exit_status(code), words);
 }
 
@@ -71,13 +71,54 @@ void expect_success(Child& c) { kiln::testing::expect_exit(c, 0); }
 
 // ---- handshake faults --------------------------------------------------------------------------
 
-TEST(Faults, WrongProtocolVersionIsRejectedOnBothSides) {
+// ---- two real peers: each refuses or stops the other with the code and words of its row ----------
+
+struct PeerFault {
+  std::string name;
+  std::vector<std::string> controller_args;
+  bool python_fluid;
+  std::vector<std::string> fluid_args;
+  ErrorCode controller_code;
+  std::vector<std::string> controller_words;
+  ErrorCode fluid_code;
+  std::vector<std::string> fluid_words;
+};
+
+void PrintTo(const PeerFault& row, std::ostream* os) { *os << row.name; }  // the ctest name shows it
+
+class BothPeersExit : public ::testing::TestWithParam<PeerFault> {};
+
+TEST_P(BothPeersExit, EachNamingTheOther) {
+  const auto& row = GetParam();
   TempDir dir;
-  auto c = controller(dir);
-  auto f = cpp_fluid(dir, {"--fault", "version"});
-  expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid", "speaks 7..9", "1.." + std::to_string(protocol_version_max)});
-  expect_clean_failure(f, ErrorCode::version_mismatch, {"controller", "rejected this fluid", "7..9"});
+  auto c = controller(dir, row.controller_args);
+  auto f = toy_fluid(dir, row.python_fluid, row.fluid_args);
+  expect_clean_failure(c, row.controller_code, row.controller_words);
+  expect_clean_failure(f, row.fluid_code, row.fluid_words);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Faults, BothPeersExit,
+    ::testing::Values(
+        PeerFault{"WrongProtocolVersionIsRejectedOnBothSides", {}, false, {"--fault", "version"},
+                  ErrorCode::version_mismatch, {"toy-fluid", "speaks 7..9", "1.." + std::to_string(protocol_version_max)},
+                  ErrorCode::version_mismatch, {"controller", "rejected this fluid", "7..9"}},
+        PeerFault{"WrongVersionPythonClientIsRejected", {}, true, {"--version", "7", "9"}, ErrorCode::version_mismatch,
+                  {"toy-fluid-py"}, ErrorCode::version_mismatch, {"rejected this fluid"}},
+        PeerFault{"MissingRequiredFieldOfTheFluid", {}, false, {"--fault", "require-missing"}, ErrorCode::missing_field,
+                  {"toy-fluid", "drag_coefficient", "does not write"}, ErrorCode::missing_field,
+                  {"rejected this fluid", "drag_coefficient"}},
+        PeerFault{"MissingRequiredFieldOfTheController", {"--fault", "require-missing"}, true, {}, ErrorCode::missing_field,
+                  {"gas_viscosity", "the fluid 'toy-fluid-py' does not write"}, ErrorCode::missing_field, {"gas_viscosity"}},
+        // The controller gives up after stall_timeout_s and ABORTs; the stalled fluid's I/O thread gets
+        // the ABORT and, as its solver never calls in, ends the process after exit_grace_s.
+        PeerFault{"StalledFluidTimesOutAndBothExit", {}, false, {"--fault", "stall", "--fault-window", "1"},
+                  ErrorCode::stall_timeout, {"fluid 'toy-fluid'", "no fields for window 2", "computing window 1"},
+                  ErrorCode::peer_aborted, {"controller 'toy-controller'", "aborted the run", "exiting"}},
+        PeerFault{"StalledControllerTimesOutAndBothExit", {"--fault", "stall", "--fault-window", "1"}, true, {},
+                  ErrorCode::peer_aborted, {"fluid 'toy-fluid-py'", "aborted the run"}, ErrorCode::stall_timeout,
+                  {"controller 'toy-controller'", "no fields for window 1"}}),
+    [](const auto& param_info) { return param_info.param.name; });
 
 TEST(Faults, WrongProtocolVersionFromARawPeer) {
   TempDir dir;
@@ -85,30 +126,6 @@ TEST(Faults, WrongProtocolVersionFromARawPeer) {
   auto p = fault_peer(dir, "fluid", "wrong-version");
   expect_clean_failure(c, ErrorCode::version_mismatch, {"version mismatch"});
   expect_answered(p);
-}
-
-TEST(Faults, WrongVersionPythonClientIsRejected) {
-  TempDir dir;
-  auto c = controller(dir);
-  auto f = python_fluid(dir, {"--version", "7", "9"});
-  expect_clean_failure(c, ErrorCode::version_mismatch, {"toy-fluid-py"});
-  expect_clean_failure(f, ErrorCode::version_mismatch, {"rejected this fluid"});
-}
-
-TEST(Faults, MissingRequiredFieldOfTheFluid) {
-  TempDir dir;
-  auto c = controller(dir);
-  auto f = cpp_fluid(dir, {"--fault", "require-missing"});
-  expect_clean_failure(c, ErrorCode::missing_field, {"toy-fluid", "drag_coefficient", "does not write"});
-  expect_clean_failure(f, ErrorCode::missing_field, {"rejected this fluid", "drag_coefficient"});
-}
-
-TEST(Faults, MissingRequiredFieldOfTheController) {
-  TempDir dir;
-  auto c = controller(dir, {"--fault", "require-missing"});
-  auto f = python_fluid(dir);
-  expect_clean_failure(c, ErrorCode::missing_field, {"gas_viscosity", "the fluid 'toy-fluid-py' does not write"});
-  expect_clean_failure(f, ErrorCode::missing_field, {"gas_viscosity"});
 }
 
 TEST(Faults, MissingRequiredFieldFromARawPeer) {
@@ -216,15 +233,6 @@ TEST(Faults, JunkOnTheTcpPortIsIgnored) {
   expect_success(c);
 }
 
-TEST(Faults, GarbageInsteadOfWelcome) {
-  TempDir dir;
-  auto p = fault_peer(dir, "controller", "garbage-welcome");
-  std::this_thread::sleep_for(200ms);
-  auto f = cpp_fluid(dir);
-  expect_clean_failure(f, ErrorCode::malformed_message, {"answered HELLO with a bad message", "bad magic"});
-  expect_answered(p);
-}
-
 // ---- faults in the middle of a window ----------------------------------------------------------
 
 struct MidWindow {
@@ -259,24 +267,6 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
-TEST(Faults, WrongArrayLengthFromTheController) {
-  TempDir dir;
-  auto p = fault_peer(dir, "controller", "wrong-length");
-  std::this_thread::sleep_for(200ms);
-  auto f = cpp_fluid(dir);
-  expect_clean_failure(f, ErrorCode::bad_array, {"controller 'fault-controller'", "wrong array length"});
-  expect_answered(p);
-}
-
-TEST(Faults, SilentControllerIsLost) {
-  TempDir dir;
-  auto p = fault_peer(dir, "controller", "silent");
-  std::this_thread::sleep_for(200ms);
-  auto f = python_fluid(dir);
-  expect_clean_failure(f, ErrorCode::peer_lost, {"controller 'fault-controller'", "nothing heard"});
-  expect_answered(p);
-}
-
 // ---- values that no gas (or source) can have, and peers that stop making progress (issue 13) -----
 
 struct BadValue {
@@ -306,26 +296,6 @@ INSTANTIATE_TEST_SUITE_P(Bridge, BadGasValue,
                            std::erase_if(n, [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); });
                            return n;
                          });
-
-TEST_P(EachFluidClient, BadSourceValueStopsTheFluidNamingFieldCellAndValue) {
-  TempDir dir;
-  auto p = fault_peer(dir, "controller", "bad-value", {"--bad", "heat_source=nan", "--bad-window", "0"});
-  std::this_thread::sleep_for(200ms);
-  auto f = toy_fluid(dir, GetParam());
-  expect_clean_failure(f, ErrorCode::bad_value,
-                       {"controller 'fault-controller'", "heat_source = nan at cell 4 (i = 4, j = 0, k = 0) in window 0",
-                        "which must be finite"});
-  expect_answered(p);
-}
-
-TEST_P(EachFluidClient, StuckControllerWhoseStatusShowsNoProgressIsStopped) {
-  TempDir dir;
-  auto p = fault_peer(dir, "controller", "stuck");
-  std::this_thread::sleep_for(200ms);
-  auto f = toy_fluid(dir, GetParam(), {"--progress-timeout", "1.5"});
-  expect_clean_failure(f, ErrorCode::stall_timeout, {"controller 'fault-controller'", "no progress for", "50 % done"});
-  expect_answered(p);
-}
 
 INSTANTIATE_TEST_SUITE_P(Bridge, EachFluidClient, ::testing::Values(false, true),
                          [](const auto& param_info) { return std::string(param_info.param ? "Python" : "Cpp"); });
@@ -370,25 +340,74 @@ TEST(Faults, AFrameAboveTheReceiversLimitIsNamedAsSuch) {
   expect_answered(p);
 }
 
-TEST_P(EachFluidClient, ASenderWhoseFramesThePeerDropsIsToldSo) {
-  // The other end: a controller that announces 4 MiB but drops anything above 1000 bytes.
+// ---- a fault peer playing the controller: the fluid stops with the code and words of its row ------
+
+struct ControllerFault {
+  std::string name;
+  std::string mode;
+  std::vector<std::string> peer_args;
+  bool python_fluid;
+  std::vector<std::string> fluid_args;
+  ErrorCode code;
+  std::vector<std::string> words;
+  bool answered = true;  // the fault peer saw the ABORT it expects and exits 0
+};
+
+void PrintTo(const ControllerFault& row, std::ostream* os) { *os << row.name; }
+
+class FaultyController : public ::testing::TestWithParam<ControllerFault> {};
+
+TEST_P(FaultyController, StopsTheFluidNamingTheFault) {
+  const auto& row = GetParam();
   TempDir dir;
-  auto p = fault_peer(dir, "controller", "small-maxmsgsize");
+  auto p = fault_peer(dir, "controller", row.mode, row.peer_args);
   std::this_thread::sleep_for(200ms);
-  auto f = toy_fluid(dir, GetParam());
-  expect_clean_failure(f, ErrorCode::frame_too_large,
-                       {"controller 'fault-controller'", "still running", "sent frames of up to", "max_frame_bytes = 4194304"});
+  auto f = toy_fluid(dir, row.python_fluid, row.fluid_args);
+  expect_clean_failure(f, row.code, row.words);
+  if (row.answered) expect_answered(p);
 }
 
-TEST_P(EachFluidClient, AControllerThatTookTheHelloAndLeftIsNamedAtOnce) {
-  // On main: "no answer to HELLO within 20 s (nothing listens at ...)" although HELLO was delivered.
-  TempDir dir;
-  auto p = fault_peer(dir, "controller", "exit-after-hello");
-  std::this_thread::sleep_for(200ms);
-  auto f = toy_fluid(dir, GetParam(), {"--connect-timeout", "20"});
-  expect_clean_failure(f, ErrorCode::peer_lost, {"took the connection and this fluid's HELLO", "without an answer"});
-  expect_answered(p);
+/// The row for each fluid client (C++ and Python), named NAME_Cpp and NAME_Python.
+std::vector<ControllerFault> for_each_client(ControllerFault row) {
+  auto python = row;
+  row.name += "_Cpp";
+  python.name += "_Python";
+  python.python_fluid = true;
+  return {row, python};
 }
+
+std::vector<ControllerFault> controller_faults() {
+  std::vector<ControllerFault> rows{
+      {"GarbageInsteadOfWelcome", "garbage-welcome", {}, false, {}, ErrorCode::malformed_message,
+       {"answered HELLO with a bad message", "bad magic"}},
+      {"WrongArrayLengthFromTheController", "wrong-length", {}, false, {}, ErrorCode::bad_array,
+       {"controller 'fault-controller'", "wrong array length"}},
+      {"SilentControllerIsLost", "silent", {}, true, {}, ErrorCode::peer_lost, {"controller 'fault-controller'", "nothing heard"}},
+  };
+  for (auto each : {
+           ControllerFault{"BadSourceValueStopsTheFluidNamingFieldCellAndValue", "bad-value",
+                           {"--bad", "heat_source=nan", "--bad-window", "0"}, false, {}, ErrorCode::bad_value,
+                           {"controller 'fault-controller'", "heat_source = nan at cell 4 (i = 4, j = 0, k = 0) in window 0",
+                            "which must be finite"}},
+           ControllerFault{"StuckControllerWhoseStatusShowsNoProgressIsStopped", "stuck", {}, false,
+                           {"--progress-timeout", "1.5"}, ErrorCode::stall_timeout,
+                           {"controller 'fault-controller'", "no progress for", "50 % done"}},
+           // the other end: a controller that announces 4 MiB but drops anything above 1000 bytes
+           ControllerFault{"ASenderWhoseFramesThePeerDropsIsToldSo", "small-maxmsgsize", {}, false, {},
+                           ErrorCode::frame_too_large,
+                           {"controller 'fault-controller'", "still running", "sent frames of up to", "max_frame_bytes = 4194304"},
+                           false},
+           // on main: "no answer to HELLO within 20 s (nothing listens at ...)" although HELLO was delivered
+           ControllerFault{"AControllerThatTookTheHelloAndLeftIsNamedAtOnce", "exit-after-hello", {}, false,
+                           {"--connect-timeout", "20"}, ErrorCode::peer_lost,
+                           {"took the connection and this fluid's HELLO", "without an answer"}},
+       })
+    for (auto& row : for_each_client(each)) rows.push_back(row);
+  return rows;
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, FaultyController, ::testing::ValuesIn(controller_faults()),
+                         [](const auto& param_info) { return param_info.param.name; });
 
 // ---- processes that die, stall or never come ---------------------------------------------------
 
@@ -429,24 +448,6 @@ INSTANTIATE_TEST_SUITE_P(Bridge, KilledMidWindow,
                            return std::string(param_info.param.kill_controller ? "Controller" : "Fluid") +
                                   (param_info.param.python_fluid ? "_PythonFluid" : "_CppFluid");
                          });
-
-TEST(Faults, StalledFluidTimesOutAndBothExit) {
-  TempDir dir;
-  auto c = controller(dir);
-  auto f = cpp_fluid(dir, {"--fault", "stall", "--fault-window", "1"});
-  // The controller gives up after stall_timeout_s and ABORTs; the stalled fluid's I/O thread gets
-  // the ABORT and, as its solver never calls in, ends the process after exit_grace_s.
-  expect_clean_failure(c, ErrorCode::stall_timeout, {"fluid 'toy-fluid'", "no fields for window 2", "computing window 1"});
-  expect_clean_failure(f, ErrorCode::peer_aborted, {"controller 'toy-controller'", "aborted the run", "exiting"});
-}
-
-TEST(Faults, StalledControllerTimesOutAndBothExit) {
-  TempDir dir;
-  auto c = controller(dir, {"--fault", "stall", "--fault-window", "1"});
-  auto f = python_fluid(dir);
-  expect_clean_failure(f, ErrorCode::stall_timeout, {"controller 'toy-controller'", "no fields for window 1"});
-  expect_clean_failure(c, ErrorCode::peer_aborted, {"fluid 'toy-fluid-py'", "aborted the run"});
-}
 
 TEST(Faults, FrozenFluidIsLost) {
   TempDir dir;

@@ -3,14 +3,14 @@
 // dump), with `code`, and its output contains every word.
 #include <gtest/gtest.h>
 
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "kiln/testing/process.hpp"
 
 namespace kiln::testing {
 
-inline void expect_exit(Child& c, int code, std::initializer_list<std::string> words = {}) {
+inline void expect_exit(Child& c, int code, const std::vector<std::string>& words = {}) {
   const auto exit = c.wait_for(std::chrono::seconds(10));
   ASSERT_TRUE(exit) << "hang: still running after 10 s\n" << c.log();
   EXPECT_TRUE(exit->exited) << "killed by signal " << exit->signal << (exit->core_dumped ? " (core dumped)" : "") << "\n"
