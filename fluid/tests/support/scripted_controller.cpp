@@ -8,6 +8,7 @@
 #include "coupling/coupled_run.hpp"
 #include "kiln/bridge/fields.hpp"
 #include "support/cases.hpp"
+#include "kiln/testing/run_table.hpp"
 
 namespace kiln::fluid::testing {
 
@@ -54,11 +55,7 @@ bridge::FieldOffer particle_like_offer(bool drag, bool heat, bool drying) {
 }
 
 std::string closed_box_scene(std::string_view scheme) {
-  return fmt::format(R"(
-[run]
-mode = "coupled"
-end_time_s = 0.5
-window_s = 0.1
+  return kiln::testing::run_table("coupled", 0.5, 0.1) + fmt::format(R"(
 [coupling]
 scheme = "{scheme}"
 {grid}{gas}heat_capacity_J_kgK = 1006.0

@@ -28,6 +28,7 @@
 #include "support/hot_drum_scene.hpp"
 #include "support/dem_box_scene.hpp"
 #include "support/uniform_gas_peer.hpp"
+#include "kiln/testing/run_table.hpp"
 
 namespace kiln::particles {
 namespace {
@@ -161,11 +162,7 @@ moisture_dry_basis = 0.3
 }
 
 std::string dem_scene(const std::string& scheme) {
-  return fmt::format(R"(
-[run]
-mode = "coupled"
-end_time_s = 0.024
-window_s = 0.004
+  return kiln::testing::run_table("coupled", 0.024, 0.004) + fmt::format(R"(
 [coupling]
 scheme = "{scheme}"
 heartbeat_s = 0.2

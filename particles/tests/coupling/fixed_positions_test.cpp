@@ -15,6 +15,7 @@
 #include "kiln/scene/scene_file.hpp"
 #include "runs/coupled_particles.hpp"
 #include "runs/run_modes.hpp"
+#include "kiln/testing/run_table.hpp"
 #include "support/dem_box_scene.hpp"
 
 namespace kiln::particles {
@@ -23,11 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string coupled_scene(std::size_t count, const std::string& file) {
-  return fmt::format(R"(
-[run]
-mode = "coupled"
-end_time_s = 1.0
-window_s = 0.5
+  return kiln::testing::run_table("coupled", 1.0, 0.5) + fmt::format(R"(
 [particles]
 count = {}
 diameter_m = 0.003
@@ -78,20 +75,10 @@ TEST(FixedPositions, DemRestartFileGivesTheSettledBed) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const auto dem_scene = dir / "settle.toml";
-  std::ofstream(dem_scene) << R"(
-[run]
-mode = "dem"
-end_time_s = 0.05
-window_s = 0.01
-output_interval_s = 0.05
-[dem]
-time_step_s = 2e-5
-neighbour_skin_m = 0.0005
-restart_interval_s = 0.05
-[material]
-dry_density_kg_per_m3 = 1000
-)" + testing::soft_hertz_mindlin(0.5, 0.4) + testing::box_walls({0.03, 0.03, 0.1}) +
-                                            testing::pack(120, "0.003", {0.03, 0.03, 0.04});
+  std::ofstream(dem_scene) << kiln::testing::run_table("dem", 0.05, 0.01, "output_interval_s = 0.05\n") +
+                                  testing::dem_table("2e-5", "restart_interval_s = 0.05\n") + testing::dry_density(1000) +
+                                  testing::soft_hertz_mindlin(0.5, 0.4) + testing::box_walls({0.03, 0.03, 0.1}) +
+                                  testing::pack(120, "0.003", {0.03, 0.03, 0.04});
   RunOptions o{dem_scene, dir / "dem", 1, false, {}};
   ASSERT_EQ(run_dem(SceneFile::load(dem_scene), o), 0);
   ASSERT_TRUE(fs::exists(dir / "dem" / "restart.h5"));

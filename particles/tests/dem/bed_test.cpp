@@ -72,13 +72,7 @@ TEST(SettledBed, SolidFractionOfAFrictionalRandomBedIsInTheReportedRange) {
   EXPECT_LT(phi, 0.62);
 }
 
-const std::string kBox = R"(
-[dem]
-time_step_s = 2e-5
-neighbour_skin_m = 0.0005
-[material]
-dry_density_kg_per_m3 = 2500
-)" + testing::soft_hertz_mindlin(0.5, 0.4, "rolling_friction = 0.02\n") + testing::box_walls({0.03, 0.03, 0.1}) +
+const std::string kBox = testing::dem_table("2e-5") + testing::dry_density(2500) + testing::soft_hertz_mindlin(0.5, 0.4, "rolling_friction = 0.02\n") + testing::box_walls({0.03, 0.03, 0.1}) +
                          testing::pack(300, R"({distribution = "uniform", min = 0.003, max = 0.004})", {0.03, 0.03, 0.06},
                                        "seed = 5\n");
 

@@ -9,24 +9,15 @@
 #include "kiln/io/hdf5.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "runs/run_modes.hpp"
+#include "kiln/testing/run_table.hpp"
 #include "support/dem_box_scene.hpp"
 
 namespace kiln::particles {
 namespace {
 
-const std::string kScene = R"(
-[run]
-mode = "dem"
-end_time_s = 0.06
-window_s = 0.01
-output_interval_s = 0.03
-[dem]
-time_step_s = 2e-5
-neighbour_skin_m = 0.0005
-restart_interval_s = 0.03
-[material]
-dry_density_kg_per_m3 = 2500
-)" + testing::soft_hertz_mindlin(0.5, 0.4) + testing::box_walls({0.03, 0.03, 0.1}) +
+const std::string kScene = kiln::testing::run_table("dem", 0.06, 0.01, "output_interval_s = 0.03\n") +
+                           testing::dem_table("2e-5", "restart_interval_s = 0.03\n") + testing::dry_density(2500) +
+                           testing::soft_hertz_mindlin(0.5, 0.4) + testing::box_walls({0.03, 0.03, 0.1}) +
                            testing::pack(150, "0.003", {0.03, 0.03, 0.04}) + R"(
 [[insertion]]
 type = "inlet"

@@ -12,13 +12,7 @@
 namespace kiln::particles::dem {
 namespace {
 
-const std::string kBase = R"(
-[dem]
-time_step_s = 1e-5
-neighbour_skin_m = 0.0005
-[material]
-dry_density_kg_per_m3 = 1000
-)" + testing::soft_hertz_mindlin(0.3, 0.5);
+const std::string kBase = testing::dem_table("1e-5") + testing::dry_density(1000) + testing::soft_hertz_mindlin(0.3, 0.5);
 
 DemScene build(const std::string& extra) {
   return build_dem_scene(SceneFile::parse(kBase + extra, "insertion_test.toml"));

@@ -8,6 +8,14 @@
 
 namespace kiln::particles::testing {
 
+/// [dem] at time step `step_s` (scene text, "2e-5") with a neighbour skin of 0.5 mm; `extra` adds keys.
+inline std::string dem_table(const std::string& step_s, const std::string& extra = "") {
+  return "[dem]\ntime_step_s = " + step_s + "\nneighbour_skin_m = 0.0005\n" + extra;
+}
+
+/// [material] of beads of the given dry density [kg/m3].
+inline std::string dry_density(double kg_per_m3) { return fmt::format("[material]\ndry_density_kg_per_m3 = {}\n", kg_per_m3); }
+
 /// [contact] Hertz-Mindlin of soft beads with the given restitution and friction; `extra` adds keys.
 inline std::string soft_hertz_mindlin(double restitution, double friction, const std::string& extra = "") {
   return fmt::format(
