@@ -10,6 +10,7 @@
 #include "contact_heat/conduction.hpp"
 #include "runs/dem_scene.hpp"
 #include "kiln/scene/scene_file.hpp"
+#include "support/dem_box_scene.hpp"
 #include "thermal/thermal_core.hpp"
 
 namespace kiln::particles::dem {
@@ -101,14 +102,7 @@ TEST(ContactConduction, PairHeatIsExactlyAntisymmetricInADenseCloud) {
 // (eq. 46 for a particle-wall contact); the wall books what it gave.
 TEST(WallConduction, HotWallHeatsARestingSphereAndBooksIt) {
   const double r = 5e-3, delta = 4e-5;
-  auto d = build_dem_scene(SceneFile::parse(scene_text("wall_conduction", 800.0, R"(
-[[walls]]
-type = "plane"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-temperature_K = 400
-conductivity_W_per_mK = 9.0
-)"), "wall.toml"));
+  auto d = build_dem_scene(SceneFile::parse(scene_text("wall_conduction", 800.0, testing::hot_floor(400, 9.0)), "wall.toml"));
   auto& dem = *d.system;
   dem.set_threads(1);
   dem.add({{0, 0, r - delta}, {}, {}, r, 1e-3, 300.0});

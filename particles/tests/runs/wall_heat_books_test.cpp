@@ -17,6 +17,7 @@
 #include "runs/run_modes.hpp"
 #include "runs/thermal_ledger.hpp"
 #include "support/drying_scene.hpp"
+#include "support/dem_box_scene.hpp"
 #include "support/hot_drum_scene.hpp"
 
 namespace kiln::particles {
@@ -73,13 +74,7 @@ TEST(WallHeatBooks, HotDrumStaticAndTurningCloseInTheDemMode) {
 // Beads sliding over a hot floor leave through an outlet at any sub-step of a window, with the heat
 // they received in it so far: lost from the books, it showed as a wall heat leak of 1.2e-2.
 TEST(WallHeatBooks, BeadsLeavingThroughAnOutletTakeTheirWindowsContactHeat) {
-  const std::string scene = std::string(kRun) + testing::soft_beads(0.1) + R"(
-[[walls]]
-type = "plane"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-temperature_K = 500.0
-conductivity_W_per_mK = 50.0
+  const std::string scene = std::string(kRun) + testing::soft_beads(0.1) + testing::hot_floor(500.0, 50.0) + R"(
 [[insertion]]
 type = "pack"
 count = 25

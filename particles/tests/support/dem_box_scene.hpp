@@ -29,6 +29,13 @@ inline std::string box_walls(std::array<double, 3> corner) {
   return fmt::format("[[walls]]\ntype = \"box\"\nmin_m = [0, 0, 0]\nmax_m = [{}, {}, {}]\n", corner[0], corner[1], corner[2]);
 }
 
+/// [[walls]]: the floor z = 0 at a fixed temperature [K] and conductivity [W/(m K)].
+inline std::string hot_floor(double temperature_K, double conductivity_W_per_mK) {
+  return fmt::format(
+      "[[walls]]\ntype = \"plane\"\npoint_m = [0, 0, 0]\nnormal = [0, 0, 1]\ntemperature_K = {}\nconductivity_W_per_mK = {}\n",
+      temperature_K, conductivity_W_per_mK);
+}
+
 /// [[insertion]] type = "pack": `count` beads of `diameter` (a number or a distribution table, as
 /// scene text) in the box region from the origin to `corner` [m]; `extra` adds keys.
 inline std::string pack(int count, const std::string& diameter, std::array<double, 3> corner, const std::string& extra = "") {
