@@ -19,15 +19,11 @@ vapour_mass_fraction = 0.005
 {grid}{gas}[fluid.time]
 courant = 1.0
 [fluid.prescribed]
-[[fluid.prescribed.region]]
-shape = "box"
-min_m = [0.02, 0.02, -1.0]
-max_m = [0.05, 0.06, 1.0]
-heat_source_W_m3 = {q}
-vapour_source_kg_m3_s = {sv}
-vapour_enthalpy_source_W_m3 = {qv}
-{bc})",
-                     fmt::arg("q", heat), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy),
+{region}{bc})",
+                     fmt::arg("region", testing::region_box({0.02, 0.02, -1.0}, {0.05, 0.06, 1.0},
+                                                            fmt::format("heat_source_W_m3 = {}\nvapour_source_kg_m3_s = {}\n"
+                                                                        "vapour_enthalpy_source_W_m3 = {}\n",
+                                                                        heat, vapour, vapour_enthalpy))),
                      fmt::arg("grid", testing::grid({0.1, 0.1, 0.003125}, {32, 32, 1})), fmt::arg("gas", testing::humid_air_gas(320.0)),
                      fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall,
                                                     R"(type = "wall", velocity_m_s = [0.2, 0.0, 0.0])")));
@@ -111,14 +107,11 @@ vapour_mass_fraction = 0.01
 heat_capacity_J_kgK = 1010.0
 vapour_diffusivity_m2_s = 3.0e-5
 [fluid.prescribed]
-[[fluid.prescribed.region]]
-shape = "box"
-min_m = [0.0, 0.0, -1.0]
-max_m = [0.1, 0.1, 1.0]
-vapour_source_kg_m3_s = {sv}
-vapour_enthalpy_source_W_m3 = {qv}
-{bc})",
-                     fmt::arg("T", T), fmt::arg("sv", vapour), fmt::arg("qv", vapour_enthalpy),
+{region}{bc})",
+                     fmt::arg("T", T),
+                     fmt::arg("region", testing::region_box({0.0, 0.0, -1.0}, {0.1, 0.1, 1.0},
+                                                            fmt::format("vapour_source_kg_m3_s = {}\nvapour_enthalpy_source_W_m3 = {}\n",
+                                                                        vapour, vapour_enthalpy))),
                      fmt::arg("bc", testing::through_x(x_min, x_max)),
                      fmt::arg("grid", testing::grid({0.1, 0.1, 0.00625}, {16, 16, 1})),
                      fmt::arg("gas", testing::constant_gas(1.0, 2.0e-5)));

@@ -27,12 +27,7 @@ eddy_viscosity_Pa_s = 0.01
 {time}
 [fluid.prescribed]
 porosity = 1.0
-[[fluid.prescribed.region]]
-shape = "box"
-min_m = [0.5, -1.0, -1.0]
-max_m = [1.5, 2.0, 1.0]
-porosity = 0.35
-[fluid.prescribed.drag]
+{region}[fluid.prescribed.drag]
 model = "gidaspow"
 particle_diameter_m = 0.06
 {bc}[[fluid.boundaries.patch]]
@@ -44,7 +39,8 @@ normal_velocity_m_s = 120.0
 temperature_K = 800.0
 vapour_mass_fraction = 0.05
 )",
-                     fmt::arg("time", time_table), fmt::arg("grid", testing::grid({2.0, 1.0, 0.24}, {40, 20, 1})),
+                     fmt::arg("time", time_table),
+                     fmt::arg("region", testing::region_box({0.5, -1.0, -1.0}, {1.5, 2.0, 1.0}, "porosity = 0.35\n")), fmt::arg("grid", testing::grid({2.0, 1.0, 0.24}, {40, 20, 1})),
                      fmt::arg("gas", testing::humid_air_gas(500.0)),
                      fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall, testing::outlet)));
 }

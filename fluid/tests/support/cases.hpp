@@ -65,6 +65,12 @@ inline std::string humid_air_gas(double reference_temperature_K) {
   return fmt::format("[fluid.gas]\nmodel = \"humid_air\"\nreference_temperature_K = {}\n", reference_temperature_K);
 }
 
+/// A [[fluid.prescribed.region]] box between the corners [m] with the given keys (sources, porosity).
+inline std::string region_box(std::array<double, 3> min_m, std::array<double, 3> max_m, const std::string& keys) {
+  return fmt::format("[[fluid.prescribed.region]]\nshape = \"box\"\nmin_m = [{}, {}, {}]\nmax_m = [{}, {}, {}]\n{}", min_m[0],
+                     min_m[1], min_m[2], max_m[0], max_m[1], max_m[2], keys);
+}
+
 /// [fluid.gas] of constant density [kg/m3] and viscosity [Pa s], other properties by default.
 inline std::string constant_gas(double density, double viscosity) {
   return fmt::format("[fluid.gas]\nmodel = \"constant\"\ndensity_kg_m3 = {}\nviscosity_Pa_s = {}\n", density, viscosity);
