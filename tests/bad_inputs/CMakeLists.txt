@@ -7,9 +7,12 @@ add_test(NAME scene.bad_inputs
 set_tests_properties(scene.bad_inputs PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
 
-# A check of the documented maximum, 5e7 particles, within 1 GiB (holding them takes 5 GB).
-add_test(NAME scene.check_5e7_particles_within_1GiB
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_large_batch.py ${CMAKE_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/large)
-set_tests_properties(scene.check_5e7_particles_within_1GiB PROPERTIES LABELS integration TIMEOUT 900
-                     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
+# A check of the documented maximum, 5e7 particles, within 1 GiB (holding them takes 5 GB). Not in a
+# sanitizer build: AddressSanitizer reserves terabytes of shadow memory, which no address-space limit admits.
+if(NOT KILN_SANITIZE)
+  add_test(NAME scene.check_5e7_particles_within_1GiB
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_large_batch.py ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/large)
+  set_tests_properties(scene.check_5e7_particles_within_1GiB PROPERTIES LABELS integration TIMEOUT 900
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
+endif()
