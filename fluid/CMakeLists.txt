@@ -19,6 +19,12 @@ add_library(kiln_fluid STATIC
   src/sources/prescribed.cpp
   src/solver/settings.cpp
   src/solver/fluid_solver.cpp
+  src/solver/build_from_scene.cpp
+  src/solver/step_sequence.cpp
+  src/solver/properties.cpp
+  src/solver/balance_books.cpp
+  src/solver/state_checks.cpp
+  src/solver/restart_state.cpp
   src/output/field_writer.cpp
   src/output/run.cpp
   src/coupling/exchange.cpp

@@ -15,15 +15,7 @@ void CoupledBalance::write(long windows, double window_s, const AdvanceReport& l
   const StepRecord& start = solver.initial();
   std::vector<double> row{static_cast<double>(windows), solver.time(), window_s, static_cast<double>(last.steps),
                           last.max_courant};
-  for (auto [q, q0] : {std::pair{&tot.mass, &start.mass}, std::pair{&tot.energy, &start.energy},
-                       std::pair{&tot.vapour, &start.vapour}}) {
-    row.push_back(q->in);
-    row.push_back(q->out);
-    if (q == &tot.energy) row.push_back(q->wall);
-    row.push_back(q->source);
-    row.push_back(q->stored);
-    row.push_back(q->imbalance(q0->stored));
-  }
+  append_books(row, tot, start);
   const auto& a = received.all;
   row.insert(row.end(), {a.volume_time_m3s, a.heat_J, a.vapour_kg, a.vapour_enthalpy_J,
                          received.solid_cells.heat_J + received.solid_cells.vapour_enthalpy_J,

@@ -136,15 +136,7 @@ std::vector<double> balance_row(const StepRecord& r, const StepRecord& before) {
   std::vector<double> row{r.time_s, r.dt_s, r.courant, static_cast<double>(r.momentum_iterations),
                           static_cast<double>(r.pressure_iterations), static_cast<double>(r.scalar_substeps),
                           r.continuity_error};
-  for (auto [q, b] : {std::pair{&r.mass, &before.mass}, std::pair{&r.energy, &before.energy},
-                      std::pair{&r.vapour, &before.vapour}}) {
-    row.push_back(q->in);
-    row.push_back(q->out);
-    if (q == &r.energy) row.push_back(q->wall);
-    row.push_back(q->source);
-    row.push_back(q->stored);
-    row.push_back(q->imbalance(b->stored));
-  }
+  append_books(row, r, before);
   return row;
 }
 

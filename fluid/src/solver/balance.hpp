@@ -6,8 +6,22 @@
 // enthalpy (liquid water at T_ref). Without the vapour equation, the sensible part only.
 #include <array>
 #include <string_view>
+#include <vector>
+
+#include "kiln/units/constants.hpp"
 
 namespace kiln::fluid {
+
+inline constexpr double T_ref = constants::enthalpy_reference_temperature;
+
+// The particles send the vapour's enthalpy relative to liquid water at T_ref (bridge/PROTOCOL.md
+// section 5: c_l (T_p - T_ref) + L(T_p)), so it holds the latent heat. The gas keeps that latent
+// heat with its vapour, not in its temperature: the mixture enthalpy is c_p (T - T_ref) + Y L(T_ref)
+// (Bird, Stewart & Lightfoot, Transport Phenomena, 2nd ed., eq. 19.3-4 with the enthalpy of each
+// species from a common reference), and the vapour equation carries the Y L(T_ref) part. The energy
+// equation, whose variable is the sensible part, therefore takes vapour_enthalpy_source minus
+// L(T_ref) vapour_source: only what the vapour brings above its own latent heat at T_ref.
+[[nodiscard]] double latent_heat_at_reference();
 
 struct QuantityBalance {
   double in = 0.0;      // through inlets and outlet backflow, including diffusion at inlets
@@ -31,6 +45,10 @@ struct StepRecord {
   QuantityBalance energy;  // J
   QuantityBalance vapour;  // kg
 };
+
+/// Appends the books of mass, energy and vapour in the order of the ledgers' columns: in, out,
+/// wall (energy only), source, stored, and the imbalance against `before`'s storage.
+void append_books(std::vector<double>& row, const StepRecord& r, const StepRecord& before);
 
 /// Column names of the balance CSV, in the order of balance_row().
 inline constexpr std::array<std::string_view, 23> balance_columns{

@@ -9,7 +9,10 @@
 //     fluid.set_particle_sources({.solid_volume_fraction = phi_s, .drag_coefficient = beta, ...});
 //     fluid.advance(t, dT);                         // sub-cycles its own steps inside the window
 //
-// See docs/fluid.md for the equations, the scene keys and the field names.
+// See docs/fluid.md for the equations, the scene keys and the field names. The class is one object
+// whose methods live by role: fluid_solver.cpp (the exchange: sources in, gas fields out),
+// build_from_scene.cpp, step_sequence.cpp (advance and the step), properties.cpp, balance_books.cpp,
+// state_checks.cpp and restart_state.cpp; docs/developing.md, "Where things live in kiln-fluid".
 #include <functional>
 #include <memory>
 #include <span>
@@ -128,23 +131,45 @@ class FluidSolver {
   [[nodiscard]] std::size_t cell_at(const std::array<double, 3>& x_m) const;
 
  private:
-  template <class Self>
-  static auto restart_arrays(Self& self);
+  // build_from_scene.cpp
+  void read_gas_and_grid(const Params& fluid);
+  void set_initial_fields();
+  void choose_vapour_arrays();
+  void build_equations();
+  void take_initial_sources();
+  void release_vapour_arrays();
+  // step_sequence.cpp
   void step(double dt, double window_fraction_end);
   double choose_dt(double remaining);
   double courant(double dt) const;
+  void move_gas_volume_fraction(double window_fraction_end);
+  void predict_momentum(double dt, StepRecord& r);
+  void project_pressure(double dt, StepRecord& r);
+  void solve_energy(double dt, StepRecord& r);
+  void solve_vapour(double dt, StepRecord& r);
+  // properties.cpp
   void update_properties();
   void set_energy_diffusion(IndexRange planes, double cp);
   void set_vapour_diffusion(IndexRange planes);
-  void release_vapour_arrays();
+  // balance_books.cpp
   StepRecord storage() const;
+  void book_mass_flows(double dt, StepRecord& r) const;
   void add_latent_heat_to_energy_books(StepRecord& r, double dt) const;
+  void book_storage(StepRecord& r) const;
+  void add_to_totals(const StepRecord& r);
+  // state_checks.cpp
   void check_state(const StepRecord& r) const;
   void warn_out_of_model_range(double t_s);
+  void note_solve(const char* what, const SolveReport& r, int cap, double tolerance, long& count, double& worst);
   [[nodiscard]] std::string describe_cell(std::ptrdiff_t padded_index) const;
-  void check_source_values(std::string_view name, std::span<const double> values, std::size_t comps) const;
   [[nodiscard]] double absolute_pressure(int i, int j, int k, std::size_t p) const;
+  // restart_state.cpp
+  template <class Self>
+  static auto restart_arrays(Self& self);
+  // fluid_solver.cpp (the exchange with the particles)
+  void check_source_values(std::string_view name, std::span<const double> values, std::size_t comps) const;
 
+  // the problem, as the scene gives it
   FluidSettings settings_;
   std::unique_ptr<GasModel> gas_;
   Grid grid_;
@@ -152,10 +177,12 @@ class FluidSolver {
   CartesianBlock block_;
   FlowState state_;
   PrescribedSources prescribed_;
+  // the closure and the equations of a step: a new model or equation adds its own here
   std::unique_ptr<TurbulenceModel> turbulence_;
   std::unique_ptr<MomentumPredictor> momentum_;
   std::unique_ptr<Projection> projection_;
   std::unique_ptr<ScalarTransport> scalars_;
+  // the step's work arrays, and the gas volume fraction at the start and end of the window
   std::array<std::vector<double>, 3> u_old_;
   std::vector<double> eps_window_start_, eps_window_end_, gamma_, scalar_source_, mass_source_;
   bool closed_ = true;
@@ -163,9 +190,9 @@ class FluidSolver {
   bool mass_source_on_ = false;
   double time_ = 0.0;
   double last_dt_ = 0.0;
+  // the books and the count of capped solves
   StepRecord last_, totals_, initial_;
   CappedSolves capped_;
-  void note_solve(const char* what, const SolveReport& r, int cap, double tolerance, long& count, double& worst);
   std::function<void(const StepRecord&)> observer_;
   mutable std::array<std::vector<double>, 7> out_;
 };

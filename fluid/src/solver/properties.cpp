@@ -1,0 +1,69 @@
+// The gas properties of a step: viscosity, conductivity and diffusivity from the gas model at the
+// local temperature, the effective viscosity with the turbulence closure's eddy viscosity, the bed
+// drag of a prescribed packed bed, and the diffusion coefficients of the energy and vapour
+// equations (molecular plus turbulent by the Reynolds analogy). A property that depends on the state
+// (a variable density, a turbulence model's own fields) is updated here, before the equations use it.
+#include <algorithm>
+#include <cmath>
+
+#include "grid/ghosts.hpp"
+#include "solver/fluid_solver.hpp"
+
+namespace kiln::fluid {
+
+void FluidSolver::update_properties() {
+  const auto& l = grid_.layout();
+  {
+    const auto r = active_planes(l);
+    const std::size_t n = r.end - r.begin;
+    const auto diffusivity = settings_.vapour ? std::span<double>(state_.diffusivity).subspan(r.begin, n) : std::span<double>{};
+    gas_->evaluate(std::span<const double>(state_.T).subspan(r.begin, n), std::span<double>(state_.mu).subspan(r.begin, n),
+                   std::span<double>(state_.conductivity).subspan(r.begin, n), diffusivity);
+  }
+  // The whole array, ghost planes too: the closure adds mu_t everywhere, so a partial copy would let
+  // the ghost planes' mu_eff grow by mu_t every step.
+  std::copy(state_.mu.begin(), state_.mu.end(), state_.mu_eff.begin());
+  if (turbulence_) turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
+  if (prescribed_.bed_drag) {
+    for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
+      const auto p = static_cast<std::size_t>(pp);
+      double s2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const double uc = 0.5 * (state_.u[d][p] + state_.u[d][p + static_cast<std::size_t>(l.stride[d])]);
+        s2 += uc * uc;
+      }
+      state_.beta[p] = prescribed_.bed_drag->beta(state_.eps[p], state_.mu[p], state_.rho[p], std::sqrt(s2));
+    });
+    fill_ghosts(l, bc_.periodic_directions(), state_.beta, GhostRule::copy_nearest);
+  }
+}
+
+// gamma_ = eps k_eff / c_p of the energy equation (phi = T - T_ref). With a turbulence closure
+// k_eff = k + c_p mu_t / Pr_t (Reynolds analogy, turbulence/turbulence_model.hpp), mu_t = mu_eff - mu.
+void FluidSolver::set_energy_diffusion(IndexRange planes, double cp) {
+  if (!turbulence_) {
+    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp;
+    return;
+  }
+  const double pr_t = turbulence_->turbulent_prandtl();
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    const double mu_t = state_.mu_eff[p] - state_.mu[p];
+    gamma_[p] = state_.eps[p] * (state_.conductivity[p] + cp * mu_t / pr_t) / cp;
+  }
+}
+
+// gamma_ = eps rho D_eff of the vapour equation; with a turbulence closure
+// rho D_eff = rho D + mu_t / Sc_t (Reynolds analogy for mass, turbulence/turbulence_model.hpp).
+void FluidSolver::set_vapour_diffusion(IndexRange planes) {
+  if (!turbulence_) {
+    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.rho[p] * state_.diffusivity[p];
+    return;
+  }
+  const double sc_t = turbulence_->turbulent_schmidt();
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    const double mu_t = state_.mu_eff[p] - state_.mu[p];
+    gamma_[p] = state_.eps[p] * (state_.rho[p] * state_.diffusivity[p] + mu_t / sc_t);
+  }
+}
+
+}  // namespace kiln::fluid
