@@ -29,6 +29,8 @@ add_library(kiln_fluid STATIC
   src/output/run.cpp
   src/coupling/exchange.cpp
   src/coupling/coupled_balance.cpp
+  src/coupling/coupled_outputs.cpp
+  src/coupling/fluid_restart.cpp
   src/coupling/coupled_run.cpp)
 add_library(kiln::fluid ALIAS kiln_fluid)
 target_include_directories(kiln_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

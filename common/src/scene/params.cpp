@@ -60,6 +60,10 @@ const void* Params::value_of(std::string_view key) const {
   return it == table.end() ? nullptr : &it->second;
 }
 
+void Params::read_elsewhere(std::initializer_list<std::string_view> keys) const {
+  for (const auto key : keys) declare(key);
+}
+
 bool Params::has(std::string_view key) const {
   declare(key);
   return value_of(key) != nullptr;

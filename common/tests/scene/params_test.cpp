@@ -93,6 +93,14 @@ TEST(Params, TablesOwnedByTheOtherProcessAreSkipped) {
   EXPECT_NO_THROW(scene.check_unread({"fluid"}));
 }
 
+TEST(Params, KeysReadElsewhereAreKnownButOthersStillRefused) {
+  const auto scene = SceneFile::parse("[run]\nmode = \"coupled\"\nwindow_s = 1\nwindow = 2\n", "e.toml");
+  scene.table("run").read_elsewhere({"mode", "window_s"});
+  const std::string m = message_of([&] { scene.check_unread(); });
+  EXPECT_NE(m.find("e.toml:4"), std::string::npos) << m;  // window, not mode or window_s
+  EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
+}
+
 TEST(Params, ArrayOfTablesHasIndexedPaths) {
   const auto scene = SceneFile::parse(kScene, "a.toml");
   const auto rows = scene.table("gas").tables("schedule");

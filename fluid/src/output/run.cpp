@@ -15,7 +15,7 @@ namespace kiln::fluid {
 
 int run_prescribed(const SceneFile& scene, const RunOptions& options) {
   const auto run = scene.table("run");
-  (void)run.has("mode");  // read by the executable to pick the run mode
+  run.read_elsewhere({"mode"});  // the executable picked the run mode with it
   const double end_time = run.number("end_time_s", quantity::duration_s);
   FluidSolver solver(scene);
   const auto output = read_output_settings(scene.table("fluid"), end_time / 10.0, solver.grid());

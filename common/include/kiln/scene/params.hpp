@@ -5,6 +5,7 @@
 // ever asked for is reported as unknown (with the closest known spelling) by SceneFile::check_unread.
 // Numbers are checked against a Range and ints are accepted where floats are expected.
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,9 @@ class Params {
 
   /// True when the key is present; also declares the key as known.
   [[nodiscard]] bool has(std::string_view key) const;
+  /// Declares keys that another reader of this table uses (the executable, the other process) as
+  /// known here without reading them, so that SceneFile::check_unread leaves them to that reader.
+  void read_elsewhere(std::initializer_list<std::string_view> keys) const;
   /// True when the key is present and holds a table.
   [[nodiscard]] bool is_table(std::string_view key) const;
 
