@@ -27,6 +27,14 @@ double patch_value(const BoundaryPatch& p, ScalarEquation::Quantity q, double of
   return (p.type == BoundaryType::inlet || p.type == BoundaryType::outlet) ? p.vapour_mass_fraction : std::nan("");
 }
 
+// Calls f(padded index) for every interior cell that holds gas.
+template <class F>
+void for_each_gas_cell(const Grid& grid, F&& f) {
+  for_each_cell(grid.layout(), [&](int, int, int, std::ptrdiff_t p) {
+    if (!grid.is_solid(p)) f(static_cast<std::size_t>(p));
+  });
+}
+
 }  // namespace
 
 void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const std::vector<double>& phi,
@@ -128,9 +136,7 @@ ScalarLedger ScalarTransport::advance(const FlowState& s, const ScalarEquation& 
   const auto& gamma = *eq.gamma;
   // stable sub-step
   double worst = 0.0;
-  for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
-    const auto p = static_cast<std::size_t>(pp);
-    if (grid_.is_solid(pp)) return;
+  for_each_gas_cell(grid_, [&](std::size_t p) {
     m_old_[p] = s.rho[p] * s.eps_old[p] * V;
     m_new_[p] = s.rho[p] * s.eps[p] * V;
     double sum = 0.0;
@@ -145,27 +151,22 @@ ScalarLedger ScalarTransport::advance(const FlowState& s, const ScalarEquation& 
   const int n = std::max(1, static_cast<int>(std::ceil(dt * worst / 0.9)));
   ledger.substeps = n;
   const double ds = dt / n;
+  // the gas mass of a cell at the fraction w of the step (eps moves linearly over it)
+  const auto mass_at = [&](std::size_t p, double w) { return m_old_[p] + w * (m_new_[p] - m_old_[p]); };
   for (int sub = 0; sub < n; ++sub) {
     const double wa = static_cast<double>(sub) / n;
     const double wb = static_cast<double>(sub + 1) / n;
     fill_ghosts(l, periodic, phi, GhostRule::copy_nearest);
     fluxes(s, eq, phi, 0.5 * ds, ledger);
-    for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
-      const auto p = static_cast<std::size_t>(pp);
-      if (grid_.is_solid(pp)) return;
-      const double ma = m_old_[p] + wa * (m_new_[p] - m_old_[p]);
-      const double mb = m_old_[p] + wb * (m_new_[p] - m_old_[p]);
-      q0_[p] = ma * phi[p];
+    for_each_gas_cell(grid_, [&](std::size_t p) {
+      q0_[p] = mass_at(p, wa) * phi[p];
       q1_[p] = q0_[p] + ds * rate_[p];
-      phi1_[p] = q1_[p] / mb;
+      phi1_[p] = q1_[p] / mass_at(p, wb);
     });
     fill_ghosts(l, periodic, phi1_, GhostRule::copy_nearest);
     fluxes(s, eq, phi1_, 0.5 * ds, ledger);
-    for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
-      const auto p = static_cast<std::size_t>(pp);
-      if (grid_.is_solid(pp)) return;
-      const double mb = m_old_[p] + wb * (m_new_[p] - m_old_[p]);
-      phi[p] = (0.5 * q0_[p] + 0.5 * (q1_[p] + ds * rate_[p])) / mb;
+    for_each_gas_cell(grid_, [&](std::size_t p) {
+      phi[p] = (0.5 * q0_[p] + 0.5 * (q1_[p] + ds * rate_[p])) / mass_at(p, wb);
     });
   }
   fill_ghosts(l, periodic, phi, GhostRule::copy_nearest);

@@ -33,6 +33,18 @@ class GasModel {
   [[nodiscard]] virtual std::optional<std::pair<double, double>> fitted_temperatures() const { return std::nullopt; }
 };
 
+/// What the gas models of this (constant-density) solver share: density, heat capacity and
+/// operating pressure fixed at the reference state, set by each model's constructor.
+class ReferenceStateGas : public GasModel {
+ public:
+  [[nodiscard]] double density() const final { return rho_; }
+  [[nodiscard]] double heat_capacity() const final { return cp_; }
+  [[nodiscard]] double pressure() const final { return pressure_; }
+
+ protected:
+  double rho_ = 0.0, cp_ = 0.0, pressure_ = 0.0;
+};
+
 /// The [fluid.gas] family: `model = "constant"` or `"humid_air"`.
 std::span<const ModelEntry<GasModel>> gas_models();
 

@@ -13,13 +13,14 @@
 
 namespace kiln::fluid {
 
-ConstantGas::ConstantGas(const Params& p)
-    : rho_(p.number("density_kg_m3", Range::positive())),
-      mu_(p.number("viscosity_Pa_s", Range::positive())),
-      k_(p.number_or("conductivity_W_mK", 0.026, Range::non_negative())),
-      cp_(p.number_or("heat_capacity_J_kgK", 1006.0, Range::positive())),
-      D_(p.number_or("vapour_diffusivity_m2_s", 2.5e-5, Range::non_negative())),
-      pressure_(p.number_or("pressure_Pa", 101325.0, quantity::pressure_Pa)) {}
+ConstantGas::ConstantGas(const Params& p) {
+  rho_ = p.number("density_kg_m3", Range::positive());
+  mu_ = p.number("viscosity_Pa_s", Range::positive());
+  k_ = p.number_or("conductivity_W_mK", 0.026, Range::non_negative());
+  cp_ = p.number_or("heat_capacity_J_kgK", 1006.0, Range::positive());
+  D_ = p.number_or("vapour_diffusivity_m2_s", 2.5e-5, Range::non_negative());
+  pressure_ = p.number_or("pressure_Pa", 101325.0, quantity::pressure_Pa);
+}
 
 void ConstantGas::evaluate(std::span<const double>, std::span<double> mu, std::span<double> k,
                            std::span<double> D) const {
@@ -28,7 +29,8 @@ void ConstantGas::evaluate(std::span<const double>, std::span<double> mu, std::s
   std::fill(D.begin(), D.end(), D_);  // empty D: no vapour equation, nothing to fill
 }
 
-HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa", 101325.0, quantity::pressure_Pa)) {
+HumidAirGas::HumidAirGas(const Params& p) {
+  pressure_ = p.number_or("pressure_Pa", 101325.0, quantity::pressure_Pa);
   const double T = p.number_or("reference_temperature_K", 293.15, quantity::temperature_K);
   const double Y = p.number_or("reference_vapour_mass_fraction", 0.0, quantity::mass_fraction);
   rho_ = humid_air::density(T, pressure_, Y);

@@ -7,12 +7,9 @@ namespace kiln::fluid {
 /// Humid air from kiln's property library: ideal-gas density and mass-weighted heat capacity at the
 /// reference state (kiln::humid_air), Sutherland viscosity and conductivity of air at the local
 /// temperature (kiln::air, fitted to Lemmon & Jacobsen 2004), vapour diffusivity by a named law.
-class HumidAirGas final : public GasModel {
+class HumidAirGas final : public ReferenceStateGas {
  public:
   explicit HumidAirGas(const Params& p);
-  [[nodiscard]] double density() const override { return rho_; }
-  [[nodiscard]] double heat_capacity() const override { return cp_; }
-  [[nodiscard]] double pressure() const override { return pressure_; }
   [[nodiscard]] bool temperature_dependent() const override { return true; }
   void evaluate(std::span<const double> T, std::span<double> mu, std::span<double> k,
                 std::span<double> D) const override;
@@ -23,7 +20,7 @@ class HumidAirGas final : public GasModel {
   [[nodiscard]] std::optional<std::pair<double, double>> fitted_temperatures() const override;
 
  private:
-  double rho_, cp_, pressure_, gas_constant_;
+  double gas_constant_;
   const VapourDiffusivityLaw* law_;
 };
 
