@@ -298,8 +298,7 @@ int CoupledFluidRun::finish() {
 
 int run_coupled(const SceneFile& scene, const RunOptions& options) {
   CoupledFluidRun run(scene, options);
-  if (!run.log_plan()) return 0;
-  return run.execute();
+  return run.log_plan() ? run.execute() : 0;
 }
 
 }  // namespace kiln::fluid
