@@ -34,6 +34,8 @@ set_target_properties(kiln_bridge PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(kiln-bridge-replay tools/replay_main.cpp)
 target_link_libraries(kiln-bridge-replay PRIVATE kiln::bridge CLI11::CLI11 kiln_warnings)
+add_executable(kiln-bridge-catalogue tools/catalogue_main.cpp)
+target_link_libraries(kiln-bridge-catalogue PRIVATE kiln::bridge fmt::fmt kiln_warnings)
 add_executable(kiln-bridge-keygen tools/keygen_main.cpp)
 target_link_libraries(kiln-bridge-keygen PRIVATE cppzmq kiln_warnings)
 

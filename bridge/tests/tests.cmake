@@ -29,6 +29,11 @@ target_include_directories(bridge_tests PRIVATE ${BRIDGE_TEST_DIR}/../src ${BRID
 target_compile_definitions(bridge_tests PRIVATE KILN_BRIDGE_FUZZ_CORPUS="${BRIDGE_TEST_DIR}/fuzz/corpus"
   KILN_BRIDGE_SOURCE_DIR="${BRIDGE_TEST_DIR}/..")
 
+# PROTOCOL.md's field table and the Python client's catalogue.json against the C++ catalogue.
+add_test(NAME bridge.catalogue.copies
+         COMMAND /usr/bin/python3 ${BRIDGE_TEST_DIR}/message/check_catalogue_tables.py
+                 $<TARGET_FILE:kiln-bridge-catalogue> ${BRIDGE_TEST_DIR}/..)
+
 # Real processes over real sockets: conformance, faults, record/replay.
 kiln_add_tests(bridge_process_tests
   SOURCES

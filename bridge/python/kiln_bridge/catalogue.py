@@ -1,27 +1,23 @@
 """The canonical field names (PROTOCOL.md section 5); foreign codes use exactly these."""
+import json
 import math
+import pathlib
 
 import numpy as np
 
 from .errors import BridgeError, ErrorCode
 from .wire import FieldRead, FieldSpec
 
-# name: (components, unit, direction, range of every value: finite and within the interval)
-CATALOGUE = {
-    "gas_velocity": (3, "m/s", "fluid_to_particles", "[-1e4, 1e4]"),
-    "gas_pressure_gradient": (3, "Pa/m", "fluid_to_particles", "[-1e10, 1e10]"),
-    "gas_temperature": (1, "K", "fluid_to_particles", "[50, 1e4]"),
-    "vapour_mass_fraction": (1, "kg/kg", "fluid_to_particles", "[0, 1]"),
-    "gas_density": (1, "kg/m3", "fluid_to_particles", "(0, 1e3]"),
-    "gas_viscosity": (1, "Pa s", "fluid_to_particles", "(0, 1e-2]"),
-    "gas_pressure": (1, "Pa", "fluid_to_particles", "(0, 1e8]"),
-    "solid_volume_fraction": (1, "1", "particles_to_fluid", "[0, 1)"),
-    "drag_coefficient": (1, "kg/(m3 s)", "particles_to_fluid", "[0, inf)"),
-    "drag_momentum_explicit": (3, "N/m3", "particles_to_fluid", "(-inf, inf)"),
-    "heat_source": (1, "W/m3", "particles_to_fluid", "(-inf, inf)"),
-    "vapour_source": (1, "kg/(m3 s)", "particles_to_fluid", "(-inf, inf)"),
-    "vapour_enthalpy_source": (1, "W/m3", "particles_to_fluid", "(-inf, inf)"),
-}
+
+def _load():
+    """name: (components, unit, direction, range of every value: finite and within the interval).
+    catalogue.json is printed from the C++ catalogue (kiln/bridge/fields.hpp) by kiln-bridge-catalogue;
+    bridge/tests/message/check_catalogue_tables.py keeps it so."""
+    with open(pathlib.Path(__file__).with_name("catalogue.json"), encoding="utf-8") as f:
+        return {e["name"]: (e["components"], e["unit"], e["direction"], e["range"]) for e in json.load(f)}
+
+
+CATALOGUE = _load()
 
 
 class ValueRange:

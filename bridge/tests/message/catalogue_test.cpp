@@ -1,114 +1,55 @@
-// The field catalogue exists three times: C++ (fields.cpp), Python (kiln_bridge/catalogue.py) and
-// the table in PROTOCOL.md section 5, which foreign codes read. This test keeps them identical,
-// value ranges included.
+// The field catalogue (kiln/bridge/fields.hpp): ids, views, field uses and value ranges. Its copies
+// in PROTOCOL.md and the Python client are checked by check_catalogue_tables.py (bridge.catalogue.copies).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <ostream>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "kiln/bridge/fields.hpp"
+#include "kiln/bridge/settings.hpp"
 
 namespace kiln::bridge {
 namespace {
 
-struct Row {
-  std::string name, unit, direction;
-  int components;
-  double lowest = 0, highest = 0;
-  bool lowest_open = false, highest_open = false;
-  friend bool operator==(const Row&, const Row&) = default;
-  friend void PrintTo(const Row& r, std::ostream* os) {
-    *os << r.name << " " << r.components << " " << r.unit << " " << r.direction << " " << (r.lowest_open ? '(' : '[')
-        << r.lowest << ", " << r.highest << (r.highest_open ? ')' : ']');
+TEST(Catalogue, IdsAndNamesAreOneAnother) {
+  for (const auto& e : catalogue()) {
+    EXPECT_EQ(find_field(e.name), e.id);
+    EXPECT_EQ(name_of(e.id), e.name);
+    EXPECT_EQ(catalogue_field(e.id), catalogue_field(e.name));
   }
-};
-
-std::vector<Row> cpp_rows() {
-  std::vector<Row> rows;
-  for (const auto& e : catalogue())
-    rows.push_back({std::string(e.name), std::string(e.unit),
-                    e.direction == Direction::fluid_to_particles ? "fluid_to_particles" : "particles_to_fluid",
-                    e.components, e.range.lowest, e.range.highest,
-                    // an infinite end is open however the library marks it ("finite" is all it asks)
-                    e.range.lowest_open || std::isinf(e.range.lowest), e.range.highest_open || std::isinf(e.range.highest)});
-  return rows;
+  EXPECT_EQ(find_field("heat_sauce"), std::nullopt);
+  EXPECT_EQ(catalogue(Direction::fluid_to_particles).size() + catalogue(Direction::particles_to_fluid).size(),
+            catalogue().size());
+  for (const auto& e : catalogue(Direction::particles_to_fluid)) EXPECT_EQ(e.direction, Direction::particles_to_fluid);
 }
 
-/// "[50, 1e4]", "(0, 1e3]", "(-inf, inf)" as a ValueRange (a row's range fields set).
-Row with_range(Row r, const std::string& interval) {
-  const auto comma = interval.find(',');
-  r.lowest_open = interval.front() == '(';
-  r.highest_open = interval.back() == ')';
-  r.lowest = std::stod(interval.substr(1, comma - 1));
-  r.highest = std::stod(interval.substr(comma + 1, interval.size() - comma - 2));
-  return r;
+TEST(Catalogue, FieldViewsHoldTheFieldsOfOneDirection) {
+  GasViews gas;
+  const std::vector<double> T{300.0, 310.0};
+  gas[FieldId::gas_temperature] = T;
+  EXPECT_EQ(gas.gas_temperature().data(), T.data());
+  EXPECT_EQ(gas.field("gas_temperature").size(), 2u);
+  EXPECT_TRUE(gas.field("heat_source").empty());  // a source: not a gas field
+  EXPECT_TRUE(gas.field("nonsense").empty());
+  EXPECT_THROW((void)gas[FieldId::heat_source], std::out_of_range);
+  EXPECT_EQ(SourceViews::ids().front(), FieldId::solid_volume_fraction);
+  EXPECT_EQ(SourceViews::ids().size(), catalogue(Direction::particles_to_fluid).size());
 }
 
-std::vector<std::string> lines_of(const std::string& file) {
-  std::ifstream in(std::string(KILN_BRIDGE_SOURCE_DIR) + "/" + file);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
-}
-
-/// The cells of a Markdown table row, trimmed ("| a | b |" -> {"a", "b"}).
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t at = line.find('|');
-  while (at != std::string::npos) {
-    const std::size_t next = line.find('|', at + 1);
-    if (next == std::string::npos) break;
-    std::string c = line.substr(at + 1, next - at - 1);
-    c.erase(0, c.find_first_not_of(' '));
-    c.erase(c.find_last_not_of(' ') + 1);
-    cells.push_back(c);
-    at = next;
-  }
-  return cells;
-}
-
-/// Text between the n-th pair of double quotes of a line ("" when there is none).
-std::string quoted(const std::string& line, int n) {
-  std::size_t at = 0;
-  for (int i = 0; i <= n; ++i) {
-    at = line.find('"', at);
-    if (at == std::string::npos) return "";
-    const std::size_t end = line.find('"', at + 1);
-    if (end == std::string::npos) return "";
-    if (i == n) return line.substr(at + 1, end - at - 1);
-    at = end + 1;
-  }
-  return "";
-}
-
-TEST(Catalogue, ProtocolTableMatchesTheLibrary) {
-  // | gas_velocity | 3 | m/s | fluid → particles | [-1e4, 1e4] | ... |
-  std::vector<Row> rows;
-  for (const auto& l : lines_of("PROTOCOL.md")) {
-    const auto c = cells_of(l);
-    if (c.size() < 6 || c[1].empty() || c[1].find_first_not_of("0123456789") != std::string::npos) continue;
-    const auto arrow = c[3].find(" → ");
-    if (arrow == std::string::npos) continue;
-    rows.push_back(with_range({c[0], c[2], c[3].substr(0, arrow) + "_to_" + c[3].substr(arrow + std::string(" → ").size()),
-                               std::stoi(c[1])},
-                              c[4]));
-  }
-  EXPECT_EQ(rows, cpp_rows());
-}
-
-TEST(Catalogue, PythonClientMatchesTheLibrary) {
-  //     "gas_velocity": (3, "m/s", "fluid_to_particles", "[-1e4, 1e4]"),
-  std::vector<Row> rows;
-  for (const auto& l : lines_of("python/kiln_bridge/catalogue.py")) {
-    const auto open = l.find(": (");
-    if (l.rfind("    \"", 0) != 0 || open == std::string::npos) continue;
-    rows.push_back(with_range({quoted(l, 0), quoted(l, 1), quoted(l, 2), std::stoi(l.substr(open + 3))}, quoted(l, 3)));
-  }
-  EXPECT_EQ(rows, cpp_rows());
+// Models declare their fields; a side adds them up in its models' order, each field once, and a
+// read that one model requires is required even where another takes it as optional.
+TEST(Catalogue, FieldUsesAddUpInOrderEachFieldOnce) {
+  using enum FieldId;
+  FieldUse use{.writes = {heat_source}, .reads = {{gas_velocity}, {gas_pressure, Need::optional}}};
+  use += {.writes = {vapour_source, heat_source}, .reads = {{gas_temperature}, {gas_pressure}, {gas_velocity}}};
+  EXPECT_EQ(use.writes, (std::vector<FieldId>{heat_source, vapour_source}));
+  EXPECT_EQ(use.reads, (std::vector<FieldUse::Read>{{gas_velocity}, {gas_pressure, Need::required}, {gas_temperature}}));
+  const auto offer = field_offer(use);
+  ASSERT_EQ(offer.writes.size(), 2u);
+  EXPECT_EQ(offer.writes[1], catalogue_field("vapour_source"));
+  EXPECT_EQ(offer.reads[1].field.name, "gas_pressure");
 }
 
 TEST(Catalogue, RangesRefuseWhatNoGasIsAndNameTheFirstBadValue) {

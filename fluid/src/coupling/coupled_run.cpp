@@ -174,7 +174,7 @@ int run_coupled(const SceneFile& scene, const RunOptions& options) {
                names(schema.controller_writes), names(schema.fluid_writes));
   // No particle sends vapour (a heat-only scene): the vapour equation has nothing to carry.
   if (options.continue_from.empty() && solver.solves_vapour() && !solver.settings().vapour_given &&
-      std::ranges::none_of(schema.controller_writes, [](const auto& f) { return f.name == "vapour_source"; }))
+      std::ranges::none_of(schema.controller_writes, [](const auto& f) { return f.name == bridge::name_of(bridge::FieldId::vapour_source); }))
     solver.stop_vapour_transport();
 
   double window_t = 0.0, window_dT = 1.0;

@@ -7,18 +7,33 @@
 
 namespace kiln::fluid::coupling {
 
+namespace {
+using enum bridge::FieldId;
+constexpr auto optional = bridge::Need::optional;
+
+// The fields each equation takes from the particles. Continuity and momentum are always solved.
+bridge::FieldUse continuity_fields() { return {.reads = {{solid_volume_fraction}}}; }
+bridge::FieldUse momentum_fields() { return {.reads = {{drag_coefficient, optional}, {drag_momentum_explicit, optional}}}; }
+// the energy equation needs vapour_source too: it takes the latent heat out of vapour_enthalpy_source
+bridge::FieldUse energy_fields() {
+  return {.reads = {{heat_source, optional}, {vapour_source, optional}, {vapour_enthalpy_source, optional}}};
+}
+bridge::FieldUse vapour_fields() { return {.reads = {{vapour_source, optional}}}; }
+
+bridge::FieldUse every_gas_field() {
+  bridge::FieldUse use;
+  for (const auto f : GasFields::ids()) use.writes.push_back(f);
+  return use;
+}
+}  // namespace
+
 bridge::FieldOffer fluid_offer(const FluidSettings& s) {
-  bridge::FieldOffer offer;
-  for (const auto& f : gas_field_infos) offer.writes.push_back(bridge::catalogue_field(f.name));
-  auto read = [&](std::string_view name, bridge::Need need) { offer.reads.push_back({bridge::catalogue_field(name), need}); };
-  read("solid_volume_fraction", bridge::Need::required);
-  read("drag_coefficient", bridge::Need::optional);
-  read("drag_momentum_explicit", bridge::Need::optional);
-  if (s.energy) read("heat_source", bridge::Need::optional);
-  // the energy equation needs it too: it takes the latent heat out of vapour_enthalpy_source
-  if (s.vapour || s.energy) read("vapour_source", bridge::Need::optional);
-  if (s.energy) read("vapour_enthalpy_source", bridge::Need::optional);
-  return offer;
+  auto use = every_gas_field();
+  use += continuity_fields();
+  use += momentum_fields();
+  if (s.energy) use += energy_fields();
+  if (s.vapour) use += vapour_fields();
+  return bridge::field_offer(use);
 }
 
 bridge::CartesianBlock announced_cells(const CartesianBlock& b) {
@@ -48,12 +63,8 @@ SourceTotals& SourceTotals::operator+=(const SourceTotals& o) {
 }
 
 ReceivedSources apply_sources(FluidSolver& solver, const bridge::Fields& sources, double dT, bool first) {
-  auto view = [&](std::string_view name) {
-    return sources.has(name) ? sources[name].values() : std::span<const double>{};
-  };
-  const ParticleSources s{view("solid_volume_fraction"), view("drag_coefficient"), view("drag_momentum_explicit"),
-                          view("heat_source"),           view("vapour_source"),    view("vapour_enthalpy_source")};
-  if (first) solver.set_initial_solid_fraction(s.solid_volume_fraction);
+  const auto s = sources.views<ParticleSources>();
+  if (first) solver.set_initial_solid_fraction(s[solid_volume_fraction]);
   solver.set_particle_sources(s);
 
   ReceivedSources r;
@@ -67,10 +78,10 @@ ReceivedSources apply_sources(FluidSolver& solver, const bridge::Fields& sources
       if (block.solid[c]) r.solid_cells.*term += amount;
     }
   };
-  book(s.solid_volume_fraction, &SourceTotals::volume_time_m3s);
-  book(s.heat_source, &SourceTotals::heat_J);
-  book(s.vapour_source, &SourceTotals::vapour_kg);
-  book(s.vapour_enthalpy_source, &SourceTotals::vapour_enthalpy_J);
+  book(s[solid_volume_fraction], &SourceTotals::volume_time_m3s);
+  book(s[heat_source], &SourceTotals::heat_J);
+  book(s[vapour_source], &SourceTotals::vapour_kg);
+  book(s[vapour_enthalpy_source], &SourceTotals::vapour_enthalpy_J);
   return r;
 }
 

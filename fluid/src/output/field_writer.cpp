@@ -36,7 +36,7 @@ void FieldWriter::write(const FluidSolver& solver) {
     file_.root().set_attribute("vapour_solved", std::int64_t{solver.solves_vapour() ? 1 : 0});
   const auto name = fmt::format("step_{:06d}", groups_.empty() ? 0 : std::stoul(groups_.back().substr(5)) + 1);
   std::size_t values = 1;  // the gas volume fraction
-  for (const auto& info : gas_field_infos) values += static_cast<std::size_t>(info.components);
+  for (const auto& info : bridge::catalogue(GasFields::direction)) values += info.components;
   file_.reserve(values * block_.cell_count() * sizeof(double));
   const auto g = file_.root().create_group(name);
   g.set_attribute("time_s", solver.time());
@@ -44,10 +44,10 @@ void FieldWriter::write(const FluidSolver& solver) {
   const std::vector<std::size_t> shape{static_cast<std::size_t>(n[2]), static_cast<std::size_t>(n[1]),
                                        static_cast<std::size_t>(n[0])};
   const GasFields f = solver.gas_fields();
-  for (const auto& info : gas_field_infos) {
+  for (const auto& info : bridge::catalogue(GasFields::direction)) {
     auto s = shape;
     if (info.components == 3) s.push_back(3);
-    g.write(std::string(info.name), f.field(info.name), s, info.unit);
+    g.write(std::string(info.name), f[info.id], s, info.unit);
   }
   const auto& st = solver.state();
   const auto& l = solver.grid().layout();
@@ -86,7 +86,8 @@ void FieldWriter::write_xdmf() const {
                        "{}:{}</DataItem>\n    </Attribute>\n",
                        n[2], n[1], n[0], comps == 3 ? " 3" : "", h5, path);
     };
-    for (const auto& info : gas_field_infos) attr(info.name, info.components, fmt::format("/{}/{}", group, info.name));
+    for (const auto& info : bridge::catalogue(GasFields::direction))
+      attr(info.name, info.components, fmt::format("/{}/{}", group, info.name));
     attr("gas_volume_fraction", 1, fmt::format("/{}/gas_volume_fraction", group));
     attr("solid", 1, "/grid/solid");
     x += "   </Grid>\n";
@@ -109,10 +110,10 @@ void ProbeWriter::write(const FluidSolver& solver) {
   const GasFields f = solver.gas_fields();
   std::vector<double> row{solver.time()};
   for (const std::size_t c : cells_) {
-    for (std::size_t d = 0; d < 3; ++d) row.push_back(f.gas_velocity[3 * c + d]);
-    row.push_back(f.gas_pressure[c]);
-    row.push_back(f.gas_temperature[c]);
-    row.push_back(f.vapour_mass_fraction[c]);
+    for (std::size_t d = 0; d < 3; ++d) row.push_back(f.gas_velocity()[3 * c + d]);
+    row.push_back(f.gas_pressure()[c]);
+    row.push_back(f.gas_temperature()[c]);
+    row.push_back(f.vapour_mass_fraction()[c]);
   }
   csv_->write_row(row);
 }

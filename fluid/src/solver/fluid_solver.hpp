@@ -6,7 +6,7 @@
 //   loop over windows [t, t + dT]:
 //     GasFields g = fluid.gas_fields();             // per-cell gas state at t (compact, x fastest)
 //     ... particles advance, accumulate window-averaged sources ...
-//     fluid.set_particle_sources({.solid_volume_fraction = phi_s, .drag_coefficient = beta, ...});
+//     fluid.set_particle_sources(sources);          // ParticleSources: a span per source field id
 //     fluid.advance(t, dT);                         // sub-cycles its own steps inside the window
 //
 // See docs/fluid.md for the equations, the scene keys and the field names.
@@ -41,18 +41,10 @@ class FluidError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Cell-centred gas fields, compact cell order; vectors interleaved (x, y, z per cell).
-struct GasFields {
-  std::span<const double> gas_velocity;           // m/s, interstitial (3 per cell)
-  std::span<const double> gas_pressure_gradient;  // Pa/m (3 per cell)
-  std::span<const double> gas_temperature;        // K
-  std::span<const double> vapour_mass_fraction;   // kg/kg
-  std::span<const double> gas_density;            // kg/m3
-  std::span<const double> gas_viscosity;          // Pa s (molecular)
-  std::span<const double> gas_pressure;           // Pa (absolute)
-  /// The field of that canonical name (empty span for an unknown name).
-  [[nodiscard]] std::span<const double> field(std::string_view name) const;
-};
+/// Cell-centred gas fields, compact cell order; vectors interleaved (x, y, z per cell): one span
+/// per gas field of the bridge catalogue (gas_velocity() interstitial, gas_viscosity() molecular,
+/// gas_pressure() absolute).
+using GasFields = bridge::GasViews;
 
 /// Linear solves that stopped at their iteration cap without reaching their tolerance. Such a step
 /// goes on with the solution reached (the projection still enforces continuity); the first one is
@@ -83,7 +75,9 @@ class FluidSolver {
   [[nodiscard]] const CartesianBlock& cells() const { return block_; }
   /// Window-averaged sources for the next advance(); see sources/particle_sources.hpp.
   void set_particle_sources(const ParticleSources& sources);
-  /// One field by canonical name (the bridge's per-field path); throws for an unknown name or size.
+  /// One source field; throws for a size that is not cells x components.
+  void set_particle_source(bridge::FieldId field, std::span<const double> values);
+  /// The same by canonical name; throws for a name that is no source field.
   void set_particle_source(std::string_view name, std::span<const double> values);
   /// Before the first advance(): the particles are there from the start, so the gas volume fraction
   /// at t = 0 is 1 minus this (instead of moving there from 1 over the first window). Restarts the
@@ -142,7 +136,7 @@ class FluidSolver {
   void check_state(const StepRecord& r) const;
   void warn_out_of_model_range(double t_s);
   [[nodiscard]] std::string describe_cell(std::ptrdiff_t padded_index) const;
-  void check_source_values(std::string_view name, std::span<const double> values, std::size_t comps) const;
+  void check_source_values(bridge::FieldId field, std::span<const double> values, std::size_t comps) const;
   [[nodiscard]] double absolute_pressure(int i, int j, int k, std::size_t p) const;
 
   FluidSettings settings_;
@@ -167,7 +161,7 @@ class FluidSolver {
   CappedSolves capped_;
   void note_solve(const char* what, const SolveReport& r, int cap, double tolerance, long& count, double& worst);
   std::function<void(const StepRecord&)> observer_;
-  mutable std::array<std::vector<double>, 7> out_;
+  mutable bridge::PerField<bridge::Direction::fluid_to_particles, std::vector<double>> out_;
 };
 
 }  // namespace kiln::fluid

@@ -13,12 +13,12 @@
 namespace kiln::fluid {
 
 struct PrescribedSources {
-  std::vector<double> solid_volume_fraction, drag_coefficient, drag_momentum_explicit, heat_source, vapour_source,
-      vapour_enthalpy_source;
+  bridge::PerField<ParticleSources::direction, std::vector<double>> fields;  // one array per source field
   std::unique_ptr<BedDrag> bed_drag;  // null: drag_coefficient as given
   [[nodiscard]] ParticleSources view() const {
-    return {solid_volume_fraction, drag_coefficient, drag_momentum_explicit, heat_source, vapour_source,
-            vapour_enthalpy_source};
+    ParticleSources v;
+    for (const auto f : ParticleSources::ids()) v[f] = fields[f];
+    return v;
   }
 };
 

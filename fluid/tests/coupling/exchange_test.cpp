@@ -34,20 +34,6 @@ TEST(FluidOffer, ReadsOnlyTheSourcesOfTheEquationsItSolves) {
   EXPECT_EQ(o.writes.size(), 7u);  // every gas field, whatever the equations
 }
 
-// The fluid's own field tables must say what the bridge catalogue (PROTOCOL.md section 5) says.
-TEST(FluidOffer, FieldTablesAgreeWithTheBridgeCatalogue) {
-  for (const auto& f : gas_field_infos) {
-    const auto c = bridge::catalogue_field(f.name);
-    EXPECT_EQ(c.components, f.components) << f.name;
-    EXPECT_EQ(c.unit, f.unit) << f.name;
-  }
-  for (const auto& f : particle_source_fields) {
-    const auto c = bridge::catalogue_field(f.name);
-    EXPECT_EQ(c.components, f.components) << f.name;
-    EXPECT_EQ(c.unit, f.unit) << f.name;
-  }
-}
-
 bridge::Field field(std::string_view name, const std::vector<double>& v) {
   auto owner = std::make_shared<std::vector<double>>(v);
   return bridge::Field(bridge::catalogue_field(name), v.size(), {{0, std::span<const double>(*owner), owner}});

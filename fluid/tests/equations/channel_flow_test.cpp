@@ -54,7 +54,7 @@ double poiseuille_error(int n) {
   double err = 0.0;
   for (int j = 0; j < n; ++j) {
     const double y = (j + 0.5) / n;
-    err = std::max(err, std::abs(f.gas_velocity[3 * static_cast<std::size_t>(j)] - 4.0 * y * (1.0 - y)));
+    err = std::max(err, std::abs(f.gas_velocity()[3 * static_cast<std::size_t>(j)] - 4.0 * y * (1.0 - y)));
   }
   return err;
 }
@@ -91,7 +91,7 @@ double duct_error(int n) {
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j) {
       const auto c = static_cast<std::size_t>(j + n * k);
-      err = std::max(err, std::abs(f.gas_velocity[3 * c] - duct_exact((j + 0.5) / n, (k + 0.5) / n)));
+      err = std::max(err, std::abs(f.gas_velocity()[3 * c] - duct_exact((j + 0.5) / n, (k + 0.5) / n)));
     }
   return err;
 }

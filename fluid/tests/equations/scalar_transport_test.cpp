@@ -67,12 +67,12 @@ Errors run(int n) {
   for (int i = 0; i < n; ++i) {
     const double x = (i + 0.5) / n;
     const auto c = static_cast<std::size_t>(i);
-    e.T = std::max(e.T, std::abs(f.gas_temperature[c] - (T0 + A * pulse(x, t_end))) / A);
-    e.Y = std::max(e.Y, std::abs(f.vapour_mass_fraction[c] - (Y0 + AY * pulse(x, t_end))) / AY);
-    e.T_min = std::min(e.T_min, f.gas_temperature[c]);
-    e.T_max = std::max(e.T_max, f.gas_temperature[c]);
-    e.Y_min = std::min(e.Y_min, f.vapour_mass_fraction[c]);
-    e.Y_max = std::max(e.Y_max, f.vapour_mass_fraction[c]);
+    e.T = std::max(e.T, std::abs(f.gas_temperature()[c] - (T0 + A * pulse(x, t_end))) / A);
+    e.Y = std::max(e.Y, std::abs(f.vapour_mass_fraction()[c] - (Y0 + AY * pulse(x, t_end))) / AY);
+    e.T_min = std::min(e.T_min, f.gas_temperature()[c]);
+    e.T_max = std::max(e.T_max, f.gas_temperature()[c]);
+    e.Y_min = std::min(e.Y_min, f.vapour_mass_fraction()[c]);
+    e.Y_max = std::max(e.Y_max, f.vapour_mass_fraction()[c]);
   }
   return e;
 }
@@ -104,10 +104,10 @@ TEST(ScalarTransport, SharpFrontStaysWithinItsBounds) {
   s.advance(0.0, 0.7);
   const auto f = s.gas_fields();
   for (std::size_t c = 0; c < 100; ++c) {
-    EXPECT_GE(f.gas_temperature[c], 300.0 - 1e-9);
-    EXPECT_LE(f.gas_temperature[c], 800.0 + 1e-9);
-    EXPECT_GE(f.vapour_mass_fraction[c], 0.0);
-    EXPECT_LE(f.vapour_mass_fraction[c], 1.0 + 1e-12);
+    EXPECT_GE(f.gas_temperature()[c], 300.0 - 1e-9);
+    EXPECT_LE(f.gas_temperature()[c], 800.0 + 1e-9);
+    EXPECT_GE(f.vapour_mass_fraction()[c], 0.0);
+    EXPECT_LE(f.vapour_mass_fraction()[c], 1.0 + 1e-12);
   }
 }
 

@@ -72,8 +72,8 @@ DecayRates measured_rates(const std::string& text) {
   s.state_changed();
   s.advance(0.0, t_end);
   const auto f = s.gas_fields();
-  return {-std::log(amplitude(f.gas_temperature, T0) / AT) / t_end,
-          -std::log(amplitude(f.vapour_mass_fraction, Y0) / AY) / t_end};
+  return {-std::log(amplitude(f.gas_temperature(), T0) / AT) / t_end,
+          -std::log(amplitude(f.vapour_mass_fraction(), Y0) / AY) / t_end};
 }
 
 // Closed form: phi = A sin(kx) exp(-a k^2 t) solves phi_t = a phi_xx (Crank 1975, ch. 4), with

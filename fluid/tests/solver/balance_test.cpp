@@ -69,7 +69,7 @@ TEST(Balance, SourcesInAClosedBoxRaiseStorageByExactlyTheIntegratedSource) {
   // the lid really stirs the box: the gas is not at rest
   const auto f = s.gas_fields();
   double umax = 0.0;
-  for (const double u : f.gas_velocity) umax = std::max(umax, std::abs(u));
+  for (const double u : f.gas_velocity()) umax = std::max(umax, std::abs(u));
   EXPECT_GT(umax, 0.02);
 }
 

@@ -45,7 +45,11 @@ TEST(CouplingApi, SemiImplicitDragRelaxesGasToParticleVelocity) {
   std::vector<double> solid(n, 1.0 - eps), b(n, beta), f(3 * n);
   for (std::size_t c = 0; c < n; ++c)
     for (std::size_t d = 0; d < 3; ++d) f[3 * c + d] = beta * vp[d];
-  s.set_particle_sources({.solid_volume_fraction = solid, .drag_coefficient = b, .drag_momentum_explicit = f});
+  ParticleSources sources;
+  sources[bridge::FieldId::solid_volume_fraction] = solid;
+  sources[bridge::FieldId::drag_coefficient] = b;
+  sources[bridge::FieldId::drag_momentum_explicit] = f;
+  s.set_particle_sources(sources);
   s.advance(0.0, 1e-6);  // porosity ramps within this short window; the gas is still at rest
   s.advance(s.time(), 2e-3);
   const auto g = s.gas_fields();
@@ -53,7 +57,7 @@ TEST(CouplingApi, SemiImplicitDragRelaxesGasToParticleVelocity) {
   const double t = s.time();
   for (std::size_t d = 0; d < 3; ++d) {
     const double exact = vp[d] * (1.0 - std::exp(-beta * t / (eps * rho)));
-    EXPECT_NEAR(g.gas_velocity[d], exact, 0.06 * std::abs(vp[d])) << d;
+    EXPECT_NEAR(g.gas_velocity()[d], exact, 0.06 * std::abs(vp[d])) << d;
   }
 }
 
@@ -68,7 +72,7 @@ TEST(CouplingApi, DenseBedDragIsStableAtAStepFarBeyondItsRelaxationTime) {
   double prev = 0.0;
   for (int k = 0; k < 5; ++k) {
     s.advance(s.time(), 1e-4);
-    const double u = s.gas_fields().gas_velocity[0];
+    const double u = s.gas_fields().gas_velocity()[0];
     EXPECT_GE(u, prev - 1e-12);  // monotone approach, no overshoot
     EXPECT_LE(u, 1.5 + 1e-9);
     prev = u;
@@ -119,9 +123,9 @@ z_max = { type = "symmetry" }
     for (int i = 0; i < 8; ++i) {
       const auto c = static_cast<std::size_t>(i + 8 * j);
       const double y = (j + 0.5) * 2.0 / 16;
-      EXPECT_NEAR(g.gas_pressure[c], 100000.0 - 1.2 * 9.81 * y, 1e-6);
-      EXPECT_NEAR(g.gas_pressure_gradient[3 * c + 1], -1.2 * 9.81, 1e-6);
-      EXPECT_NEAR(g.gas_velocity[3 * c + 1], 0.0, 1e-9);
+      EXPECT_NEAR(g.gas_pressure()[c], 100000.0 - 1.2 * 9.81 * y, 1e-6);
+      EXPECT_NEAR(g.gas_pressure_gradient()[3 * c + 1], -1.2 * 9.81, 1e-6);
+      EXPECT_NEAR(g.gas_velocity()[3 * c + 1], 0.0, 1e-9);
     }
 }
 

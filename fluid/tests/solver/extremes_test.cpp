@@ -65,13 +65,13 @@ TEST(Extremes, JetAt120MetresPerSecondIntoAPackedBedStaysFiniteAndBounded) {
   const auto f = s.gas_fields();
   double umax = 0.0;
   for (std::size_t c = 0; c < s.cells().cell_count(); ++c) {
-    ASSERT_TRUE(std::isfinite(f.gas_pressure[c]));
-    for (int d = 0; d < 3; ++d) ASSERT_TRUE(std::isfinite(f.gas_velocity[3 * c + static_cast<std::size_t>(d)]));
-    EXPECT_GE(f.gas_temperature[c], 300.0 - 1e-9);
-    EXPECT_LE(f.gas_temperature[c], 800.0 + 1e-9);
-    EXPECT_GE(f.vapour_mass_fraction[c], -1e-12);
-    EXPECT_LE(f.vapour_mass_fraction[c], 0.05 + 1e-12);
-    umax = std::max(umax, std::abs(f.gas_velocity[3 * c]));
+    ASSERT_TRUE(std::isfinite(f.gas_pressure()[c]));
+    for (int d = 0; d < 3; ++d) ASSERT_TRUE(std::isfinite(f.gas_velocity()[3 * c + static_cast<std::size_t>(d)]));
+    EXPECT_GE(f.gas_temperature()[c], 300.0 - 1e-9);
+    EXPECT_LE(f.gas_temperature()[c], 800.0 + 1e-9);
+    EXPECT_GE(f.vapour_mass_fraction()[c], -1e-12);
+    EXPECT_LE(f.vapour_mass_fraction()[c], 0.05 + 1e-12);
+    umax = std::max(umax, std::abs(f.gas_velocity()[3 * c]));
   }
   EXPECT_GT(umax, 50.0);  // the jet is there
   const auto& t = s.totals();
@@ -79,7 +79,7 @@ TEST(Extremes, JetAt120MetresPerSecondIntoAPackedBedStaysFiniteAndBounded) {
   EXPECT_NEAR(t.energy.imbalance(s.initial().energy.stored) / (std::abs(t.energy.in) + std::abs(t.energy.out)), 0.0, 1e-10);
   // the hot gas has entered the bed region (x > 0.5 m)
   const auto c = s.cell_at({0.6, 0.475, 0.1});
-  EXPECT_GT(f.gas_temperature[c], 310.0);
+  EXPECT_GT(f.gas_temperature()[c], 310.0);
 }
 
 TEST(Extremes, FixedStepTooLargeForTheInletSpeedIsAClearError) {

@@ -65,7 +65,7 @@ TEST(InletSchedule, InflowEachStepFollowsTheLinearScheduleAtTheStepEnd) {
   EXPECT_NEAR(tot.mass.out / tot.mass.in, 1.0, 1e-6);
   // and the gas in the column moves at the plateau velocity at the end
   const auto f = s.gas_fields();
-  for (std::size_t c = 0; c < f.gas_temperature.size(); ++c) EXPECT_NEAR(f.gas_velocity[3 * c + 2], 1.5, 1e-6);
+  for (std::size_t c = 0; c < f.gas_temperature().size(); ++c) EXPECT_NEAR(f.gas_velocity()[3 * c + 2], 1.5, 1e-6);
 }
 
 TEST(InletSchedule, AScheduleOnTheUpperSidePointsDownIntoTheDomain) {
@@ -73,7 +73,7 @@ TEST(InletSchedule, AScheduleOnTheUpperSidePointsDownIntoTheDomain) {
                                         R"(type = "inlet", schedule_time_s = [0.1], schedule_normal_velocity_m_s = [0.7])")));
   s.advance(0.0, 0.1);
   const auto f = s.gas_fields();
-  for (std::size_t c = 0; c < f.gas_temperature.size(); ++c) EXPECT_NEAR(f.gas_velocity[3 * c + 2], -0.7, 1e-6);
+  for (std::size_t c = 0; c < f.gas_temperature().size(); ++c) EXPECT_NEAR(f.gas_velocity()[3 * c + 2], -0.7, 1e-6);
 }
 
 std::string error_of(const std::string& inlet) {

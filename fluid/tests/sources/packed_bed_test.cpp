@@ -66,12 +66,12 @@ TEST(PackedBed, PressureDropMatchesErgunAcrossSuperficialVelocities) {
       s.advance(0.0, 2.0);
       const auto f = s.gas_fields();
       // cells 40 and 60 (centres 0.405 and 0.605 m) lie well inside the bed
-      const double dpdx = (f.gas_pressure[60] - f.gas_pressure[40]) / 0.2;
+      const double dpdx = (f.gas_pressure()[60] - f.gas_pressure()[40]) / 0.2;
       EXPECT_NEAR(-dpdx / ergun_gradient(U, eps), 1.0, 1e-6) << "U = " << U << " eps = " << eps;
       worst = std::max(worst, std::abs(-dpdx / ergun_gradient(U, eps) - 1.0));
       // continuity: interstitial velocity U/eps inside the bed, U outside
-      EXPECT_NEAR(f.gas_velocity[3 * 50], U / eps, 1e-9 * U);
-      EXPECT_NEAR(f.gas_velocity[3 * 90], U, 1e-9 * U);
+      EXPECT_NEAR(f.gas_velocity()[3 * 50], U / eps, 1e-9 * U);
+      EXPECT_NEAR(f.gas_velocity()[3 * 90], U, 1e-9 * U);
     }
   }
   std::printf("Ergun: largest relative deviation of the pressure gradient %.2e\n", worst);
@@ -94,10 +94,10 @@ TEST(PackedBed, PorosityStepFromBedToFreeGasIsStableAndConservesMass) {
   // interstitial velocity U/eps in the cells away from the steps
   const auto f = s.gas_fields();
   for (int i = 0; i < 100; ++i) {
-    EXPECT_TRUE(std::isfinite(f.gas_pressure[static_cast<std::size_t>(i)]));
+    EXPECT_TRUE(std::isfinite(f.gas_pressure()[static_cast<std::size_t>(i)]));
     if (i == 24 || i == 25 || i == 49 || i == 50) continue;  // cells whose faces see both porosities
     const double expect = (i >= 25 && i < 50) ? 2.0 / 0.4 : 2.0;
-    EXPECT_NEAR(f.gas_velocity[3 * static_cast<std::size_t>(i)], expect, 1e-8) << "cell " << i;
+    EXPECT_NEAR(f.gas_velocity()[3 * static_cast<std::size_t>(i)], expect, 1e-8) << "cell " << i;
   }
 }
 
@@ -108,7 +108,9 @@ TEST(PackedBed, PorosityChangingInTimeKeepsTheMassLedgerClosed) {
   s.advance(0.0, 0.5);
   const std::size_t n = s.cells().cell_count();
   std::vector<double> solid(n, 0.0);
-  s.set_particle_sources({.solid_volume_fraction = solid});
+  ParticleSources sources;
+  sources[bridge::FieldId::solid_volume_fraction] = solid;
+  s.set_particle_sources(sources);
   s.advance(s.time(), 0.5);
   s.advance(s.time(), 0.5);
   const auto& tot = s.totals();
@@ -116,7 +118,7 @@ TEST(PackedBed, PorosityChangingInTimeKeepsTheMassLedgerClosed) {
   EXPECT_NEAR(stored_change, 0.4 * 0.6 * 1e-4 * rho, 1e-12);  // bed volume 0.4 x 1e-4 m^3 gains 0.6 of gas
   EXPECT_NEAR(tot.mass.imbalance(s.initial().mass.stored) / tot.mass.in, 0.0, 1e-9);
   const auto f = s.gas_fields();
-  EXPECT_NEAR(f.gas_velocity[3 * 50], 0.5, 1e-8);  // now a free column
+  EXPECT_NEAR(f.gas_velocity()[3 * 50], 0.5, 1e-8);  // now a free column
 }
 
 }  // namespace

@@ -10,19 +10,13 @@
 
 namespace kiln::particles::coupling {
 
-struct ModelNeeds {
-  bool drag = false;            // [drag]
-  bool pressure_force = false;  // [drag] pressure_gradient_force
-  bool gas_heat = false;        // [heat_transfer]
-  bool drying = false;          // [drying] (a model other than none)
-};
+/// The particles' volume in the cells: solid_volume_fraction, written by every coupled run.
+[[nodiscard]] bridge::FieldUse particle_volume_fields();
 
-/// Writes: solid_volume_fraction always; drag_coefficient + drag_momentum_explicit with drag;
-/// heat_source with gas heat transfer; vapour_source + vapour_enthalpy_source with drying.
-/// Reads (required): gas_velocity with drag, heat or drying; gas_density + gas_viscosity with drag;
-/// gas_pressure_gradient with the pressure-gradient force; gas_temperature with heat or drying;
-/// vapour_mass_fraction with drying; gas_pressure optional with heat or drying (101325 Pa if absent).
-[[nodiscard]] bridge::FieldOffer particle_offer(const ModelNeeds& needs);
+/// The offer of a coupled run: the particles' volume, then the fields of each model it built, in
+/// this order: the drag law (DragLaw::exchanged_fields), the pressure-gradient force
+/// (DragOptions::exchanged_fields), the thermal models (ThermalModels::exchanged_fields).
+[[nodiscard]] bridge::FieldOffer particle_offer(const DragOptions& drag, const bridge::FieldUse& thermal);
 
 /// Views of the received gas fields (empty spans for fields not exchanged).
 [[nodiscard]] GasOnCells gas_on_cells(const bridge::Fields& gas);
@@ -35,7 +29,7 @@ struct SentTotals {
 };
 
 /// Where a source field goes: its writable values, or an empty span when it is not exchanged.
-using SourceSink = std::function<std::span<double>(std::string_view name)>;
+using SourceSink = std::function<std::span<double>(bridge::FieldId field)>;
 
 /// Fills every source field the sink takes (solid_volume_fraction, drag_coefficient,
 /// drag_momentum_explicit, heat_source, vapour_source, vapour_enthalpy_source) from the window's sums

@@ -32,7 +32,8 @@ WindowCoupling::WindowCoupling(const CellLocator& cells, DragOptions drag, std::
 void WindowCoupling::begin_window(const GasOnCells& gas, std::span<const Vec3> x, std::span<const double> d,
                                   long substeps) {
   const std::size_t nc = cells_.cells(), n = x.size();
-  if (drag_.law && (gas.density.size() != nc || gas.viscosity.size() != nc || gas.velocity.size() != 3 * nc))
+  if (drag_.law &&
+      (gas.gas_density().size() != nc || gas.gas_viscosity().size() != nc || gas.gas_velocity().size() != 3 * nc))
     throw std::invalid_argument("window coupling: drag needs gas_velocity, gas_density and gas_viscosity on every cell");
   gas_ = gas;
   substeps_ = std::max(1L, substeps);
@@ -93,7 +94,7 @@ void WindowCoupling::substep(std::span<const Vec3> x, std::span<const Vec3> v, s
   gas_at_particles(v, d);
   ++substep_;
   if (drag_.law) drag_coefficients();
-  const bool grad_p = drag_.law && drag_.pressure_gradient_force && !gas_.pressure_gradient.empty();
+  const bool grad_p = drag_.law && drag_.pressure_gradient_force && !gas_.gas_pressure_gradient().empty();
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) if (count > parallel_min_particles)
   for (std::ptrdiff_t p = 0; p < count; ++p) {
@@ -101,9 +102,9 @@ void WindowCoupling::substep(std::span<const Vec3> x, std::span<const Vec3> v, s
     force[i] = drag_.law ? beta_[i] * slip_[i] : Vec3{};
     if (!grad_p) continue;
     const double vp = sphere_volume(d[i]);
-    force[i] += Vec3{pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 0)),
-                     pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 1)),
-                     pressure_gradient_force(vp, w_.interpolate(i, gas_.pressure_gradient, 3, 2))};
+    force[i] += Vec3{pressure_gradient_force(vp, w_.interpolate(i, gas_.gas_pressure_gradient(), 3, 0)),
+                     pressure_gradient_force(vp, w_.interpolate(i, gas_.gas_pressure_gradient(), 3, 1)),
+                     pressure_gradient_force(vp, w_.interpolate(i, gas_.gas_pressure_gradient(), 3, 2))};
   }
   add_to_sums(v, d, dt);
 }
@@ -116,7 +117,8 @@ void WindowCoupling::gas_at_particles(std::span<const Vec3> v, std::span<const d
   const bool sample_all = K > 0 && ((substep_ + 1) * K / substeps_ > substep_ * K / substeps_ || substep_ + 1 >= substeps_);
   slip_.resize(v.size());
   if (drag_.law) drag_in_.resize(v.size());
-  const bool has_velocity = !gas_.velocity.empty();
+  const auto u = gas_.gas_velocity(), density = gas_.gas_density(), viscosity = gas_.gas_viscosity();
+  const bool has_velocity = !u.empty();
 #pragma omp parallel for schedule(static) if (n > parallel_min_particles)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto i = static_cast<std::size_t>(p);
@@ -128,10 +130,10 @@ void WindowCoupling::gas_at_particles(std::span<const Vec3> v, std::span<const d
     for (std::size_t k = i * w_.stride; k < (i + 1) * w_.stride; ++k) {
       const std::size_t c = w_.cell[k];
       const double w = w_.weight[k];
-      if (has_velocity) ug += Vec3{w * gas_.velocity[3 * c], w * gas_.velocity[3 * c + 1], w * gas_.velocity[3 * c + 2]};
+      if (has_velocity) ug += Vec3{w * u[3 * c], w * u[3 * c + 1], w * u[3 * c + 2]};
       if (!drag_.law) continue;
-      rho += w * gas_.density[c];
-      mu += w * gas_.viscosity[c];
+      rho += w * density[c];
+      mu += w * viscosity[c];
       eps += w * porosity_cells_[c];
     }
     slip_[i] = ug - v[i];
@@ -216,9 +218,9 @@ void WindowCoupling::gas_samples(std::span<GasSample> out) const {
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (thermal_n_[i] == 0) throw std::logic_error("window coupling: gas_samples before any sub-step");
     GasSample& g = out[i];
-    g.temperature_K = interpolate_mean(i, gas_.temperature, g.temperature_K);
-    g.pressure_Pa = interpolate_mean(i, gas_.pressure, constants::standard_pressure);
-    g.vapour_mass_fraction = std::clamp(interpolate_mean(i, gas_.vapour_mass_fraction, 0.0), 0.0, 1.0);
+    g.temperature_K = interpolate_mean(i, gas_.gas_temperature(), g.temperature_K);
+    g.pressure_Pa = interpolate_mean(i, gas_.gas_pressure(), constants::standard_pressure);
+    g.vapour_mass_fraction = std::clamp(interpolate_mean(i, gas_.vapour_mass_fraction(), 0.0), 0.0, 1.0);
     g.slip_speed_m_per_s = slip_steps_[i] > 0 ? slip_sum_[i] / static_cast<double>(slip_steps_[i]) : 0.0;
     g.porosity = std::clamp(interpolate_mean(i, porosity_cells_, 1.0), 1e-6, 1.0);
   }

@@ -32,21 +32,19 @@
 
 namespace kiln::particles::coupling {
 
-/// The gas of one window on the cells; a field the schema does not carry is an empty span.
-struct GasOnCells {
-  std::span<const double> velocity;           // m/s, 3 per cell
-  std::span<const double> pressure_gradient;  // Pa/m, 3 per cell
-  std::span<const double> temperature;        // K
-  std::span<const double> vapour_mass_fraction;
-  std::span<const double> density;            // kg/m3
-  std::span<const double> viscosity;          // Pa s
-  std::span<const double> pressure;           // Pa (absent: 101325 Pa)
-};
+/// The gas of one window on the cells, one span per gas field of the bridge catalogue; a field the
+/// schema does not carry is an empty span (gas_pressure absent: 101325 Pa).
+using GasOnCells = bridge::GasViews;
 
 struct DragOptions {
   const DragLaw* law = nullptr;   // null: no drag
   bool pressure_gradient_force = false;
   double min_porosity = 0.3;      // porosity handed to the drag law is clamped to [min, 1]
+  /// The pressure-gradient force -V_p grad p reads the gas pressure gradient (with a drag law only).
+  [[nodiscard]] bridge::FieldUse exchanged_fields() const {
+    if (!law || !pressure_gradient_force) return {};
+    return {.reads = {{bridge::FieldId::gas_pressure_gradient}}};
+  }
 };
 
 /// Cell sums of one window (time integrals, not yet divided by V_c dT).

@@ -18,6 +18,7 @@
 #include <memory>
 #include <span>
 
+#include "kiln/bridge/fields.hpp"
 #include "kiln/registry/model_registry.hpp"
 
 namespace kiln::particles {
@@ -48,6 +49,12 @@ class DragLaw {
   virtual void coefficients(std::span<const DragSample> samples, std::span<double> beta_kg_per_s) const = 0;
   /// The same for one particle (tests, diagnostics).
   [[nodiscard]] virtual double coefficient(const DragSample& s) const = 0;
+  /// What a coupled run exchanges for it: beta and the explicit momentum to the gas, from the gas
+  /// velocity, density and viscosity (a law that needs more fields says so here).
+  [[nodiscard]] virtual bridge::FieldUse exchanged_fields() const {
+    using enum bridge::FieldId;
+    return {.writes = {drag_coefficient, drag_momentum_explicit}, .reads = {{gas_velocity}, {gas_density}, {gas_viscosity}}};
+  }
 };
 
 /// Adapts a law's per-particle function `double one(const DragSample&) const` to batches.

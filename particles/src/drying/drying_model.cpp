@@ -20,4 +20,10 @@ bool is_condensing(const DryingPoint& p) { return surface_driving(p) < 0.0; }
 
 double dry_particle_rate(const DryingPoint& p) { return std::fmin(wet_surface_rate(p), 0.0); }
 
+bridge::FieldUse DryingModel::exchanged_fields() const {
+  using enum bridge::FieldId;
+  return {.writes = {vapour_source, vapour_enthalpy_source},
+          .reads = {{gas_velocity}, {gas_temperature}, {gas_pressure, bridge::Need::optional}, {vapour_mass_fraction}}};
+}
+
 }  // namespace kiln::particles

@@ -5,6 +5,7 @@
 #include <memory>
 #include <span>
 
+#include "kiln/bridge/fields.hpp"
 #include "kiln/registry/model_registry.hpp"
 
 namespace kiln::particles {
@@ -32,6 +33,9 @@ class DryingModel {
   virtual void evaporation_rates(std::span<const DryingPoint> points, std::span<double> rate_kg_per_s) const = 0;
   /// True when the model has a falling-rate regime below the critical moisture.
   [[nodiscard]] virtual bool has_falling_rate() const = 0;
+  /// What a coupled run exchanges for it: the evaporated water and its enthalpy to the gas, from the
+  /// gas velocity (film), temperature, pressure (101325 Pa if absent) and vapour mass fraction.
+  [[nodiscard]] virtual bridge::FieldUse exchanged_fields() const;
 };
 
 /// Rate of a surface that holds liquid water at the particle temperature (film only). Also the

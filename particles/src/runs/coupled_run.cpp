@@ -246,7 +246,6 @@ class CoupledRun {
   long windows_per_restart_, stop_after_;
   std::optional<CoupledRestart> restored_;
   long first_window_ = 0;
-  coupling::ModelNeeds needs_;
   bool gas_thermal_;
   bridge::FieldOffer offer_;
   double dt_dem_;
@@ -284,10 +283,8 @@ CoupledRun::CoupledRun(const SceneFile& scene, const RunOptions& options)
       coupling_scene_(bridge::CouplingScene::from_scene(scene, options.output_dir)),
       windows_per_restart_(restart::windows_per_restart(scene.table("run"), run_.window_s)),
       stop_after_(stop_after_windows(scene)),
-      needs_{drag_.law != nullptr, drag_.options.pressure_gradient_force,
-             thermal_ && thermal_->has_gas_heat_transfer(), thermal_ && thermal_->has_drying()},
-      gas_thermal_(needs_.gas_heat || needs_.drying),
-      offer_(coupling::particle_offer(needs_)),
+      gas_thermal_(thermal_ && (thermal_->has_gas_heat_transfer() || thermal_->has_drying())),
+      offer_(coupling::particle_offer(drag_.options, thermal_ ? thermal_->exchanged_fields() : bridge::FieldUse{})),
       dt_dem_(particles_.dem ? particles_.dem->system->settings().time_step_s : run_.window_s) {
   scene.check_unread(SceneTables::fluid_only());
   if (coupling_scene_.fluid_code == "kiln-fluid")
@@ -403,8 +400,8 @@ void CoupledRun::start_pending() {
   pending_.emplace();
   pending_->outbox = controller_->outbox();
   particles_.gather(x_, v_, d_);
-  if (pending_->outbox.has("solid_volume_fraction"))
-    pending_->outbox.set("solid_volume_fraction", coupling::solid_fraction(*locator_, x_, d_));
+  if (pending_->outbox.has(bridge::FieldId::solid_volume_fraction))
+    pending_->outbox.set(bridge::FieldId::solid_volume_fraction, coupling::solid_fraction(*locator_, x_, d_));
 }
 
 int CoupledRun::execute() {
@@ -476,7 +473,7 @@ bool CoupledRun::run_window(long w) {
   controller_->progress(-1.0);  // the thermal core's progress is not measured (STATUS: -1, PROTOCOL.md 9)
   if (thermal_) advance_thermal(t, dT);
   books_->add_window(wc_->totals(), thermal_, contact_heat_gross_J_);
-  send_sources(dT, gas_cells.velocity);
+  send_sources(dT, gas_cells.gas_velocity());
   return close_window(w, t, dT);
 }
 

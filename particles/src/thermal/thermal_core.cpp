@@ -300,6 +300,7 @@ const WindowExchange& ThermalCore::exchange() const { return impl_->exchange; }
 const Material& ThermalCore::material() const { return impl_->models.material; }
 bool ThermalCore::has_drying() const { return impl_->layout.drying; }
 bool ThermalCore::has_gas_heat_transfer() const { return impl_->models.heat_transfer != nullptr; }
+bridge::FieldUse ThermalCore::exchanged_fields() const { return impl_->models.exchanged_fields(); }
 
 double ThermalCore::enthalpy_J(std::size_t i) const { return impl_->block(i)[StateLayout::enthalpy]; }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "kiln/bridge/fields.hpp"
 #include "kiln/io/restart_io.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "ode/batch_integrator.hpp"
@@ -85,6 +86,8 @@ class ThermalCore {
   [[nodiscard]] const Material& material() const;
   [[nodiscard]] bool has_drying() const;
   [[nodiscard]] bool has_gas_heat_transfer() const;
+  /// The fields its models exchange with the gas in a coupled run (ThermalModels::exchanged_fields).
+  [[nodiscard]] bridge::FieldUse exchanged_fields() const;
   /// Enthalpy of particle i [J] relative to 298.15 K (liquid water and solid); for ledgers.
   [[nodiscard]] double enthalpy_J(std::size_t i) const;
   /// A per-particle array the core holds, for memory reports: name ("window." and "exchange."

@@ -68,4 +68,15 @@ ThermalModels ThermalModels::from_scene(const SceneFile& scene) {
   return m;
 }
 
+// The [heat_transfer] correlation gives h from the gas velocity (Re) and the gas temperature and
+// pressure (film properties; 101325 Pa if absent): the heat the particles give the gas is its source.
+bridge::FieldUse ThermalModels::exchanged_fields() const {
+  using enum bridge::FieldId;
+  bridge::FieldUse use;
+  if (heat_transfer)
+    use += {.writes = {heat_source}, .reads = {{gas_velocity}, {gas_temperature}, {gas_pressure, bridge::Need::optional}}};
+  if (drying) use += drying->exchanged_fields();
+  return use;
+}
+
 }  // namespace kiln::particles

@@ -22,6 +22,8 @@ struct ThermalModels {
   std::size_t batch_size = 32;                         // particles per integrator ([integrator] batch_size)
 
   static ThermalModels from_scene(const SceneFile& scene);
+  /// What a coupled run exchanges for the models built: the [heat_transfer] heat and the drying model's.
+  [[nodiscard]] bridge::FieldUse exchanged_fields() const;
 };
 
 }  // namespace kiln::particles

@@ -35,7 +35,12 @@ struct Bed {
       Y.push_back(0.01 * r(rng));
     }
   }
-  GasOnCells gas() const { return {u, {}, T, Y, rho, mu, {}}; }
+  GasOnCells gas() const {
+    using enum bridge::FieldId;
+    GasOnCells g;
+    g[gas_velocity] = u, g[gas_temperature] = T, g[vapour_mass_fraction] = Y, g[gas_density] = rho, g[gas_viscosity] = mu;
+    return g;
+  }
 };
 
 std::unique_ptr<DragLaw> wen_yu() {
@@ -97,7 +102,7 @@ TEST(WindowCoupling, EverythingExchangedReachesTheCellsExactly) {
                            "drag_coefficient"})
     fields[name].assign(loc->cells(), 0.0);
   fields["drag_momentum_explicit"].assign(3 * loc->cells(), 0.0);
-  const auto sent = write_sources(wc, dT, bed.u, [&](std::string_view n) { return std::span<double>(fields.find(n)->second); });
+  const auto sent = write_sources(wc, dT, bed.u, [&](bridge::FieldId id) { return std::span<double>(fields.find(bridge::name_of(id))->second); });
   const auto& p = wc.totals();
   EXPECT_NEAR(sent.volume_time / p.volume_time, 1.0, 1e-13);
   double heat = 0, vap = 0, vh = 0, abs_heat = 0;
@@ -151,7 +156,7 @@ TEST(WindowCoupling, TwoThreadsGiveTheSameSumsBitForBit) {
       d[i] = 5e-4 + 5e-4 * r(rng);
     }
     GasOnCells gas = bed.gas();
-    gas.pressure_gradient = grad_p;
+    gas[bridge::FieldId::gas_pressure_gradient] = grad_p;
     wc.begin_window(gas, x, d, 5);
     for (int k = 0; k < 5; ++k) {
       wc.substep(x, v, d, 1e-4, f);
@@ -238,8 +243,8 @@ TEST(WindowCoupling, AHeatOnlyExchangeKeepsNoVapourSumsOnTheCells) {
   EXPECT_EQ(wc.sums().heat_J.size(), loc->cells());
   // A sink that takes vapour anyway gets zeros, not stale or missing values.
   std::vector<double> vapour(loc->cells(), 7.0);
-  const auto sent = write_sources(wc, 1e-3, {}, [&](std::string_view n) {
-    return n == "vapour_source" ? std::span<double>(vapour) : std::span<double>{};
+  const auto sent = write_sources(wc, 1e-3, {}, [&](bridge::FieldId id) {
+    return id == bridge::FieldId::vapour_source ? std::span<double>(vapour) : std::span<double>{};
   });
   EXPECT_EQ(sent.vapour_kg, 0.0);
   EXPECT_EQ(*std::ranges::max_element(vapour), 0.0);
@@ -283,7 +288,7 @@ TEST(WindowCoupling, PressureGradientForceActsOnTheParticlesOnly) {
   std::vector<double> grad_p(3 * loc->cells());
   for (std::size_t c = 0; c < loc->cells(); ++c) grad_p[3 * c + 2] = -1.2 * 9.81;  // hydrostatic air
   auto gas = bed.gas();
-  gas.pressure_gradient = grad_p;
+  gas[bridge::FieldId::gas_pressure_gradient] = grad_p;
   WindowCoupling with(*loc, {law.get(), true, 0.3}), without(*loc, {law.get(), false, 0.3});
   const std::vector<Vec3> x{{0.009, 0.007, 0.013}}, v{{0, 0, 0.1}};
   const std::vector<double> d{2e-3};

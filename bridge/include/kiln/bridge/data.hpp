@@ -53,6 +53,17 @@ class Fields {
   [[nodiscard]] bool has(std::string_view name) const noexcept;
   /// Throws std::out_of_range naming the fields present.
   [[nodiscard]] const Field& operator[](std::string_view name) const;
+  [[nodiscard]] bool has(FieldId f) const noexcept { return has(name_of(f)); }
+  [[nodiscard]] const Field& operator[](FieldId f) const { return (*this)[name_of(f)]; }
+  /// Views of the received fields of one direction, e.g. views<GasViews>() (an empty span for a
+  /// field not exchanged).
+  template <class Views>
+  [[nodiscard]] Views views() const {
+    Views v;
+    for (const auto f : v.ids())
+      if (has(f)) v[f] = (*this)[f].values();
+    return v;
+  }
   [[nodiscard]] std::size_t size() const noexcept { return fields_.size(); }
   [[nodiscard]] auto begin() const noexcept { return fields_.begin(); }
   [[nodiscard]] auto end() const noexcept { return fields_.end(); }
@@ -79,6 +90,9 @@ class Outbox {
   [[nodiscard]] std::span<double> operator[](std::string_view name);
   /// Copies `values` into the field (size checked).
   void set(std::string_view name, std::span<const double> values);
+  [[nodiscard]] bool has(FieldId f) const noexcept { return has(name_of(f)); }
+  [[nodiscard]] std::span<double> operator[](FieldId f) { return (*this)[name_of(f)]; }
+  void set(FieldId f, std::span<const double> values) { set(name_of(f), values); }
   [[nodiscard]] const std::vector<FieldSpec>& fields() const noexcept;
   [[nodiscard]] std::size_t items() const noexcept { return items_; }
 

@@ -53,6 +53,8 @@ struct FieldOffer {
   std::vector<FieldSpec> writes{};
   std::vector<FieldRead> reads{};
 };
+/// The offer of the fields a side's models use, in the order they name them.
+[[nodiscard]] FieldOffer field_offer(const FieldUse& use);
 
 /// The negotiated exchange, identical on both sides after WELCOME. Field ids on the wire are the
 /// positions in these lists.
