@@ -565,10 +565,11 @@ void FluidSolver::report_capped_solves() const {
 void FluidSolver::check_state(const StepRecord& r) const {
   const auto& l = grid_.layout();
   auto where = [&](std::ptrdiff_t p) { return describe_cell(p); };
-  static const bridge::ValueRange velocity = bridge::value_range("gas_velocity"),
-                                  temperature = bridge::value_range("gas_temperature"),
-                                  vapour = bridge::value_range("vapour_mass_fraction"),
-                                  pressure = bridge::value_range("gas_pressure");
+  using F = bridge::FieldId;
+  constexpr bridge::ValueRange velocity = bridge::catalogue_entry(F::gas_velocity).range,
+                               temperature = bridge::catalogue_entry(F::gas_temperature).range,
+                               vapour = bridge::catalogue_entry(F::vapour_mass_fraction).range,
+                               pressure = bridge::catalogue_entry(F::gas_pressure).range;
   std::string problem;
   for_each_cell(l, [&](int i, int j, int k, std::ptrdiff_t pp) {
     if (!problem.empty() || grid_.is_solid(pp)) return;
