@@ -185,7 +185,7 @@ void CoupledFluidRun::connect() {
                names(schema.controller_writes), names(schema.fluid_writes));
   // No particle sends vapour (a heat-only scene): the vapour equation has nothing to carry.
   if (!continuing() && solver_.solves_vapour() && !solver_.settings().vapour_given &&
-      std::ranges::none_of(schema.controller_writes, [](const auto& f) { return f.name == "vapour_source"; }))
+      std::ranges::none_of(schema.controller_writes, [](const auto& f) { return f.name == bridge::name_of(bridge::FieldId::vapour_source); }))
     solver_.stop_vapour_transport();
 }
 
