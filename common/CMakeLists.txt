@@ -12,6 +12,7 @@ add_library(kiln_common STATIC
   src/properties/air.cpp
   src/properties/humid_air.cpp
   src/properties/vapour_diffusivity.cpp
+  src/correlations/drag.cpp
   src/io/hdf5.cpp
   src/io/csv_writer.cpp
   src/io/restart_io.cpp
@@ -34,6 +35,7 @@ if(KILN_BUILD_TESTS)
       tests/properties/water_test.cpp
       tests/properties/air_test.cpp
       tests/properties/humid_air_test.cpp
+      tests/correlations/drag_test.cpp
       tests/io/hdf5_test.cpp
       tests/io/restart_io_test.cpp
       tests/io/output_test.cpp

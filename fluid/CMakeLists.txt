@@ -14,7 +14,6 @@ add_library(kiln_fluid STATIC
   src/linear_solvers/multigrid.cpp
   src/gas_properties/gas_models.cpp
   src/turbulence/registry.cpp
-  src/sources/drag_laws.cpp
   src/sources/registry.cpp
   src/sources/prescribed.cpp
   src/solver/settings.cpp
@@ -40,6 +39,7 @@ if(KILN_BUILD_TESTS)
     tests/equations/scalar_transport_test.cpp
     tests/equations/turbulent_diffusion_test.cpp
     tests/sources/packed_bed_test.cpp
+    tests/sources/bed_drag_test.cpp
     tests/solver/balance_test.cpp
     tests/solver/extremes_test.cpp
     tests/solver/model_range_test.cpp

@@ -13,11 +13,13 @@
 // With this convention a fixed bed of n particles per m3 satisfies eps grad p = n beta u_g (tested
 // against Ergun's pressure drop for the dense-bed laws).
 //
-// Physics lives in the free functions of each law's header (paper and equation numbers there);
-// they work with Cd Re, which stays finite as Re -> 0, so beta is finite for a particle at rest.
+// The physics is in common, kiln/correlations/drag.hpp (paper and equation numbers there), shared
+// with the fluid's prescribed-bed drag; a law here only adapts one of those functions to a batch of
+// DragSamples.
 #include <memory>
 #include <span>
 
+#include "kiln/correlations/drag.hpp"
 #include "kiln/registry/model_registry.hpp"
 
 namespace kiln::particles {
@@ -33,11 +35,6 @@ struct DragSample {
 
 /// Particle Reynolds number on the interstitial slip, rho_g d |u_g - u_p| / mu_g (rocky seed eq. 21).
 [[nodiscard]] double particle_reynolds(const DragSample& s);
-/// Stokes drag of a sphere, 3 pi mu d [kg/s]: the Re -> 0 limit of every single-sphere law.
-[[nodiscard]] double stokes_coefficient(double viscosity_Pa_s, double diameter_m);
-/// beta from a drag coefficient given as Cd Re (Li-Mason eq. 4 with A_p = pi d^2 / 4):
-/// beta = Cd (pi d^2 / 4) rho |w| / 2 = (pi / 8) mu d (Cd Re).
-[[nodiscard]] double beta_from_cd_re(double cd_times_re, double viscosity_Pa_s, double diameter_m);
 /// Pressure-gradient force on a particle, -V_p grad p [N] (rocky seed eq. 17), per component.
 [[nodiscard]] double pressure_gradient_force(double particle_volume_m3, double pressure_gradient_Pa_per_m);
 
@@ -59,6 +56,16 @@ class DragLawBatch : public DragLaw {
     for (std::size_t i = 0; i < samples.size(); ++i) beta[i] = law.one(samples[i]);
   }
   [[nodiscard]] double coefficient(const DragSample& s) const final { return static_cast<const Law&>(*this).one(s); }
+};
+
+/// A law whose beta_i is one of kiln::drag's functions of (eps, Re, mu, d), without parameters.
+template <double (*Beta)(double porosity, double reynolds, double viscosity, double diameter)>
+class CorrelationDrag final : public DragLawBatch<CorrelationDrag<Beta>> {
+ public:
+  explicit CorrelationDrag(const Params&) {}
+  [[nodiscard]] double one(const DragSample& s) const {
+    return Beta(s.porosity, particle_reynolds(s), s.gas_viscosity_Pa_s, s.diameter_m);
+  }
 };
 
 std::span<const ModelEntry<DragLaw>> drag_laws();

@@ -4,14 +4,7 @@
 
 #include <cmath>
 
-#include "drag/di_felice.hpp"
-#include "drag/ganser.hpp"
-#include "drag/gidaspow.hpp"
-#include "drag/huilin_gidaspow.hpp"
-#include "drag/morsi_alexander.hpp"
-#include "drag/richardson_zaki.hpp"
-#include "drag/schiller_naumann.hpp"
-#include "drag/wen_yu.hpp"
+#include "drag/drag_law.hpp"
 #include "kiln/scene/scene_file.hpp"
 
 namespace kiln::particles {
@@ -70,20 +63,20 @@ TEST(DragLaws, SingleSphereLawsFollowTheStandardDragCurve) {
   }
   // Morsi-Alexander's bands meet to within 3 % (their Table 1 was fitted band by band).
   for (double edge : {0.1, 1.0, 10.0, 100.0, 1000.0, 5000.0, 10000.0})
-    EXPECT_NEAR(morsi_alexander_cd_re(edge * (1 + 1e-12)) / morsi_alexander_cd_re(edge * (1 - 1e-12)), 1.0, 0.03) << edge;
+    EXPECT_NEAR(drag::morsi_alexander_cd_re(edge * (1 + 1e-12)) / drag::morsi_alexander_cd_re(edge * (1 - 1e-12)), 1.0, 0.03) << edge;
 }
 
 TEST(DragLaws, GanserShapeFactors) {
-  EXPECT_DOUBLE_EQ(ganser_shape(1.0).stokes_factor, 1.0);
-  EXPECT_DOUBLE_EQ(ganser_shape(1.0).newton_factor, 1.0);
+  EXPECT_DOUBLE_EQ(drag::ganser_shape(1.0).stokes_factor, 1.0);
+  EXPECT_DOUBLE_EQ(drag::ganser_shape(1.0).newton_factor, 1.0);
   // A cube (sphericity 0.806) has the Stokes dynamic shape factor 1.08
   // (Hinds 1999, Aerosol Technology, Table 3.2): K1 = 1/1.08.
   const double phi_cube = std::cbrt(pi) * std::cbrt(36.0) / 6.0;  // pi^1/3 (6 V)^2/3 / A with V = 1, A = 6
   EXPECT_NEAR(phi_cube, 0.806, 1e-3);
-  EXPECT_NEAR(ganser_shape(phi_cube).stokes_factor, 1.0 / 1.08, 0.01);
+  EXPECT_NEAR(drag::ganser_shape(phi_cube).stokes_factor, 1.0 / 1.08, 0.01);
   // Stokes regime of a non-sphere: Cd Re -> 24 / K1, so beta -> 3 pi mu d / K1.
   const auto cube = law("model = \"ganser\"\nsphericity = 0.806");
-  EXPECT_NEAR(cube->coefficient(at_reynolds(0.0)), 3 * pi * mu * d / ganser_shape(0.806).stokes_factor, 1e-15);
+  EXPECT_NEAR(cube->coefficient(at_reynolds(0.0)), 3 * pi * mu * d / drag::ganser_shape(0.806).stokes_factor, 1e-15);
   // Less spherical means more drag at every Re.
   for (double re : {0.1, 10.0, 1e3}) EXPECT_GT(cd(*cube, re), cd(*law("model = \"ganser\""), re)) << re;
 }
@@ -119,52 +112,52 @@ TEST(DragLaws, RichardsonZakiExponentReproducesItsCorrelation) {
   // Eq. 6 with the exponent of eq. 7 computed on its own: Cd_s eps^-n, Cd_s from eq. 5.
   for (double eps : {0.45, 0.7, 0.95})
     for (double re : {0.5, 20.0, 800.0}) {
-      const double n = richardson_zaki_exponent(eps, re);
-      const double cd_eq6 = schiller_naumann_cd_re(re) / re * std::pow(eps, -n);
-      EXPECT_NEAR(richardson_zaki_cd_re(eps, re) / re / cd_eq6, 1.0, 1e-12) << eps << " " << re;
+      const double n = drag::richardson_zaki_exponent(eps, re);
+      const double cd_eq6 = drag::schiller_naumann_cd_re(re) / re * std::pow(eps, -n);
+      EXPECT_NEAR(drag::richardson_zaki_cd_re(eps, re) / re / cd_eq6, 1.0, 1e-12) << eps << " " << re;
       // Gibilaro et al. (1985): bed pressure gradient ~ eps^-4.8, i.e. Cd ~ eps^-2.8 at fixed eps Re.
       const double x = eps * re;
-      EXPECT_NEAR(richardson_zaki_cd_re(eps, re) / re / (richardson_zaki_cd_re(1.0, x) / x), std::pow(eps, -2.8),
+      EXPECT_NEAR(drag::richardson_zaki_cd_re(eps, re) / re / (drag::richardson_zaki_cd_re(1.0, x) / x), std::pow(eps, -2.8),
                   1e-12 * std::pow(eps, -2.8));
     }
   // Gibilaro's single sphere: Cd = 4/3 (17.3/Re + 0.336) at eps = 1.
-  EXPECT_NEAR(richardson_zaki_cd_re(1.0, 50.0) / 50.0, 4.0 / 3.0 * (17.3 / 50.0 + 0.336), 0.004);
+  EXPECT_NEAR(drag::richardson_zaki_cd_re(1.0, 50.0) / 50.0, 4.0 / 3.0 * (17.3 / 50.0 + 0.336), 0.004);
 }
 
 TEST(DragLaws, DiFeliceVoidageFunction) {
-  EXPECT_DOUBLE_EQ(di_felice_exponent(std::pow(10.0, 1.5)), 3.7 - 0.65);  // eq. 8 at its minimum
-  EXPECT_NEAR(di_felice_exponent(1e-6), 3.7, 1e-6);
-  EXPECT_NEAR(di_felice_exponent(1e9), 3.7, 1e-6);
+  EXPECT_DOUBLE_EQ(drag::di_felice_exponent(std::pow(10.0, 1.5)), 3.7 - 0.65);  // eq. 8 at its minimum
+  EXPECT_NEAR(drag::di_felice_exponent(1e-6), 3.7, 1e-6);
+  EXPECT_NEAR(drag::di_felice_exponent(1e9), 3.7, 1e-6);
   // Di Felice's force F = Cd(x) pi d^2/8 rho eps^2 w^2 eps^-chi (x = eps Re); model-A drag = eps F.
   const auto df = law("model = \"di_felice\"");
   for (double eps : {0.4, 0.7, 1.0}) {
     const auto s = at_reynolds(40.0, eps);
     const double x = 40.0 * eps, w = s.slip_speed_m_per_s;
     const double cd_dallavalle = std::pow(0.63 + 4.8 / std::sqrt(x), 2);
-    const double force = cd_dallavalle * pi * d * d / 8 * rho * eps * eps * w * w * std::pow(eps, -di_felice_exponent(x));
+    const double force = cd_dallavalle * pi * d * d / 8 * rho * eps * eps * w * w * std::pow(eps, -drag::di_felice_exponent(x));
     EXPECT_NEAR(df->coefficient(s) * w / (eps * force), 1.0, 1e-12) << eps;
   }
 }
 
 TEST(DragLaws, SwitchesAreWhereTheyShouldBe) {
   // Wen-Yu's Cd switch at eps Re = 1000 is continuous to 0.5 % (24/1000 (1 + 0.15 1000^0.687) = 0.438).
-  EXPECT_NEAR(wen_yu_cd_re(1000 * (1 - 1e-12)) / wen_yu_cd_re(1000 * (1 + 1e-12)), 1.0, 0.005);
+  EXPECT_NEAR(drag::wen_yu_cd_re(1000 * (1 - 1e-12)) / drag::wen_yu_cd_re(1000 * (1 + 1e-12)), 1.0, 0.005);
   // Gidaspow switches from Ergun to Wen-Yu exactly at eps = 0.8, with a jump; the blend has none.
   const auto gidaspow = law("model = \"gidaspow\"");
   const auto blend = law("model = \"huilin_gidaspow\"");
   for (double re : {1.0, 100.0}) {
     auto at = [&](const DragLaw& l, double eps) { return l.coefficient(at_reynolds(re, eps)); };
-    EXPECT_DOUBLE_EQ(at(*gidaspow, 0.8 - 1e-9), ergun_coefficient(at_reynolds(re, 0.8 - 1e-9)));
-    EXPECT_DOUBLE_EQ(at(*gidaspow, 0.8), wen_yu_coefficient(at_reynolds(re, 0.8)));
+    EXPECT_DOUBLE_EQ(at(*gidaspow, 0.8 - 1e-9), drag::ergun_beta(0.8 - 1e-9, re, mu, d));
+    EXPECT_DOUBLE_EQ(at(*gidaspow, 0.8), drag::wen_yu_beta(0.8, re, mu, d));
     EXPECT_GT(std::abs(at(*gidaspow, 0.8 - 1e-9) / at(*gidaspow, 0.8) - 1.0), 0.05) << re;  // the known jump
     EXPECT_NEAR(at(*blend, 0.8 - 1e-9) / at(*blend, 0.8 + 1e-9), 1.0, 1e-6) << re;
     // Smooth: its slope over [0.7, 0.9] stays bounded by the Ergun-Wen-Yu difference times 262.5/pi.
     double worst = 0;
     for (double eps = 0.7; eps < 0.9; eps += 1e-4)
       worst = std::max(worst, std::abs(at(*blend, eps + 1e-4) - at(*blend, eps)) / 1e-4);
-    const double gap = std::abs(ergun_coefficient(at_reynolds(re, 0.8)) - wen_yu_coefficient(at_reynolds(re, 0.8)));
+    const double gap = std::abs(drag::ergun_beta(0.8, re, mu, d) - drag::wen_yu_beta(0.8, re, mu, d));
     EXPECT_LT(worst, 1.2 * 262.5 / pi * gap + 10 * at(*blend, 0.8)) << re;
-    EXPECT_NEAR(huilin_gidaspow_ergun_weight(0.8), 0.5, 1e-15);
+    EXPECT_NEAR(drag::huilin_gidaspow_ergun_weight(0.8), 0.5, 1e-15);
   }
 }
 
