@@ -17,6 +17,7 @@ add_library(kiln_fluid STATIC
   src/sources/registry.cpp
   src/sources/prescribed.cpp
   src/solver/settings.cpp
+  src/solver/model_catalogue.cpp
   src/solver/fluid_solver.cpp
   src/output/field_writer.cpp
   src/output/run.cpp

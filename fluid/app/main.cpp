@@ -16,6 +16,7 @@
 #include "kiln/scene/scene_file.hpp"
 #include "output/run.hpp"
 #include "solver/fluid_solver.hpp"
+#include "solver/model_catalogue.hpp"
 
 namespace {
 
@@ -36,11 +37,13 @@ int main(int argc, char** argv) {
   std::string scene;
   std::string log_level = "info";
   int threads = 0;
+  bool list_models = false;
   app.add_option("scene", scene, "scene file (TOML)")->check(CLI::ExistingFile);
   app.add_option("--out,-o", options.output_dir, "output folder (created if missing); in a coupled run also the "
                                                  "folder of the bridge socket")
       ->default_str("out");
   app.add_option("--threads,-t", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--list-models", list_models, "print every selectable model with its reference and parameters");
   app.add_flag("--check", options.check_only, "validate the scene and build the solver, run nothing (no connection)");
   app.add_option("--continue-from", options.continue_from,
                  "coupled runs: continue from this fluid_restart.h5 (written when a run stops, or every [run] "
@@ -59,6 +62,10 @@ int main(int argc, char** argv) {
   }
 
   kiln::log::setup("fluid", log_level);
+  if (list_models) {
+    std::fputs(kiln::fluid::model_catalogue_markdown().c_str(), stdout);
+    return 0;
+  }
   if (scene.empty()) {
     std::fputs(app.help().c_str(), stderr);
     return 2;

@@ -1,11 +1,8 @@
 #include "kiln/properties/vapour_diffusivity.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
-#include <stdexcept>
-#include <string>
 
+#include "kiln/registry/model_registry.hpp"
 #include "kiln/units/constants.hpp"
 
 namespace kiln {
@@ -35,10 +32,7 @@ constexpr VapourDiffusivityLaw laws[] = {
 std::span<const VapourDiffusivityLaw> vapour_diffusivity_laws() { return laws; }
 
 const VapourDiffusivityLaw& vapour_diffusivity_law(std::string_view name) {
-  const auto it = std::ranges::find(laws, name, &VapourDiffusivityLaw::name);
-  if (it == std::end(laws))
-    throw std::invalid_argument(fmt::format("unknown vapour diffusivity '{}'; valid: fuller, zhou_2025", name));
-  return *it;
+  return entry_named(vapour_diffusivity_laws(), "vapour diffusivity", name);
 }
 
 }  // namespace kiln

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "kiln/registry/model_registry.hpp"
+
 namespace kiln::detail {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -38,3 +40,15 @@ std::string closest(std::string_view word, const std::vector<std::string>& candi
 }
 
 }  // namespace kiln::detail
+
+namespace kiln {
+
+std::string unknown_name_message(std::string_view family, std::string_view name, const std::vector<std::string>& valid) {
+  const std::string hint = detail::closest(name, valid);
+  std::string list;
+  for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+  return "unknown " + std::string(family) + " '" + std::string(name) + "'" +
+         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; valid: " + list;
+}
+
+}  // namespace kiln

@@ -105,59 +105,85 @@ void require_outlet(const Params& b, const Boundaries& boundaries) {
                      inlets));
 }
 
+void read_wall(const Params& t, int side, const BoundaryDefaults&, BoundaryPatch& p) {
+  const int d = side / 2;
+  p.velocity_m_s = read_velocity_or(t, "velocity_m_s", {0, 0, 0});
+  if (p.velocity_m_s[d] != 0.0)
+    t.fail("velocity_m_s", fmt::format("a wall moves only along itself: the component normal to {} must be 0",
+                                       side_names[side]));
+  if (t.has("temperature_K")) p.temperature_K = t.number("temperature_K", quantity::temperature_K);
+}
+
+void read_inlet(const Params& t, int side, const BoundaryDefaults& def, BoundaryPatch& p) {
+  const int d = side / 2;
+  if (t.has("schedule_time_s")) {
+    if (t.has("normal_velocity_m_s") || t.has("velocity_m_s"))
+      t.fail("schedule_time_s", "a scheduled inlet takes its velocity from schedule_normal_velocity_m_s: "
+                                "remove normal_velocity_m_s / velocity_m_s");
+    p.schedule_time_s = t.numbers("schedule_time_s", quantity::time_s);
+    p.schedule_normal_velocity_m_s =
+        t.numbers("schedule_normal_velocity_m_s", quantity::speed_m_per_s, p.schedule_time_s.size());
+    if (p.schedule_time_s.empty()) t.fail("schedule_time_s", "give at least one time");
+    for (std::size_t k = 1; k < p.schedule_time_s.size(); ++k)
+      if (!(p.schedule_time_s[k] > p.schedule_time_s[k - 1]))
+        t.fail("schedule_time_s", "the times must increase strictly");
+    p.normal_axis = d;
+    p.inward_sign = side % 2 == 0 ? 1.0 : -1.0;
+    p.velocity_m_s[d] = p.inward_sign * p.scheduled_normal_velocity(0.0);
+  } else if (t.has("normal_velocity_m_s")) {
+    const double un = t.number("normal_velocity_m_s", quantity::speed_m_per_s);
+    p.velocity_m_s[d] = side % 2 == 0 ? un : -un;
+  } else {
+    p.velocity_m_s = read_velocity(t, "velocity_m_s");
+    const double inward = side % 2 == 0 ? p.velocity_m_s[d] : -p.velocity_m_s[d];
+    if (inward < 0.0)
+      t.fail("velocity_m_s", fmt::format("an inlet on {} needs a velocity pointing into the domain", side_names[side]));
+  }
+  p.temperature_K = t.number_or("temperature_K", def.temperature_K, quantity::temperature_K);
+  p.vapour_mass_fraction = read_vapour_mass_fraction(t, *p.temperature_K, def.pressure_Pa, def.vapour_mass_fraction);
+}
+
+void read_outlet(const Params& t, int, const BoundaryDefaults& def, BoundaryPatch& p) {
+  p.pressure_Pa = t.number_or("pressure_Pa", def.pressure_Pa, quantity::pressure_Pa);
+  p.temperature_K = t.number_or("backflow_temperature_K", def.temperature_K, quantity::temperature_K);
+  p.vapour_mass_fraction = t.number_or("backflow_vapour_mass_fraction", def.vapour_mass_fraction, quantity::mass_fraction);
+}
+
+void read_nothing(const Params&, int, const BoundaryDefaults&, BoundaryPatch&) {}
+
+// The order is that of the valid names in the error for an unknown type.
+constexpr BoundaryTypeEntry types[] = {
+    {"wall", "no-slip wall, adiabatic or at a fixed temperature", BoundaryType::wall,
+     "velocity_m_s [m/s] ([0, 0, 0]): tangential only, a moving lid; temperature_K [K] (absent: adiabatic)",
+     "x_min = { type = \"wall\", temperature_K = 350.0 }", read_wall},
+    {"inlet", "gas in at a given (interstitial) velocity, temperature and humidity", BoundaryType::inlet,
+     "velocity_m_s [m/s] (pointing in) or normal_velocity_m_s [m/s] (>= 0) or schedule_time_s [s] with "
+     "schedule_normal_velocity_m_s [m/s]; temperature_K [K] (initial); vapour_mass_fraction [-] (initial) or "
+     "relative_humidity [-]",
+     "x_min = { type = \"inlet\", normal_velocity_m_s = 1.0, temperature_K = 413.0 }", read_inlet},
+    {"outlet", "fixed static pressure (hydrostatic along the outlet); backflow enters at the given state",
+     BoundaryType::outlet,
+     "pressure_Pa [Pa] (initial): at the height of origin_m; backflow_temperature_K [K] (initial); "
+     "backflow_vapour_mass_fraction [-] (initial)",
+     "x_max = { type = \"outlet\", pressure_Pa = 101325.0 }", read_outlet},
+    {"symmetry", "mirror plane: no normal flow, no normal gradient", BoundaryType::symmetry, "",
+     "y_min = { type = \"symmetry\" }", read_nothing},
+    {"periodic", "the gas leaving one side enters the opposite one; both sides of the direction", BoundaryType::periodic,
+     "", "z_min = { type = \"periodic\" }", read_nothing},
+};
+
 BoundaryPatch read_patch(const Params& t, std::string name, int side, const BoundaryDefaults& def) {
+  const auto& row = entry_named(boundary_types(), "boundary", t, "type");
   BoundaryPatch p;
   p.name = std::move(name);
-  const std::string type = t.choice("type", {"wall", "inlet", "outlet", "symmetry", "periodic"});
-  const int d = side / 2;
-  if (type == "wall") {
-    p.type = BoundaryType::wall;
-    p.velocity_m_s = read_velocity_or(t, "velocity_m_s", {0, 0, 0});
-    if (p.velocity_m_s[d] != 0.0)
-      t.fail("velocity_m_s", fmt::format("a wall moves only along itself: the component normal to {} must be 0",
-                                         side_names[side]));
-    if (t.has("temperature_K")) p.temperature_K = t.number("temperature_K", quantity::temperature_K);
-  } else if (type == "inlet") {
-    p.type = BoundaryType::inlet;
-    if (t.has("schedule_time_s")) {
-      if (t.has("normal_velocity_m_s") || t.has("velocity_m_s"))
-        t.fail("schedule_time_s", "a scheduled inlet takes its velocity from schedule_normal_velocity_m_s: "
-                                  "remove normal_velocity_m_s / velocity_m_s");
-      p.schedule_time_s = t.numbers("schedule_time_s", quantity::time_s);
-      p.schedule_normal_velocity_m_s =
-          t.numbers("schedule_normal_velocity_m_s", quantity::speed_m_per_s, p.schedule_time_s.size());
-      if (p.schedule_time_s.empty()) t.fail("schedule_time_s", "give at least one time");
-      for (std::size_t k = 1; k < p.schedule_time_s.size(); ++k)
-        if (!(p.schedule_time_s[k] > p.schedule_time_s[k - 1]))
-          t.fail("schedule_time_s", "the times must increase strictly");
-      p.normal_axis = d;
-      p.inward_sign = side % 2 == 0 ? 1.0 : -1.0;
-      p.velocity_m_s[d] = p.inward_sign * p.scheduled_normal_velocity(0.0);
-    } else if (t.has("normal_velocity_m_s")) {
-      const double un = t.number("normal_velocity_m_s", quantity::speed_m_per_s);
-      p.velocity_m_s[d] = side % 2 == 0 ? un : -un;
-    } else {
-      p.velocity_m_s = read_velocity(t, "velocity_m_s");
-      const double inward = side % 2 == 0 ? p.velocity_m_s[d] : -p.velocity_m_s[d];
-      if (inward < 0.0)
-        t.fail("velocity_m_s", fmt::format("an inlet on {} needs a velocity pointing into the domain", side_names[side]));
-    }
-    p.temperature_K = t.number_or("temperature_K", def.temperature_K, quantity::temperature_K);
-    p.vapour_mass_fraction = read_vapour_mass_fraction(t, *p.temperature_K, def.pressure_Pa, def.vapour_mass_fraction);
-  } else if (type == "outlet") {
-    p.type = BoundaryType::outlet;
-    p.pressure_Pa = t.number_or("pressure_Pa", def.pressure_Pa, quantity::pressure_Pa);
-    p.temperature_K = t.number_or("backflow_temperature_K", def.temperature_K, quantity::temperature_K);
-    p.vapour_mass_fraction = t.number_or("backflow_vapour_mass_fraction", def.vapour_mass_fraction, quantity::mass_fraction);
-  } else if (type == "symmetry") {
-    p.type = BoundaryType::symmetry;
-  } else {
-    p.type = BoundaryType::periodic;
-  }
+  p.type = row.type;
+  row.read(t, side, def, p);
   return p;
 }
 
 }  // namespace
+
+std::span<const BoundaryTypeEntry> boundary_types() { return types; }
 
 Boundaries read_boundaries(const Params& fluid, const Layout& layout, const BoundaryDefaults& defaults) {
   const auto b = fluid.table("boundaries");

@@ -3,10 +3,12 @@
 // (the lateral inlets of a silo, an outlet slot). Scene keys: docs/fluid.md, "[fluid.boundaries]".
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "grid/layout.hpp"
+#include "kiln/registry/model_registry.hpp"
 #include "kiln/scene/params.hpp"
 
 namespace kiln::fluid {
@@ -39,6 +41,18 @@ struct BoundaryDefaults {
   double vapour_mass_fraction = 0.0;
   double pressure_Pa = 101325.0;
 };
+
+/// The registry of boundary types ([fluid.boundaries] side = { type = "..." }, and patches): each row
+/// reads its keys into the patch. Listed by kiln-fluid --list-models.
+struct BoundaryTypeEntry {
+  std::string_view name;
+  std::string_view reference;  // what the condition imposes
+  BoundaryType type;
+  std::string_view parameters;
+  std::string_view example;  // one side of [fluid.boundaries]
+  void (*read)(const Params& table, int side, const BoundaryDefaults& defaults, BoundaryPatch& patch);
+};
+std::span<const BoundaryTypeEntry> boundary_types();
 
 /// Side numbering: side = 2 d + (0 at the min end, 1 at the max end) for direction d.
 inline constexpr std::array<const char*, 6> side_names{"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};

@@ -1,8 +1,8 @@
 #include "equations/limiters.hpp"
 
 #include <array>
-#include <stdexcept>
-#include <string>
+
+#include "kiln/registry/model_registry.hpp"
 
 namespace kiln::fluid {
 
@@ -18,12 +18,6 @@ constexpr std::array<Limiter, 5> table{{
 
 std::span<const Limiter> limiters() { return table; }
 
-const Limiter& limiter_named(std::string_view name) {
-  for (const auto& l : table)
-    if (l.name == name) return l;
-  std::string valid;
-  for (const auto& l : table) valid += std::string(valid.empty() ? "" : ", ") + std::string(l.name);
-  throw std::invalid_argument("unknown limiter '" + std::string(name) + "'; valid: " + valid);
-}
+const Limiter& limiter_named(std::string_view name) { return entry_named(limiters(), "limiter", name); }
 
 }  // namespace kiln::fluid

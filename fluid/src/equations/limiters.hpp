@@ -35,8 +35,9 @@ inline double limiter_superbee(double r) {
   return a > b ? a : b;
 }
 
+/// The registry of limiters ([fluid.numerics] scalar_limiter = "...").
 std::span<const Limiter> limiters();
-/// Throws std::invalid_argument naming the valid limiters.
+/// Throws std::invalid_argument naming the valid limiters (kiln/registry/model_registry.hpp).
 const Limiter& limiter_named(std::string_view name);
 
 }  // namespace kiln::fluid

@@ -34,9 +34,7 @@ HumidAirGas::HumidAirGas(const Params& p) : pressure_(p.number_or("pressure_Pa",
   rho_ = humid_air::density(T, pressure_, Y);
   cp_ = humid_air::heat_capacity(T, Y);
   gas_constant_ = pressure_ / (rho_ * T);
-  std::vector<std::string> names;
-  for (const auto& l : vapour_diffusivity_laws()) names.emplace_back(l.name);
-  law_ = &vapour_diffusivity_law(p.choice_or("vapour_diffusivity", "fuller", names));
+  law_ = &entry_named_or(vapour_diffusivity_laws(), "vapour diffusivity", p, "vapour_diffusivity", "fuller");
 }
 
 void HumidAirGas::evaluate(std::span<const double> T, std::span<double> mu, std::span<double> k,

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "equations/limiters.hpp"
+#include "kiln/registry/model_registry.hpp"
 #include "kiln/scene/humidity.hpp"
 #include "kiln/scene/quantities.hpp"
 #include "kiln/scene/vectors.hpp"
@@ -42,9 +43,7 @@ FluidSettings read_settings(const Params& fluid, double gas_pressure_Pa) {
     s.pressure.relative_tolerance = t->number_or("pressure_tolerance", s.pressure.relative_tolerance, Range::open(0, 1));
     s.pressure.max_iterations =
         static_cast<int>(t->integer_or("pressure_max_iterations", s.pressure.max_iterations, Range::closed(1, 100000)));
-    std::vector<std::string> names;
-    for (const auto& l : limiters()) names.emplace_back(l.name);
-    s.scalar_limiter = t->choice_or("scalar_limiter", s.scalar_limiter, names);
+    s.scalar_limiter = entry_named_or(limiters(), "limiter", *t, "scalar_limiter", s.scalar_limiter).name;
   }
   return s;
 }

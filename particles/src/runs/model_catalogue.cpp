@@ -7,6 +7,7 @@
 #include "heat/transfer_correlation.hpp"
 #include "insertion/insertion.hpp"
 #include "ode/batch_integrator.hpp"
+#include "state/distribution.hpp"
 #include "walls/registry.hpp"
 
 namespace kiln::particles {
@@ -22,6 +23,8 @@ std::string model_catalogue_markdown() {
   out += describe_family(walls::wall_types(), "DEM walls (`type = ...`)", "[walls]");
   out += describe_family(insertion::insertion_types(), "DEM insertion (`type = ...`)", "[insertion]");
   out += describe_family(contact_heat::contact_heat_models(), "Contact heat", "contact_heat");
+  out += describe_family(Distribution::kinds(), "Per-particle property distributions (any number drawn per particle)",
+                         "particles.diameter_m", "distribution");
   return out;
 }
 

@@ -12,36 +12,59 @@ Distribution Distribution::fixed(double value) {
   return d;
 }
 
+void Distribution::read_monodisperse(const Params& t, Range range, Distribution& d) { d.a_ = t.number("value", range); }
+
+void Distribution::read_uniform(const Params& t, Range range, Distribution& d) {
+  d.kind_ = Kind::uniform;
+  d.a_ = t.number("min", range);
+  d.b_ = t.number("max", range);
+  if (d.b_ < d.a_) t.fail("max", "must not be below min");
+}
+
+void Distribution::read_normal(const Params& t, Range range, Distribution& d) {
+  d.kind_ = Kind::normal;
+  d.a_ = t.number("mean", range);
+  d.b_ = t.number("std", Range::non_negative());
+}
+
+void Distribution::read_log_normal(const Params& t, Range range, Distribution& d) {
+  d.kind_ = Kind::log_normal;
+  d.a_ = t.number("median", range);
+  d.b_ = t.number("geometric_std", Range::at_least(1.0));
+}
+
+void Distribution::read_discrete(const Params& t, Range range, Distribution& d) {
+  d.kind_ = Kind::discrete;
+  d.values_ = t.numbers("values", range);
+  if (d.values_.empty()) t.fail("values", "needs at least one value");
+  d.weights_ =
+      t.numbers_or("weights", std::vector<double>(d.values_.size(), 1.0), Range::non_negative(), d.values_.size());
+  if (std::accumulate(d.weights_.begin(), d.weights_.end(), 0.0) <= 0) t.fail("weights", "must not all be zero");
+}
+
+std::span<const DistributionEntry> Distribution::kinds() {
+  static constexpr DistributionEntry table[] = {
+      {"monodisperse", "every particle the same", "value", "distribution = \"monodisperse\"\nvalue = 3.0e-3",
+       read_monodisperse},
+      {"uniform", "uniform between min and max", "min, max", "distribution = \"uniform\"\nmin = 2.0e-3\nmax = 4.0e-3",
+       read_uniform},
+      {"normal", "normal, truncated to the allowed range by rejection", "mean, std",
+       "distribution = \"normal\"\nmean = 3.0e-3\nstd = 3.0e-4", read_normal},
+      {"log_normal", "log-normal: ln x normal with median m and ln-space std ln g (g > 1)", "median, geometric_std",
+       "distribution = \"log_normal\"\nmedian = 3.0e-3\ngeometric_std = 1.3", read_log_normal},
+      {"discrete", "the given values with weights by number (default equal)", "values, weights",
+       "distribution = \"discrete\"\nvalues = [2.0e-3, 4.0e-3]\nweights = [3.0, 1.0]", read_discrete},
+  };
+  return table;
+}
+
 Distribution Distribution::from_scene(const Params& p, std::string_view key, Range range) {
   Distribution d;
   d.range_ = range;
   if (!p.has(key)) p.fail(key, "missing; expected a number or a distribution table");
   if (p.is_table(key)) {
     const auto t = p.optional_table(key);
-    const std::string kind = t->choice("distribution", {"monodisperse", "uniform", "normal", "log_normal", "discrete"});
-    if (kind == "monodisperse") {
-      d.a_ = t->number("value", range);
-    } else if (kind == "uniform") {
-      d.kind_ = Kind::uniform;
-      d.a_ = t->number("min", range);
-      d.b_ = t->number("max", range);
-      if (d.b_ < d.a_) t->fail("max", "must not be below min");
-    } else if (kind == "normal") {
-      d.kind_ = Kind::normal;
-      d.a_ = t->number("mean", range);
-      d.b_ = t->number("std", Range::non_negative());
-    } else if (kind == "log_normal") {
-      d.kind_ = Kind::log_normal;
-      d.a_ = t->number("median", range);
-      d.b_ = t->number("geometric_std", Range::at_least(1.0));
-    } else {
-      d.kind_ = Kind::discrete;
-      d.values_ = t->numbers("values", range);
-      if (d.values_.empty()) t->fail("values", "needs at least one value");
-      d.weights_ = t->numbers_or("weights", std::vector<double>(d.values_.size(), 1.0), Range::non_negative(),
-                                 d.values_.size());
-      if (std::accumulate(d.weights_.begin(), d.weights_.end(), 0.0) <= 0) t->fail("weights", "must not all be zero");
-    }
+    entry_named(kinds(), "distribution", *t, "distribution").read(*t, range, d);
     t->reject_unread_keys();
     return d;
   }

@@ -8,14 +8,29 @@
 //   { distribution = "discrete", values = [...], weights = [...] }  (weights by number)
 #include <memory>
 #include <random>
+#include <span>
 #include <vector>
 
+#include "kiln/registry/model_registry.hpp"
 #include "kiln/scene/params.hpp"
 
 namespace kiln::particles {
 
+class Distribution;
+
+/// A row of the registry of distributions (`distribution = "..."`), listed by --list-models.
+struct DistributionEntry {
+  std::string_view name;
+  std::string_view reference;
+  std::string_view parameters;
+  std::string_view example;  // a key of some particle table
+  void (*read)(const Params& table, Range range, Distribution& d);
+};
+
 class Distribution {
  public:
+  /// The registry: one row per `distribution = "..."`.
+  static std::span<const DistributionEntry> kinds();
   /// Reads `key` of `p` as a number or a distribution table; every drawn value must be in `range`.
   static Distribution from_scene(const Params& p, std::string_view key, Range range);
   static Distribution fixed(double value);
@@ -29,6 +44,11 @@ class Distribution {
 
  private:
   enum class Kind { fixed, uniform, normal, log_normal, discrete };
+  static void read_monodisperse(const Params& t, Range range, Distribution& d);
+  static void read_uniform(const Params& t, Range range, Distribution& d);
+  static void read_normal(const Params& t, Range range, Distribution& d);
+  static void read_log_normal(const Params& t, Range range, Distribution& d);
+  static void read_discrete(const Params& t, Range range, Distribution& d);
   Kind kind_ = Kind::fixed;
   double a_ = 0, b_ = 0;
   std::vector<double> values_, weights_;

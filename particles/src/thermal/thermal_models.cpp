@@ -8,26 +8,20 @@ namespace kiln::particles {
 
 namespace {
 
-std::vector<std::string> diffusivity_names() {
-  std::vector<std::string> names;
-  for (const auto& law : vapour_diffusivity_laws()) names.emplace_back(law.name);
-  return names;
-}
-
 // [mass_transfer] may name its own correlation; otherwise the heat-transfer one is reused with Sc.
 std::unique_ptr<TransferCorrelation> mass_transfer_model(const SceneFile& scene, ThermalModels& m) {
   auto table = scene.optional_table("mass_transfer");
-  std::string law = "fuller";
+  m.vapour_diffusivity = table ? &entry_named_or(vapour_diffusivity_laws(), "vapour diffusivity", *table,
+                                                 "vapour_diffusivity", "fuller")
+                               : &vapour_diffusivity_law("fuller");
   std::unique_ptr<TransferCorrelation> correlation;
   if (table) {
-    law = table->choice_or("vapour_diffusivity", "fuller", diffusivity_names());
     if (table->has("model")) {
       correlation = select<TransferCorrelation>(transfer_correlations(), "mass transfer", *table);
     } else {
       table->reject_unread_keys();
     }
   }
-  m.vapour_diffusivity = &vapour_diffusivity_law(law);
   spdlog::info("vapour diffusivity: {} ({})", m.vapour_diffusivity->name, m.vapour_diffusivity->reference);
   if (!correlation) {
     if (!scene.has("heat_transfer"))

@@ -6,8 +6,10 @@
 // test constructs every row from its example). select() reads `model = "..."` from a scene table,
 // builds the model, rejects any key the model did not read, and logs the choice.
 #include <algorithm>
+#include <concepts>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +21,9 @@
 #include "kiln/scene/params.hpp"
 
 namespace kiln {
+
+/// "unknown <family> '<name>' (did you mean '<closest>'?); valid: a, b, c" (kiln/scene/suggest).
+std::string unknown_name_message(std::string_view family, std::string_view name, const std::vector<std::string>& valid);
 
 template <class Model>
 struct ModelEntry {
@@ -34,20 +39,48 @@ std::unique_ptr<Model> make(const Params& p) {
   return std::make_unique<Impl>(p);
 }
 
-template <class Model>
-std::vector<std::string> names_of(std::span<const ModelEntry<Model>> table) {
+/// A row of any registry table: ModelEntry, or a row that carries a function or a reader instead of
+/// `create` (flux limiters, vapour diffusivities, boundary types, distributions). Every family is
+/// chosen by name through these same functions, so an unknown name gets the same error everywhere:
+/// file:line, "did you mean ...?" and the valid names.
+template <class Row>
+concept RegistryRow = requires(const Row& r) {
+  { r.name } -> std::convertible_to<std::string_view>;
+  { r.reference } -> std::convertible_to<std::string_view>;
+};
+
+template <RegistryRow Row>
+std::vector<std::string> names_of(std::span<const Row> table) {
   std::vector<std::string> names;
   for (const auto& e : table) names.emplace_back(e.name);
   return names;
 }
 
-template <class Model>
-const ModelEntry<Model>& entry_named(std::span<const ModelEntry<Model>> table, std::string_view family,
-                                     const Params& p, std::string_view key = "model") {
+/// The row named by `p[key]` (a scene error naming the valid names when there is none).
+template <RegistryRow Row>
+const Row& entry_named(std::span<const Row> table, std::string_view family, const Params& p,
+                       std::string_view key = "model") {
   const std::string name = p.choice(key, names_of(table));
-  const auto it = std::ranges::find(table, std::string_view{name}, &ModelEntry<Model>::name);
+  const auto it = std::ranges::find(table, std::string_view{name}, &Row::name);
   (void)family;
   return *it;
+}
+
+/// The row called `name`, for names that do not come from a scene (defaults, settings already
+/// checked): std::invalid_argument with the suggestion and the valid names when there is none.
+template <RegistryRow Row>
+const Row& entry_named(std::span<const Row> table, std::string_view family, std::string_view name) {
+  const auto it = std::ranges::find(table, name, &Row::name);
+  if (it != table.end()) return *it;
+  throw std::invalid_argument(unknown_name_message(family, name, names_of(table)));
+}
+
+/// The same with a default when `p` has no `key`.
+template <RegistryRow Row>
+const Row& entry_named_or(std::span<const Row> table, std::string_view family, const Params& p, std::string_view key,
+                          std::string_view fallback) {
+  if (p.has(key)) return entry_named(table, family, p, key);
+  return entry_named(table, family, fallback);
 }
 
 /// Builds the model named by `p[key]` from `table`; the table `p` must hold nothing else.
@@ -61,15 +94,20 @@ std::unique_ptr<Model> select(std::span<const ModelEntry<Model>> table, std::str
   return model;
 }
 
-/// Markdown section describing a family, used by --list-models and docs/models.md.
-template <class Model>
-std::string describe_family(std::span<const ModelEntry<Model>> table, std::string_view family,
-                            std::string_view table_name) {
-  std::string out = fmt::format("## {} (`[{}] model = ...`)\n\n", family, table_name);
+/// Markdown section describing a family, used by --list-models and docs/models.md. Rows without
+/// parameters or an example (a bare function) show `key = "name"` as their example.
+template <RegistryRow Row>
+std::string describe_family(std::span<const Row> table, std::string_view family, std::string_view table_name,
+                            std::string_view key = "model") {
+  std::string out = fmt::format("## {} (`[{}] {} = ...`)\n\n", family, table_name, key);
   for (const auto& e : table) {
     out += fmt::format("### `{}`\n\n{}\n\n", e.name, e.reference);
-    if (!e.parameters.empty()) out += fmt::format("Parameters: {}\n\n", e.parameters);
-    out += fmt::format("```toml\n[{}]\n{}\n```\n\n", table_name, e.example);
+    if constexpr (requires { e.parameters; })
+      if (!e.parameters.empty()) out += fmt::format("Parameters: {}\n\n", e.parameters);
+    if constexpr (requires { e.example; })
+      out += fmt::format("```toml\n[{}]\n{}\n```\n\n", table_name, e.example);
+    else
+      out += fmt::format("```toml\n[{}]\n{} = \"{}\"\n```\n\n", table_name, key, e.name);
   }
   return out;
 }
