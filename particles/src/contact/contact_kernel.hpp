@@ -4,11 +4,14 @@
 // its own friction limit) as a small struct `Law` with
 //   static constexpr int stride;                                       // history doubles per contact
 //   NormalForce normal(double delta, double vn, double r_eff, double m_eff, double* hist) const;
-//   void limit(Vec3& ft, Vec3& spring, const Vec3& vt, const NormalForce& nf, double* hist) const;
-// which the compiler inlines into these loops (one virtual call per list and step, none per pair).
+//   void limit(Vec3& ft, Vec3& spring, const Vec3& vt, const NormalForce& nf, double* hist, double mu) const;
+//                                                 // optional: the Coulomb limit when absent
+// which the compiler inlines into these loops (one virtual call per list and step, none per pair),
+// and derives from LawContact<Law> (below) with its constructor and time scales.
 #include <algorithm>
 #include <cmath>
 
+#include "contact/contact_keys.hpp"
 #include "contact/contact_model.hpp"
 
 namespace kiln::particles::contact {
@@ -26,7 +29,10 @@ inline Vec3 resolve(const Law& law, double mu, const Vec3& n, double delta, cons
   s -= dem::dot(s, n) * n;  // keep the spring in the current tangent plane (Cundall & Strack 1979)
   s += dt * vt;
   Vec3 ft = (-nf.kt) * s - nf.gt * vt;
-  law.limit(ft, s, vt, nf, hist, mu);
+  if constexpr (requires { law.limit(ft, s, vt, nf, hist, mu); })
+    law.limit(ft, s, vt, nf, hist, mu);
+  else
+    coulomb_limit(mu, ft, s, vt, nf);
   hist[0] = s.x; hist[1] = s.y; hist[2] = s.z;
   fn_elastic = nf.elastic;
   return nf.total * n + ft;
@@ -155,5 +161,21 @@ void wall_loop(const Law& law, const Friction& fr, dem::WallContext& c, std::int
     }
   }
 }
+
+/// The ContactModel of a normal law: the particle and wall loops over its pair and wall parameters.
+/// A model sets pair_, wall_ and friction_ in its constructor and gives its time scales.
+template <class Law>
+class LawContact : public ContactModel {
+ public:
+  [[nodiscard]] int history_stride() const override { return Law::stride; }
+  void pair_forces(dem::PairContext& c, int range) const override { pair_loop(pair_, friction_.particles, c, range); }
+  void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const override {
+    wall_loop(wall_, friction_.walls, c, s0, s1);
+  }
+
+ protected:
+  Law pair_, wall_;
+  FrictionPair friction_;
+};
 
 }  // namespace kiln::particles::contact

@@ -1,7 +1,5 @@
 #include "contact/hertz_mindlin.hpp"
 
-#include "contact/contact_kernel.hpp"
-
 namespace kiln::particles::contact {
 
 HertzMindlin::HertzMindlin(const Params& p) {
@@ -17,11 +15,6 @@ HertzMindlin::HertzMindlin(const Params& p) {
   wall_ = {effective_modulus(youngs_, poisson_, ew, nuw), effective_shear_modulus(youngs_, poisson_, ew, nuw),
            damping_ratio_from_restitution(e_wall), 0};
   for (auto* law : {&pair_, &wall_}) law->damping_ratio_t = std::sqrt(4.0 * law->g_star / law->e_star);
-}
-
-void HertzMindlin::pair_forces(dem::PairContext& c, int range) const { pair_loop(pair_, friction_.particles, c, range); }
-void HertzMindlin::wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const {
-  wall_loop(wall_, friction_.walls, c, s0, s1);
 }
 
 TimeScales HertzMindlin::time_scales(double radius_m, double mass_kg, double speed) const {

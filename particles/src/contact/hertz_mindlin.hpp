@@ -11,8 +11,7 @@
 // Coulomb limit |Ft| <= mu Fn (Li-Mason eq. 3); rolling friction by constant directional torque.
 #include <cmath>
 
-#include "contact/contact_keys.hpp"
-#include "contact/contact_model.hpp"
+#include "contact/contact_kernel.hpp"
 
 namespace kiln::particles::contact {
 
@@ -50,24 +49,17 @@ struct HertzLaw {
     f.gt = cn * damping_ratio_t;
     return f;
   }
-  void limit(Vec3& ft, Vec3& s, const Vec3& vt, const NormalForce& nf, double*, double mu) const {
-    coulomb_limit(mu, ft, s, vt, nf);
-  }
 };
 
-class HertzMindlin final : public ContactModel {
+class HertzMindlin final : public LawContact<HertzLaw> {
  public:
   explicit HertzMindlin(const Params& p);
-  void pair_forces(dem::PairContext& c, int range) const override;
-  void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const override;
   [[nodiscard]] TimeScales time_scales(double radius_m, double mass_kg, double speed) const override;
   [[nodiscard]] double pair_modulus_Pa() const override { return pair_.e_star; }
   [[nodiscard]] double wall_modulus_Pa() const override { return wall_.e_star; }
 
  private:
   double youngs_ = 0, poisson_ = 0;
-  HertzLaw pair_, wall_;
-  FrictionPair friction_;
 };
 
 }  // namespace kiln::particles::contact

@@ -1,7 +1,5 @@
 #include "contact/linear_spring_dashpot.hpp"
 
-#include "contact/contact_kernel.hpp"
-
 namespace kiln::particles::contact {
 
 LinearSpringDashpot::LinearSpringDashpot(const Params& p) {
@@ -13,11 +11,6 @@ LinearSpringDashpot::LinearSpringDashpot(const Params& p) {
   friction_ = read_friction(p);
   pair_ = {kn, ratio * kn, damping_ratio_from_restitution(e)};
   wall_ = {kw, ratio * kw, damping_ratio_from_restitution(e_wall)};
-}
-
-void LinearSpringDashpot::pair_forces(dem::PairContext& c, int range) const { pair_loop(pair_, friction_.particles, c, range); }
-void LinearSpringDashpot::wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const {
-  wall_loop(wall_, friction_.walls, c, s0, s1);
 }
 
 TimeScales LinearSpringDashpot::time_scales(double, double mass_kg, double) const {

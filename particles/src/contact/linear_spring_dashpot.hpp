@@ -4,8 +4,7 @@
 // eta_n = 2 alpha sqrt(m* K_n) with alpha = -ln e / sqrt(pi^2 + ln^2 e) gives restitution e
 // exactly; the contact then lasts t_c = pi / sqrt(K_n/m* - (eta_n / 2m*)^2). eta_t uses the same
 // damping ratio with K_t.
-#include "contact/contact_keys.hpp"
-#include "contact/contact_model.hpp"
+#include "contact/contact_kernel.hpp"
 
 namespace kiln::particles::contact {
 
@@ -32,21 +31,14 @@ struct LinearLaw {
     f.gt = 2.0 * alpha * std::sqrt(kt * m_eff);
     return f;
   }
-  void limit(Vec3& ft, Vec3& s, const Vec3& vt, const NormalForce& nf, double*, double mu) const {
-    coulomb_limit(mu, ft, s, vt, nf);
-  }
 };
 
-class LinearSpringDashpot final : public ContactModel {
+class LinearSpringDashpot final : public LawContact<LinearLaw> {
  public:
   explicit LinearSpringDashpot(const Params& p);
-  void pair_forces(dem::PairContext& c, int range) const override;
-  void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const override;
   [[nodiscard]] TimeScales time_scales(double radius_m, double mass_kg, double speed) const override;
 
  private:
-  LinearLaw pair_, wall_;
-  FrictionPair friction_;
   double e_ = 1;
 };
 

@@ -1,7 +1,5 @@
 #include "contact/walton_hysteresis.hpp"
 
-#include "contact/contact_kernel.hpp"
-
 namespace kiln::particles::contact {
 
 WaltonHysteresis::WaltonHysteresis(const Params& p) {
@@ -15,11 +13,6 @@ WaltonHysteresis::WaltonHysteresis(const Params& p) {
                                    Range::closed(0, friction_.walls.sliding));
   pair_ = {ep, 1.0 / (e * e), mu_d};
   wall_ = {ep * eb / (ep + eb), 1.0 / (e_wall * e_wall), mu_dw};
-}
-
-void WaltonHysteresis::pair_forces(dem::PairContext& c, int range) const { pair_loop(pair_, friction_.particles, c, range); }
-void WaltonHysteresis::wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const {
-  wall_loop(wall_, friction_.walls, c, s0, s1);
 }
 
 TimeScales WaltonHysteresis::time_scales(double radius_m, double mass_kg, double) const {

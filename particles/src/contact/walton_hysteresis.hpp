@@ -8,8 +8,7 @@
 //   tangential: F_t = min(F_t_prev + K_nl ds_t, mu F_n), static mu_s until sliding starts, then the
 //   dynamic mu_d until |F_t| falls below mu_d F_n (eq. 13-14).
 // History per contact: tangential spring (3), previous normal force, previous overlap, sliding flag.
-#include "contact/contact_keys.hpp"
-#include "contact/contact_model.hpp"
+#include "contact/contact_kernel.hpp"
 
 namespace kiln::particles::contact {
 
@@ -45,17 +44,10 @@ struct WaltonLaw {
   }
 };
 
-class WaltonHysteresis final : public ContactModel {
+class WaltonHysteresis final : public LawContact<WaltonLaw> {
  public:
   explicit WaltonHysteresis(const Params& p);
-  [[nodiscard]] int history_stride() const override { return WaltonLaw::stride; }
-  void pair_forces(dem::PairContext& c, int range) const override;
-  void wall_forces(dem::WallContext& c, std::int64_t s0, std::int64_t s1) const override;
   [[nodiscard]] TimeScales time_scales(double radius_m, double mass_kg, double speed) const override;
-
- private:
-  WaltonLaw pair_, wall_;
-  FrictionPair friction_;
 };
 
 }  // namespace kiln::particles::contact
