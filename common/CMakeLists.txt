@@ -13,6 +13,7 @@ add_library(kiln_common STATIC
   src/properties/humid_air.cpp
   src/properties/vapour_diffusivity.cpp
   src/correlations/drag.cpp
+  src/correlations/heat_transfer.cpp
   src/io/hdf5.cpp
   src/io/csv_writer.cpp
   src/io/restart_io.cpp
@@ -36,6 +37,7 @@ if(KILN_BUILD_TESTS)
       tests/properties/air_test.cpp
       tests/properties/humid_air_test.cpp
       tests/correlations/drag_test.cpp
+      tests/correlations/heat_transfer_test.cpp
       tests/io/hdf5_test.cpp
       tests/io/restart_io_test.cpp
       tests/io/output_test.cpp

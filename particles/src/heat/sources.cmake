@@ -1,6 +1,4 @@
-# Gas-particle heat and mass transfer correlations (Nu and, by analogy, Sh).
+# Gas-particle heat and mass transfer correlations (Nu and, by analogy, Sh): the registry; the
+# correlations themselves are in common (kiln/correlations/heat_transfer.hpp).
 target_sources(kiln_particles PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/ranz_marshall.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/li_mason.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/gunn.cpp
   ${CMAKE_CURRENT_LIST_DIR}/registry.cpp)

@@ -1,7 +1,8 @@
 #pragma once
 // Gas-particle transfer correlations: the Nusselt number for heat and, by the Chilton-Colburn
 // heat-mass analogy (Pr -> Sc), the Sherwood number for vapour. Selected by name in
-// [heat_transfer] and [mass_transfer]; one registry row per correlation (heat/registry.cpp).
+// [heat_transfer] and [mass_transfer]; one registry row per correlation (heat/registry.cpp), the
+// correlations themselves in common (kiln/correlations/heat_transfer.hpp).
 #include <memory>
 #include <span>
 

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "drying/evaporation.hpp"
-#include "heat/ranz_marshall.hpp"
+#include "kiln/correlations/heat_transfer.hpp"
 #include "kiln/properties/air.hpp"
 #include "kiln/properties/humid_air.hpp"
 #include "kiln/properties/vapour_diffusivity.hpp"
@@ -30,7 +30,7 @@ struct ShrinkingCore {
 
 ShrinkingCore closed_form(double crust_factor) {
   const double mu = air::viscosity(T), rho = humid_air::density(T, p, 0.0), D = fuller_diffusivity(T, p);
-  const double sh = ranz_marshall_number(rho * slip * d / mu, mu / (rho * D));
+  const double sh = heat_transfer::ranz_marshall_number(rho * slip * d / mu, mu / (rho * D));
   const double G_f = evaporation::film_conductance(d, sh, D, p, T);
   const double dPhi = std::log(p / (p - water::saturation_pressure(T)));
   const double m_crit = X_crit * dry_density * constants::pi / 6 * d * d * d;

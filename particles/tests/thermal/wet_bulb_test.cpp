@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "drying/evaporation.hpp"
-#include "heat/ranz_marshall.hpp"
+#include "kiln/correlations/heat_transfer.hpp"
 #include "kiln/properties/air.hpp"
 #include "kiln/properties/humid_air.hpp"
 #include "kiln/properties/vapour_diffusivity.hpp"
@@ -29,8 +29,8 @@ double model_wet_bulb(double Tg, double slip) {
     const double rho = humid_air::density(Tf, p, 0.0), mu = air::viscosity(Tf), k = air::conductivity(Tf);
     const double D = fuller_diffusivity(Tf, p);
     const double re = rho * slip * d / mu;
-    const double nu = ranz_marshall_number(re, humid_air::heat_capacity(Tf, 0.0) * mu / k);
-    const double sh = ranz_marshall_number(re, mu / (rho * D));
+    const double nu = heat_transfer::ranz_marshall_number(re, humid_air::heat_capacity(Tf, 0.0) * mu / k);
+    const double sh = heat_transfer::ranz_marshall_number(re, mu / (rho * D));
     const double W = evaporation::film_conductance(d, sh, D, p, Tf) * std::log(p / (p - water::saturation_pressure(Tw)));
     return constants::pi * d * k * nu * (Tg - Tw) - water::latent_heat(Tw) * W;
   };
