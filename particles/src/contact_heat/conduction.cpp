@@ -22,6 +22,33 @@ void for_each_touching_pair(const dem::ParticleArrays& p, const dem::PairList& L
   }
 }
 
+// Calls f(slot, contact, wall, wall_thermal) for every touching particle-wall contact whose wall
+// has a temperature.
+template <class F>
+void for_each_hot_wall_contact(const HeatContacts& c, F&& f) {
+  const auto& W = c.walls;
+  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
+    for (std::int32_t k = W.offset[s]; k < W.offset[s + 1]; ++k) {
+      const auto cc = static_cast<std::size_t>(k);
+      const auto w = static_cast<std::size_t>(W.wall[cc]);
+      const auto& th = *c.wall_thermal[w];
+      if (th.temperature_K && c.wall_geometry[cc].touching) f(s, cc, w, th);
+    }
+  }
+}
+
+// q [W] flows into particle i from j, or from wall w into particle s.
+void book_pair(HeatRates& out, std::size_t i, std::size_t j, double q) {
+  out.heat_W[i] += q;
+  out.heat_W[j] -= q;
+  out.gross_W += std::abs(q);
+}
+void book_wall(HeatRates& out, std::size_t s, std::size_t w, double q) {
+  out.heat_W[s] += q;
+  out.wall_W[w] -= q;
+  out.gross_W += std::abs(q);
+}
+
 }  // namespace
 
 Chaudhuri::Chaudhuri(const Params& p, bool pairs) : pairs_(pairs) {
@@ -43,80 +70,59 @@ void Chaudhuri::configure(const HeatMaterial& m) {
     throw std::invalid_argument("[contact_heat] chaudhuri needs [material] solid_conductivity_W_per_mK > 0");
 }
 
-void Chaudhuri::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, double,
-                          std::vector<double>& heat_W, double& gross_W) const {
+void Chaudhuri::pair_heat(const HeatContacts& c, HeatRates& out) const {
   if (!pairs_) return;
+  const auto& p = c.p;
+  const auto& L = c.pairs;
   const double k = material_.conductivity_W_per_mK;
-  for_each_touching_pair(p, L, domain, [&](std::size_t i, std::size_t j, std::size_t kk, double) {
+  for_each_touching_pair(p, L, c.domain, [&](std::size_t i, std::size_t j, std::size_t kk, double) {
     const double fn = L.normal_force[kk];
     if (fn <= 0) return;
     const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
     const double q = chaudhuri_conductance(k, k, hertz_contact_radius(fn, r_eff, material_.pair_modulus_Pa)) *
                      (p.temperature[j] - p.temperature[i]);
-    heat_W[i] += q;
-    heat_W[j] -= q;
-    gross_W += std::abs(q);
+    book_pair(out, i, j, q);
   });
 }
 
-void Chaudhuri::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
-                          const std::vector<dem::WallContactPoint>& geometry,
-                          std::span<const walls::WallThermal* const> wall_thermal, double, std::vector<double>& heat_W,
-                          std::vector<double>& wall_W, double& gross_W) const {
+void Chaudhuri::wall_heat(const HeatContacts& c, HeatRates& out) const {
   const double k = material_.conductivity_W_per_mK;
-  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
-    for (std::int32_t c = W.offset[s]; c < W.offset[s + 1]; ++c) {
-      const auto cc = static_cast<std::size_t>(c);
-      const auto w = static_cast<std::size_t>(W.wall[cc]);
-      const auto& th = *wall_thermal[w];
-      if (!th.temperature_K || !geometry[cc].touching || W.normal_force[cc] <= 0) continue;
-      const double kw = th.conductivity_W_per_mK > 0 ? th.conductivity_W_per_mK : k;
-      const double a = hertz_contact_radius(W.normal_force[cc], p.radius[s], material_.wall_modulus_Pa);
-      const double q = chaudhuri_conductance(k, kw, a) * (*th.temperature_K - p.temperature[s]);
-      heat_W[s] += q;
-      wall_W[w] -= q;
-      gross_W += std::abs(q);
-    }
-  }
+  for_each_hot_wall_contact(c, [&](std::size_t s, std::size_t cc, std::size_t w, const walls::WallThermal& th) {
+    const double fn = c.walls.normal_force[cc];
+    if (fn <= 0) return;
+    const double kw = th.conductivity_W_per_mK > 0 ? th.conductivity_W_per_mK : k;
+    const double a = hertz_contact_radius(fn, c.p.radius[s], material_.wall_modulus_Pa);
+    book_wall(out, s, w, chaudhuri_conductance(k, kw, a) * (*th.temperature_K - c.p.temperature[s]));
+  });
 }
 
 SunChen::SunChen(const Params&) {}
 
-void SunChen::pair_heat(const dem::ParticleArrays& p, const dem::PairList& L, const dem::Domain& domain, double dt,
-                        std::vector<double>& heat_W, double& gross_W) const {
+void SunChen::pair_heat(const HeatContacts& c, HeatRates& out) const {
+  const auto& p = c.p;
+  const double dt = c.dt;
   const double eff = std::sqrt(material_.density_kg_per_m3 * material_.heat_capacity_J_per_kgK *
                                material_.conductivity_W_per_mK);
-  for_each_touching_pair(p, L, domain, [&](std::size_t i, std::size_t j, std::size_t, double r) {
+  for_each_touching_pair(p, c.pairs, c.domain, [&](std::size_t i, std::size_t j, std::size_t, double r) {
     const double rc = lens_radius(p.radius[i], p.radius[j], r);
     const double q = sun_chen_heat_J(p.temperature[i], p.temperature[j], rc, dt, eff, eff) / dt;
-    heat_W[i] += q;
-    heat_W[j] -= q;
-    gross_W += std::abs(q);
+    book_pair(out, i, j, q);
   });
 }
 
-void SunChen::wall_heat(const dem::ParticleArrays& p, const dem::WallList& W,
-                        const std::vector<dem::WallContactPoint>& geometry,
-                        std::span<const walls::WallThermal* const> wall_thermal, double dt, std::vector<double>& heat_W,
-                        std::vector<double>& wall_W, double& gross_W) const {
+void SunChen::wall_heat(const HeatContacts& c, HeatRates& out) const {
+  const auto& p = c.p;
+  const double dt = c.dt;
   const double eff = std::sqrt(material_.density_kg_per_m3 * material_.heat_capacity_J_per_kgK *
                                material_.conductivity_W_per_mK);
-  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s) {
-    for (std::int32_t c = W.offset[s]; c < W.offset[s + 1]; ++c) {
-      const auto cc = static_cast<std::size_t>(c);
-      const auto w = static_cast<std::size_t>(W.wall[cc]);
-      const auto& th = *wall_thermal[w];
-      const auto& g = geometry[cc];
-      if (!th.temperature_K || !g.touching || g.distance >= p.radius[s]) continue;
-      const double eff_w = std::sqrt(th.density_kg_per_m3 * th.heat_capacity_J_per_kgK * th.conductivity_W_per_mK);
-      if (eff_w <= 0) continue;  // a wall without thermal properties conducts nothing
-      const double rc = plane_cut_radius(p.radius[s], p.radius[s] - g.distance);
-      const double q = sun_chen_heat_J(p.temperature[s], *th.temperature_K, rc, dt, eff, eff_w) / dt;
-      heat_W[s] += q;
-      wall_W[w] -= q;
-      gross_W += std::abs(q);
-    }
-  }
+  for_each_hot_wall_contact(c, [&](std::size_t s, std::size_t cc, std::size_t w, const walls::WallThermal& th) {
+    const auto& g = c.wall_geometry[cc];
+    if (g.distance >= p.radius[s]) return;
+    const double eff_w = std::sqrt(th.density_kg_per_m3 * th.heat_capacity_J_per_kgK * th.conductivity_W_per_mK);
+    if (eff_w <= 0) return;  // a wall without thermal properties conducts nothing
+    const double rc = plane_cut_radius(p.radius[s], p.radius[s] - g.distance);
+    book_wall(out, s, w, sun_chen_heat_J(p.temperature[s], *th.temperature_K, rc, dt, eff, eff_w) / dt);
+  });
 }
 
 std::unique_ptr<ContactHeatModel> make_wall_conduction(const Params& p) { return std::make_unique<Chaudhuri>(p, false); }

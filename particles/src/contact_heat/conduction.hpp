@@ -51,12 +51,8 @@ class Chaudhuri final : public ContactHeatModel {
   explicit Chaudhuri(const Params& p, bool pairs = true);
   void configure(const HeatMaterial& m) override;
   [[nodiscard]] bool needs_normal_force() const override { return true; }
-  void pair_heat(const dem::ParticleArrays& p, const dem::PairList& pairs, const dem::Domain& domain, double dt,
-                 std::vector<double>& heat_W, double& gross_W) const override;
-  void wall_heat(const dem::ParticleArrays& p, const dem::WallList& walls,
-                 const std::vector<dem::WallContactPoint>& geometry,
-                 std::span<const walls::WallThermal* const> wall_thermal, double dt, std::vector<double>& heat_W,
-                 std::vector<double>& wall_W, double& gross_W) const override;
+  void pair_heat(const HeatContacts& c, HeatRates& out) const override;
+  void wall_heat(const HeatContacts& c, HeatRates& out) const override;
 
  private:
   bool pairs_ = true;
@@ -66,12 +62,8 @@ class Chaudhuri final : public ContactHeatModel {
 class SunChen final : public ContactHeatModel {
  public:
   explicit SunChen(const Params& p);
-  void pair_heat(const dem::ParticleArrays& p, const dem::PairList& pairs, const dem::Domain& domain, double dt,
-                 std::vector<double>& heat_W, double& gross_W) const override;
-  void wall_heat(const dem::ParticleArrays& p, const dem::WallList& walls,
-                 const std::vector<dem::WallContactPoint>& geometry,
-                 std::span<const walls::WallThermal* const> wall_thermal, double dt, std::vector<double>& heat_W,
-                 std::vector<double>& wall_W, double& gross_W) const override;
+  void pair_heat(const HeatContacts& c, HeatRates& out) const override;
+  void wall_heat(const HeatContacts& c, HeatRates& out) const override;
 };
 
 /// Walls only (rotary-drum seed eq. 45-46): built as Chaudhuri without the pair term.

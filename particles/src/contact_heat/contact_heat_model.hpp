@@ -22,6 +22,25 @@ struct HeatMaterial {
   double wall_modulus_Pa = 0;  // effective E* of a particle and a wall
 };
 
+/// What a model reads in one heat pass: the particles, their pair and wall contacts, the walls'
+/// thermal properties and the step [s].
+struct HeatContacts {
+  const dem::ParticleArrays& p;
+  const dem::PairList& pairs;
+  const dem::Domain& domain;
+  const dem::WallList& walls;
+  const std::vector<dem::WallContactPoint>& wall_geometry;
+  std::span<const walls::WallThermal* const> wall_thermal;
+  double dt;
+};
+
+/// Where a model adds its heat rates [W]: per particle slot, per wall, and the gross |q| sum.
+struct HeatRates {
+  std::vector<double>& heat_W;
+  std::vector<double>& wall_W;
+  double& gross_W;
+};
+
 class ContactHeatModel {
  public:
   virtual ~ContactHeatModel() = default;
@@ -31,14 +50,10 @@ class ContactHeatModel {
   [[nodiscard]] virtual bool needs_normal_force() const { return false; }
   /// Adds the heat rate [W] of every touching pair: +q to the owner slot, -q to the partner, and
   /// |q| to gross_W (what the contact-heat books' round-off scales with: pairs cancel in the sum).
-  virtual void pair_heat(const dem::ParticleArrays& p, const dem::PairList& pairs, const dem::Domain& domain,
-                         double dt, std::vector<double>& heat_W, double& gross_W) const = 0;
+  virtual void pair_heat(const HeatContacts& c, HeatRates& out) const = 0;
   /// Adds the heat rate [W] from walls that have a temperature into touching particles, subtracts
   /// it from wall_W (one entry per wall) and adds its magnitude to gross_W.
-  virtual void wall_heat(const dem::ParticleArrays& p, const dem::WallList& walls,
-                         const std::vector<dem::WallContactPoint>& geometry,
-                         std::span<const walls::WallThermal* const> wall_thermal, double dt,
-                         std::vector<double>& heat_W, std::vector<double>& wall_W, double& gross_W) const = 0;
+  virtual void wall_heat(const HeatContacts& c, HeatRates& out) const = 0;
 
  protected:
   HeatMaterial material_;

@@ -244,9 +244,10 @@ void DemSystem::heat_pass() {
   heat_W_.assign(p_.size(), 0.0);
   std::fill(wall_heat_W_.begin(), wall_heat_W_.end(), 0.0);
   double gross_W = 0;
-  heat_->pair_heat(p_, pairs_, settings_.domain, dt, heat_W_, gross_W);
-  if (!walls_.empty())
-    heat_->wall_heat(p_, wall_list_, wall_geometry_, wall_thermal_, dt, heat_W_, wall_heat_W_, gross_W);
+  const contact_heat::HeatContacts contacts{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, wall_thermal_, dt};
+  contact_heat::HeatRates rates{heat_W_, wall_heat_W_, gross_W};
+  heat_->pair_heat(contacts, rates);
+  if (!walls_.empty()) heat_->wall_heat(contacts, rates);
   for (std::size_t s = 0; s < p_.size(); ++s) p_.heat_J[s] += heat_W_[s] * dt;
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_heat_out_J_[w] -= wall_heat_W_[w] * dt;
   contact_heat_gross_J_ += gross_W * dt;
