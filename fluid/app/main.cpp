@@ -10,6 +10,7 @@
 
 #include "coupling/coupled_run.hpp"
 #include "kiln/bridge/error.hpp"
+#include "kiln/cli/solver_command_line.hpp"
 #include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/log/stop_request.hpp"
@@ -50,16 +51,8 @@ int main(int argc, char** argv) {
                  "restart_interval_s), appending to the outputs in --out; the controller continues from its "
                  "particles_restart.h5 of the same window")
       ->check(CLI::ExistingFile);
-  app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
-  app.set_version_flag("--version", fmt::format("kiln-fluid {}", KILN_VERSION));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; a wrong command line exits 2, as a wrong scene (README.md, "Exit
-    // statuses"), not with CLI11's own codes (105, 109, ...).
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  kiln::cli::add_log_level_and_version(app, log_level, "kiln-fluid");
+  if (const auto status = kiln::cli::parse(app, argc, argv)) return *status;
 
   kiln::log::setup("fluid", log_level);
   if (list_models) {

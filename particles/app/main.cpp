@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kiln/bridge/error.hpp"
+#include "kiln/cli/solver_command_line.hpp"
 #include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -53,16 +54,8 @@ int main(int argc, char** argv) {
                  "fluid_restart.h5 of the same window")
       ->check(CLI::ExistingFile);
   app.add_flag("--list-models", list_models, "print every selectable model with its reference and parameters");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn or error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
-  app.set_version_flag("--version", fmt::format("kiln-particles {}", KILN_VERSION));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; a wrong command line exits 2, as a wrong scene (README.md, "Exit
-    // statuses"), not with CLI11's own codes (105, 109, ...).
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  kiln::cli::add_log_level_and_version(app, log_level, "kiln-particles");
+  if (const auto status = kiln::cli::parse(app, argc, argv)) return *status;
 
   kiln::log::setup("particles", log_level);
   kiln::log::warn_if_threads_spin(options.threads > 0 ? options.threads : omp_get_max_threads());

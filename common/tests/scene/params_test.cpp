@@ -90,7 +90,7 @@ TEST(Params, TablesOwnedByTheOtherProcessAreSkipped) {
 TEST(Params, KeysReadElsewhereAreKnownButOthersStillRefused) {
   const auto scene = SceneFile::parse("[run]\nmode = \"coupled\"\nwindow_s = 1\nwindow = 2\n", "e.toml");
   scene.table("run").read_elsewhere({"mode", "window_s"});
-  const std::string m = message_of([&] { scene.check_unread(); });
+  const std::string m = error_of([&] { scene.check_unread(); });
   EXPECT_NE(m.find("e.toml:4"), std::string::npos) << m;  // window, not mode or window_s
   EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
 }
