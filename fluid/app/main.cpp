@@ -9,9 +9,8 @@
 #include <spdlog/spdlog.h>
 
 #include "coupling/coupled_run.hpp"
-#include "kiln/bridge/error.hpp"
+#include "kiln/bridge/process_exit.hpp"
 #include "kiln/cli/solver_command_line.hpp"
-#include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/log/stop_request.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -67,22 +66,5 @@ int main(int argc, char** argv) {
   kiln::log::warn_if_threads_spin(omp_get_max_threads());
   options.scene_file = scene;
   kiln::install_stop_handlers();  // Ctrl-C / SIGTERM: stop at the next window with complete files
-  try {
-    return run(options);
-  } catch (const kiln::bridge::BridgeError& e) {
-    spdlog::error("{}", e.what());  // "bridge: <peer>: <cause> [code]", one line
-    return e.exit_status();
-  } catch (const kiln::SceneError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const kiln::OutputError& e) {
-    spdlog::error("{}", e.what());  // "disk full at DIR/fields.h5", "DIR is in use by another run: ..."
-    return kiln::output_error_exit_status;
-  } catch (const kiln::fluid::FluidError& e) {
-    spdlog::error("{}", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+  return kiln::bridge::run_with_exit_status<kiln::fluid::FluidError>([&] { return run(options); }, 3);
 }

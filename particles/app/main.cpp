@@ -8,9 +8,8 @@
 #include <spdlog/spdlog.h>
 #include <vector>
 
-#include "kiln/bridge/error.hpp"
+#include "kiln/bridge/process_exit.hpp"
 #include "kiln/cli/solver_command_line.hpp"
-#include "kiln/io/output_error.hpp"
 #include "kiln/log/logging.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "runs/model_catalogue.hpp"
@@ -69,19 +68,5 @@ int main(int argc, char** argv) {
   }
   options.scene_file = scene;
   if (options.output_dir.empty()) options.output_dir = "out";
-  try {
-    return run(options);
-  } catch (const kiln::bridge::BridgeError& e) {
-    spdlog::error("{}", e.what());  // "bridge: <peer>: <cause> [code]", one line
-    return e.exit_status();
-  } catch (const kiln::SceneError& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  } catch (const kiln::OutputError& e) {
-    spdlog::error("{}", e.what());  // "disk full at DIR/fields.h5", "DIR is in use by another run: ..."
-    return kiln::output_error_exit_status;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+  return kiln::bridge::run_with_exit_status([&] { return run(options); });
 }
