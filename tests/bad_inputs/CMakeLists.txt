@@ -4,8 +4,12 @@
 add_test(NAME scene.bad_inputs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.py ${CMAKE_BINARY_DIR} --jobs 2
                  --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(corpus_env "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
+if(KILN_SANITIZE)  # no address-space limit under ASan (run_corpus.py, limit_memory)
+  list(APPEND corpus_env "KILN_CORPUS_NO_MEMORY_LIMIT=1" "ASAN_OPTIONS=allocator_may_return_null=1")
+endif()
 set_tests_properties(scene.bad_inputs PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2
-                     ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMP_NUM_THREADS=1")
+                     ENVIRONMENT "${corpus_env}")
 
 # A check of the documented maximum, 5e7 particles, within 1 GiB (holding them takes 5 GB). Not in a
 # sanitizer build: AddressSanitizer reserves terabytes of shadow memory, which no address-space limit admits.

@@ -37,7 +37,10 @@ SIGNAL_WORDS = ("killed by SIG", "Segmentation fault", "Aborted (core dumped)", 
 
 def limit_memory():
     os.setsid()
-    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+    # A sanitizer build reserves terabytes of shadow memory: no address-space limit admits it, so
+    # there a huge allocation is caught by ASAN_OPTIONS=allocator_may_return_null=1 (std::bad_alloc).
+    if not os.environ.get("KILN_CORPUS_NO_MEMORY_LIMIT"):
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
 
 
 def launch(command, timeout_s):
