@@ -34,7 +34,7 @@ add_library(kiln_fluid STATIC
   src/coupling/coupled_run.cpp)
 add_library(kiln::fluid ALIAS kiln_fluid)
 target_include_directories(kiln_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(kiln_fluid PUBLIC kiln::common kiln::bridge Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE kiln_warnings)
+target_link_libraries(kiln_fluid PUBLIC kiln::common kiln::bridge_scene Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE kiln_warnings)
 
 add_executable(kiln-fluid app/main.cpp)
 target_link_libraries(kiln-fluid PRIVATE kiln::fluid CLI11::CLI11 kiln_warnings)

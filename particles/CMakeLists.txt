@@ -7,7 +7,7 @@ add_library(kiln_particles STATIC)
 add_library(kiln::particles ALIAS kiln_particles)
 target_include_directories(kiln_particles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kiln_particles
-  PUBLIC kiln::common kiln::bridge Eigen3::Eigen OpenMP::OpenMP_CXX
+  PUBLIC kiln::common kiln::bridge_scene Eigen3::Eigen OpenMP::OpenMP_CXX
          SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::generic_shared
   PRIVATE kiln_warnings)
 

@@ -4,14 +4,14 @@ set(BRIDGE_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
 # The toy exchange and the peers the conformance suite runs as processes.
 add_library(bridge_toy STATIC ${BRIDGE_TEST_DIR}/peers/toy_exchange.cpp)
 target_include_directories(bridge_toy PUBLIC ${BRIDGE_TEST_DIR})
-target_link_libraries(bridge_toy PUBLIC kiln::bridge PRIVATE kiln_warnings)
+target_link_libraries(bridge_toy PUBLIC kiln::bridge kiln::bridge_trace PRIVATE kiln_warnings)
 foreach(peer toy_fluid toy_controller)
   add_executable(bridge_${peer} ${BRIDGE_TEST_DIR}/peers/${peer}.cpp)
   target_link_libraries(bridge_${peer} PRIVATE bridge_toy CLI11::CLI11 kiln_warnings)
 endforeach()
 add_executable(bridge_toy_fluid_c ${BRIDGE_TEST_DIR}/peers/toy_fluid_c.c)
-target_link_libraries(bridge_toy_fluid_c PRIVATE kiln::bridge)
-set_target_properties(bridge_toy_fluid_c PROPERTIES LINKER_LANGUAGE CXX C_STANDARD 11)
+target_link_libraries(bridge_toy_fluid_c PRIVATE kiln::bridge_shared)
+set_target_properties(bridge_toy_fluid_c PROPERTIES C_STANDARD 11)
 target_compile_options(bridge_toy_fluid_c PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${KILN_WERROR}>:-Werror>)
 
 kiln_add_tests(bridge_tests

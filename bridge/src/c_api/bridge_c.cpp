@@ -1,61 +1,30 @@
 // The C API (include/kiln/bridge.h) over FluidPeer: every call catches every exception and turns
-// it into a status and a text kept in the handle. No globals.
+// it into a status and a text kept in the handle. No globals. Embedded defaults: the process is
+// never ended, malloc is left alone, messages go through the handle's log callback.
 #include "kiln/bridge.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <list>
 #include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "kiln/bridge/fluid_peer.hpp"
+#include "c_api/handle.hpp"
+#include "kiln/bridge/settings_file.hpp"
 
 using namespace kiln::bridge;
-
-struct kiln_bridge {
-  FluidSettings settings;
-  FieldOffer offer;
-  std::optional<CellLayout> cells;
-  std::optional<FluidPeer> peer;
-  std::optional<Outbox> out;
-  std::optional<Fields> in;
-  std::string error;
-  int exit_status = 0;
-};
+using namespace kiln::bridge::c_api;
 
 namespace {
-
-template <class F>
-kiln_bridge_status guarded(kiln_bridge_t* h, F&& f) noexcept {
-  if (!h) return KILN_BRIDGE_INVALID_ARGUMENT;
-  try {
-    h->error.clear();
-    h->exit_status = 0;
-    f();
-    return KILN_BRIDGE_OK;
-  } catch (const BridgeError& e) {
-    h->error = e.what();
-    h->exit_status = e.exit_status();
-    return static_cast<kiln_bridge_status>(e.code());
-  } catch (const std::bad_alloc&) {
-    h->error = "out of memory";
-    h->exit_status = 1;
-    return KILN_BRIDGE_OUT_OF_MEMORY;
-  } catch (const std::logic_error& e) {  // invalid_argument and out_of_range are logic errors too
-    h->error = e.what();
-    h->exit_status = 1;
-    const bool argument = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const std::out_of_range*>(&e);
-    return argument ? KILN_BRIDGE_INVALID_ARGUMENT : KILN_BRIDGE_INVALID_STATE;
-  } catch (const std::exception& e) {
-    h->error = e.what();
-    h->exit_status = 1;
-    return KILN_BRIDGE_INTERNAL;
-  } catch (...) {
-    h->error = "unknown exception";
-    h->exit_status = 1;
-    return KILN_BRIDGE_INTERNAL;
-  }
-}
 
 const char* need(const char* s, const char* what) {
   if (!s) throw std::invalid_argument(std::string(what) + " is NULL");
@@ -67,6 +36,36 @@ FluidPeer& connected(kiln_bridge_t* h) {
   return *h->peer;
 }
 
+void require_not_connected(const kiln_bridge_t* h, const char* call) {
+  if (h->peer) throw std::logic_error(fmt::format("kiln_bridge: {} after kiln_bridge_connect", call));
+}
+
+/// A field may be offered once per direction: a second declaration is an error at the call.
+void require_new(const kiln_bridge_t* h, const std::string& name) {
+  const auto same = [&](const auto& f) { return f.name == name; };
+  const bool written = std::any_of(h->offer.writes.begin(), h->offer.writes.end(), same);
+  const bool read = std::any_of(h->offer.reads.begin(), h->offer.reads.end(), [&](const FieldRead& r) { return same(r.field); });
+  if (written || read)
+    throw std::invalid_argument(fmt::format("kiln_bridge: field '{}' is already declared (as {} by this code)", name,
+                                            written ? "written" : "read"));
+}
+
+void mark_filled(kiln_bridge_t* h, const std::string& name) { std::erase(h->unfilled, name); }
+
+LogSink c_log_sink(const kiln_bridge_fluid_settings& s) {
+  LogSink sink;
+  sink.level = static_cast<LogLevel>(std::clamp(s.log_level, 0, 4));
+  if (s.log) {
+    const auto fn = s.log;
+    void* const user = s.log_user;
+    sink.write = [fn, user](LogLevel level, std::string_view text) {
+      const std::string line(text);
+      fn(static_cast<int>(level), line.c_str(), user);
+    };
+  }
+  return sink;
+}
+
 }  // namespace
 
 extern "C" {
@@ -76,11 +75,13 @@ void kiln_bridge_fluid_settings_init(kiln_bridge_fluid_settings* s) {
   *s = kiln_bridge_fluid_settings{};
   s->code_name = "c-fluid";
   s->connect_timeout_s = 60.0;
-  s->exit_grace_s = 5.0;
+  s->exit_grace_s = -1.0;  // embedded: never end the host process
   s->progress_timeout_s = kiln::bridge::default_progress_timeout_s;
   s->max_frame_bytes = default_max_frame_bytes;
   s->offer_serial = 1;
   s->offer_parallel = 1;
+  s->tune_malloc = 0;
+  s->log_level = KILN_BRIDGE_LOG_INFO;
 }
 
 kiln_bridge_status kiln_bridge_fluid_create(const kiln_bridge_fluid_settings* s, kiln_bridge_t** out) {
@@ -90,20 +91,30 @@ kiln_bridge_status kiln_bridge_fluid_create(const kiln_bridge_fluid_settings* s,
   return guarded(*out, [&] {
     if (!s) throw std::invalid_argument("settings is NULL");
     FluidSettings& f = (*out)->settings;
-    f.endpoint = need(s->endpoint, "settings.endpoint");
     f.code_name = s->code_name ? s->code_name : "c-fluid";
     f.code_version = s->code_version ? s->code_version : "";
     f.connect_timeout_s = s->connect_timeout_s;
     f.exit_grace_s = s->exit_grace_s;
     f.progress_timeout_s = s->progress_timeout_s;
     f.max_frame_bytes = s->max_frame_bytes;
+    f.tune_malloc = s->tune_malloc != 0;
+    f.log = c_log_sink(*s);
     f.schemes.clear();
     if (s->offer_serial) f.schemes.push_back(Scheme::serial);
     if (s->offer_parallel) f.schemes.push_back(Scheme::parallel);
-    if (s->trace_path) f.trace = s->trace_path;
+    if (s->trace_path)
+      throw ApiError(KILN_BRIDGE_UNSUPPORTED,
+                     "kiln_bridge: trace_path: libkiln_bridge records no traces (that needs HDF5, in kiln's "
+                     "kiln_bridge_trace); record on the controller side with [coupling] record_trace = true");
     if (s->curve_server_key) {
       f.curve_server_key = s->curve_server_key;
       if (s->curve_public_key && s->curve_secret_key) f.curve = CurveKeyPair{s->curve_public_key, s->curve_secret_key};
+    }
+    if (s->run_folder) {
+      const auto file = std::filesystem::path(s->run_folder) / fluid_settings_file_name;
+      apply_fluid_settings_file(read_fluid_settings_file(file, f.connect_timeout_s), f);
+    } else {
+      f.endpoint = need(s->endpoint, "settings.endpoint (or settings.run_folder)");
     }
   });
 }
@@ -115,38 +126,62 @@ void kiln_bridge_destroy(kiln_bridge_t* h) {
   }
 }
 
-const char* kiln_bridge_last_error(const kiln_bridge_t* h) { return h ? h->error.c_str() : "handle is NULL"; }
+const char* kiln_bridge_last_error(const kiln_bridge_t* h) { return h ? h->errors.back().c_str() : "handle is NULL"; }
+
+size_t kiln_bridge_error_text(const kiln_bridge_t* h, char* buf, size_t size) {
+  const std::string_view text = kiln_bridge_last_error(h);
+  if (buf && size > 0) {
+    const size_t n = std::min(size - 1, text.size());
+    std::memcpy(buf, text.data(), n);
+    buf[n] = '\0';
+  }
+  return text.size();
+}
+
 int kiln_bridge_exit_status(const kiln_bridge_t* h) { return h ? h->exit_status : 1; }
 
 kiln_bridge_status kiln_bridge_write_field(kiln_bridge_t* h, const char* name, int components, const char* unit) {
   return guarded(h, [&] {
+    require_not_connected(h, "kiln_bridge_write_field");
     if (components < 1 || components > 65535) throw std::invalid_argument("components must be 1..65535");
-    h->offer.writes.push_back({need(name, "name"), Location::cell, static_cast<std::uint16_t>(components), need(unit, "unit")});
+    require_new(h, need(name, "name"));
+    h->offer.writes.push_back({name, Location::cell, static_cast<std::uint16_t>(components), need(unit, "unit")});
   });
 }
 
 kiln_bridge_status kiln_bridge_read_field(kiln_bridge_t* h, const char* name, int components, const char* unit,
                                           int required) {
   return guarded(h, [&] {
+    require_not_connected(h, "kiln_bridge_read_field");
     if (components < 1 || components > 65535) throw std::invalid_argument("components must be 1..65535");
-    h->offer.reads.push_back({{need(name, "name"), Location::cell, static_cast<std::uint16_t>(components), need(unit, "unit")},
+    require_new(h, need(name, "name"));
+    h->offer.reads.push_back({{name, Location::cell, static_cast<std::uint16_t>(components), need(unit, "unit")},
                               required ? Need::required : Need::optional});
   });
 }
 
 kiln_bridge_status kiln_bridge_catalogue_write(kiln_bridge_t* h, const char* name) {
-  return guarded(h, [&] { h->offer.writes.push_back(catalogue_field(need(name, "name"))); });
+  return guarded(h, [&] {
+    require_not_connected(h, "kiln_bridge_catalogue_write");
+    auto spec = catalogue_field(need(name, "name"));
+    require_new(h, spec.name);
+    h->offer.writes.push_back(std::move(spec));
+  });
 }
 
 kiln_bridge_status kiln_bridge_catalogue_read(kiln_bridge_t* h, const char* name, int required) {
   return guarded(h, [&] {
-    h->offer.reads.push_back({catalogue_field(need(name, "name")), required ? Need::required : Need::optional});
+    require_not_connected(h, "kiln_bridge_catalogue_read");
+    auto spec = catalogue_field(need(name, "name"));
+    require_new(h, spec.name);
+    h->offer.reads.push_back({std::move(spec), required ? Need::required : Need::optional});
   });
 }
 
 kiln_bridge_status kiln_bridge_cells_block(kiln_bridge_t* h, const double origin[3], const double spacing[3],
                                            const uint64_t counts[3], const uint8_t* solid) {
   return guarded(h, [&] {
+    require_not_connected(h, "kiln_bridge_cells_block");
     if (!origin || !spacing || !counts) throw std::invalid_argument("origin, spacing and counts must not be NULL");
     auto b = make_block({origin[0], origin[1], origin[2]}, {spacing[0], spacing[1], spacing[2]},
                         {counts[0], counts[1], counts[2]});
@@ -157,6 +192,7 @@ kiln_bridge_status kiln_bridge_cells_block(kiln_bridge_t* h, const double origin
 
 kiln_bridge_status kiln_bridge_cells_cloud(kiln_bridge_t* h, uint64_t n, const double* centroids, const double* volumes) {
   return guarded(h, [&] {
+    require_not_connected(h, "kiln_bridge_cells_cloud");
     if (!centroids || !volumes) throw std::invalid_argument("centroids and volumes must not be NULL");
     h->cells = CellCloud{std::vector<double>(centroids, centroids + 3 * n), std::vector<double>(volumes, volumes + n)};
   });
@@ -172,12 +208,12 @@ kiln_bridge_status kiln_bridge_connect(kiln_bridge_t* h) {
 }
 
 int kiln_bridge_scheme(const kiln_bridge_t* h) {
-  return h && h->peer ? static_cast<int>(h->peer->schema().scheme) : 0;
+  return h && h->peer && !h->ended ? static_cast<int>(h->peer->schema().scheme) : 0;
 }
 
 namespace {
 int listed(const kiln_bridge_t* h, const char* name, bool outgoing) {
-  if (!h || !h->peer || !name) return 0;
+  if (!h || !h->peer || h->ended || !name) return 0;
   const auto& list = outgoing ? h->peer->schema().fluid_writes : h->peer->schema().controller_writes;
   for (const auto& f : list)
     if (f.name == name) return 1;
@@ -188,15 +224,26 @@ int listed(const kiln_bridge_t* h, const char* name, bool outgoing) {
 int kiln_bridge_sends(const kiln_bridge_t* h, const char* name) { return listed(h, name, true); }
 int kiln_bridge_receives(const kiln_bridge_t* h, const char* name) { return listed(h, name, false); }
 
+kiln_bridge_status kiln_bridge_wait(kiln_bridge_t* h, double timeout_s, int* ready) {
+  return guarded(h, [&] {
+    if (!ready) throw std::invalid_argument("ready must not be NULL");
+    if (!(timeout_s >= 0)) throw std::invalid_argument("timeout_s must be >= 0");
+    *ready = connected(h).wait(timeout_s) ? 1 : 0;
+  });
+}
+
 kiln_bridge_status kiln_bridge_next_window(kiln_bridge_t* h, kiln_bridge_window* window, int* more) {
   return guarded(h, [&] {
     if (!window || !more) throw std::invalid_argument("window and more must not be NULL");
     const auto w = connected(h).next_window();
     *more = w ? 1 : 0;
     h->out.reset();
+    h->in.reset();  // last window's fields are not this window's
+    h->unfilled.clear();
     if (!w) return;
     *window = kiln_bridge_window{w->index, w->t, w->dT, w->iteration};
     h->out = h->peer->outbox();
+    for (const auto& f : h->out->fields()) h->unfilled.push_back(f.name);
   });
 }
 
@@ -207,6 +254,7 @@ kiln_bridge_status kiln_bridge_field_buffer(kiln_bridge_t* h, const char* name, 
     auto span = (*h->out)[need(name, "name")];
     *values = span.data();
     *n = span.size();
+    mark_filled(h, name);
   });
 }
 
@@ -215,12 +263,19 @@ kiln_bridge_status kiln_bridge_put_field(kiln_bridge_t* h, const char* name, con
     if (!values && n) throw std::invalid_argument("values is NULL");
     if (!h->out) throw std::logic_error("kiln_bridge: no outgoing fields now (call kiln_bridge_next_window; send once)");
     h->out->set(need(name, "name"), std::span<const double>(values, n));
+    mark_filled(h, name);
   });
 }
 
 kiln_bridge_status kiln_bridge_send(kiln_bridge_t* h) {
   return guarded(h, [&] {
     if (!h->out) throw std::logic_error("kiln_bridge: nothing to send (call kiln_bridge_next_window; send once)");
+    if (!h->unfilled.empty())
+      throw ApiError(KILN_BRIDGE_UNFILLED_FIELD,
+                     fmt::format("kiln_bridge_send: outgoing field(s) {} were not filled in this window (put them "
+                                 "with kiln_bridge_put_field or take their buffer with kiln_bridge_field_buffer); "
+                                 "nothing was sent",
+                                 fmt::join(h->unfilled, ", ")));
     connected(h).send(std::move(*h->out));
     h->out.reset();
   });
@@ -236,7 +291,7 @@ kiln_bridge_status kiln_bridge_receive(kiln_bridge_t* h) {
 kiln_bridge_status kiln_bridge_get_field(kiln_bridge_t* h, const char* name, const double** values, size_t* n) {
   return guarded(h, [&] {
     if (!values || !n) throw std::invalid_argument("values and n must not be NULL");
-    if (!h->in) throw std::logic_error("kiln_bridge: nothing received (call kiln_bridge_receive)");
+    if (!h->in) throw std::logic_error("kiln_bridge: nothing received in this window (call kiln_bridge_receive)");
     const auto v = (*h->in)[need(name, "name")].values();
     *values = v.data();
     *n = v.size();
@@ -252,7 +307,11 @@ kiln_bridge_status kiln_bridge_check(kiln_bridge_t* h) {
 }
 
 kiln_bridge_status kiln_bridge_abort(kiln_bridge_t* h, const char* reason) {
-  return guarded(h, [&] { connected(h).abort(reason ? reason : "aborted through the C API"); });
+  return guarded(h, [&] {
+    connected(h).abort(reason ? reason : "aborted through the C API");
+    h->ended = std::pair{KILN_BRIDGE_LOCAL_FAILURE, 64 + KILN_BRIDGE_LOCAL_FAILURE};
+    set_error(h, "kiln_bridge: aborted by this code");
+  });
 }
 
 }  // extern "C"

@@ -1,4 +1,5 @@
 #include "connection/endpoint.hpp"
+#include "log/log.hpp"
 
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -8,7 +9,6 @@
 #include <filesystem>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "kiln/bridge/error.hpp"
 
@@ -73,8 +73,8 @@ std::string plain_text_refusal(std::string_view text, bool bind) {
 
 namespace {
 
-void warn_plain_text(std::string_view text, bool bind) {
-  spdlog::warn("bridge: {} '{}' beyond this machine WITHOUT CURVE (insecure = true): anyone who can reach the port "
+void warn_plain_text(const LogSink& log, std::string_view text, bool bind) {
+  detail::log(log, LogLevel::warn, "bridge: {} '{}' beyond this machine WITHOUT CURVE (insecure = true): anyone who can reach the port "
                "can {} the run and read or change its fields in plain text",
                bind ? "binding" : "connecting to", text, bind ? "join" : "intercept");
 }
@@ -84,7 +84,7 @@ void warn_plain_text(std::string_view text, bool bind) {
 void check_connect_endpoint(const Endpoint& e, std::string_view text, const RemoteAccess& access) {
   if (!reaches_beyond_this_machine(e) || access.curve) return;
   if (!access.insecure) throw BridgeError(ErrorCode::bad_settings, "", plain_text_refusal(text, false));
-  warn_plain_text(text, false);
+  warn_plain_text(access.log, text, false);
 }
 
 void check_bind_endpoint(const Endpoint& e, std::string_view text, const RemoteAccess& access) {
@@ -103,7 +103,7 @@ void check_bind_endpoint(const Endpoint& e, std::string_view text, const RemoteA
                           e.host));
   if (!reaches_beyond_this_machine(e) || access.curve) return;
   if (!access.insecure) throw BridgeError(ErrorCode::bad_settings, "", plain_text_refusal(text, true));
-  warn_plain_text(text, true);
+  warn_plain_text(access.log, text, true);
 }
 
 }  // namespace kiln::bridge::detail

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "kiln/bridge/log.hpp"
+
 namespace kiln::bridge::detail {
 
 enum class Transport { ipc, tcp };
@@ -20,6 +22,7 @@ struct RemoteAccess {
   bool allowed = false;   // bind: allow_remote
   bool curve = false;     // CURVE keys are set
   bool insecure = false;  // plain text beyond this machine was asked for in so many words
+  LogSink log{};          // where the plain-text warning goes
 };
 
 Endpoint parse_endpoint(std::string_view endpoint);

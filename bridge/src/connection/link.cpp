@@ -1,13 +1,15 @@
 #include "connection/link_impl.hpp"
+#include "log/log.hpp"
 
 #include <malloc.h>
 #include <poll.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/eventfd.h>
 
 #include <algorithm>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 namespace kiln::bridge::detail {
 
@@ -16,29 +18,34 @@ namespace {
 /// Every window frees the fields it received (tens of MiB) at once; glibc would hand that memory back
 /// to the kernel (trim, munmap) and fault it in again for the next window, which costs as much as
 /// the transfer. Raise the thresholds once per process so freed receive buffers are reused.
-void keep_freed_memory() {
+void keep_freed_memory(const LogSink& log) {
   static std::once_flag once;
-  std::call_once(once, [] {
+  std::call_once(once, [&] {
     // 32 MiB is the largest mmap threshold glibc accepts on 64-bit systems (HEAP_MAX_SIZE / 2);
     // frames are at most max_frame_bytes (4 MiB by default), so they come from the heap.
     const bool mmap_ok = mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1;
     const bool trim_ok = mallopt(M_TRIM_THRESHOLD, 512 << 20) == 1;
-    if (!mmap_ok || !trim_ok) spdlog::debug("bridge: glibc refused the malloc thresholds; receive buffers may be faulted in every window");
+    if (!mmap_ok || !trim_ok) detail::log(log, LogLevel::debug, "bridge: glibc refused the malloc thresholds; receive buffers may be faulted in every window");
   });
 }
 
 }  // namespace
 
 Link::Impl::Impl(LinkSettings settings) : s(std::move(settings)), live(s.liveness) {
-  if (s.tune_malloc) keep_freed_memory();
+  if (s.tune_malloc) keep_freed_memory(s.log);
   peer_desc = s.role == Role::controller ? "the fluid" : "the controller";
   open_socket();
   wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   app_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   if (wake_fd < 0 || app_fd < 0) throw BridgeError(ErrorCode::internal, "", "eventfd failed");
   if (!s.trace.empty()) {
+    if (!s.trace_opener)
+      throw BridgeError(ErrorCode::bad_settings, "",
+                        fmt::format("cannot record the trace '{}': this program has no trace recorder (link "
+                                    "kiln_bridge_trace and set trace_opener = kiln::bridge::hdf5_trace_opener())",
+                                    s.trace.string()));
     try {
-      recorder = std::make_unique<trace::Recorder>(s.trace, s.role, s.code_name, endpoint);
+      recorder = s.trace_opener(s.trace, s.role, s.code_name, endpoint);
     } catch (const std::exception& e) {
       throw BridgeError(ErrorCode::bad_settings, "", fmt::format("cannot record the trace: {}", e.what()));
     }
@@ -115,10 +122,38 @@ Clock::time_point Link::Impl::next_due() const {
   return due;
 }
 
-Link::Link(LinkSettings settings) : impl_(std::make_unique<Impl>(std::move(settings))) {}
+namespace {
+
+/// Blocks every signal in the calling thread while it lives. The I/O thread and libzmq's threads
+/// (started with the first socket) inherit the mask, so a host's signals are never delivered to
+/// the library's threads, where the host's handlers do not expect to run.
+class AllSignalsBlocked {
+ public:
+  AllSignalsBlocked() {
+    sigset_t all;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, &saved_);
+  }
+  ~AllSignalsBlocked() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+  AllSignalsBlocked(const AllSignalsBlocked&) = delete;
+  AllSignalsBlocked& operator=(const AllSignalsBlocked&) = delete;
+
+ private:
+  sigset_t saved_{};
+};
+
+std::unique_ptr<Link::Impl> make_impl(LinkSettings settings) {
+  const AllSignalsBlocked blocked;
+  return std::make_unique<Link::Impl>(std::move(settings));
+}
+
+}  // namespace
+
+Link::Link(LinkSettings settings) : impl_(make_impl(std::move(settings))) {}
 Link::~Link() = default;
 
 const std::string& Link::endpoint() const noexcept { return impl_->endpoint; }
+const LogSink& Link::log_sink() const noexcept { return impl_->s.log; }
 
 void Link::send(wire::Header h, wire::Payload payload) {
   std::vector<std::pair<wire::Header, wire::Payload>> batch;

@@ -62,6 +62,8 @@ struct LinkSettings {
   std::uint16_t version_min = protocol_version_min;
   std::uint16_t version_max = protocol_version_max;
   bool tune_malloc = true;
+  LogSink log;
+  TraceOpener trace_opener;
 };
 
 /// A message from a peer that is not (yet) the session peer: the session judges it itself.
@@ -79,6 +81,8 @@ class Link {
   Link& operator=(const Link&) = delete;
 
   [[nodiscard]] const std::string& endpoint() const noexcept;
+  /// The session's log sink (LinkSettings::log).
+  [[nodiscard]] const LogSink& log_sink() const noexcept;
 
   /// Queues a message to the session peer (the only peer of a DEALER). The I/O thread numbers it.
   void send(wire::Header h, wire::Payload payload = {});

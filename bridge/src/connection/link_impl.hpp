@@ -20,7 +20,6 @@
 #include <zmq.hpp>
 
 #include "connection/link.hpp"
-#include "trace/recorder.hpp"
 
 namespace kiln::bridge::detail {
 
@@ -74,7 +73,7 @@ struct Link::Impl {
   Clock::time_point last_sent = Clock::now();
   Clock::time_point last_heard = Clock::now();
   Clock::time_point next_retry = Clock::now();
-  std::unique_ptr<trace::Recorder> recorder;
+  std::unique_ptr<TraceSink> recorder;
   std::vector<std::array<std::uint8_t, 32>> allowed_keys;
   std::vector<zmq::message_t> rx_parts;  // receive()'s frames, reused
   bool delivered = false;                // deliver() ran since drain_until_event() began

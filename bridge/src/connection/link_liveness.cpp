@@ -1,4 +1,5 @@
 #include "connection/link_impl.hpp"
+#include "log/log.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,7 +7,6 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "connection/endpoint.hpp"
 #include "session/local_host.hpp"
@@ -29,7 +29,7 @@ bool Link::Impl::set_failure(const BridgeError& e, bool observed) {
 void Link::Impl::fail_locked(ErrorCode code, const std::string& cause, bool tell_peer, bool observed) {
   const BridgeError e(code, peer_description(), cause);
   if (!set_failure(e, observed)) return;
-  spdlog::debug("bridge: {}", e.what());
+  detail::log(s.log, LogLevel::debug, "bridge: {}", e.what());
   if (tell_peer && (adopted || s.role == Role::fluid)) {
     queue_abort(code, cause);
     send_pending();
@@ -144,7 +144,7 @@ void Link::Impl::timers() {
   if (failed) {
     if (!observed && s.exit_grace_s >= 0 && now - failed_at > std::chrono::duration<double>(s.exit_grace_s)) {
       const BridgeError& e = *failed;
-      spdlog::error("{} (the solver did not stop within {} s; exiting)", e.what(), s.exit_grace_s);
+      detail::log(s.log, LogLevel::error, "{} (the solver did not stop within {} s; exiting)", e.what(), s.exit_grace_s);
       std::fflush(nullptr);
       send_pending();
       close_sockets();  // the ABORT still goes out

@@ -1,9 +1,9 @@
 #include "connection/link_impl.hpp"
+#include "log/log.hpp"
 
 #include <poll.h>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "message/packed.hpp"
 
@@ -121,7 +121,7 @@ bool Link::Impl::receive(bool until_event) {
 
 void Link::Impl::route(const std::string& rid, int fd, bool from_session_peer, std::vector<wire::Payload> frames) {
   if (recorder && !frames.empty())
-    recorder->record(trace::Direction::received, from_session_peer || !adopted, frames[0].bytes,
+    recorder->record(false, from_session_peer || !adopted, frames[0].bytes,
                      frames.size() > 1 ? frames[1].bytes : std::span<const std::byte>());
   if (from_session_peer) {
     from_peer(frames);
@@ -154,7 +154,7 @@ void Link::Impl::from_stranger(const std::string& rid, const std::vector<wire::P
   // A second peer after the session started: answer a HELLO with REJECT, ignore the rest.
   const auto prefix = frames.empty() ? std::nullopt : wire::peek_prefix(frames[0].bytes);
   if (prefix && prefix->type == static_cast<std::uint16_t>(wire::MessageType::hello)) {
-    spdlog::warn("bridge: a second peer ({}) sent HELLO while {} is attached; rejected", routing_text(rid),
+    detail::log(s.log, LogLevel::warn, "bridge: a second peer ({}) sent HELLO while {} is attached; rejected", routing_text(rid),
                  peer_description());
     wire::Reject r{ErrorCode::duplicate_role,
                    fmt::format("the fluid role is taken by {}", peer_description()), s.version_min, s.version_max};
@@ -164,7 +164,7 @@ void Link::Impl::from_stranger(const std::string& rid, const std::vector<wire::P
     pending.push_back({false, rid, h, wire::Payload::own(wire::encode(r)), false});
     send_pending();
   } else {
-    spdlog::warn("bridge: ignored a message from {}, which is not the session peer", routing_text(rid));
+    detail::log(s.log, LogLevel::warn, "bridge: ignored a message from {}, which is not the session peer", routing_text(rid));
   }
 }
 

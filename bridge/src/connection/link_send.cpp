@@ -74,7 +74,7 @@ void Link::Impl::sent(bool session, const wire::Header& h, const wire::Payload& 
     after_sent(h);
     largest_frame_sent = std::max(largest_frame_sent, payload.size());
   }
-  if (recorder) recorder->record(trace::Direction::sent, session, wire::encode(h), payload.bytes);
+  if (recorder) recorder->record(true, session, wire::encode(h), payload.bytes);
   last_sent = Clock::now();
 }
 

@@ -19,7 +19,7 @@ constexpr int linger_ms = 1000;
 void Link::Impl::open_socket() {
   const Endpoint ep = parse_endpoint(s.endpoint);
   const bool router = s.role == Role::controller;
-  const RemoteAccess access{s.allow_remote, s.curve.has_value(), s.insecure};
+  const RemoteAccess access{s.allow_remote, s.curve.has_value(), s.insecure, s.log};
   if (router)
     check_bind_endpoint(ep, s.endpoint, access);
   else

@@ -1,4 +1,5 @@
 #include "kiln/bridge/controller.hpp"
+#include "log/log.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 #include <fstream>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "message/bodies.hpp"
 #include "message/schema.hpp"
@@ -39,6 +39,8 @@ detail::LinkSettings link_settings(const ControllerSettings& s) {
   l.curve_allowed_clients = s.curve_allowed_clients;
   l.trace = s.trace;
   l.tune_malloc = s.tune_malloc;
+  l.log = s.log;
+  l.trace_opener = s.trace_opener;
   return l;
 }
 
@@ -74,7 +76,7 @@ struct Controller::Impl {
                         fmt::format("cannot write the bound endpoint to '{}': {}", settings.endpoint_file.string(),
                                     failed.message()));
     published = true;
-    spdlog::info("bridge: listening on {} (written to {})", core.link->endpoint(), settings.endpoint_file.string());
+    detail::log(settings.log, LogLevel::info, "bridge: listening on {} (written to {})", core.link->endpoint(), settings.endpoint_file.string());
   }
 
   /// Answers `rid` with REJECT and throws the same reason as this side's error.
@@ -182,7 +184,7 @@ void Controller::accept(const FieldOffer& offer) {
   if (!cells) core.fail(ErrorCode::internal, "the cell layout did not come after WELCOME");
   impl_->cells = std::move(cells->cells);
   core.connected = true;
-  spdlog::info("bridge: {} attached: {} cells, {} scheme, {} field(s) to it, {} from it", core.peer.describe(), core.cells,
+  detail::log(core.link->log_sink(), LogLevel::info, "bridge: {} attached: {} cells, {} scheme, {} field(s) to it, {} from it", core.peer.describe(), core.cells,
                wire::to_string(core.schema.scheme), core.schema.controller_writes.size(), core.schema.fluid_writes.size());
 }
 

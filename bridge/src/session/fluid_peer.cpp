@@ -1,4 +1,5 @@
 #include "kiln/bridge/fluid_peer.hpp"
+#include "log/log.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +9,6 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 #include <zmq.h>
 
 #include "message/bodies.hpp"
@@ -38,7 +38,7 @@ std::string resolved_endpoint(const FluidSettings& s) {
     if (in && std::getline(in, line) && line.starts_with("tcp://") && line.rfind(':') != std::string::npos) {
       const std::string port = line.substr(line.rfind(':') + 1);
       const std::string endpoint = s.endpoint.substr(0, s.endpoint.size() - 1) + port;
-      spdlog::info("bridge: the controller listens on {} (read from {}); connecting to {}", line, s.endpoint_file.string(),
+      detail::log(s.log, LogLevel::info, "bridge: the controller listens on {} (read from {}); connecting to {}", line, s.endpoint_file.string(),
                    endpoint);
       return endpoint;
     }
@@ -69,6 +69,8 @@ detail::LinkSettings link_settings(const FluidSettings& s) {
   l.insecure = s.insecure;
   l.trace = s.trace;
   l.tune_malloc = s.tune_malloc;
+  l.log = s.log;
+  l.trace_opener = s.trace_opener;
   l.version_min = s.version_min;
   l.version_max = s.version_max;
   if (s.curve_server_key.size() && !s.curve) {
@@ -206,7 +208,7 @@ void FluidPeer::connect(const FieldOffer& offer, const CellLayout& cells) {
   core.link->send(std::move(batch));
   core.link->set_state(wire::PeerState::waiting, 0);
   core.connected = true;
-  spdlog::info("bridge: attached to {}: {} scheme, {} field(s) to it, {} from it", core.peer.describe(),
+  detail::log(core.link->log_sink(), LogLevel::info, "bridge: attached to {}: {} scheme, {} field(s) to it, {} from it", core.peer.describe(),
                wire::to_string(core.schema.scheme), core.schema.fluid_writes.size(), core.schema.controller_writes.size());
 }
 
@@ -239,6 +241,7 @@ std::optional<Window> FluidPeer::next_window() {
 Outbox FluidPeer::outbox(Outbox::Init init) { return impl_->core.outbox(init); }
 void FluidPeer::send(Outbox&& fields) { impl_->core.send(std::move(fields)); }
 Fields FluidPeer::receive() { return impl_->core.receive(); }
+bool FluidPeer::wait(double timeout_s) { return impl_->core.wait_ready(timeout_s); }
 void FluidPeer::progress(double fraction) { impl_->core.link->set_progress(fraction); }
 void FluidPeer::check() { impl_->core.link->check(); }
 

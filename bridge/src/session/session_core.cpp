@@ -170,6 +170,12 @@ RawFrames SessionCore::await_handshake(Clock::time_point deadline, const std::st
 
 wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, ErrorCode code,
                                       std::optional<std::uint64_t> window_index) {
+  if (held_event) {
+    auto e = std::move(*held_event);
+    held_event.reset();
+    return e;
+  }
+  waiting_since.reset();
   const auto deadline = deadline_in(timeout_s);
   const bool watch_progress = code == ErrorCode::stall_timeout;
   for (;;) {
@@ -190,6 +196,29 @@ wire::InboundEvent SessionCore::await(std::string_view what, double timeout_s, E
     // RawFrames after the handshake only come from a raw (replay) session; they are not expected here.
     fail(ErrorCode::internal, "raw message in a checked session");
   }
+}
+
+bool SessionCore::wait_ready(double timeout_s) {
+  require_connected("wait");
+  if (held_event) return true;
+  if (!waiting_since) {
+    waiting_since = Clock::now();
+    link->set_state(wire::PeerState::waiting, window ? window->index : 0);  // the peer must not see a stall
+  }
+  auto e = link->next(deadline_in(std::max(0.0, timeout_s)));
+  if (e) {
+    auto* ev = std::get_if<wire::InboundEvent>(&*e);
+    if (!ev) fail(ErrorCode::internal, "raw message in a checked session");
+    held_event = std::move(*ev);
+    waiting_since.reset();
+    return true;
+  }
+  const double waited = std::chrono::duration<double>(Clock::now() - *waiting_since).count();
+  if (const auto stuck = no_progress(); !stuck.empty()) fail(ErrorCode::stall_timeout, fmt::format("nothing from it: {}", stuck));
+  if (waited > schema.liveness.stall_timeout_s)
+    fail(ErrorCode::stall_timeout, fmt::format("nothing from it for {:.1f} s {}; raise stall_timeout_s if its windows "
+                                               "take longer", waited, peer_state_note()));
+  return false;
 }
 
 std::string SessionCore::peer_state_note() const {

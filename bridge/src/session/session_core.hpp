@@ -60,6 +60,11 @@ struct SessionCore {
   /// naming `what` (followed by ` window` when given; formatted only then, not on every call).
   wire::InboundEvent await(std::string_view what, double timeout_s, ErrorCode code,
                            std::optional<std::uint64_t> window_index = std::nullopt);
+  /// Waits up to timeout_s for the next session event and keeps it for the next await(): true when
+  /// one is there. stall_timeout_s counts from the first of consecutive waits that found nothing.
+  bool wait_ready(double timeout_s);
+  std::optional<wire::InboundEvent> held_event;
+  std::optional<Clock::time_point> waiting_since;
   /// Throws a failure of this side (and ABORTs the peer).
   [[noreturn]] void fail(ErrorCode code, const std::string& cause);
   /// The same for `e`, an error of this side that names no peer (a value this side computed).

@@ -23,9 +23,10 @@ Recorder::Recorder(const std::filesystem::path& file, Role recorded_by, std::str
   h5::set_dataset_attribute(root, "index", "columns", "direction time_ns offset header_bytes payload_bytes peer");
 }
 
-void Recorder::record(Direction d, bool session_peer, std::span<const std::byte> header,
+void Recorder::record(bool sent, bool session_peer, std::span<const std::byte> header,
                       std::span<const std::byte> payload) {
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start_).count();
+  const auto d = sent ? Direction::sent : Direction::received;
   const std::array<std::int64_t, index_columns> row{static_cast<std::int64_t>(d),
                                                      static_cast<std::int64_t>(ns),
                                                      static_cast<std::int64_t>(bytes_.size()),
@@ -45,3 +46,13 @@ void Recorder::flush() {
 }
 
 }  // namespace kiln::bridge::trace
+
+namespace kiln::bridge {
+
+TraceOpener hdf5_trace_opener() {
+  return [](const std::filesystem::path& file, Role recorded_by, std::string_view code_name, std::string_view endpoint) {
+    return std::make_unique<trace::Recorder>(file, recorded_by, code_name, endpoint);
+  };
+}
+
+}  // namespace kiln::bridge

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "kiln/bridge/settings.hpp"
+#include "kiln/bridge/trace_sink.hpp"
 #include "kiln/io/hdf5.hpp"
 
 namespace kiln::bridge::trace {
@@ -22,12 +23,13 @@ inline constexpr std::size_t index_columns = 6;
 
 enum class Direction : std::int64_t { sent = 0, received = 1 };
 
-class Recorder {
+class Recorder final : public TraceSink {
  public:
   Recorder(const std::filesystem::path& file, Role recorded_by, std::string_view code_name, std::string_view endpoint);
-  void record(Direction d, bool session_peer, std::span<const std::byte> header, std::span<const std::byte> payload);
+  void record(bool sent, bool session_peer, std::span<const std::byte> header,
+              std::span<const std::byte> payload) override;
   /// Makes everything recorded so far readable even if the process is killed later.
-  void flush();
+  void flush() override;
   [[nodiscard]] std::size_t messages() const noexcept { return index_.rows(); }
 
  private:

@@ -3,9 +3,9 @@
 #include <cstring>
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "connection/link.hpp"
+#include "log/log.hpp"
 #include "kiln/bridge/trace.hpp"
 #include "message/bodies.hpp"
 #include "message/header.hpp"
@@ -103,7 +103,7 @@ std::string payload_difference(const wire::Header& h, std::span<const std::byte>
   }
 }
 
-std::vector<Step> steps_of(const std::filesystem::path& file, Role recorded_by) {
+std::vector<Step> steps_of(const std::filesystem::path& file, Role recorded_by, const LogSink& log) {
   std::vector<Step> steps;
   const auto records = read_trace(file);
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -119,7 +119,7 @@ std::vector<Step> steps_of(const std::filesystem::path& file, Role recorded_by) 
       s.payload = r.payload;
       steps.push_back(std::move(s));
     } catch (const BridgeError& e) {
-      spdlog::warn("replay: skipping recorded message {} that does not decode: {}", i, e.cause());
+      detail::log(log, LogLevel::warn, "replay: skipping recorded message {} that does not decode: {}", i, e.cause());
     }
   }
   if (steps.size() < 2 || steps[0].header.type != wire::MessageType::hello)
@@ -133,7 +133,7 @@ wire::Payload own(const std::vector<std::byte>& v) { return wire::Payload::own(v
 
 ReplayReport replay(const ReplaySettings& s) {
   const TraceInfo info = read_trace_info(s.trace);
-  const auto steps = steps_of(s.trace, info.recorded_by);
+  const auto steps = steps_of(s.trace, info.recorded_by, s.log);
   std::vector<FieldSpec> to_fluid, to_controller;
   for (const auto& st : steps)
     if (st.header.type == wire::MessageType::welcome) {
@@ -151,6 +151,7 @@ ReplayReport replay(const ReplaySettings& s) {
   ls.max_frame_bytes = std::size_t{1} << 30;
   ls.liveness = s.liveness;
   ls.exit_grace_s = s.exit_grace_s;
+  ls.log = s.log;
   detail::Link link(ls);
   ReplayReport report;
 

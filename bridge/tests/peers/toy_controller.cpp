@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "kiln/bridge/controller.hpp"
+#include "kiln/bridge/trace.hpp"
 #include "peers/toy_exchange.hpp"
 
 using namespace kiln::bridge;
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--exit-grace", s.exit_grace_s);
   app.add_option("--max-frame", s.max_frame_bytes);
   app.add_option("--trace", s.trace);
+  s.trace_opener = kiln::bridge::hdf5_trace_opener();
   app.add_option("--fault", fault, "abort | stall | require-missing")
       ->check(CLI::IsMember({"", "abort", "stall", "require-missing"}));
   app.add_option("--fault-window", fault_window);

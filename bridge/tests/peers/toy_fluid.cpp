@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "kiln/bridge/fluid_peer.hpp"
+#include "kiln/bridge/trace.hpp"
 #include "peers/toy_exchange.hpp"
 
 using namespace kiln::bridge;
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--progress-timeout", s.progress_timeout_s);
   app.add_option("--max-frame", s.max_frame_bytes);
   app.add_option("--trace", s.trace);
+  s.trace_opener = kiln::bridge::hdf5_trace_opener();
   app.add_option("--endpoint-file", s.endpoint_file, "with a tcp port *: read the controller's endpoint here");
   app.add_option("--curve-server", s.curve_server_key);
   app.add_option("--curve-public", curve_public);

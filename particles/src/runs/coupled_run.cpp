@@ -342,6 +342,9 @@ bool CoupledRun::log_plan() const {
 }
 
 void CoupledRun::attach() {
+  // For a fluid code that is not kiln-fluid: the scene's [coupling] without a TOML parser (C API).
+  bridge::write_fluid_settings_file(options_.output_dir / bridge::fluid_settings_file_name,
+                                    coupling_scene_.fluid_settings_file());
   controller_.emplace(coupling_scene_.controller("kiln-particles", KILN_VERSION));
   spdlog::info("waiting for the fluid on {} ({} scheme)", controller_->endpoint(),
                coupling_scene_.scheme == bridge::Scheme::serial ? "serial" : "parallel");

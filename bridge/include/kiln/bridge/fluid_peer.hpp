@@ -39,6 +39,9 @@ class FluidPeer {
   [[nodiscard]] Outbox outbox(Outbox::Init init = Outbox::Init::zero);
   void send(Outbox&& fields);
   [[nodiscard]] Fields receive();
+  /// Waits up to timeout_s (0: just looks) for the controller's next message: true when the next
+  /// next_window() or receive() will not block. The stall timeout counts across repeated waits.
+  [[nodiscard]] bool wait(double timeout_s);
 
   void progress(double fraction);
   void check();

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "kiln/bridge/fields.hpp"
+#include "kiln/bridge/log.hpp"
+#include "kiln/bridge/trace_sink.hpp"
 
 namespace kiln::bridge {
 
@@ -101,7 +103,7 @@ struct ControllerSettings {
   bool insecure = false;
   std::optional<CurveKeyPair> curve{};                // CURVE server keys (tcp only)
   std::vector<std::string> curve_allowed_clients{};   // Z85 public keys; empty: any key
-  std::filesystem::path trace{};                      // record every message to this HDF5 file
+  std::filesystem::path trace{};                      // record every message to this file (needs trace_opener)
   /// With a tcp endpoint whose port is "*": the endpoint bound (port filled in) is written here, one
   /// line, for the fluid to read (FluidSettings::endpoint_file); removed when the controller closes.
   std::filesystem::path endpoint_file{};
@@ -109,6 +111,10 @@ struct ControllerSettings {
   /// M_TRIM_THRESHOLD 512 MiB), so the receive buffers freed every window are reused instead of
   /// being returned to the kernel and faulted in again. Off: leave the process's malloc alone.
   bool tune_malloc = true;
+  /// Where the library's messages go (default: stderr, info and above).
+  LogSink log{};
+  /// Opens the recorder of `trace` (kiln::bridge::hdf5_trace_opener() from kiln_bridge_trace).
+  TraceOpener trace_opener{};
 };
 
 struct FluidSettings {
@@ -133,6 +139,8 @@ struct FluidSettings {
   /// connect_timeout_s. PROTOCOL.md section 1.
   std::filesystem::path endpoint_file{};
   bool tune_malloc = true;              // as in ControllerSettings
+  LogSink log{};                        // as in ControllerSettings
+  TraceOpener trace_opener{};           // as in ControllerSettings
 };
 
 }  // namespace kiln::bridge

@@ -13,6 +13,7 @@
 
 #include "kiln/bridge/error.hpp"
 #include "kiln/bridge/settings.hpp"
+#include "kiln/bridge/trace_sink.hpp"
 
 namespace kiln::bridge {
 
@@ -32,6 +33,9 @@ struct TraceInfo {
   std::size_t messages = 0;
 };
 
+/// The HDF5 recorder for ControllerSettings/FluidSettings::trace_opener.
+[[nodiscard]] TraceOpener hdf5_trace_opener();
+
 TraceInfo read_trace_info(const std::filesystem::path& file);
 /// All records (throws BridgeError{bad_settings} for a file that is not a bridge trace).
 std::vector<TraceRecord> read_trace(const std::filesystem::path& file);
@@ -43,6 +47,7 @@ struct ReplaySettings {
   double timeout_s = 60.0;       // wait this long for each message the live side should send
   Liveness liveness{0.5, 10.0, 60.0};
   double exit_grace_s = -1.0;
+  LogSink log{};
 };
 
 struct ReplayReport {

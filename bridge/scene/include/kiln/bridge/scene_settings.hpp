@@ -13,6 +13,7 @@
 #include <string>
 
 #include "kiln/bridge/settings.hpp"
+#include "kiln/bridge/settings_file.hpp"
 #include "kiln/scene/scene_file.hpp"
 
 namespace kiln::bridge {
@@ -34,6 +35,8 @@ struct CouplingScene {
   /// kiln-bridge-keygen prints them). A secret may be missing from the other side's file.
   std::optional<CurveKeyPair> curve_server_keys{};
   std::optional<CurveKeyPair> curve_client_keys{};
+  std::filesystem::path curve_server_keys_path{};  // the files they came from (absolute)
+  std::filesystem::path curve_client_keys_path{};
 
   /// Reads every key of [coupling] (an absent table gives the defaults); errors are SceneErrors
   /// with file:line. Paths are relative to the scene file.
@@ -44,6 +47,8 @@ struct CouplingScene {
   /// The fluid's settings: connects to `endpoint` offering only the scene's scheme; with CURVE, its
   /// own keys from the client key file and the server's public key.
   [[nodiscard]] FluidSettings fluid(std::string code_name, std::string code_version) const;
+  /// What a fluid code reads from RUN_FOLDER/kiln-bridge.settings (kiln/bridge/settings_file.hpp).
+  [[nodiscard]] FluidSettingsFile fluid_settings_file() const;
 };
 
 [[nodiscard]] ControllerSettings controller_settings_from_scene(const SceneFile& scene,

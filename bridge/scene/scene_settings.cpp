@@ -2,8 +2,11 @@
 
 #include <fstream>
 
+#include <spdlog/spdlog.h>
+
 #include "connection/endpoint.hpp"
 #include "kiln/bridge/error.hpp"
+#include "kiln/bridge/trace.hpp"
 
 namespace kiln::bridge {
 
@@ -12,10 +15,15 @@ namespace {
 namespace fs = std::filesystem;
 
 // A key file as kiln-bridge-keygen writes it: "public=<40 chars>" and (for its owner) "secret=<40 chars>".
+fs::path key_file_path(const Params& p, const SceneFile& scene, std::string_view key) {
+  if (!p.has(key)) return {};
+  fs::path file = p.string(key);
+  return fs::absolute(file.is_relative() ? scene.directory() / file : file);
+}
+
 std::optional<CurveKeyPair> read_key_file(const Params& p, const SceneFile& scene, std::string_view key) {
   if (!p.has(key)) return std::nullopt;
-  fs::path file = p.string(key);
-  if (file.is_relative()) file = scene.directory() / file;
+  const fs::path file = key_file_path(p, scene, key);
   std::ifstream in(file);
   if (!in) p.fail(key, "cannot read the CURVE key file '" + file.string() + "'");
   CurveKeyPair keys;
@@ -34,6 +42,17 @@ CurveKeyPair with_secret(const std::optional<CurveKeyPair>& keys, std::string_vi
   return *keys;
 }
 
+// The bridge's messages go to this process's spdlog logger, which filters by its own level.
+LogSink spdlog_sink() {
+  return LogSink{[](LogLevel level, std::string_view text) {
+                   constexpr spdlog::level::level_enum to_spdlog[] = {spdlog::level::debug, spdlog::level::info,
+                                                                      spdlog::level::warn, spdlog::level::err,
+                                                                      spdlog::level::off};
+                   spdlog::log(to_spdlog[static_cast<int>(level)], "{}", text);
+                 },
+                 LogLevel::debug};
+}
+
 // What both roles take from the scene alike.
 template <class Settings>
 Settings common_settings(const CouplingScene& c, std::string code_name, std::string code_version) {
@@ -44,6 +63,8 @@ Settings common_settings(const CouplingScene& c, std::string code_name, std::str
   s.connect_timeout_s = c.connect_timeout_s;
   s.liveness = c.liveness;
   s.progress_timeout_s = c.progress_timeout_s;
+  s.log = spdlog_sink();
+  s.trace_opener = hdf5_trace_opener();
   return s;
 }
 
@@ -77,6 +98,8 @@ CouplingScene CouplingScene::from_scene(const SceneFile& scene, const fs::path& 
   c.allow_remote = t->boolean_or("allow_remote", false);
   c.curve_server_keys = read_key_file(*t, scene, "curve_server_keys_file");
   c.curve_client_keys = read_key_file(*t, scene, "curve_client_keys_file");
+  c.curve_server_keys_path = key_file_path(*t, scene, "curve_server_keys_file");
+  c.curve_client_keys_path = key_file_path(*t, scene, "curve_client_keys_file");
   if (c.curve_client_keys && !c.curve_server_keys)
     t->fail("curve_client_keys_file", "needs curve_server_keys_file (CURVE is configured by the server's keys)");
   c.insecure = t->boolean_or("insecure", false);
@@ -123,6 +146,20 @@ FluidSettings CouplingScene::fluid(std::string code_name, std::string code_versi
     s.curve = with_secret(curve_client_keys, "curve_client_keys_file");
   }
   return s;
+}
+
+FluidSettingsFile CouplingScene::fluid_settings_file() const {
+  FluidSettingsFile f;
+  f.endpoint = endpoint;
+  f.endpoint_file = run_folder / "kiln-bridge.endpoint";
+  f.scheme = scheme;
+  f.connect_timeout_s = connect_timeout_s;
+  f.progress_timeout_s = progress_timeout_s;
+  f.liveness = liveness;
+  f.insecure = insecure;
+  f.curve_server_keys_file = curve_server_keys_path;
+  f.curve_client_keys_file = curve_client_keys_path;
+  return f;
 }
 
 ControllerSettings controller_settings_from_scene(const SceneFile& scene, const fs::path& run_folder,
