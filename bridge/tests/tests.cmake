@@ -52,3 +52,10 @@ target_compile_definitions(bridge_process_tests PRIVATE
   KILN_BRIDGE_REPLAY="$<TARGET_FILE:kiln-bridge-replay>"
   KILN_BRIDGE_SOURCE_DIR="${BRIDGE_TEST_DIR}/..")
 add_dependencies(bridge_process_tests bridge_toy_fluid bridge_toy_fluid_c bridge_toy_controller kiln-bridge-replay)
+
+# The C API as an embedded library (its own executable: it interposes mallopt).
+kiln_add_tests(bridge_c_api_tests
+  SOURCES ${BRIDGE_TEST_DIR}/c_api/c_api_test.cpp
+  LIBS kiln::bridge ${CMAKE_DL_LIBS}
+  LABELS integration)
+target_include_directories(bridge_c_api_tests PRIVATE ${BRIDGE_TEST_DIR})
