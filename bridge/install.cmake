@@ -39,15 +39,15 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kiln_bridgeConfigVe
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiln_bridgeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/kiln_bridgeConfigVersion.cmake
         DESTINATION ${KILN_BRIDGE_CMAKE_DIR} COMPONENT bridge)
 
-# pkg-config: `pkg-config --cflags --libs kiln_bridge` (shared); `--static` adds what the .a needs.
+# pkg-config (the %...% placeholders are filled in at install time, for the prefix given there): `pkg-config --cflags --libs kiln_bridge` (shared); `--static` adds what the .a needs.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/kiln_bridge.pc.in [=[
-prefix=@CMAKE_INSTALL_PREFIX@
-libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
-includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
+prefix=%PREFIX%
+libdir=${prefix}/%LIBDIR%
+includedir=${prefix}/%INCLUDEDIR%
 
 Name: kiln_bridge
 Description: kiln's CFD-DEM coupling bridge (ZeroMQ), C and C++ APIs
-Version: @PROJECT_VERSION@
+Version: %VERSION%
 Requires.private: libzmq
 Libs: -L${libdir} -lkiln_bridge
 Libs.private: -lstdc++ -lm -lpthread
@@ -55,9 +55,9 @@ Cflags: -I${includedir}
 ]=])
 install(CODE "
   file(READ \"${CMAKE_CURRENT_BINARY_DIR}/kiln_bridge.pc.in\" pc)
-  string(REPLACE \"@CMAKE_INSTALL_PREFIX@\" \"\${CMAKE_INSTALL_PREFIX}\" pc \"\${pc}\")
-  string(REPLACE \"@CMAKE_INSTALL_LIBDIR@\" \"${CMAKE_INSTALL_LIBDIR}\" pc \"\${pc}\")
-  string(REPLACE \"@CMAKE_INSTALL_INCLUDEDIR@\" \"${CMAKE_INSTALL_INCLUDEDIR}\" pc \"\${pc}\")
-  string(REPLACE \"@PROJECT_VERSION@\" \"${PROJECT_VERSION}\" pc \"\${pc}\")
+  string(REPLACE \"%PREFIX%\" \"\${CMAKE_INSTALL_PREFIX}\" pc \"\${pc}\")
+  string(REPLACE \"%LIBDIR%\" \"${CMAKE_INSTALL_LIBDIR}\" pc \"\${pc}\")
+  string(REPLACE \"%INCLUDEDIR%\" \"${CMAKE_INSTALL_INCLUDEDIR}\" pc \"\${pc}\")
+  string(REPLACE \"%VERSION%\" \"${PROJECT_VERSION}\" pc \"\${pc}\")
   file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig/kiln_bridge.pc\" \"\${pc}\")
 " COMPONENT bridge)

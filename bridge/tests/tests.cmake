@@ -59,3 +59,9 @@ kiln_add_tests(bridge_c_api_tests
   LIBS kiln::bridge ${CMAKE_DL_LIBS}
   LABELS integration)
 target_include_directories(bridge_c_api_tests PRIVATE ${BRIDGE_TEST_DIR})
+
+# Install into a temporary prefix and build the C, plug-in and Fortran adapters of examples/ from
+# outside, each run coupled with kiln-particles (needs gfortran, pkg-config).
+add_test(NAME bridge.outside_adapters
+         COMMAND /usr/bin/python3 ${BRIDGE_TEST_DIR}/embedding/test_outside_adapters.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(bridge.outside_adapters PROPERTIES LABELS integration TIMEOUT 900)

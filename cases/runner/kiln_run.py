@@ -72,7 +72,7 @@ import coupled_ledger  # noqa: E402
 # One script per figure family, drawn when its input exists: (script, input file, output).
 PLOT_SCRIPTS = (("drying_curves.py", "summary.csv", "drying.png"), ("gas_probes.py", "probes.csv", "probes.png"),
                 ("zone_curves.py", "zones.csv", "zones.png"), ("krischer_curve.py", "particles.h5", "krischer.png"))
-REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5") + tuple(out for _, _, out in PLOT_SCRIPTS)
+REBUILT = ("ledger_summary.csv", "run.xmf", "run_particles.h5", "kiln-bridge.settings") + tuple(out for _, _, out in PLOT_SCRIPTS)
 STALE = ("ledger.csv", "summary.csv", "balance.csv", "probes.csv", "zones.csv", continue_run.PARTICLES_RESTART,
          continue_run.FLUID_RESTART) + REBUILT
 # What the processes write into a run folder (their logs and scene.toml aside): removed again when a

@@ -185,8 +185,9 @@ kiln_bridge_status kiln_bridge_abort(kiln_bridge_t* h, const char* reason);
 
 /* The fluid's columns of the cross-process ledger that `./kiln run` checks after a coupled run
  * (docs/coupling.md, "The cross-process ledger"; the same columns as kiln-fluid's balance.csv).
- * kiln_bridge_ledger_append writes one row per window to RUN_FOLDER/balance.csv (the header with the
- * first row; the imbalance columns computed here). Books are cumulative since t = 0. */
+ * kiln_bridge_ledger_append writes one row per window to RUN_FOLDER/balance.csv; the first call also
+ * writes the header and the row of the start (time_s - window_s, the stored_at_start values, nothing
+ * through yet). The imbalance columns are computed here. Books are cumulative since the start. */
 typedef struct kiln_bridge_books {
   double in, out;         /* through inlets and outlets */
   double wall;            /* through walls (energy only; 0 for mass and vapour) */

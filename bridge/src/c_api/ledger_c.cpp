@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "c_api/handle.hpp"
 
@@ -26,6 +27,26 @@ std::string books(const kiln_bridge_books& b, bool with_wall) {
   return with_wall ? fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", b.in, b.out, b.wall, b.source, b.stored,
                                  imbalance(b))
                    : fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", b.in, b.out, b.source, b.stored, imbalance(b));
+}
+
+/// The row before the first window: the gas content at the start, nothing through yet (the ledger
+/// measures every change from it).
+kiln_bridge_ledger_row start_row(const kiln_bridge_ledger_row& first) {
+  kiln_bridge_ledger_row r{};
+  r.windows = first.windows > 0 ? first.windows - 1 : 0;
+  r.time_s = first.time_s - first.window_s;
+  r.window_s = 0.0;
+  for (auto [books, from] : {std::pair{&r.mass, &first.mass}, {&r.energy, &first.energy}, {&r.vapour, &first.vapour}})
+    books->stored = books->stored_at_start = from->stored_at_start;
+  return r;
+}
+
+std::string csv_row(const kiln_bridge_ledger_row& r) {
+  return fmt::format("{},{:.17g},{:.17g},{},", r.windows, r.time_s, r.window_s, r.steps) + books(r.mass, false) + "," +
+         books(r.energy, true) + "," + books(r.vapour, false) +
+         fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", r.solid_volume_time_received_m3s,
+                     r.heat_received_J, r.vapour_received_kg, r.vapour_enthalpy_received_J, r.heat_in_solid_cells_J,
+                     r.vapour_in_solid_cells_kg);
 }
 
 void require_finite(const kiln_bridge_ledger_row& r) {
@@ -52,12 +73,8 @@ extern "C" kiln_bridge_status kiln_bridge_ledger_append(kiln_bridge_t* h, const 
     const auto file = (std::filesystem::path(run_folder) / "balance.csv").string();
     const bool first = h->ledgers_started.insert(file).second;
     std::ofstream out(file, first ? std::ios::trunc : std::ios::app);
-    if (first) out << ledger_header << "\n";
-    out << fmt::format("{},{:.17g},{:.17g},{},", row->windows, row->time_s, row->window_s, row->steps)
-        << books(row->mass, false) << "," << books(row->energy, true) << "," << books(row->vapour, false)
-        << fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", row->solid_volume_time_received_m3s,
-                       row->heat_received_J, row->vapour_received_kg, row->vapour_enthalpy_received_J,
-                       row->heat_in_solid_cells_J, row->vapour_in_solid_cells_kg);
+    if (first) out << ledger_header << "\n" << csv_row(start_row(*row));
+    out << csv_row(*row);
     if (!out.flush()) throw std::runtime_error(fmt::format("kiln_bridge_ledger_append: cannot write '{}'", file));
     h->exit_status = 0;
     return KILN_BRIDGE_OK;
