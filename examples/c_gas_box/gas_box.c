@@ -2,10 +2,13 @@
  * smallest complete adapter (bridge/README.md, "Building an adapter outside kiln").
  *
  * The box is one cell of air through which a steady stream flows (a continuously stirred tank):
- * the particles' heat and vapour mix into all of it at once. Per window dT, with the box's gas
- * mass M held constant (the outflow carries the evaporated vapour away), backward Euler:
- *   M c_p (T1 - Tr) = M c_p (T0 - Tr) + m_in c_p (T_in - Tr) dT - m_out c_p (T1 - Tr) dT + (q + h_v) V dT
+ * the particles' heat and vapour mix into all of it at once. Its energy is the mixture enthalpy
+ * h = c_p (T - Tr) + Y L, Tr = 298.15 K, L = 2.4417e6 J/kg (water's latent heat at Tr), as in
+ * kiln-fluid (docs/coupling.md): the vapour's enthalpy source carries the latent heat into Y L, not
+ * into the temperature. Per window dT, with the box's gas mass M held constant (the outflow
+ * carries the evaporated vapour away), backward Euler:
  *   M Y1 = M Y0 + m_in Y_in dT - m_out Y1 dT + s_v V dT,     m_out = m_in + s_v V
+ *   M h1 = M h0 + m_in h_in dT - m_out h1 dT + (q + h_v) V dT
  * so the books (kiln_bridge_ledger_append) close to rounding in every window by construction.
  * Properties: dry air, c_p = 1007 J/(kg K), mu = 2.17e-5 Pa s, rho = p M_air / (R T_in).
  *
@@ -33,7 +36,9 @@ typedef struct box {
   kiln_bridge_ledger_row books;
 } box;
 
-static const double c_p = 1007.0, viscosity = 2.17e-5, t_ref = 298.15;
+static const double c_p = 1007.0, viscosity = 2.17e-5, t_ref = 298.15, latent_heat = 2.4417e6;
+
+static double enthalpy(double T, double Y) { return c_p * (T - t_ref) + Y * latent_heat; } /* J/kg */
 
 static void box_init(box* b) {
   memset(b, 0, sizeof *b);
@@ -46,7 +51,7 @@ static void box_init(box* b) {
   b->mass = rho * b->volume;
   b->inflow = rho * b->inlet_velocity * b->size[1] * b->size[2];
   b->books.mass.stored = b->books.mass.stored_at_start = b->mass;
-  b->books.energy.stored = b->books.energy.stored_at_start = b->mass * c_p * (b->T - t_ref);
+  b->books.energy.stored = b->books.energy.stored_at_start = b->mass * enthalpy(b->T, b->Y);
   b->books.vapour.stored = b->books.vapour.stored_at_start = b->mass * b->Y;
 }
 
@@ -72,16 +77,17 @@ static double source(kiln_bridge_t* h, const char* name) {
 /* One window of the box (equations at the top). */
 static void box_advance(box* b, double q, double h_v, double s_v, double dT) {
   const double outflow = b->inflow + s_v * b->volume;
-  const double e0 = b->mass * c_p * (b->T - t_ref);
-  const double e_in = b->inflow * c_p * (b->inlet_temperature - t_ref) * dT;
+  const double e0 = b->mass * enthalpy(b->T, b->Y);
+  const double e_in = b->inflow * enthalpy(b->inlet_temperature, b->inlet_vapour) * dT;
   const double e_src = (q + h_v) * b->volume * dT;
-  b->T = t_ref + (e0 + e_in + e_src) / (b->mass * c_p + outflow * c_p * dT);
   const double v_in = b->inflow * b->inlet_vapour * dT, v_src = s_v * b->volume * dT;
   b->Y = (b->mass * b->Y + v_in + v_src) / (b->mass + outflow * dT);
+  const double h1 = (e0 + e_in + e_src) / (b->mass + outflow * dT);
+  b->T = t_ref + (h1 - b->Y * latent_heat) / c_p;
   kiln_bridge_ledger_row* r = &b->books;
   r->mass.in += b->inflow * dT, r->mass.out += outflow * dT, r->mass.source += v_src;
-  r->energy.in += e_in, r->energy.out += outflow * c_p * (b->T - t_ref) * dT, r->energy.source += e_src;
-  r->energy.stored = b->mass * c_p * (b->T - t_ref);
+  r->energy.in += e_in, r->energy.out += outflow * h1 * dT, r->energy.source += e_src;
+  r->energy.stored = b->mass * h1;
   r->vapour.in += v_in, r->vapour.out += outflow * b->Y * dT, r->vapour.source += v_src;
   r->vapour.stored = b->mass * b->Y;
   r->heat_received_J += q * b->volume * dT, r->vapour_enthalpy_received_J += h_v * b->volume * dT;

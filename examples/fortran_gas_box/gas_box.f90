@@ -10,7 +10,7 @@ program gas_box_f
       "gas_temperature", "vapour_mass_fraction", "gas_density", "gas_viscosity", "gas_pressure"]
   character(len=*), parameter :: sources(4) = [character(len=22) :: "solid_volume_fraction", "heat_source", &
       "vapour_source", "vapour_enthalpy_source"]
-  real(c_double), parameter :: c_p = 1007.0d0, viscosity = 2.17d-5, t_ref = 298.15d0
+  real(c_double), parameter :: c_p = 1007.0d0, viscosity = 2.17d-5, t_ref = 298.15d0, latent_heat = 2.4417d6
   real(c_double), parameter :: box_size(3) = [0.15d0, 0.09d0, 0.09d0], origin(3) = 0
   real(c_double), parameter :: u_in = 0.5d0, t_in = 373.15d0, y_in = 0.005d0, pressure = 101325.0d0
 
@@ -51,7 +51,7 @@ program gas_box_f
   T = t_in
   Y = y_in
   books%mass%stored = mass;  books%mass%stored_at_start = mass
-  books%energy%stored = mass * c_p * (T - t_ref);  books%energy%stored_at_start = books%energy%stored
+  books%energy%stored = mass * enthalpy(T, Y);  books%energy%stored_at_start = books%energy%stored
   books%vapour%stored = mass * Y;  books%vapour%stored_at_start = books%vapour%stored
 
   call kiln_bridge_fluid_settings_init(s)
@@ -125,23 +125,30 @@ contains
     source = values(1)
   end function
 
+  real(c_double) function enthalpy(temperature, vapour)   ! J/kg: c_p (T - Tr) + Y L, as in gas_box.c
+    real(c_double), intent(in) :: temperature, vapour
+    enthalpy = c_p * (temperature - t_ref) + vapour * latent_heat
+  end function
+
   subroutine advance(q, h_v, s_v, dT)   ! backward Euler, as in gas_box.c
     real(c_double), intent(in) :: q, h_v, s_v, dT
-    real(c_double) :: outflow, e_in, e_src, v_in, v_src
+    real(c_double) :: outflow, e0, e_in, e_src, v_in, v_src, h1
     outflow = inflow + s_v * volume
-    e_in = inflow * c_p * (t_in - t_ref) * dT
+    e0 = mass * enthalpy(T, Y)
+    e_in = inflow * enthalpy(t_in, y_in) * dT
     e_src = (q + h_v) * volume * dT
-    T = t_ref + (mass * c_p * (T - t_ref) + e_in + e_src) / (mass * c_p + outflow * c_p * dT)
     v_in = inflow * y_in * dT
     v_src = s_v * volume * dT
     Y = (mass * Y + v_in + v_src) / (mass + outflow * dT)
+    h1 = (e0 + e_in + e_src) / (mass + outflow * dT)
+    T = t_ref + (h1 - Y * latent_heat) / c_p
     books%mass%in = books%mass%in + inflow * dT
     books%mass%out = books%mass%out + outflow * dT
     books%mass%source = books%mass%source + v_src
     books%energy%in = books%energy%in + e_in
-    books%energy%out = books%energy%out + outflow * c_p * (T - t_ref) * dT
+    books%energy%out = books%energy%out + outflow * h1 * dT
     books%energy%source = books%energy%source + e_src
-    books%energy%stored = mass * c_p * (T - t_ref)
+    books%energy%stored = mass * h1
     books%vapour%in = books%vapour%in + v_in
     books%vapour%out = books%vapour%out + outflow * Y * dT
     books%vapour%source = books%vapour%source + v_src
