@@ -61,7 +61,10 @@ kiln_add_tests(bridge_c_api_tests
 target_include_directories(bridge_c_api_tests PRIVATE ${BRIDGE_TEST_DIR})
 
 # Install into a temporary prefix and build the C, plug-in and Fortran adapters of examples/ from
-# outside, each run coupled with kiln-particles (needs gfortran, pkg-config).
-add_test(NAME bridge.outside_adapters
-         COMMAND /usr/bin/python3 ${BRIDGE_TEST_DIR}/embedding/test_outside_adapters.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(bridge.outside_adapters PROPERTIES LABELS integration TIMEOUT 900)
+# outside, each run coupled with kiln-particles (needs gfortran, pkg-config). Not in the sanitizer
+# build: its libkiln_bridge.so needs the ASan runtime loaded first, which an outside program is not.
+if(NOT KILN_SANITIZE)
+  add_test(NAME bridge.outside_adapters
+           COMMAND /usr/bin/python3 ${BRIDGE_TEST_DIR}/embedding/test_outside_adapters.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(bridge.outside_adapters PROPERTIES LABELS integration TIMEOUT 900)
+endif()
