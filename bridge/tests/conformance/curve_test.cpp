@@ -119,7 +119,7 @@ TEST(Security, InsecureTrueBindsInPlainTextWithAWarning) {
   Child f({testing::toy_fluid_exe(), "--endpoint", "tcp://127.0.0.1:" + port, "--connect-timeout", "4"},
           dir.path() / "fluid.log");
   expect_exit(f, 0);
-  expect_exit(c, 0, {"[warning]", "WITHOUT CURVE (insecure = true)", "plain text"});
+  expect_exit(c, 0, {"kiln-bridge: warn:", "WITHOUT CURVE (insecure = true)", "plain text"});
 }
 
 TEST(Security, AllowRemoteWithCurveKeysBindsWithoutWarning) {
