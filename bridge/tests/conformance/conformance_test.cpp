@@ -75,6 +75,10 @@ std::vector<std::string> names(const std::vector<FieldSpec>& v) {
   return n;
 }
 
+void PrintTo(const Case& c, std::ostream* os) {  // ctest names, not bytes
+  *os << (c.tcp ? "tcp" : "ipc") << ", " << (c.scheme == Scheme::serial ? "serial" : "parallel") << ", version "
+      << c.version;
+}
 class ToyExchange : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ToyExchange, ResultIsExact) {

@@ -144,6 +144,7 @@ struct HandshakeRule {
   std::string words;
 };
 
+void PrintTo(const HandshakeRule& r, std::ostream* os) { *os << r.mode; }  // ctest names, not bytes
 class SpecRule : public ::testing::TestWithParam<HandshakeRule> {};
 
 TEST_P(SpecRule, ControllerRefusesWhatTheSpecRefuses) {
@@ -241,6 +242,7 @@ struct MidWindow {
   std::string words;
 };
 
+void PrintTo(const MidWindow& m, std::ostream* os) { *os << m.mode; }
 class MalformedMidWindow : public ::testing::TestWithParam<MidWindow> {};
 
 TEST_P(MalformedMidWindow, ControllerAbortsAndExits) {
@@ -274,6 +276,7 @@ struct BadValue {
   std::string shown;  // how the message shows field and value
 };
 
+void PrintTo(const BadValue& b, std::ostream* os) { *os << b.bad; }
 class BadGasValue : public ::testing::TestWithParam<BadValue> {};
 
 TEST_P(BadGasValue, ControllerAbortsNamingFieldCellAndValue) {
@@ -421,6 +424,9 @@ struct Kill {
   bool python_fluid;
 };
 
+void PrintTo(const Kill& k, std::ostream* os) {
+  *os << (k.kill_controller ? "controller killed" : "fluid killed") << (k.python_fluid ? ", Python fluid" : "");
+}
 class KilledMidWindow : public ::testing::TestWithParam<Kill> {};
 
 TEST_P(KilledMidWindow, SurvivorNamesThePeerAndExits) {

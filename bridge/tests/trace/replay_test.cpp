@@ -2,6 +2,7 @@
 // reproduces the recorded run bit for bit (its messages and its final temperature field).
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <thread>
 
 #include "kiln/bridge/error.hpp"
@@ -43,6 +44,10 @@ struct Recording {
   Role recorded_by;
   std::string scheme;
 };
+// ctest shows the case by name, not as the struct's bytes.
+void PrintTo(const Recording& r, std::ostream* os) {
+  *os << (r.recorded_by == Role::controller ? "recorded by the controller, " : "recorded by the fluid, ") << r.scheme;
+}
 
 class Replay : public ::testing::TestWithParam<Recording> {
  protected:
