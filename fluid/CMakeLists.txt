@@ -14,6 +14,8 @@ add_library(kiln_fluid STATIC
   src/linear_solvers/multigrid.cpp
   src/gas_properties/gas_models.cpp
   src/turbulence/registry.cpp
+  src/turbulence/k_epsilon.cpp
+  src/turbulence/wall_functions.cpp
   src/sources/registry.cpp
   src/sources/prescribed.cpp
   src/solver/settings.cpp
@@ -60,7 +62,9 @@ if(KILN_BUILD_TESTS)
     tests/boundaries/boundaries_test.cpp
     tests/gas_properties/gas_models_test.cpp
     tests/turbulence/eddy_viscosity_test.cpp
-    tests/turbulence/turbulent_diffusion_test.cpp)
+    tests/turbulence/turbulent_diffusion_test.cpp
+    tests/turbulence/k_epsilon_channel_test.cpp
+    tests/turbulence/k_epsilon_extremes_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # Coupled runs: kiln-fluid (in-process and as a process) and the plug-flow example against

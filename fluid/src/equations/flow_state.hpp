@@ -35,6 +35,10 @@ struct FlowState {
   std::vector<double> rho;          // kg/m^3
   std::vector<double> mu;           // molecular viscosity, Pa s
   std::vector<double> mu_eff;       // molecular + turbulent, Pa s
+  // wall functions (turbulence/wall_functions.hpp): mu_wall[d][P] is the viscosity that gives the
+  // wall shear stress tau_w = mu_wall (u_P - u_wall) / (h_d / 2) on a wall normal to d of cell P;
+  // empty without a wall-function closure (no-slip with the molecular + turbulent viscosity)
+  std::array<std::vector<double>, 3> mu_wall;
   std::vector<double> conductivity; // W/(m K)
   std::vector<double> diffusivity;  // vapour in gas, m^2/s
   // interphase sources per cell (gas side), window averages from the particles or prescribed

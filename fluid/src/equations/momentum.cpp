@@ -56,6 +56,12 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
         double b = inertia * u_old[f] - epsf * (s.p[R] - s.p[L]) / h[d] * V + epsf * (rhof * g[d] - rho_ref * (grid_.periodic(d) ? 0.0 : g[d])) * V +
                    0.5 * (s.drag_explicit[d][L] + s.drag_explicit[d][R]) * V;
         const double uP = u[f];
+        // the wall's diffusion coefficient over half a cell: mu_eff, or the wall function's mu_wall
+        const auto wall_half = [&](int e, std::size_t Lc, std::size_t Rc, double laminar) {
+          const auto& mw = s.mu_wall[static_cast<std::size_t>(e)];
+          if (mw.empty()) return laminar;
+          return 0.5 * (s.eps[Lc] * mw[Lc] + s.eps[Rc] * mw[Rc]) * grid_.face_area(e) / h[e];
+        };
         auto link = [&](int slot, std::size_t nb, double F_out, double D) {
           const double a = D + std::max(-F_out, 0.0);
           row.a[static_cast<std::size_t>(slot)] = a;
@@ -97,12 +103,12 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
               if (c[d] == l.n[d]) cell[d] -= 1;
               const auto& patch = uni ? *uni : bc_.at(2 * e + side, cell[0], cell[1], cell[2]);
               double coef = 0.0;
-              if (patch.type == BoundaryType::wall) coef = 2.0 * D_half;
+              if (patch.type == BoundaryType::wall) coef = 2.0 * wall_half(e, L, R, D_half);
               else if (patch.type == BoundaryType::inlet) coef = 2.0 * D_half + std::max(-F_out, 0.0);
               ap += coef;
               b += coef * patch.velocity_m_s[d];
             } else if (kind[nb] == FaceKind::blocked) {
-              ap += 2.0 * D_half;  // no-slip on the face of a solid cell, half a cell away
+              ap += 2.0 * wall_half(e, L, R, D_half);  // no-slip on the face of a solid cell, half a cell away
             } else {
               const std::size_t Ln = side == 1 ? L + se : L - se;
               const std::size_t Rn = side == 1 ? R + se : R - se;

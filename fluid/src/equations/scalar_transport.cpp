@@ -21,9 +21,11 @@ namespace {
 inline double harmonic(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
 
 // Dirichlet value of the scalar on a boundary patch, or NaN when the patch holds none.
-double patch_value(const BoundaryPatch& p, ScalarEquation::Quantity q, double offset) {
-  if (q == ScalarEquation::Quantity::temperature)
-    return p.temperature_K ? *p.temperature_K - offset : std::nan("");
+double patch_value(const BoundaryPatch& p, const ScalarEquation& eq, const Boundaries& bc) {
+  if (eq.quantity == ScalarEquation::Quantity::temperature)
+    return p.temperature_K ? *p.temperature_K - eq.offset : std::nan("");
+  if (eq.quantity == ScalarEquation::Quantity::other)
+    return (*eq.patch_values)[static_cast<std::size_t>(&p - bc.patches().data())];
   return (p.type == BoundaryType::inlet || p.type == BoundaryType::outlet) ? p.vapour_mass_fraction : std::nan("");
 }
 
@@ -87,7 +89,7 @@ void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const
           const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
           const double inward = side == 0 ? 1.0 : -1.0;  // +d points into the domain on the min side
           const double Fin = inward * F[f];                 // mass flow into the domain
-          const double value = patch_value(patch, eq.quantity, eq.offset);
+          const double value = patch_value(patch, eq, bc_);
           double conv = 0.0;  // phi flow into the domain by convection
           if (Fin > 0.0) conv = Fin * (std::isnan(value) ? phi[P] : value);
           else conv = Fin * phi[P];
@@ -125,6 +127,21 @@ void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const
       }
     }
   ledger.source += weight * source_total;
+}
+
+// phi <- phi / (1 + ds sink V / m): the implicit (backward Euler) step of the sink d(m phi)/dt = -sink V phi
+// over a sub-step; returns the amount removed (phi units * kg).
+template <class Mass>
+double ScalarTransport::apply_sink(const std::vector<double>& sink, std::vector<double>& phi, double ds, Mass&& mass) {
+  const double V = grid_.cell_volume();
+  double removed = 0.0;
+  for_each_gas_cell(grid_, [&](std::size_t p) {
+    const double m = mass(p);
+    const double kept = phi[p] / (1.0 + ds * sink[p] * V / m);
+    removed += m * (phi[p] - kept);
+    phi[p] = kept;
+  });
+  return removed;
 }
 
 ScalarLedger ScalarTransport::advance(const FlowState& s, const ScalarEquation& eq, double dt) {
@@ -168,6 +185,7 @@ ScalarLedger ScalarTransport::advance(const FlowState& s, const ScalarEquation& 
     for_each_gas_cell(grid_, [&](std::size_t p) {
       phi[p] = (0.5 * q0_[p] + 0.5 * (q1_[p] + ds * rate_[p])) / mass_at(p, wb);
     });
+    if (eq.sink) ledger.source -= apply_sink(*eq.sink, phi, ds, [&](std::size_t p) { return mass_at(p, wb); });
   }
   fill_ghosts(l, periodic, phi, GhostRule::copy_nearest);
   return ledger;

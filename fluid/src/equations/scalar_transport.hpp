@@ -21,11 +21,19 @@
 namespace kiln::fluid {
 
 struct ScalarEquation {
-  enum class Quantity { temperature, vapour } quantity;
+  // temperature and vapour take their boundary values from the patches; `other` from patch_values
+  enum class Quantity { temperature, vapour, other } quantity;
   std::vector<double>* phi;           // transported variable on the layout
   const std::vector<double>* gamma;   // diffusion coefficient per cell, kg/(m s)
   const std::vector<double>* source;  // S per cell (phi units * kg/(m^3 s)), or nullptr
   double offset = 0.0;                // phi = physical value - offset (T_ref for temperature)
+  // Quantity::other: the inflow value per patch (index in Boundaries::patches()), NaN where the
+  // patch holds none (zero flux at walls; zero gradient at outlets)
+  const std::vector<double>* patch_values = nullptr;
+  // an implicit sink -sink * phi per cell, kg/(m^3 s) (>= 0), or nullptr: applied after each
+  // sub-step as phi / (1 + dt_sub sink V / m), which keeps a positive phi positive for any sink
+  // (turbulence/k_epsilon.hpp: the dissipation of k and epsilon)
+  const std::vector<double>* sink = nullptr;
 };
 
 /// Integrals over one call (phi units * kg): through boundaries, walls and from sources.
@@ -47,6 +55,8 @@ class ScalarTransport {
  private:
   void fluxes(const FlowState& s, const ScalarEquation& eq, const std::vector<double>& phi, double weight,
               ScalarLedger& ledger);
+  template <class Mass>
+  double apply_sink(const std::vector<double>& sink, std::vector<double>& phi, double ds, Mass&& mass);
 
   const Grid& grid_;
   const Boundaries& bc_;

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "equations/face_kinds.hpp"
+#include "equations/limiters.hpp"
 #include "equations/momentum.hpp"
 #include "equations/projection.hpp"
 #include "equations/scalar_transport.hpp"
@@ -22,6 +23,7 @@ FluidSolver::FluidSolver(const SceneFile& scene) {
   prescribed_ = read_prescribed(fluid, grid_, scene.directory());
   if (const auto t = fluid.optional_table("turbulence"))
     turbulence_ = select<TurbulenceModel>(turbulence_models(), "turbulence", *t);
+  if (turbulence_) turbulence_->attach(grid_, bc_, limiter_named(settings_.scalar_limiter), state_);
   choose_vapour_arrays();
   build_equations();
   take_initial_sources();

@@ -23,7 +23,10 @@ void FluidSolver::update_properties() {
   // The whole array, ghost planes too: the closure adds mu_t everywhere, so a partial copy would let
   // the ghost planes' mu_eff grow by mu_t every step.
   std::copy(state_.mu.begin(), state_.mu.end(), state_.mu_eff.begin());
-  if (turbulence_) turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
+  if (turbulence_) {
+    turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
+    turbulence_->set_wall_viscosity(state_, state_.mu_wall);
+  }
   if (prescribed_.bed_drag) {
     for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
       const auto p = static_cast<std::size_t>(pp);

@@ -101,6 +101,7 @@ void FluidSolver::step(double dt, double fraction_end) {
   predict_momentum(dt, r);
   project_pressure(dt, r);
   book_mass_flows(dt, r);
+  if (turbulence_) turbulence_->advance(state_, dt);  // k and epsilon of a transported closure
   if (settings_.energy) solve_energy(dt, r);
   if (settings_.vapour) solve_vapour(dt, r);
   if (settings_.energy) add_latent_heat_to_energy_books(r, dt);
