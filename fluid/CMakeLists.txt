@@ -16,6 +16,7 @@ add_library(kiln_fluid STATIC
   src/turbulence/registry.cpp
   src/turbulence/k_epsilon.cpp
   src/turbulence/wall_functions.cpp
+  src/turbulence/two_equation_support.cpp
   src/sources/registry.cpp
   src/sources/prescribed.cpp
   src/solver/settings.cpp

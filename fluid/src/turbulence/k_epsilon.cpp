@@ -6,20 +6,21 @@
 #include <limits>
 #include <stdexcept>
 
-#include "equations/face_kinds.hpp"
 #include "equations/limiters.hpp"
 #include "equations/scalar_transport.hpp"
 #include "grid/ghosts.hpp"
 #include "grid/grid.hpp"
+#include "turbulence/two_equation_support.hpp"
 #include "turbulence/wall_functions.hpp"
 
 namespace kiln::fluid {
 
 namespace {
 
-// Floors that keep k, epsilon and k/epsilon finite in a laminar region (inlet intensity 0): mu_t
-// there is rho C_mu k^2/eps ~ 1e-13 rho, nothing next to any gas viscosity.
-constexpr double k_floor_m2_s2 = 1e-12;
+using namespace two_equation;
+
+// An epsilon floor that keeps k/epsilon finite in a laminar region: mu_t there is rho C_mu k^2/eps
+// ~ 1e-13 rho, nothing next to any gas viscosity.
 constexpr double eps_floor_m2_s3 = 1e-12;
 // The wall functions use the standard C_mu for both variants (Fluent's realizable model does too).
 constexpr double c_mu_standard = 0.09;
@@ -27,18 +28,6 @@ constexpr double c_mu_standard = 0.09;
 // epsilon of turbulence with kinetic energy k and length scale l: C_mu^3/4 k^3/2 / l.
 double epsilon_from_length(double k, double l_m) {
   return std::max(std::pow(c_mu_standard, 0.75) * std::pow(k, 1.5) / l_m, eps_floor_m2_s3);
-}
-// k of turbulence of intensity I at speed U: 3/2 (I U)^2.
-double k_from_intensity(double intensity, double speed) { return std::max(1.5 * intensity * intensity * speed * speed, k_floor_m2_s2); }
-
-double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
-// Gas cells of the grid: f(padded index).
-template <class F>
-void for_each_gas_cell(const Grid& grid, F&& f) {
-  for_each_cell(grid.layout(), [&](int, int, int, std::ptrdiff_t p) {
-    if (!grid.is_solid(p)) f(static_cast<std::size_t>(p));
-  });
 }
 
 // The realizable model's C_mu (Shih et al. 1995, eq. 11-13, 21-23) from the strain S_ij and rotation
@@ -87,55 +76,15 @@ void KEpsilon::attach(const Grid& grid, const Boundaries& boundaries, const Limi
     v->assign(n, 0.0);
   c_mu_cell_.assign(n, c_mu_);
   for (auto& u : uc_) u.assign(n, 0.0);
-  if (length_scale_m_ <= 0.0) {
-    const auto& l = grid.layout();
-    length_scale_m_ = 0.07 * std::min({l.n[0] * grid.h()[0], l.n[1] * grid.h()[1], l.n[2] * grid.h()[2]});
-  }
-  find_walls(state);
+  if (length_scale_m_ <= 0.0) length_scale_m_ = default_length_scale_m(grid);
+  walls_ = find_walls(grid, boundaries, state);
   set_patch_values();
   // the initial fields: given, or the inlet turbulence at the largest inlet (or initial) speed
-  double speed = 0.0;
-  for (const auto& patch : boundaries.patches())
-    if (patch.type == BoundaryType::inlet) speed = std::max(speed, norm(patch.velocity_m_s));
-  for_each_gas_cell(grid, [&](std::size_t c) {
-    const std::array<double, 3> u{state.u[0][c], state.u[1][c], state.u[2][c]};
-    speed = std::max(speed, norm(u));
-  });
-  const double k0 = initial_k_ > 0.0 ? initial_k_ : k_from_intensity(intensity_, speed);
+  const double k0 = initial_k_ > 0.0 ? initial_k_ : k_from_intensity(intensity_, largest_speed(grid, boundaries, state));
   const double e0 = initial_eps_ > 0.0 ? initial_eps_ : epsilon_from_length(k0, length_scale_m_);
   std::fill(k_.begin(), k_.end(), k0);
   std::fill(eps_.begin(), eps_.end(), e0);
   finish(state);
-}
-
-// The boundary faces of wall patches and the faces of solid cells next to gas: the wall cells.
-void KEpsilon::find_walls(const FlowState& state) {
-  const auto& l = grid_->layout();
-  const auto& h = grid_->h();
-  walls_.clear();
-  for (int side = 0; side < 6; ++side) {
-    const int d = side / 2;
-    if (grid_->periodic(d)) continue;
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    std::array<int, 3> c{};
-    c[d] = side % 2 == 0 ? 0 : l.n[d];
-    for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
-      for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
-        const auto f = static_cast<std::size_t>(l.at(c[0], c[1], c[2]));
-        if (state.face[static_cast<std::size_t>(d)][f] == FaceKind::blocked) continue;
-        const auto cell = boundary_cell(side, c, *grid_);
-        const auto& patch = bc_->at(side, cell[0], cell[1], cell[2]);
-        if (patch.type != BoundaryType::wall) continue;
-        walls_.push_back({static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2])), d, 0.5 * h[d], patch.velocity_m_s});
-      }
-  }
-  for_each_gas_cell(*grid_, [&](std::size_t c) {
-    for (int d = 0; d < 3; ++d) {
-      const auto sd = static_cast<std::size_t>(l.stride[d]);
-      for (const std::size_t nb : {c - sd, c + sd})
-        if (grid_->is_solid(static_cast<std::ptrdiff_t>(nb))) walls_.push_back({c, d, 0.5 * h[d], {0.0, 0.0, 0.0}});
-    }
-  });
 }
 
 // Inlets: k = 3/2 (I |U|)^2, epsilon = C_mu^3/4 k^3/2 / l; other patches none (NaN).
@@ -146,25 +95,13 @@ void KEpsilon::set_patch_values() {
   for (std::size_t i = 0; i < patches.size(); ++i) {
     const auto& patch = patches[i];
     if (patch.type != BoundaryType::inlet) continue;
-    double speed = norm(patch.velocity_m_s);
-    for (const double v : patch.schedule_normal_velocity_m_s) speed = std::max(speed, std::abs(v));
-    patch_k_[i] = k_from_intensity(intensity_, speed);
+    patch_k_[i] = k_from_intensity(intensity_, inlet_speed(patch));
     patch_eps_[i] = epsilon_from_length(patch_k_[i], length_scale_m_);
   }
 }
 
 void KEpsilon::add_eddy_viscosity(const FlowState&, std::vector<double>& mu_eff) const {
   for (std::size_t p = 0; p < mu_eff.size(); ++p) mu_eff[p] += mu_t_[p];
-}
-
-double KEpsilon::wall_speed(const WallFace& w) const {
-  double s2 = 0.0;
-  for (int a = 0; a < 3; ++a)
-    if (a != w.normal) {
-      const double du = uc_[static_cast<std::size_t>(a)][w.cell] - w.velocity_m_s[static_cast<std::size_t>(a)];
-      s2 += du * du;
-    }
-  return std::sqrt(s2);
 }
 
 // mu_wall = mu_eff away from walls (never read there), the log law's value in wall cells.
@@ -178,31 +115,13 @@ void KEpsilon::set_wall_viscosity(const FlowState& state, std::array<std::vector
   for (auto& m : mu_wall) fill_ghosts(grid_->layout(), bc_->periodic_directions(), m, GhostRule::copy_nearest);
 }
 
-// Cell-centred velocities, then per gas cell the strain rate S = sqrt(2 S_ij S_ij) and (realizable)
-// C_mu. Gradients across a cell by central differences of the cell-centred velocities, along the
-// velocity's own direction from its two faces; none across a single non-periodic layer.
+// Per gas cell the strain rate S = sqrt(2 S_ij S_ij) and (realizable) C_mu.
 void KEpsilon::velocity_gradients(const FlowState& state) {
-  const auto& l = grid_->layout();
-  const auto& h = grid_->h();
-  const auto periodic = bc_->periodic_directions();
-  for (int d = 0; d < 3; ++d) {
-    const auto sd = static_cast<std::size_t>(l.stride[d]);
-    auto& uc = uc_[static_cast<std::size_t>(d)];
-    const auto& u = state.u[static_cast<std::size_t>(d)];
-    for_each_gas_cell(*grid_, [&](std::size_t c) { uc[c] = 0.5 * (u[c] + u[c + sd]); });
-    fill_ghosts(l, periodic, uc, GhostRule::copy_nearest);
-  }
+  cell_velocity(*grid_, *bc_, state, uc_);
   const bool realizable = variant_ == Variant::realizable;
   for_each_gas_cell(*grid_, [&](std::size_t c) {
-    double G[3][3];  // G[a][b] = du_a/dx_b
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        const auto sb = static_cast<std::size_t>(l.stride[b]);
-        const auto ua = static_cast<std::size_t>(a);
-        if (a == b) G[a][b] = (state.u[ua][c + sb] - state.u[ua][c]) / h[b];
-        else if (l.n[b] == 1 && !periodic[b]) G[a][b] = 0.0;
-        else G[a][b] = (uc_[ua][c + sb] - uc_[ua][c - sb]) / (2.0 * h[b]);
-      }
+    double G[3][3];
+    velocity_gradient(*grid_, state, uc_, c, G);
     double S[3][3], W[3][3], ss = 0.0;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
@@ -224,7 +143,7 @@ void KEpsilon::wall_cells(const FlowState& state) {
   }
   for (const auto& w : walls_) {
     const auto c = w.cell;
-    const auto cell = wall_functions::log_law_cell(state.rho[c], state.mu[c], k_[c], w.y_m, wall_speed(w), c_mu_standard);
+    const auto cell = wall_functions::log_law_cell(state.rho[c], state.mu[c], k_[c], w.y_m, wall_speed(w, uc_), c_mu_standard);
     wall_eps_[c] += cell.epsilon_m2_s3;
     wall_production_[c] += cell.production_W_m3;
     wall_count_[c] += 1.0;

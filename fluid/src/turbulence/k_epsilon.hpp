@@ -28,6 +28,7 @@
 #include <memory>
 
 #include "turbulence/turbulence_model.hpp"
+#include "turbulence/two_equation_support.hpp"
 
 namespace kiln::fluid {
 
@@ -48,19 +49,11 @@ class KEpsilon : public TurbulenceModel {
   TurbulenceFields fields() override;
 
  private:
-  struct WallFace {
-    std::size_t cell;                    // padded index of the gas cell
-    int normal;                          // direction of the wall normal
-    double y_m;                          // wall distance of the cell centre (h/2)
-    std::array<double, 3> velocity_m_s;  // the wall's own velocity
-  };
-  void find_walls(const FlowState& state);
   void set_patch_values();
   void velocity_gradients(const FlowState& state);
   void sources(const FlowState& state);
   void wall_cells(const FlowState& state);
   void finish(const FlowState& state);
-  [[nodiscard]] double wall_speed(const WallFace& w) const;
 
   Variant variant_;
   double c_mu_, c1_, c2_, sigma_k_, sigma_e_;
@@ -70,7 +63,7 @@ class KEpsilon : public TurbulenceModel {
   const Grid* grid_ = nullptr;
   const Boundaries* bc_ = nullptr;
   std::unique_ptr<ScalarTransport> transport_;
-  std::vector<WallFace> walls_;
+  std::vector<two_equation::WallFace> walls_;
   std::vector<double> k_, eps_, mu_t_, c_mu_cell_;                // carried between steps
   std::vector<double> gamma_, source_, sink_, production_, strain_;  // work arrays of a step
   std::vector<double> source_e_, sink_e_, wall_eps_, wall_production_, wall_count_;
