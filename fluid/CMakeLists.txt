@@ -17,6 +17,7 @@ add_library(kiln_fluid STATIC
   src/turbulence/k_epsilon.cpp
   src/turbulence/wall_functions.cpp
   src/turbulence/two_equation_support.cpp
+  src/turbulence/k_omega_sst.cpp
   src/sources/registry.cpp
   src/sources/prescribed.cpp
   src/solver/settings.cpp
@@ -65,7 +66,8 @@ if(KILN_BUILD_TESTS)
     tests/turbulence/eddy_viscosity_test.cpp
     tests/turbulence/turbulent_diffusion_test.cpp
     tests/turbulence/k_epsilon_channel_test.cpp
-    tests/turbulence/k_epsilon_extremes_test.cpp)
+    tests/turbulence/k_epsilon_extremes_test.cpp
+    tests/turbulence/k_omega_sst_channel_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # Coupled runs: kiln-fluid (in-process and as a process) and the plug-flow example against

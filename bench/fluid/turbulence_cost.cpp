@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
       {"constant_eddy_viscosity", "[fluid.turbulence]\nmodel = \"constant_eddy_viscosity\"\neddy_viscosity_Pa_s = 1e-4"},
       {"k_epsilon", "[fluid.turbulence]\nmodel = \"k_epsilon\"\ninlet_intensity = 0.05\ninitial_k_m2_s2 = 1e-3\ninitial_epsilon_m2_s3 = 1e-3"},
       {"realizable_k_epsilon",
-       "[fluid.turbulence]\nmodel = \"realizable_k_epsilon\"\ninitial_k_m2_s2 = 1e-3\ninitial_epsilon_m2_s3 = 1e-3"}};
+       "[fluid.turbulence]\nmodel = \"realizable_k_epsilon\"\ninitial_k_m2_s2 = 1e-3\ninitial_epsilon_m2_s3 = 1e-3"},
+      {"k_omega_sst", "[fluid.turbulence]\nmodel = \"k_omega_sst\"\ninitial_k_m2_s2 = 1e-3\ninitial_omega_1_s = 11.0"}};
   std::printf("# cavity Re 1e4, dt = h, %d threads, %d timed steps after %d warm-up, %d runs each (CPU time)\n",
               omp_get_max_threads(), steps, warmup, reps);
   std::printf("| grid | model | median ns/cell-step | best ns/cell-step | median / laminar | best / laminar |\n|---|---|---|---|---|---|\n");

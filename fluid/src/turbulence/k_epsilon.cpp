@@ -199,12 +199,7 @@ void KEpsilon::advance(const FlowState& state, double dt_s) {
 void KEpsilon::finish(const FlowState& state) {
   const auto& l = grid_->layout();
   const auto periodic = bc_->periodic_directions();
-  for_each_gas_cell(*grid_, [&](std::size_t c) {
-    if (!std::isfinite(k_[c]) || !std::isfinite(eps_[c]))
-      throw std::runtime_error(fmt::format("k-epsilon: non-finite k = {} or epsilon = {} at padded cell {}", k_[c], eps_[c], c));
-    k_[c] = std::max(k_[c], k_floor_m2_s2);
-    eps_[c] = std::max(eps_[c], eps_floor_m2_s3);
-  });
+  check_and_floor(*grid_, k_, eps_, eps_floor_m2_s3, "epsilon");
   wall_cells(state);  // epsilon of the wall cells from the new k (their production is not used again)
   for_each_gas_cell(*grid_, [&](std::size_t c) {
     const double mu = state.mu[c] > 0.0 ? state.mu[c] : std::numeric_limits<double>::max() / max_ratio_;

@@ -1,6 +1,7 @@
 #include <array>
 
 #include "turbulence/k_epsilon.hpp"
+#include "turbulence/k_omega_sst.hpp"
 #include "turbulence/turbulence_model.hpp"
 
 namespace kiln::fluid {
@@ -13,7 +14,7 @@ namespace {
   "inlet or initial speed); max_viscosity_ratio (1e5): mu_t <= ratio x mu; turbulent_prandtl (0.85); "                 \
   "turbulent_schmidt (0.7). Walls: standard wall functions (log law, kappa = 0.41, E = 9.8)"
 
-constexpr std::array<ModelEntry<TurbulenceModel>, 3> table{{
+constexpr std::array<ModelEntry<TurbulenceModel>, 4> table{{
     {"constant_eddy_viscosity",
      "constant effective viscosity mu_eff = mu + mu_t (no transport equations); heat and vapour by the Reynolds "
      "analogy, k_eff = k + c_p mu_t / Pr_t, rho D_eff = rho D + mu_t / Sc_t (Launder & Spalding 1974)",
@@ -32,6 +33,15 @@ constexpr std::array<ModelEntry<TurbulenceModel>, 3> table{{
      "epsilon)), C_2 = 1.9, sigma_k = 1.0, sigma_e = 1.2; volume-averaged, standard wall functions",
      KILN_K_EPSILON_KEYS, "model = \"realizable_k_epsilon\"\ninlet_intensity = 0.05",
      make<RealizableKEpsilon, TurbulenceModel>},
+    {"k_omega_sst",
+     "shear-stress transport k-omega (Menter, AIAA J. 32 (1994) 1598; Menter, Kuntz & Langtry, Turbulence Heat and Mass "
+     "Transfer 4 (2003) 625, eq. 1-4): F1/F2 blending of k-omega near walls and k-epsilon away from them, mu_t = rho "
+     "a1 k / max(a1 omega, S F2); volume-averaged; automatic near-wall treatment (omega and u_tau blended between the "
+     "viscous sublayer and the log law, y+ from 1 to a few hundred)",
+     "inlet_intensity (0.05): I of the inlets' k = 3/2 (I |U|)^2; inlet_length_scale_m (0.07 x the grid's shortest "
+     "side): l of omega = k^1/2 / (C_mu^1/4 l); initial_k_m2_s2, initial_omega_1_s (the inlet values at the largest "
+     "inlet or initial speed); max_viscosity_ratio (1e5); turbulent_prandtl (0.85); turbulent_schmidt (0.7)",
+     "model = \"k_omega_sst\"\ninlet_intensity = 0.05", make<KOmegaSST, TurbulenceModel>},
 }};
 #undef KILN_K_EPSILON_KEYS
 }  // namespace

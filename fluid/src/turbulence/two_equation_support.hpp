@@ -2,6 +2,8 @@
 // What the two-equation closures (k_epsilon.hpp, k_omega_sst.hpp) share: the wall cells, the
 // cell-centred velocity and its gradient, the inlet turbulence and the floors of k.
 #include <array>
+#include <fmt/format.h>
+#include <stdexcept>
 #include <cstddef>
 #include <vector>
 
@@ -19,11 +21,17 @@ struct WallFace {
   std::size_t cell;                    // padded index of the gas cell
   int normal;                          // direction of the wall normal
   double y_m;                          // wall distance of the cell centre (h/2)
+  int side;                            // -1: the wall is on the cell's min side along `normal`, +1: max
   std::array<double, 3> velocity_m_s;  // the wall's own velocity
 };
 
 /// The boundary faces of wall patches and the faces of solid cells next to gas.
 std::vector<WallFace> find_walls(const Grid& grid, const Boundaries& boundaries, const FlowState& state);
+
+/// The distance [m] of every gas cell centre to the nearest wall face centre (1e30 without walls),
+/// by passing the nearest wall face from cell to neighbour cell until nothing changes (exact for the
+/// plane walls of a block, within a cell size around solid shapes).
+std::vector<double> wall_distance(const Grid& grid, const std::vector<WallFace>& walls);
 
 /// k of turbulence of intensity I at speed U: 3/2 (I U)^2 (at least the floor).
 double k_from_intensity(double intensity, double speed_m_s);
@@ -43,6 +51,11 @@ void velocity_gradient(const Grid& grid, const FlowState& state, const std::arra
                        std::size_t c, double (&G)[3][3]);
 /// The speed of the gas in the wall cell along the wall, relative to the wall.
 double wall_speed(const WallFace& w, const std::array<std::vector<double>, 3>& uc);
+
+/// After a step: throws for a non-finite k or second variable (named `second`), else raises both to
+/// their floors (k_floor_m2_s2, second_floor) in every gas cell.
+void check_and_floor(const Grid& grid, std::vector<double>& k, std::vector<double>& second, double second_floor,
+                     const char* second_name);
 
 /// Calls f(padded index) for every gas cell.
 template <class F>

@@ -16,7 +16,7 @@ namespace kiln::fluid::testing {
 struct ChannelRun {
   std::vector<double> y_plus, u_plus;  // cell centres of the lower half
   double bulk_u_plus = 0.0;            // U_b / u_tau
-  double min_k = 0.0, min_epsilon = 0.0;
+  double min_k = 0.0, min_epsilon = 0.0;  // (omega for k-omega closures)
   bool finite = true;
 };
 
@@ -61,7 +61,7 @@ inline ChannelRun run_turbulent_channel(int ny, double re_tau, const std::string
   r.bulk_u_plus = sum / ny;
   const auto saved = s.restart_state();
   const auto& k = saved.at("turbulence_k");
-  const auto& e = saved.at("turbulence_epsilon");
+  const auto& e = saved.count("turbulence_epsilon") ? saved.at("turbulence_epsilon") : saved.at("turbulence_omega");
   const auto& l = s.grid().layout();
   r.min_k = r.min_epsilon = 1e300;
   for (int j = 0; j < ny; ++j) {

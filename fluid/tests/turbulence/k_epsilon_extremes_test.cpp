@@ -1,39 +1,51 @@
-// k-epsilon at the edges of its use: the first cell from y+ = 1 (viscous sublayer) to y+ = 1000, and
+// k-epsilon (and, for y+, realizable k-epsilon and k-omega SST) at the edges of their use: the first cell from y+ = 1 (viscous sublayer) to y+ = 1000, and
 // inlets with no turbulence and with 50 % intensity. Each must give finite velocities and positive k
 // and epsilon; where an independent value exists it is checked too.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "turbulence/channel_support.hpp"
 
 namespace kiln::fluid {
 namespace {
 
-const std::string k_epsilon = "model = \"k_epsilon\"\ninitial_k_m2_s2 = 1.0\ninitial_epsilon_m2_s3 = 1.0";
+// every closure with wall functions, from the same start
+const std::vector<std::string> closures{"model = \"k_epsilon\"\ninitial_k_m2_s2 = 1.0\ninitial_epsilon_m2_s3 = 1.0",
+                                        "model = \"realizable_k_epsilon\"\ninitial_k_m2_s2 = 1.0\ninitial_epsilon_m2_s3 = 1.0",
+                                        "model = \"k_omega_sst\"\ninitial_k_m2_s2 = 1.0\ninitial_omega_1_s = 11.0"};
 
 // y+ = 1000 in the first cell: its U+ is the log law's, ln(E y+)/kappa (the wall function's own
 // statement at steady state, with u_tau fixed by the body force).
 TEST(KEpsilonExtremes, FirstCellAtYPlus1000SitsOnTheLogLaw) {
-  const auto r = testing::run_turbulent_channel(10, 10000.0, k_epsilon, 60.0);
+  for (const auto& closure : closures) {
+  const auto r = testing::run_turbulent_channel(10, 10000.0, closure, 60.0);
   ASSERT_TRUE(r.finite);
   EXPECT_GT(r.min_k, 0.0);
   EXPECT_GT(r.min_epsilon, 0.0);
   const double log_law = std::log(9.8 * r.y_plus[0]) / 0.41;
-  std::printf("y+ %.0f: U+ %.3f, log law %.3f\n", r.y_plus[0], r.u_plus[0], log_law);
-  EXPECT_NEAR(r.u_plus[0], log_law, 0.05 * log_law);
+  std::printf("%s\n  y+ %.0f: U+ %.3f, log law %.3f\n", closure.c_str(), r.y_plus[0], r.u_plus[0], log_law);
+  EXPECT_NEAR(r.u_plus[0], log_law, 0.05 * log_law) << closure;
+  }
 }
 
 // y+ = 1 in the first cell (Re_tau = 10): the viscous sublayer's laminar shear; the flow stays finite
 // and k, epsilon positive.
 TEST(KEpsilonExtremes, FirstCellAtYPlus1StaysFiniteAndPositive) {
-  const auto r = testing::run_turbulent_channel(10, 10.0, k_epsilon, 60.0);
+  for (const auto& closure : closures) {
+  const auto r = testing::run_turbulent_channel(10, 10.0, closure, 60.0);
   ASSERT_TRUE(r.finite);
   EXPECT_GT(r.min_k, 0.0);
   EXPECT_GT(r.min_epsilon, 0.0);
-  std::printf("y+ %.2f: U+ %.3f, U_b+ %.3f\n", r.y_plus[0], r.u_plus[0], r.bulk_u_plus);
-  // the shear cannot exceed the laminar flow's: U_b+ <= Re_tau / 3 (plane Poiseuille, mu_t = 0)
-  EXPECT_LE(r.bulk_u_plus, 10.0 / 3.0 * (1.0 + 1e-6));
+  std::printf("%s\n  y+ %.2f: U+ %.3f, U_b+ %.3f\n", closure.c_str(), r.y_plus[0], r.u_plus[0], r.bulk_u_plus);
+  // the flow cannot be faster than the laminar one (mu_t = 0) on the same mesh: plane Poiseuille,
+  // U_b+ = Re_tau/3, plus the mesh's two second-order terms with h = delta/5 (the cell-centre mean of
+  // a parabola, Re_tau h^2/24, and the wall gradient over half a cell, Re_tau h^2/8): 3.4
+  const double h = 0.2;
+  EXPECT_LE(r.bulk_u_plus, 10.0 * (1.0 / 3.0 + h * h / 24.0 + h * h / 8.0) * (1.0 + 1e-4)) << closure;  // 1e-4: not quite steady
+  }
 }
 
 struct DuctRun {
