@@ -143,7 +143,7 @@ void KEpsilon::wall_cells(const FlowState& state) {
   }
   for (const auto& w : walls_) {
     const auto c = w.cell;
-    const auto cell = wall_functions::log_law_cell(state.rho[c], state.mu[c], k_[c], w.y_m, wall_speed(w, uc_), c_mu_standard);
+    const auto cell = wall_functions::log_law_cell(state.rho[c], state.mu[c], k_[c], w.y_m, wall_speed(w, *grid_, state), c_mu_standard);
     wall_eps_[c] += cell.epsilon_m2_s3;
     wall_production_[c] += cell.production_W_m3;
     wall_count_[c] += 1.0;

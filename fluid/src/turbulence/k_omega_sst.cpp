@@ -101,7 +101,7 @@ KOmegaSST::WallCell KOmegaSST::wall_cell(const FlowState& state, const WallFace&
 
 void KOmegaSST::set_wall_viscosity(const FlowState& state, std::array<std::vector<double>, 3>& mu_wall) const {
   for (auto& m : mu_wall) m = state.mu_eff;
-  for (const auto& w : walls_) mu_wall[static_cast<std::size_t>(w.normal)][w.cell] = wall_cell(state, w, wall_speed(w, uc_)).mu_wall;
+  for (const auto& w : walls_) mu_wall[static_cast<std::size_t>(w.normal)][w.cell] = wall_cell(state, w, wall_speed(w, *grid_, state)).mu_wall;
   for (auto& m : mu_wall) fill_ghosts(grid_->layout(), bc_->periodic_directions(), m, GhostRule::copy_nearest);
 }
 
@@ -139,7 +139,7 @@ void KOmegaSST::gradients_and_blending(const FlowState& state) {
 void KOmegaSST::fix_wall_cells(const FlowState& state, bool with_production) {
   for (const auto& w : walls_) wall_omega_[w.cell] = wall_production_[w.cell] = wall_count_[w.cell] = 0.0;
   for (const auto& w : walls_) {
-    const auto cell = wall_cell(state, w, wall_speed(w, uc_));
+    const auto cell = wall_cell(state, w, wall_speed(w, *grid_, state));
     wall_omega_[w.cell] += cell.omega;
     wall_production_[w.cell] += cell.production;
     wall_count_[w.cell] += 1.0;

@@ -160,11 +160,13 @@ void check_and_floor(const Grid& grid, std::vector<double>& k, std::vector<doubl
   });
 }
 
-double wall_speed(const WallFace& w, const std::array<std::vector<double>, 3>& uc) {
+double wall_speed(const WallFace& w, const Grid& grid, const FlowState& state) {
   double s2 = 0.0;
   for (int a = 0; a < 3; ++a)
     if (a != w.normal) {
-      const double du = uc[static_cast<std::size_t>(a)][w.cell] - w.velocity_m_s[static_cast<std::size_t>(a)];
+      const auto ua = static_cast<std::size_t>(a);
+      const auto sa = static_cast<std::size_t>(grid.layout().stride[a]);
+      const double du = 0.5 * (state.u[ua][w.cell] + state.u[ua][w.cell + sa]) - w.velocity_m_s[ua];
       s2 += du * du;
     }
   return std::sqrt(s2);

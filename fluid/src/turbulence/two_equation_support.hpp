@@ -49,8 +49,9 @@ void cell_velocity(const Grid& grid, const Boundaries& boundaries, const FlowSta
 /// central differences of the cell-centred velocities; none across a single non-periodic layer.
 void velocity_gradient(const Grid& grid, const FlowState& state, const std::array<std::vector<double>, 3>& uc,
                        std::size_t c, double (&G)[3][3]);
-/// The speed of the gas in the wall cell along the wall, relative to the wall.
-double wall_speed(const WallFace& w, const std::array<std::vector<double>, 3>& uc);
+/// The speed of the gas in the wall cell along the wall, relative to the wall, from the cell's faces
+/// (so that it needs no state of the closure: the same after a restart).
+double wall_speed(const WallFace& w, const Grid& grid, const FlowState& state);
 
 /// After a step: throws for a non-finite k or second variable (named `second`), else raises both to
 /// their floors (k_floor_m2_s2, second_floor) in every gas cell.

@@ -1,7 +1,8 @@
 // k-omega SST in the fully developed channel at Re_tau = 395 on the wall-function mesh (10 cells
 // across, first cell at y+ = 39.5, the automatic near-wall treatment in its log-law limit): U+ in the
 // log region against the DNS of Moser, Kim & Mansour (1999) and C_f against Dean's correlation, 5 %
-// each. (The mesh resolving y+ = 1 is not checked: see docs/fluid.md.)
+// each. (The mesh resolving y+ = 1 is not checked: see docs/fluid.md.) And the restart of every
+// two-equation closure.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -29,6 +30,30 @@ TEST(KOmegaSSTChannel, LogRegionAndSkinFrictionWithinFivePercentOnTheWallFunctio
   const double cf_dean = 2.0 / (ub_dean * ub_dean);
   std::printf("k_omega_sst: U_b+ %.3f, C_f %.5f, Dean %.5f (%+.2f %%)\n", r.bulk_u_plus, cf, cf_dean, 100.0 * (cf / cf_dean - 1.0));
   EXPECT_NEAR(cf, cf_dean, 0.05 * cf_dean);
+}
+
+}  // namespace
+}  // namespace kiln::fluid
+
+namespace kiln::fluid {
+namespace {
+
+// restore(restart_state()) continues bit for bit with every closure (the constant one as the control):
+// k and the second variable go into the restart arrays, and nothing else of a closure outlives a step
+// (the wall cells' speed is taken from the faces, not from the closure's own cell-centred copy).
+TEST(TwoEquationRestart, ContinuesBitForBit) {
+  for (const char* closure : {"model = \"constant_eddy_viscosity\"\neddy_viscosity_Pa_s = 0.01", "model = \"k_epsilon\"", "model = \"realizable_k_epsilon\"", "model = \"k_omega_sst\""}) {
+    const auto scene = SceneFile::parse(testing::turbulent_channel_scene(10, 395.0, closure, 0.05));
+    FluidSolver straight(scene), first(scene), second(scene);
+    straight.advance(0.0, 1.0);  // the same windows: a window sums its steps
+    straight.advance(1.0, 1.0);
+    first.advance(0.0, 1.0);
+    second.restore(first.restart_state());
+    second.advance(1.0, 1.0);
+    const auto a = straight.gas_fields().gas_velocity(), b = second.gas_fields().gas_velocity();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << closure << " at " << i;
+  }
 }
 
 }  // namespace
