@@ -5,7 +5,9 @@
 // with the friction velocity taken from the cell's k (u* = C_mu^1/4 k^1/2, equilibrium of
 // production and dissipation), so that a cell with no flow past it still has a finite shear:
 //   tau_w = rho u* kappa U_P / ln(E y*)                      (the wall shear, through mu_wall)
-//   P_k   = tau_w u* / (kappa y_p)                           (production in the wall cell)
+//   P_k   = tau_w^2 / (kappa rho u* y_p)                     (production in the wall cell: tau_w dU/dy
+//                                                             of the log law; Fluent theory guide,
+//                                                             "standard wall functions")
 //   eps_P = u*^3 / (kappa y_p) = C_mu^3/4 k^3/2 / (kappa y_p)  (dissipation, fixed in the cell)
 // Below y*_lam = 11.225 (where ln(E y)/kappa = y) the cell lies in the viscous sublayer: the shear is
 // laminar, tau_w = mu U_P / y_p, and the production there is left out (OpenFOAM's
