@@ -2,7 +2,7 @@
 """Runs a kiln scene: launches the solver processes, supervises them, keeps their logs, draws plots.
 
 Usage (normally through ./kiln run / ./kiln check):
-    kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S] [--continue]
+    kiln_run.py --build BUILD_DIR SCENE.toml [--out DIR] [--threads N] [--check] [--progress-s S] [--continue] [--no-plots]
 
 Before anything else the scene is checked by the executables themselves (kiln-particles --check,
 then kiln-fluid --check for a coupled kiln-fluid run): a scene they refuse ends with their one
@@ -648,6 +648,7 @@ def main():
     parser.add_argument("--threads", type=int, default=0, metavar="N", help="OpenMP threads of each process (0: all cores)")
     parser.add_argument("--check", action="store_true", help="validate the scene, run nothing")
     parser.add_argument("--progress-s", type=float, default=5.0, metavar="S", help="wall seconds between progress lines")
+    parser.add_argument("--no-plots", action="store_true", help="draw no figures (kiln study's runs)")
     parser.add_argument("--continue", dest="resume", action="store_true",
                         help="continue the stopped coupled run in --out from its restart files")
     runner_args, solver_args = split_solver_args(sys.argv[1:])
@@ -698,7 +699,8 @@ def main():
         remove_refused(out, before)
         report_failure(outcome, scene, out, args.threads)
     ledger_code = after_coupled(out, outcome) if coupled else 0
-    plot(out, scene)
+    if not args.no_plots:
+        plot(out, scene)
     if not outcome.ok:
         report_failure(outcome, scene, out, args.threads)
     if ledger_code:

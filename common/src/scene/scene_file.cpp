@@ -117,9 +117,12 @@ std::filesystem::path SceneFile::directory() const {
 }
 
 void SceneFile::check_unread(const std::vector<std::string>& owned_elsewhere) const {
-  // Tables owned by the other process count as known at the top level; their insides are theirs.
-  for (const auto& t : owned_elsewhere) (void)root().has(t);
-  check_node(doc_->root, doc_, owned_elsewhere);
+  // Tables owned by the other process, or by the runner ([study], read by cases/runner/kiln_study.py),
+  // count as known at the top level; their insides are theirs.
+  std::vector<std::string> skip = owned_elsewhere;
+  skip.insert(skip.end(), SceneTables::runner_only().begin(), SceneTables::runner_only().end());
+  for (const auto& t : skip) (void)root().has(t);
+  check_node(doc_->root, doc_, skip);
 }
 
 void SceneFile::check_tables() const {
@@ -135,7 +138,8 @@ void SceneFile::check_tables() const {
 const std::vector<std::string>& SceneTables::all() {
   static const std::vector<std::string> tables = [] {
     std::vector<std::string> t{"run", "coupling"};
-    for (const auto* side : {&fluid_only(), &particles_only()}) t.insert(t.end(), side->begin(), side->end());
+    for (const auto* side : {&fluid_only(), &particles_only(), &runner_only()})
+      t.insert(t.end(), side->begin(), side->end());
     return t;
   }();
   return tables;
@@ -143,6 +147,11 @@ const std::vector<std::string>& SceneTables::all() {
 
 const std::vector<std::string>& SceneTables::fluid_only() {
   static const std::vector<std::string> tables{"fluid"};
+  return tables;
+}
+
+const std::vector<std::string>& SceneTables::runner_only() {
+  static const std::vector<std::string> tables{"study"};
   return tables;
 }
 

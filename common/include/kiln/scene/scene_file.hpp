@@ -44,6 +44,7 @@ class SceneFile {
 struct SceneTables {
   static const std::vector<std::string>& fluid_only();      // read only by kiln-fluid
   static const std::vector<std::string>& particles_only();  // read only by kiln-particles
+  static const std::vector<std::string>& runner_only();     // read by neither solver: [study] (kiln study)
   static const std::vector<std::string>& all();             // both, and those both read ([run], [coupling])
 };
 
