@@ -27,6 +27,7 @@ import math
 import os
 import pathlib
 import re
+import statistics
 import subprocess
 import sys
 import threading
@@ -432,15 +433,27 @@ class Progress:
         sys.stderr.flush()
 
 
-def run_all(settings, build, out, jobs, threads, coupled, end_time_s):
+def repeated(command, run_dir, repeats):
+    """Runs a setting `repeats` times (one after the other, into the same folder): the median wall and
+    CPU time, the largest peak memory; the first failure ends it."""
+    results = []
+    for _ in range(repeats):
+        results.append(run_setting(command, run_dir))
+        if not results[-1].ok:
+            return results[-1]
+    return RunResult(0, "", statistics.median(r.wall_s for r in results), statistics.median(r.cpu_s for r in results),
+                     max(r.peak_MB for r in results))
+
+
+def run_all(settings, build, out, jobs, threads, coupled, end_time_s, repeats=1):
     progress = Progress(len(settings), end_time_s)
 
     def one(setting):
         run_dir = out / "runs" / setting.name
         with progress.lock:
             progress.running[setting.name] = run_dir
-        result = run_setting(run_command(build, out / "scenes" / f"{setting.name}.toml", run_dir, threads, coupled),
-                             run_dir)
+        result = repeated(run_command(build, out / "scenes" / f"{setting.name}.toml", run_dir, threads, coupled),
+                          run_dir, repeats)
         with progress.lock:
             del progress.running[setting.name]
             progress.done += 1
@@ -535,7 +548,8 @@ def draw_pareto(path, settings, metric_names, cost, title):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(f"{'wall' if cost == 'wall_s' else 'CPU'} time [s]")
-        ax.set_ylabel(f"{m} [{study_metrics.UNITS.get(m, '')}]" + (" (0 drawn at the floor)" if floor else ""))
+        zero = any(s.result.metrics[m] == 0 for s in runs)
+        ax.set_ylabel(f"{m} [{study_metrics.UNITS.get(m, '')}]" + (" (0 drawn at the floor)" if zero else ""))
         ax.legend(fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
     fig.suptitle(title, fontsize=9)
@@ -619,6 +633,8 @@ def make_parser():
     parser.add_argument("--out", type=pathlib.Path, metavar="DIR", help="study folder (default runs/study_<scene>)")
     parser.add_argument("--jobs", type=int, metavar="N", help="runs at once (default: the cores)")
     parser.add_argument("--threads", type=int, default=0, metavar="N", help="threads of each run (default cores/jobs)")
+    parser.add_argument("--repeats", type=int, default=1, metavar="N",
+                        help="run each setting N times: median wall and CPU time (default 1)")
     parser.add_argument("--cost", choices=("wall", "cpu"), default="wall", help="the cost of the Pareto plot")
     return parser
 
@@ -655,6 +671,8 @@ def study(args):
     jobs = args.jobs or table.get("jobs") or os.cpu_count() or 1
     if not isinstance(jobs, int) or jobs < 1:
         raise StudyError(f"--jobs {jobs}: expected a whole number >= 1")
+    if args.repeats < 1:
+        raise StudyError(f"--repeats {args.repeats}: expected a whole number >= 1")
     threads = args.threads or max(1, (os.cpu_count() or 1) // jobs)
     cost = "wall_s" if args.cost == "wall" else "cpu_s"
     out = (args.out or pathlib.Path("runs") / f"study_{scene.stem}_{scene.parent.name}").resolve()
@@ -673,7 +691,7 @@ def study(args):
 
     check_all(settings, build, out, jobs)
     end_time = float(base.get("run", {}).get("end_time_s", 0.0) or 0.0)
-    run_all(settings, build, out, jobs, threads, base.get("run", {}).get("mode") == "coupled", end_time)
+    run_all(settings, build, out, jobs, threads, base.get("run", {}).get("mode") == "coupled", end_time, args.repeats)
 
     keys = list(dict.fromkeys(k for s in settings for k, _, _ in s.overrides))
     if reference.result.ok:

@@ -1,5 +1,6 @@
 #include "ode/block_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -112,7 +113,11 @@ int BlockSolver::solve(N_Vector x, N_Vector b) {
       xi[r] = sum;
     }
   }
-  return std::isfinite(xd[0]) ? 0 : 1;  // a positive value asks CVODE to retry with a smaller step
+  // Any state that is not finite (a singular block, a Jacobian that overflowed) asks CVODE to retry with
+  // a smaller step (a positive value). Every entry is checked: a NaN in a later particle or state must
+  // not reach the solution (the extremes matrix, tests/extremes, found one in the moisture of particle 128).
+  const bool finite = std::all_of(xd, xd + n * s, [](double v) { return std::isfinite(v); });
+  return finite ? 0 : 1;
 }
 
 }  // namespace kiln::particles

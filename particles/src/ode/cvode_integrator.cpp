@@ -106,7 +106,12 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
   static int rhs(realtype, N_Vector y, N_Vector ydot, void* self_ptr) {
     auto* self = static_cast<CvodeBatchIntegrator*>(self_ptr);
     self->batch_->derivatives({N_VGetArrayPointer(y), self->size_}, {N_VGetArrayPointer(ydot), self->size_});
-    return 0;
+    // A trial state CVODE tries (a moisture a round-off below zero, a particle of almost no mass) can
+    // give derivatives that are not finite: a recoverable failure (a positive value) makes CVODE retry
+    // with a smaller step instead of carrying the NaN into the solution (tests/extremes found a 1 um
+    // bead drying out in 1500 K gas whose enthalpy became NaN this way).
+    const double* d = N_VGetArrayPointer(ydot);
+    return std::all_of(d, d + self->size_, [](double v) { return std::isfinite(v); }) ? 0 : 1;
   }
 
   static int roots(realtype, N_Vector y, realtype* g, void* self_ptr) {

@@ -35,6 +35,7 @@ class FixedStepIntegrator final : public BatchIntegrator {
         implicit_step(batch, y, h, 0);
       } else {
         explicit_step(batch, y, h);
+        require_finite(batch, y, t0 + static_cast<double>(k + 1) * h, h);
       }
     }
     batch.end_of_window(y);
@@ -68,6 +69,21 @@ class FixedStepIntegrator final : public BatchIntegrator {
             "(its fastest time scale is {:.3g} s); set [integrator] step_s <= {:.3g} or use implicit_euler or cvode",
             h, 2.0 / rho, p, 1.0 / rho, 2.0 / rho));
     }
+  }
+
+  // The stability limit is checked at each window's start; a particle that gets stiffer inside the
+  // window (it heats up, dries out) can still make the explicit step diverge. A state that is no longer
+  // finite is then refused naming the setting, not reported as a broken balance (tests/extremes: an
+  // 83 um bead in 1500 K gas at steps of 2.5e-4 s).
+  static void require_finite(const OdeBatch& batch, std::span<const double> y, double t, double h) {
+    const auto bad = std::ranges::find_if(y, [](double v) { return !std::isfinite(v); });
+    if (bad == y.end()) return;
+    const auto particle = static_cast<std::size_t>(bad - y.begin()) / batch.states();
+    throw std::runtime_error(fmt::format(
+        "[integrator] explicit_euler: the state of particle {} of its integration batch is no longer finite at "
+        "t = {:.6g} s: the sub-step {:.3g} s exceeded its stability limit inside the window (the particle got "
+        "stiffer as it heated or dried); set a smaller [integrator] step_s or use implicit_euler or cvode",
+        particle, t, h));
   }
 
   void explicit_step(OdeBatch& batch, std::span<double> y, double h) {
