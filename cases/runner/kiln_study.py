@@ -257,6 +257,7 @@ class Setting:
         self.name = f"run_{index:03d}"
         self.label = " ".join(f"{k}={t}" for k, t, _ in overrides)
         self.result = None
+        self.end_time_s = 0.0
 
 
 def build_matrix(vary, reference_specs):
@@ -398,8 +399,8 @@ class Progress:
     """One line: runs done/total, failed, elapsed, ETA (from the runs done and how far the running
     ones are, read from their books). Rewritten in place on a terminal, else every 10 s."""
 
-    def __init__(self, total, end_time_s):
-        self.total, self.end = total, end_time_s
+    def __init__(self, total):
+        self.total = total
         self.started = time.monotonic()
         self.done = self.failed = 0
         self.running = {}
@@ -410,10 +411,10 @@ class Progress:
     def fraction_running(self):
         import kiln_run
         total = 0.0
-        for out in list(self.running.values()):
+        for out, end in list(self.running.values()):
             times = [kiln_run.ProgressMonitor.last_time(out / n) for n in ("ledger.csv", "summary.csv", "dem_summary.csv")]
             times = [t for t in times if t is not None]
-            total += min(1.0, max(times) / self.end) if times and self.end > 0 else 0.0
+            total += min(1.0, max(times) / end) if times and end > 0 else 0.0
         return total
 
     def show(self, force=False):
@@ -445,13 +446,13 @@ def repeated(command, run_dir, repeats):
                      max(r.peak_MB for r in results))
 
 
-def run_all(settings, build, out, jobs, threads, coupled, end_time_s, repeats=1):
-    progress = Progress(len(settings), end_time_s)
+def run_all(settings, build, out, jobs, threads, coupled, repeats=1):
+    progress = Progress(len(settings))
 
     def one(setting):
         run_dir = out / "runs" / setting.name
         with progress.lock:
-            progress.running[setting.name] = run_dir
+            progress.running[setting.name] = (run_dir, setting.end_time_s)
         result = repeated(run_command(build, out / "scenes" / f"{setting.name}.toml", run_dir, threads, coupled),
                           run_dir, repeats)
         with progress.lock:
@@ -684,14 +685,14 @@ def study(args):
         variant = copy.deepcopy(base)
         for key, _, value in s.overrides:
             set_key(variant, key, value)
+        s.end_time_s = float(variant.get("run", {}).get("end_time_s", 0.0) or 0.0)  # for the progress line
         header = f"# {scene} with {s.label}" + (" (the study's reference)" if s.reference else "") + "\n"
         (out / "scenes" / f"{s.name}.toml").write_text(header + dump_toml(variant))
     say(f"{len(settings)} settings of {scene.name}; reference {reference.name} ({reference.label}; {why}); "
         f"{jobs} at once, {threads} thread(s) each; folder {out}")
 
     check_all(settings, build, out, jobs)
-    end_time = float(base.get("run", {}).get("end_time_s", 0.0) or 0.0)
-    run_all(settings, build, out, jobs, threads, base.get("run", {}).get("mode") == "coupled", end_time, args.repeats)
+    run_all(settings, build, out, jobs, threads, base.get("run", {}).get("mode") == "coupled", args.repeats)
 
     keys = list(dict.fromkeys(k for s in settings for k, _, _ in s.overrides))
     if reference.result.ok:
