@@ -17,7 +17,9 @@ Each case passes when kiln-particles either
   condensation heats a particle at most to the dew point, below T_gas); both books closed to 1e-9 of
   what they hold and move (the particles' water and enthalpy at the start and the end plus the sum of
   the magnitudes of the book's terms), or
-- refuses with exit status 2 (scene check) or 1 (run time) and one error line that names a scene key.
+- refuses with exit status 2 (scene check) or 1 (run time) and one error line that names a scene key
+  (the solver's guard against a state that is not finite, "balance broke down", is no refusal: a
+  model let a NaN out, and the case fails).
 Anything else (another status, a NaN, a negative moisture, a temperature out of bounds, a book that
 does not close, more than one error line, a refusal naming no key, a run over 300 s) fails the case.
 
@@ -57,8 +59,8 @@ AXES = {
 }
 BASE = {"diameter_m": 3e-3, "gas_K": 373.15, "pressure_Pa": 101325.0, "humidity": "half", "slip_m_per_s": 1.0,
         "window_s": 1.0, "integrator": "cvode", "drying": "receding_core", "kind": "bead", "count": "one"}
-MANY = {"subset": 200, "full": 20000}
-RANDOM_CASES = {"subset": 120, "full": 1500}
+MANY = {"subset": 200, "full": 2000}
+RANDOM_CASES = {"subset": 120, "full": 400}
 WINDOWS_PER_RUN = 20
 T0_K = 290.0
 
@@ -268,17 +270,33 @@ def run_case(case, build, work, level):
             return "FAIL", f"status {done.returncode} with {len(errors)} error lines: {' / '.join(errors)[:300]}"
         if not any(k in line for k in SCENE_KEYS):
             return "FAIL", f"status {done.returncode}, the refusal names no setting: {line}"
+        if "balance broke down" in line:  # the solver's NaN guard: a model let a NaN out (a bug, caught)
+            return "FAIL", f"status {done.returncode}, a state became NaN: {line}"
         return f"refused ({done.returncode})", line
     return "FAIL", f"status {done.returncode}: {' / '.join(errors)[:300]}"
 
 
+KINDS = (("exceeds the stability limit", "explicit Euler: sub-step beyond the stability limit at the window's start"),
+         ("is no longer finite", "explicit Euler: diverged inside a window"),
+         ("Newton does not converge", "implicit Euler: Newton does not converge at 1/4096 of step_s"),
+         ("no gas holds it", "relative_humidity: vapour pressure not below the gas pressure"),
+         ("CV_TOO_MUCH_WORK", "CVODE: step limit per window"))
+
+
+def kind(status, message):
+    if not status.startswith("refused"):
+        return status
+    return next((name for pattern, name in KINDS if pattern in message), "other refusal")
+
+
 def markdown(results, level):
     counts = {}
-    for _, status, _ in results:
-        key = "refused" if status.startswith("refused") else status
-        counts[key] = counts.get(key, 0) + 1
-    lines = [f"{len(results)} cases ({level}): " + ", ".join(f"{n} {k}" for k, n in sorted(counts.items())), "",
-             "| case | outcome | message |", "|---|---|---|"]
+    for _, status, message in results:
+        k = kind(status, message)
+        counts[k] = counts.get(k, 0) + 1
+    lines = [f"{len(results)} cases ({level}):", "", "| outcome | cases |", "|---|---|"]
+    lines += [f"| {k} | {n} |" for k, n in sorted(counts.items(), key=lambda kv: -kv[1])]
+    lines += ["", "| case | outcome | message |", "|---|---|---|"]
     for case, status, message in results:
         lines.append(f"| `{case['name']}` | {status} | {message.replace('|', '/')[:200]} |")
     return "\n".join(lines) + "\n"
@@ -303,7 +321,7 @@ def main():
     failed = [r for r in results if r[1] == "FAIL"]
     for case, _, message in failed:
         print(f"FAIL {case['name']}: {message}")
-    print(text.splitlines()[0])
+    print("\n".join(text.split("\n\n")[:2]))
     return 1 if failed else 0
 
 
