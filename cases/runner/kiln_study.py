@@ -622,7 +622,7 @@ def parse_tolerances(specs, metric_names):
 
 def make_parser():
     parser = argparse.ArgumentParser(prog=os.environ.get("KILN_PROG", "kiln_study.py"),
-                                     description=__doc__.splitlines()[0],
+                                     description=" ".join(__doc__.split("\n\n")[0].split()),
                                      epilog="Metrics: " + ", ".join(study_metrics.ERRORS) + " (docs/study.md).")
     parser.add_argument("--build", type=pathlib.Path, default=HERE.parents[1] / "build", metavar="DIR")
     parser.add_argument("scene", type=pathlib.Path, help="the scene file")
