@@ -35,7 +35,7 @@ class FixedStepIntegrator final : public BatchIntegrator {
         implicit_step(batch, y, h, 0);
       } else {
         explicit_step(batch, y, h);
-        require_finite(batch, y, t0 + static_cast<double>(k + 1) * h, h);
+        if (start_was_finite_) require_finite(batch, y, t0 + static_cast<double>(k + 1) * h, h);
       }
     }
     batch.end_of_window(y);
@@ -60,6 +60,9 @@ class FixedStepIntegrator final : public BatchIntegrator {
 
   void check_explicit_stability(OdeBatch& batch, std::span<const double> y, double h) {
     jacobians(batch, y);
+    // A Jacobian that is not finite at the window's start comes from the inputs (a gas that is not a
+    // number), not from the step: the core's guard names the particle then, require_finite does not.
+    start_was_finite_ = std::ranges::all_of(jac_, [](double v) { return std::isfinite(v); });
     const std::size_t s = batch.states(), d = batch.dynamic_states();
     for (std::size_t p = 0; p < batch.particles(); ++p) {
       const double rho = fastest_rate({jac_.data() + p * s * d, s * d});
@@ -70,6 +73,8 @@ class FixedStepIntegrator final : public BatchIntegrator {
             h, 2.0 / rho, p, 1.0 / rho, 2.0 / rho));
     }
   }
+
+  bool start_was_finite_ = true;
 
   // The stability limit is checked at each window's start; a particle that gets stiffer inside the
   // window (it heats up, dries out) can still make the explicit step diverge. A state that is no longer
