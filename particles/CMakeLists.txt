@@ -28,6 +28,7 @@ if(KILN_BUILD_TESTS)
   if(PARTICLES_TEST_SOURCES)
     kiln_add_tests(particles_tests SOURCES ${PARTICLES_TEST_SOURCES} LIBS kiln::particles)
     target_include_directories(particles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    target_compile_definitions(particles_tests PRIVATE KILN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # Minutes and gigabytes: label slow (the books of ten million beads).
     kiln_add_tests(particles_slow_tests SOURCES tests/runs/ledger_scale_slow_test.cpp LIBS kiln::particles
                    LABELS slow)

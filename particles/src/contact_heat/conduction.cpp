@@ -37,18 +37,6 @@ void for_each_hot_wall_contact(const HeatContacts& c, F&& f) {
   }
 }
 
-// q [W] flows into particle i from j, or from wall w into particle s.
-void book_pair(HeatRates& out, std::size_t i, std::size_t j, double q) {
-  out.heat_W[i] += q;
-  out.heat_W[j] -= q;
-  out.gross_W += std::abs(q);
-}
-void book_wall(HeatRates& out, std::size_t s, std::size_t w, double q) {
-  out.heat_W[s] += q;
-  out.wall_W[w] -= q;
-  out.gross_W += std::abs(q);
-}
-
 }  // namespace
 
 Chaudhuri::Chaudhuri(const Params& p, bool pairs) : pairs_(pairs) {

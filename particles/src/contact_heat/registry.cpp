@@ -2,6 +2,7 @@
 #include "contact_heat/registry.hpp"
 
 #include "contact_heat/conduction.hpp"
+#include "contact_heat/gas_gap.hpp"
 
 namespace kiln::particles::contact_heat {
 
@@ -20,6 +21,12 @@ const ModelEntry<ContactHeatModel> kModels[] = {
     {"wall_conduction", "particle-wall conduction to walls at fixed temperature; rotary-drum seed eq. 45-46",
      "youngs_modulus_Pa, poisson_ratio: only when the contact model has no elastic moduli",
      "model = \"wall_conduction\"", make_wall_conduction},
+    {"gas_gap",
+     "gas-gap (particle-fluid-particle) conduction through the Rong & Horio 1999 lens with the Batchelor & O'Brien "
+     "1977 solid limit; pairs and walls, touching or apart up to lens_ratio x the larger radius; docs/dem.md",
+     "gas_conductivity_W_per_mK (default: dry air at the mean surface temperature), lens_ratio (0.05), min_gap_m (0), "
+     "solid_contact = \"none\" | \"chaudhuri\" (adds the chaudhuri direct conduction; DEM only)",
+     "model = \"gas_gap\"\nsolid_contact = \"chaudhuri\"", make<GasGap, ContactHeatModel>},
 };
 }  // namespace
 

@@ -96,8 +96,33 @@ void DemSystem::set_temperature(std::size_t i, double temperature_K) {
   temperatures_set_ = true;
 }
 
+void DemSystem::freeze() {
+  frozen_ = true;
+  refresh_frozen_contacts();
+}
+
+// The contacts (lists, wall geometry, normal forces) of particles that do not move, found afresh
+// when the population changed (an insertion or outlet while frozen) or was never evaluated.
+void DemSystem::refresh_frozen_contacts() {
+  if (!forces_ready_ || needs_rebuild_) {
+    const Vec3 g = settings_.gravity;
+    rebuild();
+    for (std::size_t s = 0; s < p_.size(); ++s) reset_force(s, g);
+    force_pass(false);
+    forces_ready_ = true;
+  }
+  for (auto* v : {&p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz}) std::fill(v->begin(), v->end(), 0.0);
+}
+
 void DemSystem::step() {
   const double dt = settings_.time_step_s, h = 0.5 * dt;
+  if (frozen_) {
+    refresh_frozen_contacts();
+    time_ += dt;
+    ++steps_;
+    if (heat_) heat_pass();
+    return;
+  }
   const Vec3 g = settings_.gravity;
   if (!forces_ready_) {
     rebuild();
@@ -146,14 +171,17 @@ void DemSystem::rebuild() {
     auto& c = d == 0 ? p_.x : (d == 1 ? p_.y : p_.z);
     for (double& v : c) v = dom.wrap(v, d);
   }
-  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + skin_);
+  // A model that conducts across gaps (gas_gap) needs its pairs listed that much further apart.
+  const double reach = heat_ ? heat_->pair_reach_m(r_max) : 0.0;
+  const double list_skin = reach > 0 ? skin_ + reach : skin_;
+  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + list_skin);
   std::vector<std::int32_t> old_of_new(n);
   for (std::size_t k = 0; k < n; ++k) old_of_new[k] = build_slot_[static_cast<std::size_t>(order[k])];
   p_.permute(order);
   for (std::size_t s = 0; s < n; ++s) slot_of_ext_[static_cast<std::size_t>(p_.ext[s])] = static_cast<std::int32_t>(s);
 
   std::swap(old_pairs_, pairs_);
-  grid_.build_pairs(p_, dom, skin_, pairs_);
+  grid_.build_pairs(p_, dom, list_skin, pairs_);
   carry_pair_history(old_pairs_, old_of_new, pairs_);
 
   std::swap(old_wall_list_, wall_list_);
@@ -165,7 +193,7 @@ void DemSystem::rebuild() {
   for (std::size_t s = 0; s < n; ++s) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       found.clear();
-      walls_[w]->candidates(p_.position(s), p_.radius[s] + skin_, found);
+      walls_[w]->candidates(p_.position(s), p_.radius[s] + list_skin, found);
       for (std::int32_t e : found) {
         wl.wall.push_back(static_cast<std::int16_t>(w));
         wl.element.push_back(e);
@@ -244,7 +272,7 @@ void DemSystem::heat_pass() {
   heat_W_.assign(p_.size(), 0.0);
   std::fill(wall_heat_W_.begin(), wall_heat_W_.end(), 0.0);
   double gross_W = 0;
-  const contact_heat::HeatContacts contacts{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, wall_thermal_, dt};
+  const contact_heat::HeatContacts contacts{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, wall_thermal_, dt, {}};
   contact_heat::HeatRates rates{heat_W_, wall_heat_W_, gross_W};
   heat_->pair_heat(contacts, rates);
   if (!walls_.empty()) heat_->wall_heat(contacts, rates);

@@ -76,6 +76,11 @@ class DemSystem {
   [[nodiscard]] std::int64_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] const DemSettings& settings() const noexcept { return settings_; }
   void set_time_step(double dt) { settings_.time_step_s = dt; }
+  /// Stops all motion for good: velocities become zero, positions, contacts and walls stay as they
+  /// are, and each step only advances the time and passes the contact heat of the frozen contacts
+  /// (a heat-only study of a settled bed, [dem] frozen_after_s).
+  void freeze();
+  [[nodiscard]] bool frozen() const noexcept { return frozen_; }
   /// Rebuilds the neighbour lists before the next force evaluation (restart points, tests).
   void request_rebuild() noexcept { needs_rebuild_ = true; }
 
@@ -138,6 +143,7 @@ class DemSystem {
   void force_pass(bool kick_after);  // contact, wall and heat forces (+ the closing half kick)
   void wall_geometry(std::int64_t s0, std::int64_t s1);
   void heat_pass();
+  void refresh_frozen_contacts();
 
   DemSettings settings_;
   std::unique_ptr<contact::ContactModel> contact_;
@@ -163,6 +169,7 @@ class DemSystem {
   std::int64_t steps_ = 0, rebuilds_ = 0, next_id_ = 0;
   bool needs_rebuild_ = true, forces_ready_ = false;
   bool temperatures_set_ = false;  // set_temperature was called (has_temperatures)
+  bool frozen_ = false;            // freeze(): no motion, heat only
 };
 
 }  // namespace kiln::particles::dem

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <stdexcept>
+#include <string_view>
 
 #include "kiln/io/text_file.hpp"
 
@@ -17,6 +19,7 @@ SnapshotWriter::SnapshotWriter(const std::filesystem::path& dir, const std::stri
       file_(append ? h5::File::open_write(h5_path_) : h5::File::create(h5_path_)),
       snapshots_(append ? file_.root().open_group("snapshots") : file_.root().create_group("snapshots")) {
   if (append) read_frames();
+  write_xdmf();
 }
 
 // The frames already in the file, for the XDMF index of the whole run.
@@ -71,36 +74,65 @@ void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField
   }
   frames_.push_back(f);
   file_.flush();
-  write_xdmf();
+  append_xdmf(frames_.back());
 }
 
 // Every time is one grid named "particles" (a block name must not change with the time), and the HDF5
 // file is named by its absolute path: ParaView's Xdmf3 readers append a relative name to the .xmf path
 // up to its last '/', which for an index opened by a bare relative name reads "particles.xmfparticles.h5"
 // (cases/runner/run_xdmf.py says more).
-void SnapshotWriter::write_xdmf() const {
+std::string SnapshotWriter::frame_xml(const Frame& f) const {
   const std::string h5 = std::filesystem::absolute(h5_path_).lexically_normal().string();
-  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-                  "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const auto& f : frames_) {
-    const std::string base = fmt::format("{}:/snapshots/{}/", h5, f.group);
-    auto item = [&](const std::string& name, bool vector, bool integer) {
-      return fmt::format("<DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"8\" Format=\"HDF\">{}{}</DataItem>",
-                         f.count, vector ? " 3" : "", integer ? "Int" : "Float", base, name);
-    };
-    x += fmt::format("   <Grid Name=\"particles\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", f.time);
-    x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", f.count);
-    x += "    <Geometry GeometryType=\"XYZ\">" + item("position_m", true, false) + "</Geometry>\n";
-    for (const auto& v : f.vectors)
-      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">{}</Attribute>\n", v,
-                       item(v, true, false));
-    for (const auto& s : f.scalars)
-      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}</Attribute>\n", s,
-                       item(s, false, s == "id"));
-    x += "   </Grid>\n";
-  }
-  x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const std::string base = fmt::format("{}:/snapshots/{}/", h5, f.group);
+  auto item = [&](const std::string& name, bool vector, bool integer) {
+    return fmt::format("<DataItem Dimensions=\"{}{}\" NumberType=\"{}\" Precision=\"8\" Format=\"HDF\">{}{}</DataItem>",
+                       f.count, vector ? " 3" : "", integer ? "Int" : "Float", base, name);
+  };
+  std::string x = fmt::format("   <Grid Name=\"particles\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", f.time);
+  x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", f.count);
+  x += "    <Geometry GeometryType=\"XYZ\">" + item("position_m", true, false) + "</Geometry>\n";
+  for (const auto& v : f.vectors)
+    x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Vector\" Center=\"Node\">{}</Attribute>\n", v,
+                     item(v, true, false));
+  for (const auto& sc : f.scalars)
+    x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}</Attribute>\n", sc,
+                     item(sc, false, sc == "id"));
+  x += "   </Grid>\n";
+  return x;
+}
+
+namespace {
+constexpr std::string_view xdmf_head =
+    "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+constexpr std::string_view xdmf_tail = "  </Grid>\n </Domain>\n</Xdmf>\n";
+}  // namespace
+
+// The whole index, once: at the start (with the frames of a continued run), atomically.
+void SnapshotWriter::write_xdmf() {
+  std::string x(xdmf_head);
+  for (const auto& f : frames_) x += frame_xml(f);
+  tail_at_ = x.size();
+  x += xdmf_tail;
   replace_text_file(xmf_path_, x);
+}
+
+// A new frame overwrites the closing tags and writes them again after itself: each snapshot costs
+// its own frame, not the whole index (which grew with the square of the snapshot count). Between two
+// writes the file is a complete index; a run killed inside one leaves it cut (the frames of
+// particles.h5 are all there: a continued run writes the index afresh).
+void SnapshotWriter::append_xdmf(const Frame& f) {
+  if (!xmf_.is_open()) {
+    xmf_.open(xmf_path_, std::ios::in | std::ios::out | std::ios::binary);
+    if (!xmf_) throw std::runtime_error("cannot open " + xmf_path_.string() + " to append a snapshot");
+  }
+  const std::string x = frame_xml(f);
+  xmf_.seekp(static_cast<std::streamoff>(tail_at_));
+  xmf_.write(x.data(), static_cast<std::streamsize>(x.size()));
+  xmf_.write(xdmf_tail.data(), static_cast<std::streamsize>(xdmf_tail.size()));
+  xmf_.flush();
+  if (!xmf_) throw std::runtime_error("cannot write " + xmf_path_.string());
+  tail_at_ += x.size();
 }
 
 }  // namespace kiln::particles::dem

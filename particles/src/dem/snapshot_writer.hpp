@@ -3,6 +3,7 @@
 // file beside it that ParaView opens directly (a temporal collection of Polyvertex grids). The XDMF
 // file is rewritten after every snapshot, so a run that stops early leaves a readable pair.
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,6 @@ class SnapshotWriter {
   [[nodiscard]] std::size_t snapshots() const noexcept { return frames_.size(); }
 
  private:
-  void write_xdmf() const;
-  void read_frames();
-
   struct Frame {
     std::string group;
     double time = 0;
@@ -38,7 +36,14 @@ class SnapshotWriter {
   std::filesystem::path h5_path_, xmf_path_;
   h5::File file_;
   h5::Group snapshots_;
+  void write_xdmf();
+  void append_xdmf(const Frame& f);
+  void read_frames();
+
   std::vector<Frame> frames_;
+  std::fstream xmf_;         // the index, open from the first appended frame on
+  std::size_t tail_at_ = 0;  // byte offset of the closing tags in the index
+  [[nodiscard]] std::string frame_xml(const Frame& f) const;
 };
 
 }  // namespace kiln::particles::dem

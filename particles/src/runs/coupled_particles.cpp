@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <random>
+#include <spdlog/spdlog.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -200,7 +201,12 @@ CoupledParticles CoupledParticles::from_scene(const SceneFile& scene, bool check
     if (thermal_models) c.thermal.emplace(scene);
     return c;
   }
-  if (scene.has("contact_heat")) scene.root().fail("contact_heat", "contact heat needs particles that move: add [dem]");
+  if (scene.has("contact_heat")) {
+    c.static_model_ = dem::contact_heat_from_scene(scene, 0.0, 0.0);
+    if (!c.static_model_->static_positions_allowed())
+      scene.table("contact_heat").fail("model", "particles at fixed positions have no contact force: use a model that "
+                                                "needs none (gas_gap with solid_contact = \"none\"), or add [dem]");
+  }
   if (thermal_models || scene.has("material")) c.thermal.emplace(scene);
   const ParticleBatch batch(scene, moisture_keys(c.thermal ? &*c.thermal : nullptr));
   c.fixed_ = fixed_positions(scene.table("particles"), scene.directory(), batch.size());
@@ -213,6 +219,12 @@ CoupledParticles CoupledParticles::from_scene(const SceneFile& scene, bool check
     if (c.thermal) append_particle(scene, *c.thermal, s);
     else c.fixed_diameter_.push_back(s.diameter_m);
   });
+  if (c.static_model_) {
+    std::vector<double> radius(c.thermal->diameter_m().begin(), c.thermal->diameter_m().end());
+    for (double& r : radius) r *= 0.5;
+    c.static_bed_ = std::make_unique<contact_heat::StaticBed>(c.fixed_, radius, dem::Domain{}, *c.static_model_);
+    spdlog::info("contact heat of the fixed bed: {} neighbour pairs within the cut-off", c.static_bed_->listed_pairs());
+  }
   return c;
 }
 
@@ -254,6 +266,10 @@ void CoupledParticles::insert(double t, double dt, const std::function<void(std:
       }
     added(a.front(), a.size());
   }
+}
+
+double CoupledParticles::static_heat_W(std::span<const double> gas_temperature_K, std::vector<double>& heat_W) const {
+  return static_bed_->heat_W(thermal->temperature_K(), heat_W, gas_temperature_K);
 }
 
 std::vector<double> CoupledParticles::fixed_xyz() const {

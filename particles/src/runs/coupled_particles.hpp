@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_heat/static_bed.hpp"
 #include "runs/dem_scene.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "thermal/thermal_core.hpp"
@@ -56,6 +57,12 @@ class CoupledParticles {
   /// box ("the fluid's cells"). DEM particles move and are not checked.
   void check_inside(const SceneFile& scene, const Vec3& lo, const Vec3& hi, const std::string& whose) const;
 
+  /// Contact heat of fixed particles ([contact_heat] without [dem]): the heat rate [W] into each
+  /// particle at the thermal core's temperatures, with the gas temperature each particle sees
+  /// (particle order, or empty); returns the sum of |q| over the pairs. Null without it.
+  [[nodiscard]] bool has_static_heat() const noexcept { return static_bed_ != nullptr; }
+  double static_heat_W(std::span<const double> gas_temperature_K, std::vector<double>& heat_W) const;
+
   std::optional<dem::DemScene> dem;
   std::optional<ThermalCore> thermal;
 
@@ -63,6 +70,8 @@ class CoupledParticles {
   std::vector<Vec3> fixed_;
   std::vector<double> fixed_diameter_;  // without a thermal core
   double max_radius_m_ = 0;              // of the fixed particles
+  std::unique_ptr<contact_heat::ContactHeatModel> static_model_;  // [contact_heat] of a fixed bed
+  std::unique_ptr<contact_heat::StaticBed> static_bed_;           // its neighbour list, built once
 };
 
 }  // namespace kiln::particles

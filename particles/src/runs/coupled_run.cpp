@@ -512,6 +512,7 @@ void CoupledRun::advance_dem(double t, long n_steps, double dt) {
     const auto count = static_cast<std::ptrdiff_t>(x_.size());
 #pragma omp parallel for schedule(static) if (count > coupling::parallel_min_particles)
     for (std::ptrdiff_t p = 0; p < count; ++p) sys.set_external_force(static_cast<std::size_t>(p), force_[static_cast<std::size_t>(p)]);
+    particles_.dem->freeze_if_due();
     sys.step();
     outlets::remove_departed(sys, particles_.dem->outlets, view_, [this](std::size_t i) { remove_particle(i); });
     // every step: a side that reports progress must keep it moving (progress_timeout_s, PROTOCOL.md 9)
@@ -529,6 +530,12 @@ void CoupledRun::advance_thermal(double t, double dT) {
   }
   samples_.assign(thermal_->size(), GasSample{});
   if (gas_thermal_) wc_->gas_samples(samples_);
+  if (particles_.has_static_heat()) {  // a fixed bed: its pairs at the window-start temperatures
+    std::vector<double> gas_K;
+    if (gas_thermal_)
+      for (const auto& s : samples_) gas_K.push_back(s.temperature_K);
+    contact_heat_gross_J_ = particles_.static_heat_W(gas_K, contact_heat) * dT;
+  }
   clock_.lap(kCoupling);
   thermal_->advance(t, dT, gas_thermal_ ? std::span<const GasSample>(samples_) : std::span<const GasSample>{},
                     contact_heat);

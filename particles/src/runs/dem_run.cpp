@@ -73,6 +73,31 @@ struct DemThermal {
       sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
     }
   }
+  // A restart point: the thermal core's state and the books go into the restart file's numbers
+  // ("thermal:<array>", "ledger"); the integrators start afresh here, as they will in the continued run.
+  void save(dem::RestartExtras& extras) {
+    if (!core) return;
+    core->restart_integrators();
+    for (const auto& [name, values] : core->saved()) extras.numbers["thermal:" + name] = values;
+    extras.numbers["ledger"] = ledger->saved();
+  }
+  // The thermal core of a continued run, as the restart point left it; returns the books' totals
+  // (restored once start_books has built the ledger).
+  std::vector<double> restore(const SceneFile& scene, const DemScene& d, const dem::RestartExtras& extras) {
+    const auto books = extras.numbers.find("ledger");
+    if (books == extras.numbers.end())
+      scene.table("dem").fail("restart_from", fmt::format("{} was written by a run without [contact_heat]: it holds no "
+                                                          "particle temperatures or books to continue",
+                                                          d.restart_from));
+    restart::Arrays saved;
+    for (const auto& [name, values] : extras.numbers)
+      if (name.starts_with("thermal:")) saved[name.substr(8)] = values;
+    core->restore(saved);
+    if (core->size() != d.system->size())
+      scene.table("dem").fail("restart_from", fmt::format("{}: {} particles in the DEM state, {} in the thermal state",
+                                                          d.restart_from, d.system->size(), core->size()));
+    return books->second;
+  }
   // Before particle i leaves: its enthalpy and the contact heat of this window so far leave with it.
   void record_removal(const DemScene& d, std::size_t i) {
     if (core) ledger->record_removal(*core, i, d.system->pending_heat_J(i));
@@ -125,12 +150,12 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   const double dt = sys.settings().time_step_s;
   const long steps_per_window = dem_steps_per_window(scene, run.window_s, dt);
 
+  std::optional<std::vector<double>> ledger_totals;  // the books of a continued run with contact heat
   if (!d.restart_from.empty()) {
     dem::RestartExtras extras;
     sys.restore(dem::read_restart(d.restart_from, extras));
     dem::apply_scene_extras(d, extras);
-    if (thermal.core) scene.table("dem").fail("restart_from", "restarts with contact heat need ThermalCore state, "
-                                                             "which the restart file does not hold yet");
+    if (thermal.core) ledger_totals = thermal.restore(scene, d, extras);
     spdlog::info("restarted from {} at t = {:.6g} s ({} particles)", d.restart_from, sys.time(), sys.size());
   } else {
     insert(d, thermal, 0.0, 0.0);
@@ -143,6 +168,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   }
   const auto folder = prepare_output_dir(options);
   thermal.start_books(options.output_dir);
+  if (ledger_totals) thermal.ledger->restore(*ledger_totals);
   dem::SnapshotWriter snapshots(options.output_dir);
   TextFile summary(options.output_dir / "dem_summary.csv", false);
   summary.append("time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n");
@@ -175,7 +201,9 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   const long windows_per_restart =
       d.restart_interval_s > 0 ? std::max(1L, std::lround(d.restart_interval_s / run.window_s)) : 0;
   auto save_restart = [&] {
-    dem::write_restart(options.output_dir / "restart.h5", sys.state(), dem::scene_extras(d));
+    auto extras = dem::scene_extras(d);
+    thermal.save(extras);
+    dem::write_restart(options.output_dir / "restart.h5", sys.state(), extras);
     sys.request_rebuild();  // so that a run restarted here continues identically
   };
   const long first = std::lround(sys.time() / run.window_s);
@@ -188,6 +216,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     for (long k = 0; k < steps_per_window; ++k) {
       insert(d, thermal, sys.time(), dt);
       check_step();
+      d.freeze_if_due();
       sys.step();
       outlets::remove_departed(sys, d.outlets, view, remove);
     }
@@ -199,7 +228,7 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     progress.update(sys.time(), w + 1 - first);
     if (stopping) {
       spdlog::warn("stopped on request at t = {:.6g} s; the snapshots and dem_summary.csv hold every output up to "
-                   "here{}", sys.time(), thermal.core ? "" : ", and restart.h5 continues the run ([dem] restart_from)");
+                   "here, and restart.h5 continues the run ([dem] restart_from)", sys.time());
       return stopped_exit_status;
     }
   }

@@ -3,6 +3,7 @@
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
 #include "kiln/scene/quantities.hpp"
+#include <spdlog/spdlog.h>
 #include "walls/registry.hpp"
 
 namespace kiln::particles::dem {
@@ -16,11 +17,39 @@ std::vector<std::size_t> DemScene::insert(double t, double dt) {
   return added;
 }
 
+std::unique_ptr<contact_heat::ContactHeatModel> contact_heat_from_scene(const SceneFile& scene, double pair_modulus_Pa,
+                                                                        double wall_modulus_Pa) {
+  auto heat = select<contact_heat::ContactHeatModel>(contact_heat::contact_heat_models(), "contact_heat",
+                                                     scene.table("contact_heat"));
+  if (!scene.has("material")) scene.root().fail("contact_heat", "contact heat needs a [material] table");
+  const auto m = scene.table("material");
+  contact_heat::HeatMaterial hm;
+  hm.density_kg_per_m3 = m.number("dry_density_kg_per_m3", Range::left_open(0.0, quantity::dry_density_kg_per_m3.hi));
+  hm.conductivity_W_per_mK = m.number("solid_conductivity_W_per_mK", Range::positive());
+  hm.heat_capacity_J_per_kgK = m.number("solid_heat_capacity_J_per_kgK", Range::positive());
+  hm.pair_modulus_Pa = pair_modulus_Pa;
+  hm.wall_modulus_Pa = wall_modulus_Pa;
+  try {
+    heat->configure(hm);
+  } catch (const std::invalid_argument& e) {
+    scene.table("contact_heat").fail(e.what());
+  }
+  return heat;
+}
+
+void DemScene::freeze_if_due() {
+  if (!frozen_after_s || system->frozen() || system->time() < *frozen_after_s - 0.5 * system->settings().time_step_s)
+    return;
+  system->freeze();
+  spdlog::info("dem: motion frozen at t = {:.6g} s ([dem] frozen_after_s); contact heat goes on", system->time());
+}
+
 DemScene build_dem_scene(const SceneFile& scene) {
   DemScene d;
   const auto dem_table = scene.table("dem");
   auto settings = DemSettings::from_scene(dem_table);
   d.restart_interval_s = dem_table.number_or("restart_interval_s", 0.0, quantity::time_s);
+  if (dem_table.has("frozen_after_s")) d.frozen_after_s = dem_table.number("frozen_after_s", Range::closed(0.0, 1e9));
   if (dem_table.has("restart_from")) {
     std::filesystem::path p = dem_table.string("restart_from");
     if (p.is_relative()) p = scene.directory() / p;
@@ -35,22 +64,8 @@ DemScene build_dem_scene(const SceneFile& scene) {
     d.density_kg_per_m3 = m.number("dry_density_kg_per_m3", Range::left_open(0.0, quantity::dry_density_kg_per_m3.hi));
   }
   if (scene.has("contact_heat")) {
-    heat = select<contact_heat::ContactHeatModel>(contact_heat::contact_heat_models(), "contact_heat",
-                                                  scene.table("contact_heat"));
-    if (!has_material) scene.root().fail("contact_heat", "contact heat needs a [material] table");
-    const auto m = scene.table("material");
-    contact_heat::HeatMaterial hm;
-    hm.density_kg_per_m3 = d.density_kg_per_m3;
-    hm.conductivity_W_per_mK = m.number("solid_conductivity_W_per_mK", Range::positive());
-    hm.heat_capacity_J_per_kgK = m.number("solid_heat_capacity_J_per_kgK", Range::positive());
-    hm.pair_modulus_Pa = contact->pair_modulus_Pa();
-    hm.wall_modulus_Pa = contact->wall_modulus_Pa();
-    d.heat_capacity_J_per_kgK = hm.heat_capacity_J_per_kgK;
-    try {
-      heat->configure(hm);
-    } catch (const std::invalid_argument& e) {
-      scene.table("contact_heat").fail(e.what());
-    }
+    heat = contact_heat_from_scene(scene, contact->pair_modulus_Pa(), contact->wall_modulus_Pa());
+    d.heat_capacity_J_per_kgK = scene.table("material").number("solid_heat_capacity_J_per_kgK", Range::positive());
   }
   if (scene.has("insertion")) {
     if (!has_material) scene.root().fail("insertion", "insertion needs [material] dry_density_kg_per_m3");

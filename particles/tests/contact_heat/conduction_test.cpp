@@ -10,6 +10,7 @@
 #include "contact_heat/conduction.hpp"
 #include "runs/dem_scene.hpp"
 #include "kiln/scene/scene_file.hpp"
+#include "support/contact_heat_scene.hpp"
 #include "support/dem_box_scene.hpp"
 #include "thermal/thermal_core.hpp"
 
@@ -17,24 +18,7 @@ namespace kiln::particles::dem {
 namespace {
 
 std::string scene_text(const std::string& heat_model, double heat_capacity, const std::string& extra = "") {
-  return R"(
-[dem]
-time_step_s = 1e-5
-neighbour_skin_m = 0.0005
-gravity_m_per_s2 = [0, 0, 0]
-[material]
-dry_density_kg_per_m3 = 2500
-solid_conductivity_W_per_mK = 1.0
-solid_heat_capacity_J_per_kgK = )" +
-         std::to_string(heat_capacity) + R"(
-[contact]
-model = "hertz_mindlin"
-youngs_modulus_Pa = 1e7
-poisson_ratio = 0.3
-restitution = 0.5
-friction = 0.3
-[contact_heat]
-model = ")" + heat_model + "\"\n" + extra;
+  return testing::contact_heat_scene("model = \"" + heat_model + "\"", 1.0, heat_capacity, "0.0005", extra);
 }
 
 // Two spheres held at overlap delta: Chaudhuri k_c = 2 k a with the Hertz contact radius
