@@ -1,11 +1,29 @@
 #include "dem/dem_system.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <omp.h>
 #include <utility>
 
 namespace kiln::particles::dem {
+
+namespace {
+
+// Calls f(owner, partner, pair index, squared centre distance) for every listed pair.
+template <class F>
+void for_each_listed_pair(const ParticleArrays& p, const PairList& pairs, const Domain& domain, F&& f) {
+  for (std::size_t i = 0; i < pairs.owners(); ++i)
+    for (std::int32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto j = static_cast<std::size_t>(pairs.partner[kk]);
+      Vec3 d = p.position(i) - p.position(j);
+      if (pairs.image[kk] != Domain::no_image) d -= domain.image_shift(pairs.image[kk]);
+      f(i, j, kk, dot(d, d));
+    }
+}
+
+}  // namespace
 
 DemSystem::DemSystem(DemSettings settings, std::unique_ptr<contact::ContactModel> contact,
                      std::vector<std::unique_ptr<walls::Wall>> walls,
@@ -321,17 +339,49 @@ Vec3 DemSystem::angular_momentum() const {
   return l;
 }
 
+void DemSystem::set_contact_output(bool on) {
+  contact_output_ = on;
+  if (!on) return;
+  for (auto* l : {&pairs_, &old_pairs_}) {
+    l->keep_normal_force = true;
+    l->normal_force.resize(l->size(), 0.0);
+  }
+  for (auto* l : {&wall_list_, &old_wall_list_}) {
+    l->keep_normal_force = true;
+    l->normal_force.resize(l->size(), 0.0);
+  }
+}
+
+std::vector<DemSystem::PairContact> DemSystem::pair_contacts() const {
+  std::vector<PairContact> out;
+  for_each_listed_pair(p_, pairs_, settings_.domain, [&](std::size_t i, std::size_t j, std::size_t k, double d2) {
+    const double rs = p_.radius[i] + p_.radius[j];
+    if (d2 >= rs * rs) return;
+    const double fn = pairs_.normal_force.size() == pairs_.size() ? pairs_.normal_force[k] : 0.0;
+    out.push_back({p_.id[i], p_.id[j], rs - std::sqrt(d2), fn});
+  });
+  return out;
+}
+
+std::vector<DemSystem::WallContact> DemSystem::wall_contacts() const {
+  std::vector<WallContact> out;
+  const auto& W = wall_list_;
+  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s)
+    for (std::int32_t k = W.offset[s]; k < W.offset[s + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (kk >= wall_geometry_.size() || !wall_geometry_[kk].touching) continue;
+      const double fn = W.normal_force.size() == W.size() ? W.normal_force[kk] : 0.0;
+      out.push_back({p_.id[s], W.wall[kk], p_.radius[s] - wall_geometry_[kk].distance, fn});
+    }
+  return out;
+}
+
 std::size_t DemSystem::contacts() const {
   std::size_t c = 0;
-  for (std::size_t i = 0; i < pairs_.owners(); ++i)
-    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      const auto j = static_cast<std::size_t>(pairs_.partner[kk]);
-      Vec3 d = p_.position(i) - p_.position(j);
-      if (pairs_.image[kk] != Domain::no_image) d -= settings_.domain.image_shift(pairs_.image[kk]);
-      const double rs = p_.radius[i] + p_.radius[j];
-      c += dot(d, d) < rs * rs ? 1 : 0;
-    }
+  for_each_listed_pair(p_, pairs_, settings_.domain, [&](std::size_t i, std::size_t j, std::size_t, double d2) {
+    const double rs = p_.radius[i] + p_.radius[j];
+    c += d2 < rs * rs ? 1 : 0;
+  });
   return c;
 }
 
@@ -389,6 +439,7 @@ void DemSystem::restore(State s, bool keep_lists) {
   buffers_.resize(threads_, p_.size());
   needs_rebuild_ = true;  // the continuing run rebuilds at the same step (restart points force one)
   forces_ready_ = true;   // the forces of the last step came with the state
+  if (contact_output_) set_contact_output(true);  // the file's lists may not have kept the forces
   if (keep_lists && s.x0.size() == p_.size() && s.y0.size() == p_.size() && s.z0.size() == p_.size()) {
     x0_ = std::move(s.x0);
     y0_ = std::move(s.y0);

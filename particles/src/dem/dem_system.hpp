@@ -104,6 +104,22 @@ class DemSystem {
   /// Heat that left each wall since the start [J] (negative: the wall received heat).
   [[nodiscard]] const std::vector<double>& wall_heat_out_J() const noexcept { return wall_heat_out_J_; }
 
+  // Contacts as output ([dem] output_contacts): the snapshots then carry every touching pair and
+  // particle-wall contact with its overlap and elastic normal force (recorded, never used).
+  void set_contact_output(bool on);
+  [[nodiscard]] bool contact_output() const noexcept { return contact_output_; }
+  struct PairContact {
+    std::int64_t id_a = 0, id_b = 0;  // particle ids
+    double overlap_m = 0, normal_force_N = 0;
+  };
+  struct WallContact {
+    std::int64_t id = 0;
+    std::int32_t wall = 0;  // index of the wall in the scene's order
+    double overlap_m = 0, normal_force_N = 0;
+  };
+  [[nodiscard]] std::vector<PairContact> pair_contacts() const;
+  [[nodiscard]] std::vector<WallContact> wall_contacts() const;
+
   // Diagnostics.
   [[nodiscard]] double kinetic_energy_J() const;
   [[nodiscard]] Vec3 linear_momentum() const;
@@ -170,6 +186,7 @@ class DemSystem {
   bool needs_rebuild_ = true, forces_ready_ = false;
   bool temperatures_set_ = false;  // set_temperature was called (has_temperatures)
   bool frozen_ = false;            // freeze(): no motion, heat only
+  bool contact_output_ = false;    // set_contact_output
 };
 
 }  // namespace kiln::particles::dem

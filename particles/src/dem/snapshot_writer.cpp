@@ -28,8 +28,10 @@ void SnapshotWriter::read_frames() {
     const auto g = snapshots_.open_group(name);
     Frame f{name, g.double_attribute("time_s"), g.read_doubles("radius_m").size(), {"radius_m", "id"}, vector_fields};
     if (g.has("temperature_K")) f.scalars.push_back("temperature_K");  // then the extra fields, in name order
+    if (g.has("force_N")) f.vectors.push_back("force_N");
     for (const auto& field : g.children())
-      if (field != "position_m" && std::ranges::find(f.scalars, field) == f.scalars.end() &&
+      if (field != "position_m" && field != "contacts" && std::ranges::find(f.scalars, field) == f.scalars.end() &&
+          std::ranges::find(f.vectors, field) == f.vectors.end() &&
           std::ranges::find(vector_fields, field) == vector_fields.end())
         f.scalars.push_back(field);
     frames_.push_back(std::move(f));
@@ -72,9 +74,50 @@ void SnapshotWriter::write(const DemSystem& dem, const std::vector<SnapshotField
     g.write(e.name, e.values, {n});
     f.scalars.push_back(e.name);
   }
+  if (dem.contact_output()) write_contacts(dem, g, f);
   frames_.push_back(f);
   file_.flush();
   append_xdmf(frames_.back());
+}
+
+// [dem] output_contacts: each particle's total force of the last step (a vector field of the index)
+// and the group "contacts" with every touching pair and particle-wall contact (not in the index:
+// they are not per particle).
+void SnapshotWriter::write_contacts(const DemSystem& dem, const h5::Group& g, Frame& f) const {
+  const std::size_t n = dem.size();
+  std::vector<double> force(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 q = dem.force(i);
+    force[3 * i] = q.x; force[3 * i + 1] = q.y; force[3 * i + 2] = q.z;
+  }
+  g.write("force_N", force, {n, 3}, "N");
+  f.vectors.push_back("force_N");
+  const auto c = g.create_group("contacts");
+  const auto pairs = dem.pair_contacts();
+  std::vector<std::int64_t> ids(2 * pairs.size());
+  std::vector<double> overlap(pairs.size()), fn(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    ids[2 * k] = pairs[k].id_a;
+    ids[2 * k + 1] = pairs[k].id_b;
+    overlap[k] = pairs[k].overlap_m;
+    fn[k] = pairs[k].normal_force_N;
+  }
+  c.write("pair_ids", ids, {pairs.size(), 2});
+  c.write("pair_overlap_m", overlap, {pairs.size()}, "m");
+  c.write("pair_normal_force_N", fn, {pairs.size()}, "N");
+  const auto walls = dem.wall_contacts();
+  std::vector<std::int64_t> wall_id(walls.size()), wall(walls.size());
+  std::vector<double> w_overlap(walls.size()), w_fn(walls.size());
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    wall_id[k] = walls[k].id;
+    wall[k] = walls[k].wall;
+    w_overlap[k] = walls[k].overlap_m;
+    w_fn[k] = walls[k].normal_force_N;
+  }
+  c.write("wall_particle_ids", wall_id, {walls.size()});
+  c.write("wall_index", wall, {walls.size()});
+  c.write("wall_overlap_m", w_overlap, {walls.size()}, "m");
+  c.write("wall_normal_force_N", w_fn, {walls.size()}, "N");
 }
 
 // Every time is one grid named "particles" (a block name must not change with the time), and the HDF5

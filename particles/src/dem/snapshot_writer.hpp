@@ -36,6 +36,7 @@ class SnapshotWriter {
   std::filesystem::path h5_path_, xmf_path_;
   h5::File file_;
   h5::Group snapshots_;
+  void write_contacts(const DemSystem& dem, const h5::Group& g, Frame& f) const;
   void write_xdmf();
   void append_xdmf(const Frame& f);
   void read_frames();

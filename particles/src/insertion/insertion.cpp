@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <sstream>
 #include <unordered_map>
 
 #include "core/scene_vectors.hpp"
+#include "kiln/io/text_numbers.hpp"
 #include "kiln/scene/quantities.hpp"
 
 namespace kiln::particles::insertion {
@@ -294,6 +297,99 @@ void MassInlet::set_random_state(const std::string& s) {
 }
 
 namespace {
+
+// The columns a particle file may have, and which are required.
+constexpr const char* kFileColumns[] = {"x_m", "y_m", "z_m", "diameter_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s",
+                                        "temperature_K", "moisture_dry_basis"};
+
+// One value of a file row, checked against its range; `what` names the column.
+double checked(const Params& p, const std::string& file, std::size_t line, const char* what, double v, const Range& r) {
+  if (!r.contains(v))
+    p.fail("file", fmt::format("{}: line {}: {} = {:g} is {}; expected {}", file, line, what, v,
+                               std::isfinite(v) ? "out of range" : "not finite", r.describe()));
+  return v;
+}
+
+}  // namespace
+
+FromFile::FromFile(const Params& p) : where_(p.location("file")) {
+  at_s_ = p.number_or("time_s", 0.0, quantity::time_s);
+  start_ = read_start(p);
+  const bool has_diameter = p.has("diameter_m");
+  const double scene_diameter_m = has_diameter ? p.number("diameter_m", quantity::particle_diameter_m) : 0.0;
+  std::filesystem::path file = p.string("file");
+  if (file.is_relative()) file = std::filesystem::path(where_.file).parent_path() / file;
+  file_ = file.string();
+  std::ifstream in(file);
+  if (!in) p.fail("file", fmt::format("cannot open {}", file_));
+  std::string line;
+  std::vector<int> column;  // index into kFileColumns of each column of the file
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    for (char& c : line)
+      if (c == ',' || c == ';' || c == '\t') c = ' ';
+    const auto words = split_words(line);
+    if (words.empty()) continue;
+    if (column.empty()) {  // the header names the columns
+      for (const auto& w : words) {
+        const auto it = std::find_if(std::begin(kFileColumns), std::end(kFileColumns), [&](const char* c) { return w == c; });
+        if (it == std::end(kFileColumns))
+          p.fail("file", fmt::format("{}: line {}: unknown column '{}'; the columns are x_m, y_m, z_m, diameter_m, "
+                                     "vx_m_per_s, vy_m_per_s, vz_m_per_s, temperature_K, moisture_dry_basis",
+                                     file_, number, w.substr(0, 40)));
+        column.push_back(static_cast<int>(it - std::begin(kFileColumns)));
+      }
+      for (int need : {0, 1, 2})
+        if (std::ranges::find(column, need) == column.end())
+          p.fail("file", fmt::format("{}: the header has no column {}", file_, kFileColumns[need]));
+      if (!has_diameter && std::ranges::find(column, 3) == column.end())
+        p.fail("file", fmt::format("{}: no diameter_m column and no diameter_m key", file_));
+      continue;
+    }
+    if (words.size() != column.size())
+      p.fail("file", fmt::format("{}: line {} has {} values, the header {} columns", file_, number, words.size(), column.size()));
+    Row r{{}, start_.velocity, scene_diameter_m, start_.temperature_K, start_.moisture_dry_basis, number};
+    for (std::size_t k = 0; k < words.size(); ++k) {
+      const auto v = parse_number(words[k]);
+      const char* name = kFileColumns[column[k]];
+      if (!v) p.fail("file", fmt::format("{}: line {}: {} '{}' is not a number", file_, number, name, words[k].substr(0, 40)));
+      switch (column[k]) {
+        case 0: r.position.x = checked(p, file_, number, name, *v, quantity::coordinate_m); break;
+        case 1: r.position.y = checked(p, file_, number, name, *v, quantity::coordinate_m); break;
+        case 2: r.position.z = checked(p, file_, number, name, *v, quantity::coordinate_m); break;
+        case 3: r.diameter_m = checked(p, file_, number, name, *v, quantity::particle_diameter_m); break;
+        case 4: r.velocity.x = checked(p, file_, number, name, *v, Range::closed(-1e3, 1e3)); break;
+        case 5: r.velocity.y = checked(p, file_, number, name, *v, Range::closed(-1e3, 1e3)); break;
+        case 6: r.velocity.z = checked(p, file_, number, name, *v, Range::closed(-1e3, 1e3)); break;
+        case 7: r.temperature_K = checked(p, file_, number, name, *v, quantity::temperature_K); break;
+        default: r.moisture_dry_basis = checked(p, file_, number, name, *v, Range::closed(0.0, 1e3)); break;
+      }
+    }
+    rows_.push_back(r);
+  }
+  if (rows_.empty()) p.fail("file", fmt::format("{} holds no particles", file_));
+}
+
+void FromFile::check_walls(const std::vector<std::unique_ptr<walls::Wall>>& walls) const {
+  for (const auto& r : rows_)
+    if (const auto* w = wall_outside(walls, r.position))
+      refuse_outside(where_, fmt::format("[[insertion]] file {}: the particle of line {} is", file_, r.line), *w,
+                     r.position);
+}
+
+std::vector<std::size_t> FromFile::insert(dem::DemSystem& dem, double t, double dt) {
+  if (done_ || t + dt < at_s_) return {};
+  done_ = true;
+  std::vector<std::size_t> added;
+  for (const auto& r : rows_) {
+    const double m = sphere_mass(density_, r.diameter_m);
+    added.push_back(dem.add({r.position, r.velocity, start_.omega, 0.5 * r.diameter_m, m, r.temperature_K}));
+    inserted_kg_ += m;
+  }
+  return added;
+}
+
+namespace {
 const ModelEntry<Inserter> kTypes[] = {
     {"pack", "random sequential addition without overlap (then settle under gravity)",
      "region = {shape = \"box\", min_m, max_m} or {shape = \"cylinder\", base_m, axis, radius_m, length_m}; "
@@ -307,6 +403,12 @@ const ModelEntry<Inserter> kTypes[] = {
      "type = \"inlet\"\norigin_m = [0, 0, 0.1]\nedge1_m = [0.05, 0, 0]\nedge2_m = [0, -0.05, 0]\n"
      "mass_rate_kg_per_s = 0.01\nvelocity_m_per_s = [0, 0, -0.5]\ndiameter_m = 0.004",
      make<MassInlet, Inserter>},
+    {"file", "the particles of a text file, where it puts them (a settled bed), all at time_s",
+     "file (CSV with a header: x_m, y_m, z_m and optionally diameter_m, vx_m_per_s, vy_m_per_s, vz_m_per_s, "
+     "temperature_K, moisture_dry_basis; a column left out takes the key of the same meaning); diameter_m; "
+     "time_s (0); velocity_m_per_s; angular_velocity_rad_per_s; temperature_K; moisture_dry_basis",
+     "type = \"file\"\nfile = \"bed.csv\"\ndiameter_m = 0.06",
+     make<FromFile, Inserter>},
 };
 }  // namespace
 

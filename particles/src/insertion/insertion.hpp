@@ -46,6 +46,9 @@ class Inserter {
   virtual void set_density(double density_kg_per_m3) { density_ = density_kg_per_m3; }
   /// Refuses (SceneError) a place where this inserter would put particles outside one of the walls.
   virtual void check_walls(const std::vector<std::unique_ptr<walls::Wall>>& /*walls*/) const {}
+  /// Moisture [kg/kg dry] of the k-th particle the last insert() added (the scene's unless a file
+  /// gives one per particle).
+  [[nodiscard]] virtual double moisture_dry_basis(std::size_t /*k*/) const { return start_.moisture_dry_basis; }
 
  protected:
   StartState start_;
@@ -109,6 +112,32 @@ class MassInlet final : public Inserter {
   double budget_kg_ = 0;      // mass due but not yet inserted
   double next_diameter_ = 0;  // the next particle's size, drawn in advance
   SourceWhere rate_where_, origin_where_;
+};
+
+/// file: the particles of a text file, all at `time_s` where the file puts them (a bed settled by
+/// another run, cases/coke_silo/make_bed.py), with per-particle velocity, size, temperature and
+/// moisture when the file has those columns (docs/dem.md).
+class FromFile final : public Inserter {
+ public:
+  explicit FromFile(const Params& p);
+  std::vector<std::size_t> insert(dem::DemSystem& dem, double t, double dt) override;
+  void check_walls(const std::vector<std::unique_ptr<walls::Wall>>& walls) const override;
+  [[nodiscard]] double moisture_dry_basis(std::size_t k) const override { return rows_[k].moisture_dry_basis; }
+  [[nodiscard]] std::string random_state() const override { return done_ ? "done" : "due"; }
+  void set_random_state(const std::string& s) override { done_ = s == "done"; }
+
+  struct Row {
+    Vec3 position, velocity;
+    double diameter_m = 0, temperature_K = 0, moisture_dry_basis = 0;
+    std::size_t line = 0;
+  };
+
+ private:
+  std::vector<Row> rows_;
+  double at_s_ = 0;
+  bool done_ = false;
+  SourceWhere where_;
+  std::string file_;
 };
 
 /// The insertion family: one row per type.

@@ -259,8 +259,9 @@ void CoupledParticles::insert(double t, double dt, const std::function<void(std:
     const auto a = ins->insert(sys, t, dt);
     if (a.empty()) continue;
     if (thermal)
-      for (std::size_t i : a) {
-        append_inserted(*thermal, {2 * sys.radius(i), sys.temperature(i), ins->start().moisture_dry_basis},
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        const std::size_t i = a[k];
+        append_inserted(*thermal, {2 * sys.radius(i), sys.temperature(i), ins->moisture_dry_basis(k)},
                         ins->start().moisture_where);
         sys.set_mass_radius(i, thermal->mass_kg(i), 0.5 * thermal->diameter_m()[i]);
       }

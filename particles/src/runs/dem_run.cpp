@@ -43,11 +43,12 @@ struct DemThermal {
   std::optional<ThermalLedger> ledger;  // from the particles present at the start on
   std::unique_ptr<CsvWriter> ledger_csv;
 
-  void append(DemScene& d, const std::vector<std::size_t>& added, const insertion::StartState& start) {
+  void append(DemScene& d, const std::vector<std::size_t>& added, const insertion::Inserter& from) {
     if (!core) return;
     auto& sys = *d.system;
-    for (std::size_t i : added) {
-      append_inserted(*core, {2 * sys.radius(i), sys.temperature(i), start.moisture_dry_basis}, start.moisture_where);
+    for (std::size_t k = 0; k < added.size(); ++k) {
+      const std::size_t i = added[k];
+      append_inserted(*core, {2 * sys.radius(i), sys.temperature(i), from.moisture_dry_basis(k)}, from.start().moisture_where);
       sys.set_mass_radius(i, core->mass_kg(i), 0.5 * core->diameter_m()[i]);
       if (ledger) ledger->record_insertion(*core, i);
     }
@@ -133,7 +134,7 @@ struct DemThermal {
 void insert(DemScene& d, DemThermal& thermal, double t, double dt) {
   for (auto& ins : d.inserters) {
     const auto added = ins->insert(*d.system, t, dt);
-    thermal.append(d, added, ins->start());
+    thermal.append(d, added, *ins);
   }
 }
 

@@ -49,6 +49,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   const auto dem_table = scene.table("dem");
   auto settings = DemSettings::from_scene(dem_table);
   d.restart_interval_s = dem_table.number_or("restart_interval_s", 0.0, quantity::time_s);
+  const bool output_contacts = dem_table.boolean_or("output_contacts", false);
   if (dem_table.has("frozen_after_s")) d.frozen_after_s = dem_table.number("frozen_after_s", Range::closed(0.0, 1e9));
   if (dem_table.has("restart_from")) {
     std::filesystem::path p = dem_table.string("restart_from");
@@ -77,6 +78,7 @@ DemScene build_dem_scene(const SceneFile& scene) {
   }
   d.outlets = outlets::outlets_from_scene(scene);
   d.system = std::make_unique<DemSystem>(settings, std::move(contact), std::move(walls), std::move(heat));
+  if (output_contacts) d.system->set_contact_output(true);
   for (const auto& ins : d.inserters) ins->check_walls(d.system->walls());
   return d;
 }

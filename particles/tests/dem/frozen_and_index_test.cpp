@@ -151,5 +151,44 @@ TEST(SnapshotIndex, GrowsByOneFramePerSnapshotAndStaysComplete) {
   std::filesystem::remove_all(dir);
 }
 
+// [dem] output_contacts: the snapshot holds each touching pair and wall contact with its overlap
+// (oracle: the geometry of the positions written beside it) and its elastic normal force (K_n times
+// the overlap for the linear spring), and each particle's total force.
+TEST(ContactOutput, SnapshotsHoldOverlapsAndNormalForces) {
+  const double k_n = 1e3, r = 1e-3, delta = 2e-5;
+  DemSystem dem(testing::settings(1e-6),
+                testing::contact_model("model = \"linear_spring_dashpot\"\nnormal_stiffness_N_per_m = 1000\n"
+                                       "restitution = 0.8\nfriction = 0.3\n"),
+                testing::floor_at(0.0));
+  dem.set_contact_output(true);
+  dem.add({{0, 0, r - delta}, {}, {}, r, testing::sphere_mass(r, 880), 294.15});           // on the floor
+  dem.add({{0, 0, 3 * r - 2 * delta}, {}, {}, r, testing::sphere_mass(r, 880), 294.15});  // on the first
+  dem.add({{0.01, 0, 0.01}, {}, {}, r, testing::sphere_mass(r, 880), 294.15});            // alone
+  dem.step();
+  const auto dir = fresh_dir("kiln_contact_output");
+  {
+    SnapshotWriter w(dir);
+    w.write(dem);
+  }
+  auto f = h5::File::open_read(dir / "particles.h5");
+  const auto g = f.root().open_group("snapshots").open_group("000000");
+  const auto c = g.open_group("contacts");
+  const auto x = g.read_doubles("position_m");
+  const auto overlap = c.read_doubles("pair_overlap_m");
+  const auto fn = c.read_doubles("pair_normal_force_N");
+  ASSERT_EQ(overlap.size(), 1u);
+  EXPECT_NEAR(overlap[0], 2 * r - (x[5] - x[2]), 1e-15);
+  EXPECT_NEAR(fn[0], k_n * overlap[0], 1e-9 * fn[0]);
+  const auto w_overlap = c.read_doubles("wall_overlap_m");
+  const auto w_fn = c.read_doubles("wall_normal_force_N");
+  ASSERT_EQ(w_overlap.size(), 1u);
+  EXPECT_NEAR(w_overlap[0], r - x[2], 1e-15);
+  EXPECT_NEAR(w_fn[0], k_n * w_overlap[0], 1e-9 * w_fn[0]);
+  EXPECT_EQ(g.read_doubles("force_N").size(), 9u);
+  const std::string index = read_text(dir / "particles.xmf");
+  EXPECT_NE(index.find("Attribute Name=\"force_N\" AttributeType=\"Vector\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace kiln::particles::dem

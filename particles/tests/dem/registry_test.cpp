@@ -43,17 +43,18 @@ TEST(DemRegistries, EveryContactAndHeatModelBuildsFromItsExample) {
 TEST(DemRegistries, EveryWallAndInsertionTypeBuildsFromItsExample) {
   check_rows(walls::wall_types());
   check_rows(insertion::insertion_types());
-  // The mesh example names hopper.stl next to the scene: give it one triangle.
+  // The mesh example names hopper.stl next to the scene: give it one triangle; the file example bed.csv.
   const auto dir = std::filesystem::temp_directory_path() / "kiln_registry_test";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "hopper.stl") << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
                                        "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+  std::ofstream(dir / "bed.csv") << "x_m,y_m,z_m\n0,0,0.1\n";  // the file example's particles
   for (const auto& r : walls::wall_types()) {
     const auto scene = SceneFile::parse("[[walls]]\n" + std::string(r.example) + "\n", (dir / "example.toml").string());
     EXPECT_EQ(walls::walls_from_scene(scene).size(), 1u) << r.name;
   }
   for (const auto& r : insertion::insertion_types()) {
-    const auto scene = SceneFile::parse("[[insertion]]\n" + std::string(r.example) + "\n", "example.toml");
+    const auto scene = SceneFile::parse("[[insertion]]\n" + std::string(r.example) + "\n", (dir / "example.toml").string());
     const auto tables = scene.root().tables("insertion");
     EXPECT_NE(select<insertion::Inserter>(insertion::insertion_types(), "insertion", tables[0], "type"), nullptr);
   }

@@ -1,2 +1,4 @@
 list(APPEND PARTICLES_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/insertion_test.cpp)
+list(APPEND PARTICLES_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/file_insertion_test.cpp)
