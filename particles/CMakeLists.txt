@@ -30,8 +30,9 @@ if(KILN_BUILD_TESTS)
     target_include_directories(particles_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     target_compile_definitions(particles_tests PRIVATE KILN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # Minutes and gigabytes: label slow (the books of ten million beads).
-    kiln_add_tests(particles_slow_tests SOURCES tests/runs/ledger_scale_slow_test.cpp LIBS kiln::particles
-                   LABELS slow)
+    kiln_add_tests(particles_slow_tests SOURCES tests/runs/ledger_scale_slow_test.cpp
+                   tests/contact_heat/gas_gap_slow_test.cpp LIBS kiln::particles LABELS slow)
     target_include_directories(particles_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    target_compile_definitions(particles_slow_tests PRIVATE KILN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()

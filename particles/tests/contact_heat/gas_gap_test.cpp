@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "contact_heat/gas_gap.hpp"
 #include "contact_heat/static_bed.hpp"
+#include "contact_heat/packed_bed.hpp"
 #include "kiln/properties/air.hpp"
 #include "kiln/scene/scene_error.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -118,64 +120,23 @@ TEST(GasGap, TheDemConductsAcrossGapsUpToTheCutOff) {
   std::printf("[oracle] gas gap pair at 0.8 cut-off: %.6g W, lens integral %.6g W\n", q[0], expected_pair);
 }
 
-// Zehner & Schluender (1970) for spheres (shape factor C = 1.25, no flattening, radiation or
-// Smoluchowski term; VDI Heat Atlas 2010, D6.3 eq. 5-6): k_e/k_g for porosity eps, kappa = k_s/k_g.
-double zehner_schluender(double eps, double kappa) {
-  const double b = 1.25 * std::pow((1 - eps) / eps, 10.0 / 9.0), n = 1 - b / kappa;
-  const double core = 2 / n * ((1 - 1 / kappa) * b / (n * n) * std::log(kappa / b) - (b + 1) / 2 - (b - 1) / n);
-  return 1 - std::sqrt(1 - eps) + std::sqrt(1 - eps) * core;
-}
-
-std::vector<dem::Vec3> read_bed(const std::string& file) {
-  std::ifstream in(file);
-  std::vector<dem::Vec3> x;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    for (char& c : line)
-      if (c == ',') c = ' ';
-    std::istringstream s(line);
-    dem::Vec3 v;
-    if (s >> v.x >> v.y >> v.z) x.push_back(v);
-  }
-  return x;
-}
-
-// Steady heat flow through the coke-silo bed (18,000 spheres of 60 mm settled by the DEM, periodic
-// in z) between a hot and a cold layer: the interior temperature gradient and the heat through the
-// bed give k_e = Q / (A |dT/dy|); the steady state is solved by conjugate gradients on the model's
-// own pair heat (linear in the temperatures at a constant gas conductivity).
+// Steady heat flow through the bed between a hot and a cold layer of particles (the "walls", held at
+// 1 and 0): the interior temperature gradient and the heat through the bed give
+// k_e = Q / (A |dT/dy|); the steady state is solved by conjugate gradients on the model's own pair
+// heat (linear in the temperatures at a constant gas conductivity).
 TEST(GasGap, PackedBedConductivityMatchesZehnerSchluenderAndBatchelorOBrien) {
-  const auto all = read_bed(std::string(KILN_SOURCE_DIR) + "/cases/coke_silo/bed.csv");
-  ASSERT_EQ(all.size(), 18000u);
-  const double r = 0.03, x0 = 0.6, x1 = 3.0, depth = 0.24;
-  double top = 0;
-  for (const auto& v : all) top = std::max(top, v.y);
-  std::vector<dem::Vec3> bed;
-  for (const auto& v : all)
-    if (v.x > x0 && v.x < x1 && v.y > 0.3 && v.y < top - 0.3) bed.push_back(v);
-  double y_lo = 1e9, y_hi = -1e9;
-  for (const auto& v : bed) y_lo = std::min(y_lo, v.y), y_hi = std::max(y_hi, v.y);
-  // porosity of the interior by the centres inside a box well inside the cut
-  const double b_lo = y_lo + 0.4, b_hi = y_hi - 0.4, bx0 = x0 + 0.2, bx1 = x1 - 0.2;
-  std::size_t inside = 0;
-  for (const auto& v : bed) inside += (v.y > b_lo && v.y < b_hi && v.x > bx0 && v.x < bx1) ? 1 : 0;
-  const double eps = 1 - inside * (4.0 / 3.0 * M_PI * r * r * r) / ((b_hi - b_lo) * (bx1 - bx0) * depth);
-  dem::Domain domain;
-  domain.lo = {0, 0, 0};
-  domain.hi = {3.6, 12.0, depth};
-  domain.periodic = {false, false, true};
-  const std::vector<double> radius(bed.size(), r);
+  const CokeBed cb;
+  const auto& bed = cb.x;
+  const double y_lo = cb.y_lo, y_hi = cb.y_hi, b_lo = cb.b_lo, b_hi = cb.b_hi, eps = cb.eps;
+  const double x0 = CokeBed::x0, x1 = CokeBed::x1, depth = CokeBed::depth;
+  const auto radius = cb.radii();
+  const auto& domain = cb.domain;
   std::vector<char> fixed(bed.size(), 0);
   for (std::size_t i = 0; i < bed.size(); ++i) fixed[i] = (bed[i].y < y_lo + 0.1 || bed[i].y > y_hi - 0.1) ? 1 : 0;
 
   for (double kappa : {10.0, 100.0, 1000.0, 2000.0}) {
-    const auto scene = SceneFile::parse("[contact_heat]\nmodel = \"gas_gap\"\ngas_conductivity_W_per_mK = 1.0\n", "bed.toml");
-    GasGap model(scene.table("contact_heat"));
-    HeatMaterial m;
-    m.conductivity_W_per_mK = kappa;
-    model.configure(m);
-    StaticBed sb(bed, radius, domain, model);
+    const auto model = bed_model(kappa);
+    StaticBed sb(bed, radius, domain, *model);
     const std::size_t n = bed.size();
     std::vector<double> t(n, 0.0), q;
     for (std::size_t i = 0; i < n; ++i) t[i] = fixed[i] && bed[i].y < y_lo + 0.1 ? 1.0 : 0.0;
