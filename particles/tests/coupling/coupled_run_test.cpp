@@ -346,6 +346,38 @@ TEST(CoupledRun, HotDrumBooksCloseStaticAndTurning) {
   }
 }
 
+// A bed at fixed positions with gas-gap conduction (dem.md, "Contact heat of beds at fixed
+// positions"): dry and wet beads in a row 50 um apart (cut-off 75 um) heat at different rates in the
+// hot gas (the wet ones evaporate), the gas in their gaps evens their temperatures out (their spread stays below the run without contact heat),
+// and every book closes (exit 0; the pair heat cancels in the external heat).
+TEST(CoupledRun, FixedBedConductsThroughTheGasAndClosesItsBooks) {
+  const auto cells = bridge::make_block({0, 0, 0}, {0.02, 0.01, 0.01}, {4, 2, 2});
+  UniformGas gas;
+  gas.temperature_K = 400.0;
+  gas.velocity[0] = 0.5;
+  double spread[2] = {0, 0};
+  for (const bool conduct : {false, true}) {
+    Folder f;
+    const std::string name = conduct ? "conducting" : "insulated";
+    const std::string scene = std::string("[run]\nmode = \"coupled\"\nend_time_s = 40.0\nwindow_s = 0.25\n"
+                                          "output_interval_s = 10.0\n") + kCoupling +
+                              "[particles]\ncount = 4\ntemperature_K = 300.0\nseed = 3\ndiameter_m = 0.003\n"
+                              "moisture_dry_basis = { distribution = \"discrete\", values = [0.0, 0.3] }\n"
+                              "positions_m = [0.004, 0.005, 0.005, 0.00705, 0.005, 0.005, 0.0101, 0.005, 0.005, "
+                              "0.01315, 0.005, 0.005]\n" + kThermal + kDrying +
+                              (conduct ? "[contact_heat]\nmodel = \"gas_gap\"\n" : "");
+    const auto [code, peer] = run_against_peer(f, scene, name, cells, gas);
+    ASSERT_EQ(code, 0) << name << ": " << peer.error;
+    const auto summary = read_csv(f.dir / name / "summary.csv"), ledger = read_csv(f.dir / name / "ledger.csv");
+    spread[conduct ? 1 : 0] = summary.at("T_std_K")[2];  // at 20 s
+    const std::size_t last = ledger.at("time_s").size() - 1;
+    EXPECT_LT(std::abs(ledger.at("energy_residual_J")[last]), 1e-10 * std::abs(ledger.at("heat_from_gas_J")[last]));
+  }
+  EXPECT_GT(spread[0], 0.5) << "the sizes heat at different rates";
+  EXPECT_LT(spread[1], 0.99 * spread[0]) << "the gas gaps even the temperatures out (by 4 %: G / (h A) is 1/4)";
+  std::printf("temperature spread at 20 s: %.3f K insulated, %.3f K with gas-gap conduction\n", spread[0], spread[1]);
+}
+
 TEST(CoupledRun, APeerThatDiesMidRunEndsTheRunWithinSeconds) {
   Folder f;
   const auto cells = bridge::make_block({0, 0, 0}, {0.01, 0.01, 0.01}, {2, 2, 2});
