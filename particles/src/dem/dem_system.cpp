@@ -1,11 +1,29 @@
 #include "dem/dem_system.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <omp.h>
 #include <utility>
 
 namespace kiln::particles::dem {
+
+namespace {
+
+// Calls f(owner, partner, pair index, squared centre distance) for every listed pair.
+template <class F>
+void for_each_listed_pair(const ParticleArrays& p, const PairList& pairs, const Domain& domain, F&& f) {
+  for (std::size_t i = 0; i < pairs.owners(); ++i)
+    for (std::int32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto j = static_cast<std::size_t>(pairs.partner[kk]);
+      Vec3 d = p.position(i) - p.position(j);
+      if (pairs.image[kk] != Domain::no_image) d -= domain.image_shift(pairs.image[kk]);
+      f(i, j, kk, dot(d, d));
+    }
+}
+
+}  // namespace
 
 DemSystem::DemSystem(DemSettings settings, std::unique_ptr<contact::ContactModel> contact,
                      std::vector<std::unique_ptr<walls::Wall>> walls,
@@ -96,8 +114,33 @@ void DemSystem::set_temperature(std::size_t i, double temperature_K) {
   temperatures_set_ = true;
 }
 
+void DemSystem::freeze() {
+  frozen_ = true;
+  refresh_frozen_contacts();
+}
+
+// The contacts (lists, wall geometry, normal forces) of particles that do not move, found afresh
+// when the population changed (an insertion or outlet while frozen) or was never evaluated.
+void DemSystem::refresh_frozen_contacts() {
+  if (!forces_ready_ || needs_rebuild_) {
+    const Vec3 g = settings_.gravity;
+    rebuild();
+    for (std::size_t s = 0; s < p_.size(); ++s) reset_force(s, g);
+    force_pass(false);
+    forces_ready_ = true;
+  }
+  for (auto* v : {&p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz}) std::fill(v->begin(), v->end(), 0.0);
+}
+
 void DemSystem::step() {
   const double dt = settings_.time_step_s, h = 0.5 * dt;
+  if (frozen_) {
+    refresh_frozen_contacts();
+    time_ += dt;
+    ++steps_;
+    if (heat_) heat_pass();
+    return;
+  }
   const Vec3 g = settings_.gravity;
   if (!forces_ready_) {
     rebuild();
@@ -146,14 +189,17 @@ void DemSystem::rebuild() {
     auto& c = d == 0 ? p_.x : (d == 1 ? p_.y : p_.z);
     for (double& v : c) v = dom.wrap(v, d);
   }
-  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + skin_);
+  // A model that conducts across gaps (gas_gap) needs its pairs listed that much further apart.
+  const double reach = heat_ ? heat_->pair_reach_m(r_max) : 0.0;
+  const double list_skin = reach > 0 ? skin_ + reach : skin_;
+  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + list_skin);
   std::vector<std::int32_t> old_of_new(n);
   for (std::size_t k = 0; k < n; ++k) old_of_new[k] = build_slot_[static_cast<std::size_t>(order[k])];
   p_.permute(order);
   for (std::size_t s = 0; s < n; ++s) slot_of_ext_[static_cast<std::size_t>(p_.ext[s])] = static_cast<std::int32_t>(s);
 
   std::swap(old_pairs_, pairs_);
-  grid_.build_pairs(p_, dom, skin_, pairs_);
+  grid_.build_pairs(p_, dom, list_skin, pairs_);
   carry_pair_history(old_pairs_, old_of_new, pairs_);
 
   std::swap(old_wall_list_, wall_list_);
@@ -165,7 +211,7 @@ void DemSystem::rebuild() {
   for (std::size_t s = 0; s < n; ++s) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       found.clear();
-      walls_[w]->candidates(p_.position(s), p_.radius[s] + skin_, found);
+      walls_[w]->candidates(p_.position(s), p_.radius[s] + list_skin, found);
       for (std::int32_t e : found) {
         wl.wall.push_back(static_cast<std::int16_t>(w));
         wl.element.push_back(e);
@@ -244,7 +290,7 @@ void DemSystem::heat_pass() {
   heat_W_.assign(p_.size(), 0.0);
   std::fill(wall_heat_W_.begin(), wall_heat_W_.end(), 0.0);
   double gross_W = 0;
-  const contact_heat::HeatContacts contacts{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, wall_thermal_, dt};
+  const contact_heat::HeatContacts contacts{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, wall_thermal_, dt, {}};
   contact_heat::HeatRates rates{heat_W_, wall_heat_W_, gross_W};
   heat_->pair_heat(contacts, rates);
   if (!walls_.empty()) heat_->wall_heat(contacts, rates);
@@ -293,17 +339,49 @@ Vec3 DemSystem::angular_momentum() const {
   return l;
 }
 
+void DemSystem::set_contact_output(bool on) {
+  contact_output_ = on;
+  if (!on) return;
+  for (auto* l : {&pairs_, &old_pairs_}) {
+    l->keep_normal_force = true;
+    l->normal_force.resize(l->size(), 0.0);
+  }
+  for (auto* l : {&wall_list_, &old_wall_list_}) {
+    l->keep_normal_force = true;
+    l->normal_force.resize(l->size(), 0.0);
+  }
+}
+
+std::vector<DemSystem::PairContact> DemSystem::pair_contacts() const {
+  std::vector<PairContact> out;
+  for_each_listed_pair(p_, pairs_, settings_.domain, [&](std::size_t i, std::size_t j, std::size_t k, double d2) {
+    const double rs = p_.radius[i] + p_.radius[j];
+    if (d2 >= rs * rs) return;
+    const double fn = pairs_.normal_force.size() == pairs_.size() ? pairs_.normal_force[k] : 0.0;
+    out.push_back({p_.id[i], p_.id[j], rs - std::sqrt(d2), fn});
+  });
+  return out;
+}
+
+std::vector<DemSystem::WallContact> DemSystem::wall_contacts() const {
+  std::vector<WallContact> out;
+  const auto& W = wall_list_;
+  for (std::size_t s = 0; s + 1 < W.offset.size(); ++s)
+    for (std::int32_t k = W.offset[s]; k < W.offset[s + 1]; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (kk >= wall_geometry_.size() || !wall_geometry_[kk].touching) continue;
+      const double fn = W.normal_force.size() == W.size() ? W.normal_force[kk] : 0.0;
+      out.push_back({p_.id[s], W.wall[kk], p_.radius[s] - wall_geometry_[kk].distance, fn});
+    }
+  return out;
+}
+
 std::size_t DemSystem::contacts() const {
   std::size_t c = 0;
-  for (std::size_t i = 0; i < pairs_.owners(); ++i)
-    for (std::int32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      const auto j = static_cast<std::size_t>(pairs_.partner[kk]);
-      Vec3 d = p_.position(i) - p_.position(j);
-      if (pairs_.image[kk] != Domain::no_image) d -= settings_.domain.image_shift(pairs_.image[kk]);
-      const double rs = p_.radius[i] + p_.radius[j];
-      c += dot(d, d) < rs * rs ? 1 : 0;
-    }
+  for_each_listed_pair(p_, pairs_, settings_.domain, [&](std::size_t i, std::size_t j, std::size_t, double d2) {
+    const double rs = p_.radius[i] + p_.radius[j];
+    c += d2 < rs * rs ? 1 : 0;
+  });
   return c;
 }
 
@@ -361,6 +439,7 @@ void DemSystem::restore(State s, bool keep_lists) {
   buffers_.resize(threads_, p_.size());
   needs_rebuild_ = true;  // the continuing run rebuilds at the same step (restart points force one)
   forces_ready_ = true;   // the forces of the last step came with the state
+  if (contact_output_) set_contact_output(true);  // the file's lists may not have kept the forces
   if (keep_lists && s.x0.size() == p_.size() && s.y0.size() == p_.size() && s.z0.size() == p_.size()) {
     x0_ = std::move(s.x0);
     y0_ = std::move(s.y0);

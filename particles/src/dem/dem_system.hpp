@@ -76,6 +76,11 @@ class DemSystem {
   [[nodiscard]] std::int64_t rebuilds() const noexcept { return rebuilds_; }
   [[nodiscard]] const DemSettings& settings() const noexcept { return settings_; }
   void set_time_step(double dt) { settings_.time_step_s = dt; }
+  /// Stops all motion for good: velocities become zero, positions, contacts and walls stay as they
+  /// are, and each step only advances the time and passes the contact heat of the frozen contacts
+  /// (a heat-only study of a settled bed, [dem] frozen_after_s).
+  void freeze();
+  [[nodiscard]] bool frozen() const noexcept { return frozen_; }
   /// Rebuilds the neighbour lists before the next force evaluation (restart points, tests).
   void request_rebuild() noexcept { needs_rebuild_ = true; }
 
@@ -98,6 +103,22 @@ class DemSystem {
   [[nodiscard]] double pending_heat_J(std::size_t i) const { return p_.heat_J[slot(i)]; }
   /// Heat that left each wall since the start [J] (negative: the wall received heat).
   [[nodiscard]] const std::vector<double>& wall_heat_out_J() const noexcept { return wall_heat_out_J_; }
+
+  // Contacts as output ([dem] output_contacts): the snapshots then carry every touching pair and
+  // particle-wall contact with its overlap and elastic normal force (recorded, never used).
+  void set_contact_output(bool on);
+  [[nodiscard]] bool contact_output() const noexcept { return contact_output_; }
+  struct PairContact {
+    std::int64_t id_a = 0, id_b = 0;  // particle ids
+    double overlap_m = 0, normal_force_N = 0;
+  };
+  struct WallContact {
+    std::int64_t id = 0;
+    std::int32_t wall = 0;  // index of the wall in the scene's order
+    double overlap_m = 0, normal_force_N = 0;
+  };
+  [[nodiscard]] std::vector<PairContact> pair_contacts() const;
+  [[nodiscard]] std::vector<WallContact> wall_contacts() const;
 
   // Diagnostics.
   [[nodiscard]] double kinetic_energy_J() const;
@@ -138,6 +159,7 @@ class DemSystem {
   void force_pass(bool kick_after);  // contact, wall and heat forces (+ the closing half kick)
   void wall_geometry(std::int64_t s0, std::int64_t s1);
   void heat_pass();
+  void refresh_frozen_contacts();
 
   DemSettings settings_;
   std::unique_ptr<contact::ContactModel> contact_;
@@ -163,6 +185,8 @@ class DemSystem {
   std::int64_t steps_ = 0, rebuilds_ = 0, next_id_ = 0;
   bool needs_rebuild_ = true, forces_ready_ = false;
   bool temperatures_set_ = false;  // set_temperature was called (has_temperatures)
+  bool frozen_ = false;            // freeze(): no motion, heat only
+  bool contact_output_ = false;    // set_contact_output
 };
 
 }  // namespace kiln::particles::dem
