@@ -60,7 +60,10 @@ if(KILN_BUILD_TESTS)
     tests/boundaries/boundaries_test.cpp
     tests/gas_properties/gas_models_test.cpp
     tests/turbulence/eddy_viscosity_test.cpp
-    tests/turbulence/turbulent_diffusion_test.cpp)
+    tests/turbulence/turbulent_diffusion_test.cpp
+    tests/support/heated_cavity.cpp
+    tests/equations/natural_convection_test.cpp
+    tests/solver/variable_density_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # Coupled runs: kiln-fluid (in-process and as a process) and the plug-flow example against

@@ -32,7 +32,9 @@ struct FlowState {
   std::vector<double> Y;            // kg vapour / kg gas
   std::vector<double> eps;          // gas volume fraction at the end of the step
   std::vector<double> eps_old;      // ... at its start
-  std::vector<double> rho;          // kg/m^3
+  std::vector<double> rho;          // kg/m^3 (with a variable density: at the end of the step)
+  std::vector<double> rho_old;      // ... at its start; empty when the density is constant
+  std::vector<double> rho_buoyancy; // the buoyancy term's density (Boussinesq); empty: rho
   std::vector<double> mu;           // molecular viscosity, Pa s
   std::vector<double> mu_eff;       // molecular + turbulent, Pa s
   std::vector<double> conductivity; // W/(m K)

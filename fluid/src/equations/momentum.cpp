@@ -52,8 +52,9 @@ void MomentumPredictor::assemble(int d, const FlowState& s, const std::vector<do
         const double rhof = 0.5 * (s.rho[L] + s.rho[R]);
         const double betaf = 0.5 * (s.beta[L] + s.beta[R]);
         const double inertia = rhof * epsf * V / dt;
+        const double rho_g = s.rho_buoyancy.empty() ? rhof : 0.5 * (s.rho_buoyancy[L] + s.rho_buoyancy[R]);
         double ap = inertia + betaf * V;
-        double b = inertia * u_old[f] - epsf * (s.p[R] - s.p[L]) / h[d] * V + epsf * (rhof * g[d] - rho_ref * (grid_.periodic(d) ? 0.0 : g[d])) * V +
+        double b = inertia * u_old[f] - epsf * (s.p[R] - s.p[L]) / h[d] * V + epsf * (rho_g * g[d] - rho_ref * (grid_.periodic(d) ? 0.0 : g[d])) * V +
                    0.5 * (s.drag_explicit[d][L] + s.drag_explicit[d][R]) * V;
         const double uP = u[f];
         auto link = [&](int slot, std::size_t nb, double F_out, double D) {

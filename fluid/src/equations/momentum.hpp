@@ -41,7 +41,8 @@ class MomentumPredictor {
   /// Gravity acts through (rho - rho_ref) g: the pressure solved for is p - rho_ref g.(x - origin)
   /// (the hydrostatic part of a gas of density rho_ref is taken out, so pressure outlets on vertical
   /// sides do not drive a flow). Along a periodic direction no hydrostatic pressure can build up, so
-  /// there the whole of rho g acts (this drives periodic channel flow).
+  /// there the whole of rho g acts (this drives periodic channel flow). With a Boussinesq gas the
+  /// buoyancy term takes state.rho_buoyancy instead of rho.
   SolveReport predict(FlowState& state, const std::array<std::vector<double>, 3>& u_old, double dt,
                       const std::array<double, 3>& gravity, double rho_ref);
 

@@ -8,6 +8,17 @@
 
 namespace kiln::fluid {
 
+namespace {
+// -d(eps rho)/dt of a cell over the step [kg/(m^3 s)]: what continuity asks the net inflow to supply.
+// A variable density (low-Mach, rho of the state at the step's end, rho_old at its start) adds the
+// divergence of the density change to that of the volume fraction's (Najm, Wyckoff & Knio 1998,
+// J. Comput. Phys. 143, eq. 14-16: the pressure equation takes the EOS density's rate of change).
+inline double mass_change_rate(const FlowState& s, std::size_t p, double dt) {
+  if (s.rho_old.empty()) return -s.rho[p] * (s.eps[p] - s.eps_old[p]) / dt;
+  return -(s.rho[p] * s.eps[p] - s.rho_old[p] * s.eps_old[p]) / dt;
+}
+}  // namespace
+
 
 void update_mass_fluxes(const Grid& grid, FlowState& s) {
   const auto& l = grid.layout();
@@ -63,7 +74,7 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
   net_outflow(grid_, s, rhs_);
   for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
     const auto p = static_cast<std::size_t>(pp);
-    double src = -s.rho[p] * (s.eps[p] - s.eps_old[p]) / dt;
+    double src = mass_change_rate(s, p, dt);
     if (mass_source) src += (*mass_source)[p];
     rhs_[p] = grid_.is_solid(pp) ? 0.0 : V * src - rhs_[p];
   });
@@ -134,7 +145,7 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
   for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
     const auto p = static_cast<std::size_t>(pp);
     if (grid_.is_solid(pp)) return;
-    double src = -s.rho[p] * (s.eps[p] - s.eps_old[p]) / dt;
+    double src = mass_change_rate(s, p, dt);
     if (mass_source) src += (*mass_source)[p];
     const double res = (V * src - rhs_[p]) * dt / (s.rho[p] * s.eps[p] * V);
     worst = std::max(worst, std::abs(res));

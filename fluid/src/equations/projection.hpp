@@ -4,6 +4,11 @@
 // velocity is u = u* - tau grad(phi), tau = eps / (rho eps/dt + beta), and the gas continuity
 //   d(rho eps)/dt + div(rho eps u) = S_m           (zhou-2025 eq. 1; Li-Mason eq. 33)
 // gives sum_f K_f (phi_P - phi_nb) = V (S_m - rho d(eps)/dt) - sum_out F*, K_f = rho eps tau A/h.
+// With a variable density (state.rho_old not empty: low-Mach ideal gas) the source is
+// V (S_m - ((rho eps)^{n+1} - (rho eps)^n)/dt): the velocity divergence the density change of the
+// step asks for (the low-Mach divergence constraint, Majda & Sethian 1985; its discrete form in
+// a projection as in Najm, Wyckoff & Knio 1998, J. Comput. Phys. 143, 381-402), so that the face
+// fluxes satisfy the discrete continuity the scalar equations need to stay bounded.
 // Pressure outlets are Dirichlet faces half a cell away with phi_b = p_b - p_P, so the pressure
 // settles to the prescribed value there. Then p += phi and the face mass fluxes are refreshed.
 #include <array>

@@ -137,7 +137,7 @@ ScalarLedger ScalarTransport::advance(const FlowState& s, const ScalarEquation& 
   // stable sub-step
   double worst = 0.0;
   for_each_gas_cell(grid_, [&](std::size_t p) {
-    m_old_[p] = s.rho[p] * s.eps_old[p] * V;
+    m_old_[p] = (s.rho_old.empty() ? s.rho[p] : s.rho_old[p]) * s.eps_old[p] * V;  // variable density: rho_old
     m_new_[p] = s.rho[p] * s.eps[p] * V;
     double sum = 0.0;
     for (int d = 0; d < 3; ++d) {

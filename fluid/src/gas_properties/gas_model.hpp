@@ -1,7 +1,8 @@
 #pragma once
-// Gas properties per cell. Density and heat capacity are constant in this version of the solver
-// (incompressible gas; the density is stored per cell so that an ideal-gas model can follow);
-// viscosity, conductivity and vapour diffusivity may depend on the local temperature.
+// Gas properties per cell. The heat capacity is that of the reference state; viscosity,
+// conductivity and vapour diffusivity may depend on the local temperature; the density is constant
+// (the reference density), the ideal-gas density of the local state (low-Mach variable density) or
+// constant with a Boussinesq buoyancy density, as the model's density_form() says.
 #include <memory>
 #include <optional>
 #include <span>
@@ -12,10 +13,17 @@
 
 namespace kiln::fluid {
 
+/// How the density enters the equations: `constant` (the reference density everywhere), `ideal_gas`
+/// (rho = p_0 M(Y) / (R T) in every term, low-Mach), `boussinesq` (the reference density everywhere
+/// but in the buoyancy term, which takes the density linearised about the reference state).
+enum class DensityForm { constant, ideal_gas, boussinesq };
+
 class GasModel {
  public:
   virtual ~GasModel() = default;
-  [[nodiscard]] virtual double density() const = 0;        // kg/m^3
+  /// The reference density [kg/m^3]: the density of a constant-density gas, the density whose
+  /// hydrostatic column the solved pressure leaves out (momentum.hpp).
+  [[nodiscard]] virtual double density() const = 0;
   [[nodiscard]] virtual double heat_capacity() const = 0;  // J/(kg K)
   /// Operating pressure [Pa]: the solver's pressure field is relative to it.
   [[nodiscard]] virtual double pressure() const = 0;
@@ -31,10 +39,16 @@ class GasModel {
   /// The temperatures over which the property fits hold [K] (lowest, highest), or none when the
   /// properties do not depend on temperature.
   [[nodiscard]] virtual std::optional<std::pair<double, double>> fitted_temperatures() const { return std::nullopt; }
+  [[nodiscard]] virtual DensityForm density_form() const { return DensityForm::constant; }
+  /// For `ideal_gas`: the density [kg/m^3] at each cell's temperature [K] and vapour mass fraction at
+  /// the thermodynamic pressure p_0 [Pa]; for `boussinesq`: the buoyancy density, linear in T and Y
+  /// about the reference state (p_0 unused). Not called for `constant`.
+  virtual void evaluate_density(std::span<const double> /*temperature_K*/, std::span<const double> /*vapour*/,
+                                double /*thermodynamic_pressure_Pa*/, std::span<double> /*density*/) const {}
 };
 
-/// What the gas models of this (constant-density) solver share: density, heat capacity and
-/// operating pressure fixed at the reference state, set by each model's constructor.
+/// What the gas models share: reference density, heat capacity and operating pressure fixed at the
+/// reference state, set by each model's constructor.
 class ReferenceStateGas : public GasModel {
  public:
   [[nodiscard]] double density() const final { return rho_; }

@@ -37,6 +37,25 @@ HumidAirGas::HumidAirGas(const Params& p) {
   cp_ = humid_air::heat_capacity(T, Y);
   gas_constant_ = pressure_ / (rho_ * T);
   law_ = &entry_named_or(vapour_diffusivity_laws(), "vapour diffusivity", p, "vapour_diffusivity", "fuller");
+  const std::string form = p.choice_or("density", "reference", {"reference", "ideal_gas", "boussinesq"});
+  form_ = form == "ideal_gas" ? DensityForm::ideal_gas : form == "boussinesq" ? DensityForm::boussinesq : DensityForm::constant;
+  reference_T_ = T;
+  reference_Y_ = Y;
+  // the ideal gas linearised about the reference state: d rho/d T = -rho/T, d rho/d Y = rho d ln M/d Y
+  drho_dT_ = -rho_ / T;
+  const double dY = 1e-6;
+  drho_dY_ = (humid_air::density(T, pressure_, std::min(Y + dY, 1.0)) - humid_air::density(T, pressure_, std::max(Y - dY, 0.0))) /
+             (std::min(Y + dY, 1.0) - std::max(Y - dY, 0.0));
+}
+
+void HumidAirGas::evaluate_density(std::span<const double> T, std::span<const double> Y, double p0,
+                                   std::span<double> rho) const {
+  if (form_ == DensityForm::ideal_gas) {
+    for (std::size_t i = 0; i < T.size(); ++i) rho[i] = humid_air::density(T[i], p0, Y[i]);
+    return;
+  }
+  for (std::size_t i = 0; i < T.size(); ++i)
+    rho[i] = rho_ + drho_dT_ * (T[i] - reference_T_) + drho_dY_ * (Y[i] - reference_Y_);
 }
 
 void HumidAirGas::evaluate(std::span<const double> T, std::span<double> mu, std::span<double> k,
@@ -69,7 +88,9 @@ constexpr std::array<ModelEntry<GasModel>, 2> table{{
      "ideal-gas humid air (kiln::humid_air) at the reference state; Sutherland viscosity and conductivity "
      "of air at the local temperature (kiln::air); vapour diffusivity law by name (kiln::vapour_diffusivity)",
      "pressure_Pa (101325), reference_temperature_K (293.15) and reference_vapour_mass_fraction (0) "
-     "fix density and c_p; vapour_diffusivity (\"fuller\" or \"zhou_2025\", default fuller)",
+     "fix the reference density and c_p; density (\"reference\": constant, default; \"ideal_gas\": "
+     "rho = p_0 M(Y)/(R T) of the local state, low-Mach; \"boussinesq\": the reference density with a "
+     "buoyancy density linear in T and Y); vapour_diffusivity (\"fuller\" or \"zhou_2025\", default fuller)",
      "model = \"humid_air\"\nreference_temperature_K = 413.0",
      make<HumidAirGas, GasModel>},
 }};

@@ -7,6 +7,9 @@ namespace kiln::fluid {
 /// Humid air from kiln's property library: ideal-gas density and mass-weighted heat capacity at the
 /// reference state (kiln::humid_air), Sutherland viscosity and conductivity of air at the local
 /// temperature (kiln::air, fitted to Lemmon & Jacobsen 2004), vapour diffusivity by a named law.
+/// `density = "reference"` (default) keeps the density of the reference state, `"ideal_gas"` takes
+/// rho = p_0 M(Y) / (R T) of the local state (low-Mach), `"boussinesq"` the reference density with
+/// the buoyancy density rho_ref + (d rho/d T)(T - T_ref) + (d rho/d Y)(Y - Y_ref) of the ideal gas.
 class HumidAirGas final : public ReferenceStateGas {
  public:
   explicit HumidAirGas(const Params& p);
@@ -18,8 +21,13 @@ class HumidAirGas final : public ReferenceStateGas {
   [[nodiscard]] double speed_of_sound(double temperature_K) const override;
   /// The range of kiln::air's fits (250-650 K).
   [[nodiscard]] std::optional<std::pair<double, double>> fitted_temperatures() const override;
+  [[nodiscard]] DensityForm density_form() const override { return form_; }
+  void evaluate_density(std::span<const double> T, std::span<const double> Y, double p0,
+                        std::span<double> rho) const override;
 
  private:
+  DensityForm form_;
+  double reference_T_, reference_Y_, drho_dT_, drho_dY_;
   double gas_constant_;
   const VapourDiffusivityLaw* law_;
 };

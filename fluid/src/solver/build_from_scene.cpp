@@ -36,6 +36,7 @@ FluidSolver::~FluidSolver() = default;
 // boundaries' defaults. The boundaries before the grid: they say which directions are periodic.
 void FluidSolver::read_gas_and_grid(const Params& fluid) {
   gas_ = select<GasModel>(gas_models(), "gas properties", fluid.table("gas"));
+  thermodynamic_pressure_ = gas_->pressure();
   settings_ = read_settings(fluid, gas_->pressure());
   const BoundaryDefaults defaults{settings_.initial_temperature_K, settings_.initial_vapour_mass_fraction, gas_->pressure()};
   const auto cells = fluid.table("grid").numbers("cells", Range::closed(1, 1 << 14), 3);
@@ -51,6 +52,9 @@ void FluidSolver::set_initial_fields() {
   const auto& l = grid_.layout();
   state_.resize(l);
   std::fill(state_.rho.begin(), state_.rho.end(), gas_->density());
+  // the arrays of a variable density only when the gas model has one (set_density_of_state)
+  if (gas_->density_form() == DensityForm::ideal_gas) state_.rho_old.assign(l.size, 0.0);
+  if (gas_->density_form() == DensityForm::boussinesq) state_.rho_buoyancy.assign(l.size, 0.0);
   std::fill(state_.T.begin(), state_.T.end(), settings_.initial_temperature_K);
   std::fill(state_.Y.begin(), state_.Y.end(), settings_.initial_vapour_mass_fraction);
   for (int d = 0; d < 3; ++d) {
@@ -120,6 +124,7 @@ void FluidSolver::state_changed() {
   for (auto* v : {&state_.T, &state_.Y, &state_.p, &state_.eps, &state_.eps_old, &state_.rho})
     fill_ghosts(l, periodic, *v, GhostRule::copy_nearest);
   for (auto& u : state_.u) fill_periodic(l, periodic, u);
+  set_density_of_state();
   update_properties();
   update_mass_fluxes(grid_, state_);
   initial_ = storage();

@@ -112,6 +112,9 @@ class FluidSolver {
   /// exchanged and [fluid] vapour is not set).
   void stop_vapour_transport();
   [[nodiscard]] const GasModel& gas() const { return *gas_; }
+  /// p_0 [Pa], the pressure the solved pressure is relative to: the gas model's operating pressure,
+  /// or in a closed domain of ideal gas the thermodynamic pressure that keeps the gas mass.
+  [[nodiscard]] double thermodynamic_pressure() const { return thermodynamic_pressure_; }
   [[nodiscard]] FlowState& state() { return state_; }
   [[nodiscard]] const FlowState& state() const { return state_; }
   /// Call after editing state() by hand (initial fields in tests): refreshes ghosts, fluxes, storage.
@@ -143,6 +146,9 @@ class FluidSolver {
   void solve_vapour(double dt, StepRecord& r);
   // properties.cpp
   void update_properties();
+  void update_density();
+  void evaluate_density_into(std::vector<double>& rho, double p0) const;
+  void set_density_of_state();
   void set_energy_diffusion(IndexRange planes, double cp);
   void set_vapour_diffusion(IndexRange planes);
   // balance_books.cpp
@@ -184,6 +190,7 @@ class FluidSolver {
   bool mass_source_on_ = false;
   double time_ = 0.0;
   double last_dt_ = 0.0;
+  double thermodynamic_pressure_ = 0.0;  // p_0 [Pa]: the operating pressure, or a closed domain's (ideal gas)
   // the books and the count of capped solves
   StepRecord last_, totals_, initial_;
   CappedSolves capped_;

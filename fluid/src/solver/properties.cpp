@@ -11,6 +11,45 @@
 
 namespace kiln::fluid {
 
+// The gas model's density (ideal gas, or the Boussinesq buoyancy density) of each cell's T and Y at
+// p_0, ghost planes filled from their neighbours.
+void FluidSolver::evaluate_density_into(std::vector<double>& rho, double p0) const {
+  const auto& l = grid_.layout();
+  const auto r = active_planes(l);
+  const std::size_t n = r.end - r.begin;
+  gas_->evaluate_density(std::span<const double>(state_.T).subspan(r.begin, n),
+                         std::span<const double>(state_.Y).subspan(r.begin, n), p0, std::span<double>(rho).subspan(r.begin, n));
+  fill_ghosts(l, bc_.periodic_directions(), rho, GhostRule::copy_nearest);
+}
+
+// An initial state (or one edited by hand): an ideal gas takes the density of its T and Y at p_0.
+void FluidSolver::set_density_of_state() {
+  if (gas_->density_form() == DensityForm::ideal_gas) evaluate_density_into(state_.rho, thermodynamic_pressure_);
+}
+
+// Low-Mach variable density, after the momentum predictor: the density at the end of the step is that
+// of the gas state now (T and Y of the step's start, lagged by one step), and the step's projection
+// makes the velocity divergence carry the change (projection.hpp). Mass is conserved exactly, the
+// equation of state is met one step late. In a closed domain the thermodynamic pressure p_0 follows
+// the temperature so that the gas mass stays (Paolucci 1982, Sandia SAND82-8257; Le Quere et al. 2005,
+// Comput. Fluids 34: p_0 = M / integral of M(Y)/(R T) dV): the density is scaled to keep it.
+void FluidSolver::update_density() {
+  state_.rho_old = state_.rho;
+  evaluate_density_into(state_.rho, thermodynamic_pressure_);
+  if (!closed_) return;
+  const double V = grid_.cell_volume();
+  double before = 0.0, after = 0.0;
+  for_each_cell(grid_.layout(), [&](int, int, int, std::ptrdiff_t pp) {
+    if (grid_.is_solid(pp)) return;
+    const auto p = static_cast<std::size_t>(pp);
+    before += state_.rho_old[p] * state_.eps_old[p] * V;
+    after += state_.rho[p] * state_.eps[p] * V;
+  });
+  const double scale = before / after;
+  thermodynamic_pressure_ *= scale;
+  for (double& rho : state_.rho) rho *= scale;
+}
+
 void FluidSolver::update_properties() {
   const auto& l = grid_.layout();
   {
@@ -22,6 +61,7 @@ void FluidSolver::update_properties() {
   }
   // The whole array, ghost planes too: the closure adds mu_t everywhere, so a partial copy would let
   // the ghost planes' mu_eff grow by mu_t every step.
+  if (!state_.rho_buoyancy.empty()) evaluate_density_into(state_.rho_buoyancy, thermodynamic_pressure_);
   std::copy(state_.mu.begin(), state_.mu.end(), state_.mu_eff.begin());
   if (turbulence_) turbulence_->add_eddy_viscosity(state_, state_.mu_eff);
   if (prescribed_.bed_drag) {

@@ -71,6 +71,7 @@ restart::Arrays FluidSolver::restart_state() const {
   out["totals"] = record_values(totals_);
   out["initial"] = record_values(initial_);
   out["scalars"] = {time_, last_dt_, settings_.vapour ? 1.0 : 0.0, mass_source_on_ ? 1.0 : 0.0};
+  if (gas_->density_form() == DensityForm::ideal_gas) out["thermodynamic_pressure"] = {thermodynamic_pressure_};
   return out;
 }
 
@@ -80,6 +81,8 @@ void FluidSolver::restore(const restart::Arrays& saved) {
   last_dt_ = scalars[1];
   settings_.vapour = scalars[2] != 0.0;
   mass_source_on_ = scalars[3] != 0.0;
+  if (gas_->density_form() == DensityForm::ideal_gas)
+    thermodynamic_pressure_ = restart::take(saved, "thermodynamic_pressure", 1)[0];
   const std::size_t size = grid_.layout().size;
   for (const auto& [name, v] : restart_arrays(*this)) {  // empty: an array the run does not use (no vapour)
     const auto it = saved.find(name);

@@ -13,7 +13,7 @@
 namespace kiln::fluid {
 
 namespace {
-// The density is constant: the gas is taken as incompressible, which holds to 5 % in density up to
+// The density does not see the flow's pressure (constant, or low-Mach): that holds to 5 % in density up to
 // Mach 0.3 (isentropic flow of an ideal gas: rho_0 / rho = (1 + (gamma - 1)/2 Ma^2)^(1/(gamma - 1)),
 // 1.045 at Ma = 0.3 for gamma = 1.4).
 constexpr double max_incompressible_mach = 0.3;
@@ -57,10 +57,13 @@ void FluidSolver::warn_out_of_model_range(double t) {
   });
   if (mach_check && mach > max_incompressible_mach) {
     warned_mach_ = true;
+    const bool low_mach = gas_->density_form() == DensityForm::ideal_gas;
     spdlog::warn("fluid: the gas reaches Mach {:.2f} ({:.4g} m/s at {:.4g} K) at {} at t = {:.6g} s; the solver takes "
-                 "the gas as incompressible (constant density), which holds below Mach {}: results there are not "
-                 "reliable (warned once per run)",
+                 "{}, which holds below Mach {}: results there are not reliable (warned once per run)",
                  mach, speed, state_.T[static_cast<std::size_t>(mach_cell)], describe_cell(mach_cell), t,
+                 low_mach ? "the density of the gas from its temperature and vapour at the thermodynamic pressure "
+                            "(low-Mach: the flow's pressure changes do not compress it)"
+                          : "the gas as incompressible (constant density)",
                  max_incompressible_mach);
   }
   if (temperature_check && outside > 0.0) {
@@ -144,7 +147,8 @@ void FluidSolver::check_state(const StepRecord& r) const {
                                  r.courant > 1.0 ? ". The Courant number is large: lower [fluid.time] courant or time_step_s" : ""));
 }
 
-// p_ref + the solved pressure + the hydrostatic part of a gas of the reference density, which the
+// p_0 (the operating pressure; in a closed domain of variable density the thermodynamic pressure that
+// keeps its mass) + the solved pressure + the hydrostatic part of a gas of the reference density, which the
 // solved pressure leaves out (momentum.hpp).
 double FluidSolver::absolute_pressure(int i, int j, int k, std::size_t p) const {
   std::array<double, 3> g = settings_.gravity_m_s2;
@@ -153,7 +157,7 @@ double FluidSolver::absolute_pressure(int i, int j, int k, std::size_t p) const 
   const auto x = grid_.centre(i, j, k);
   double hydro = 0.0;
   for (int e = 0; e < 3; ++e) hydro += gas_->density() * g[e] * (x[e] - grid_.origin()[e]);
-  return gas_->pressure() + state_.p[p] + hydro;
+  return thermodynamic_pressure_ + state_.p[p] + hydro;
 }
 
 std::size_t FluidSolver::cell_at(const std::array<double, 3>& x) const {

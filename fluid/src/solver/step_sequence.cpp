@@ -99,6 +99,7 @@ void FluidSolver::step(double dt, double fraction_end) {
   r.dt_s = dt;
   r.courant = courant(dt);
   predict_momentum(dt, r);
+  if (!state_.rho_old.empty()) update_density();
   project_pressure(dt, r);
   book_mass_flows(dt, r);
   if (settings_.energy) solve_energy(dt, r);

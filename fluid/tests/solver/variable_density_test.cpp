@@ -1,0 +1,97 @@
+// The low-Mach ideal gas (humid_air with density = "ideal_gas"): a duct whose gas doubles its
+// temperature keeps its books to rounding and leaves at the speed mass conservation gives it; scenes
+// without it keep the constant density.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kiln/properties/humid_air.hpp"
+#include "support/cases.hpp"
+
+namespace kiln::fluid {
+namespace {
+
+constexpr double inlet_T = 300.0, inlet_Y = 0.01, inlet_u = 1.0, duct_m = 1.0, cross_m = 0.05;
+constexpr double heated_from = 0.25, heated_to = 0.5;  // the heat and vapour sources, m along x
+
+// Plug flow along x (symmetry planes around it): the sources act uniformly across, so the gas at the
+// outlet is uniform and its state follows from the balances alone.
+std::string heated_duct(double heat_W_m3, double vapour_kg_m3_s, const std::string& density) {
+  return fmt::format(R"(
+[fluid]
+[fluid.initial]
+temperature_K = {T}
+vapour_mass_fraction = {Y}
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = {T}
+reference_vapour_mass_fraction = {Y}
+density = "{density}"
+[fluid.numerics]
+pressure_tolerance = 1e-13
+[fluid.prescribed]
+{region}{grid}{bc})",
+                     fmt::arg("T", inlet_T), fmt::arg("Y", inlet_Y), fmt::arg("density", density),
+                     fmt::arg("region", testing::region_box({heated_from, -1.0, -1.0}, {heated_to, 1.0, 1.0},
+                                                            fmt::format("heat_source_W_m3 = {}\nvapour_source_kg_m3_s = {}\n"
+                                                                        "vapour_enthalpy_source_W_m3 = {}\n",
+                                                                        heat_W_m3, vapour_kg_m3_s,
+                                                                        vapour_kg_m3_s * latent_heat_at_reference()))),
+                     fmt::arg("grid", testing::grid({duct_m, cross_m, cross_m}, {64, 1, 1})),
+                     fmt::arg("bc", testing::through_x(fmt::format(R"(type = "inlet", normal_velocity_m_s = {}, temperature_K = {}, vapour_mass_fraction = {})",
+                                                                   inlet_u, inlet_T, inlet_Y))));
+}
+
+double relative_imbalance(const QuantityBalance& q, double initial_stored) {
+  const double scale = std::abs(q.in) + std::abs(q.out) + std::abs(q.wall) + std::abs(q.source);
+  return q.imbalance(initial_stored) / scale;
+}
+
+TEST(VariableDensity, HeatedDuctDoublesItsTemperatureWithBooksToRoundingAndTheOutletSpeedOfMassConservation) {
+  const double p0 = 101325.0, area = cross_m * cross_m, heated_volume = (heated_to - heated_from) * area;
+  const double cp = humid_air::heat_capacity(inlet_T, inlet_Y);  // c_p of the reference state (the inlet's)
+  const double m_in = humid_air::density(inlet_T, p0, inlet_Y) * inlet_u * area;
+  const double sv = 2e-3;  // kg/(m3 s) of vapour in the heated part
+  const double m_out = m_in + sv * heated_volume;
+  // the heat that doubles the temperature: m_out c_p (T_out - T_ref) = m_in c_p (T_in - T_ref) + Q
+  // (the vapour brings its latent heat at T_ref only, which it keeps)
+  const double T_out = 2.0 * inlet_T;
+  const double Q = m_out * cp * (T_out - T_ref) - m_in * cp * (inlet_T - T_ref);
+  FluidSolver s(SceneFile::parse(heated_duct(Q / heated_volume, sv, "ideal_gas")));
+  double t = 0.0;
+  for (; t < 4.0; t += 0.5) s.advance(t, 0.5);
+  const auto& tot = s.totals();
+  const auto& init = s.initial();
+  fmt::print("heated duct books, relative imbalance: mass {:.2e}, energy {:.2e}, vapour {:.2e}\n",
+             relative_imbalance(tot.mass, init.mass.stored), relative_imbalance(tot.energy, init.energy.stored),
+             relative_imbalance(tot.vapour, init.vapour.stored));
+  EXPECT_NEAR(relative_imbalance(tot.mass, init.mass.stored), 0.0, 1e-10);
+  EXPECT_NEAR(relative_imbalance(tot.energy, init.energy.stored), 0.0, 1e-10);
+  EXPECT_NEAR(relative_imbalance(tot.vapour, init.vapour.stored), 0.0, 1e-10);
+  // the outlet state from the balances: Y by the vapour's, T by the energy's, rho by the ideal gas
+  const auto& l = s.grid().layout();
+  const auto last = static_cast<std::size_t>(l.at(63, 0, 0));
+  const double Y_out = (m_in * inlet_Y + sv * heated_volume) / m_out;
+  const double rho_out = humid_air::density(T_out, p0, Y_out);
+  EXPECT_NEAR(s.state().T[last] / T_out, 1.0, 1e-6);
+  EXPECT_NEAR(s.state().Y[last] / Y_out, 1.0, 1e-6);
+  EXPECT_NEAR(s.state().rho[last] / rho_out, 1.0, 1e-6);
+  const double u_out = s.state().u[0][static_cast<std::size_t>(l.at(64, 0, 0))];
+  fmt::print("heated duct: T_out {:.6f} K (oracle {:.6f}), u_out {:.8f} m/s (oracle m_out/(rho_out A) = {:.8f}), "
+             "rho_in/rho_out = {:.6f}\n",
+             s.state().T[last], T_out, u_out, m_out / (rho_out * area), humid_air::density(inlet_T, p0, inlet_Y) / rho_out);
+  EXPECT_NEAR(u_out / (m_out / (rho_out * area)), 1.0, 1e-6);
+  EXPECT_GT(u_out, 1.9 * inlet_u);  // the gas leaves at about twice the inlet speed
+}
+
+TEST(VariableDensity, ReferenceDensityKeepsTheConstantDensity) {
+  FluidSolver s(SceneFile::parse(heated_duct(1e5, 0.0, "reference")));
+  s.advance(0.0, 0.5);
+  const double rho_ref = s.gas().density();
+  for (const double rho : s.state().rho) EXPECT_EQ(rho, rho_ref);
+  EXPECT_TRUE(s.state().rho_old.empty());
+  EXPECT_TRUE(s.state().rho_buoyancy.empty());
+}
+
+}  // namespace
+}  // namespace kiln::fluid
