@@ -12,8 +12,9 @@
 namespace kiln::fluid {
 namespace {
 
-// A channel 1 m long along x with an inlet at `speed` m/s and gas at `temperature` K.
-std::string channel(double speed, double temperature) {
+// A channel 1 m long along x with an inlet at `speed` m/s and gas at `temperature` K; `density` is
+// the humid_air density form (empty: its default).
+std::string channel(double speed, double temperature, const std::string& density = "") {
   return fmt::format(R"(
 [fluid.initial]
 temperature_K = {T}
@@ -22,14 +23,14 @@ velocity_m_s = [{u}, 0.0, 0.0]
 courant = 0.5
 {bc})",
                      fmt::arg("u", speed), fmt::arg("T", temperature),
-                     fmt::arg("grid", testing::grid({1.0, 0.1, 0.1}, {10, 1, 1})), fmt::arg("gas", testing::humid_air_gas(temperature)),
+                     fmt::arg("grid", testing::grid({1.0, 0.1, 0.1}, {10, 1, 1})), fmt::arg("gas", testing::humid_air_gas(temperature) + (density.empty() ? "" : fmt::format("density = \"{}\"\n", density))),
                      fmt::arg("bc", testing::through_x(fmt::format(R"(type = "inlet", normal_velocity_m_s = {}, temperature_K = {})",
                                                                     speed, temperature))));
 }
 
 // Runs five windows of the channel; returns what was logged.
-std::string warnings_of(double speed, double temperature) {
-  FluidSolver s(SceneFile::parse(channel(speed, temperature)));
+std::string warnings_of(double speed, double temperature, const std::string& density = "") {
+  FluidSolver s(SceneFile::parse(channel(speed, temperature, density)));
   log::LogCapture log;
   const double window = 5.0 / speed;
   for (int w = 0; w < 5; ++w) s.advance(w * window, window);
@@ -57,6 +58,16 @@ TEST(ModelRange, GasOutsideTheFittedTemperaturesIsSaidOnce) {
   EXPECT_NE(hot.find("the gas reaches 2000 K at cell ("), std::string::npos) << hot;
   EXPECT_EQ(count(warnings_of(5.0, 400.0), "fitted"), 0u);
   EXPECT_EQ(count(warnings_of(5.0, 200.0), "fitted"), 1u);
+}
+
+// The low-Mach ideal gas is checked alike, and says what it neglects.
+TEST(ModelRange, LowMachGasAboveMachPointThreeAndOutsideTheFitsIsSaidOnce) {
+  const std::string fast = warnings_of(300.0, 300.0, "ideal_gas");
+  EXPECT_EQ(count(fast, "fluid: the gas reaches Mach"), 1u) << fast;
+  EXPECT_NE(fast.find("(low-Mach: the flow's pressure changes do not compress it), which holds below Mach 0.3"),
+            std::string::npos) << fast;
+  EXPECT_EQ(count(warnings_of(50.0, 300.0, "ideal_gas"), "Mach"), 0u);
+  EXPECT_EQ(count(warnings_of(5.0, 2000.0, "ideal_gas"), "outside 250-650 K, where the gas properties were fitted"), 1u);
 }
 
 }  // namespace
