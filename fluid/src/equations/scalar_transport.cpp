@@ -87,7 +87,9 @@ void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const
           const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
           const double inward = side == 0 ? 1.0 : -1.0;  // +d points into the domain on the min side
           const double Fin = inward * F[f];                 // mass flow into the domain
-          const double value = patch_value(patch, eq.quantity, eq.offset);
+          double value = patch_value(patch, eq.quantity, eq.offset);
+          if (eq.enthalpy && !std::isnan(value))
+            value = (*eq.enthalpy)(value, patch.type == BoundaryType::wall ? s.Y[P] : patch.vapour_mass_fraction);
           double conv = 0.0;  // phi flow into the domain by convection
           if (Fin > 0.0) conv = Fin * (std::isnan(value) ? phi[P] : value);
           else conv = Fin * phi[P];

@@ -11,6 +11,7 @@
 // then a convex combination of neighbour values, so phi stays within the range of its neighbours
 // and boundary values (plus the sources), and faces telescope so the stored amount changes by
 // exactly (in - out + wall + source) up to rounding.
+#include <functional>
 #include <vector>
 
 #include "boundaries/boundaries.hpp"
@@ -26,6 +27,9 @@ struct ScalarEquation {
   const std::vector<double>* gamma;   // diffusion coefficient per cell, kg/(m s)
   const std::vector<double>* source;  // S per cell (phi units * kg/(m^3 s)), or nullptr
   double offset = 0.0;                // phi = physical value - offset (T_ref for temperature)
+  /// With a local heat capacity phi is the sensible enthalpy c_bar(T, Y) (T - T_ref) [J/kg]: this
+  /// gives it for a boundary's temperature T [K] and vapour mass fraction Y (offset 0); else nullptr.
+  const std::function<double(double, double)>* enthalpy = nullptr;
 };
 
 /// Integrals over one call (phi units * kg): through boundaries, walls and from sources.

@@ -40,6 +40,12 @@ class GasModel {
   /// properties do not depend on temperature.
   [[nodiscard]] virtual std::optional<std::pair<double, double>> fitted_temperatures() const { return std::nullopt; }
   [[nodiscard]] virtual DensityForm density_form() const { return DensityForm::constant; }
+  /// True when the energy equation takes c_p of the local state (then sensible_heat_capacity() is used).
+  [[nodiscard]] virtual bool local_heat_capacity() const { return false; }
+  /// The mean heat capacity [J/(kg K)] between `reference_K` and T at vapour mass fraction Y, so that
+  /// the sensible enthalpy is c_bar (T - T_ref).
+  [[nodiscard]] virtual double sensible_heat_capacity(double /*temperature_K*/, double /*vapour*/,
+                                                      double /*reference_K*/) const { return heat_capacity(); }
   /// For `ideal_gas`: the density [kg/m^3] at each cell's temperature [K] and vapour mass fraction at
   /// the thermodynamic pressure p_0 [Pa]; for `boussinesq`: the buoyancy density, linear in T and Y
   /// about the reference state (p_0 unused). Not called for `constant`.

@@ -67,6 +67,10 @@ void HumidAirGas::evaluate(std::span<const double> T, std::span<double> mu, std:
   }
 }
 
+double HumidAirGas::sensible_heat_capacity(double T, double Y, double reference_K) const {
+  return humid_air::heat_capacity(0.5 * (T + reference_K), Y);
+}
+
 double HumidAirGas::speed_of_sound(double T) const {
   const double gamma = cp_ / (cp_ - gas_constant_);
   return std::sqrt(gamma * gas_constant_ * T);

@@ -22,6 +22,11 @@ class HumidAirGas final : public ReferenceStateGas {
   /// The range of kiln::air's fits (250-650 K).
   [[nodiscard]] std::optional<std::pair<double, double>> fitted_temperatures() const override;
   [[nodiscard]] DensityForm density_form() const override { return form_; }
+  /// The ideal gas takes c_p of the local state.
+  [[nodiscard]] bool local_heat_capacity() const override { return form_ == DensityForm::ideal_gas; }
+  /// c_p of kiln::humid_air at the mean of T and T_ref: the mean over [T_ref, T] to second order
+  /// (exact for a c_p linear in T; kiln::air's c_p is smooth and varies by 2.4 % over 250-650 K).
+  [[nodiscard]] double sensible_heat_capacity(double T, double Y, double reference_K) const override;
   void evaluate_density(std::span<const double> T, std::span<const double> Y, double p0,
                         std::span<double> rho) const override;
 

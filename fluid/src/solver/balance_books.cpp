@@ -23,7 +23,7 @@ StepRecord FluidSolver::storage() const {
     const auto p = static_cast<std::size_t>(pp);
     const double mass = state_.rho[p] * state_.eps[p] * V;
     m += mass;
-    e += mass * (cp * (state_.T[p] - T_ref) + (latent ? L * state_.Y[p] : 0.0));
+    e += mass * ((heat_capacity_.empty() ? cp : heat_capacity_[p]) * (state_.T[p] - T_ref) + (latent ? L * state_.Y[p] : 0.0));
     v += mass * state_.Y[p];
   });
   r.mass.stored = m;

@@ -55,6 +55,7 @@ void FluidSolver::set_initial_fields() {
   // the arrays of a variable density only when the gas model has one (set_density_of_state)
   if (gas_->density_form() == DensityForm::ideal_gas) state_.rho_old.assign(l.size, 0.0);
   if (gas_->density_form() == DensityForm::boussinesq) state_.rho_buoyancy.assign(l.size, 0.0);
+  if (gas_->local_heat_capacity()) heat_capacity_.assign(l.size, gas_->heat_capacity());
   std::fill(state_.T.begin(), state_.T.end(), settings_.initial_temperature_K);
   std::fill(state_.Y.begin(), state_.Y.end(), settings_.initial_vapour_mass_fraction);
   for (int d = 0; d < 3; ++d) {

@@ -143,6 +143,7 @@ class FluidSolver {
   void predict_momentum(double dt, StepRecord& r);
   void project_pressure(double dt, StepRecord& r);
   void solve_energy(double dt, StepRecord& r);
+  void solve_energy_local_cp(double dt, StepRecord& r);
   void solve_vapour(double dt, StepRecord& r);
   // properties.cpp
   void update_properties();
@@ -185,6 +186,7 @@ class FluidSolver {
   // the step's work arrays, and the gas volume fraction at the start and end of the window
   std::array<std::vector<double>, 3> u_old_;
   std::vector<double> eps_window_start_, eps_window_end_, gamma_, scalar_source_, mass_source_;
+  std::vector<double> heat_capacity_;  // c_bar per cell, J/(kg K), with a local heat capacity; else empty
   bool closed_ = true;
   bool warned_mach_ = false, warned_temperature_ = false;  // said once per run
   bool mass_source_on_ = false;

@@ -22,9 +22,12 @@ void FluidSolver::evaluate_density_into(std::vector<double>& rho, double p0) con
   fill_ghosts(l, bc_.periodic_directions(), rho, GhostRule::copy_nearest);
 }
 
-// An initial state (or one edited by hand): an ideal gas takes the density of its T and Y at p_0.
+// An initial state (or one edited by hand): an ideal gas takes the density of its T and Y at p_0, and
+// a local heat capacity the mean c_p of each cell between T_ref and T.
 void FluidSolver::set_density_of_state() {
   if (gas_->density_form() == DensityForm::ideal_gas) evaluate_density_into(state_.rho, thermodynamic_pressure_);
+  for (std::size_t p = 0; p < heat_capacity_.size(); ++p)
+    heat_capacity_[p] = gas_->sensible_heat_capacity(state_.T[p], state_.Y[p], T_ref);
 }
 
 // Low-Mach variable density, after the momentum predictor: the density at the end of the step is that
@@ -80,15 +83,17 @@ void FluidSolver::update_properties() {
 
 // gamma_ = eps k_eff / c_p of the energy equation (phi = T - T_ref). With a turbulence closure
 // k_eff = k + c_p mu_t / Pr_t (Reynolds analogy, turbulence/turbulence_model.hpp), mu_t = mu_eff - mu.
+// With a local heat capacity (heat_capacity_ not empty) phi is the enthalpy and c_p that of the cell.
 void FluidSolver::set_energy_diffusion(IndexRange planes, double cp) {
+  const auto cp_at = [&](std::size_t p) { return heat_capacity_.empty() ? cp : heat_capacity_[p]; };
   if (!turbulence_) {
-    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp;
+    for (std::size_t p = planes.begin; p < planes.end; ++p) gamma_[p] = state_.eps[p] * state_.conductivity[p] / cp_at(p);
     return;
   }
   const double pr_t = turbulence_->turbulent_prandtl();
   for (std::size_t p = planes.begin; p < planes.end; ++p) {
     const double mu_t = state_.mu_eff[p] - state_.mu[p];
-    gamma_[p] = state_.eps[p] * (state_.conductivity[p] + cp * mu_t / pr_t) / cp;
+    gamma_[p] = state_.eps[p] * (state_.conductivity[p] + cp_at(p) * mu_t / pr_t) / cp_at(p);
   }
 }
 

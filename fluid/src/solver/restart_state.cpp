@@ -48,7 +48,8 @@ auto FluidSolver::restart_arrays(Self& self) {
       {"heat_source", &s.heat_source}, {"vapour_source", &s.vapour_source},
       {"vapour_enthalpy_source", &s.vapour_enthalpy_source}, {"eps_window_start", &self.eps_window_start_},
       {"eps_window_end", &self.eps_window_end_}, {"gamma", &self.gamma_}, {"scalar_source", &self.scalar_source_},
-      {"mass_source", &self.mass_source_}};
+      {"mass_source", &self.mass_source_},
+      {"heat_capacity", &self.heat_capacity_}};
   for (int d = 0; d < 3; ++d) {
     const auto i = static_cast<std::size_t>(d);
     a.emplace_back(fmt::format("u{}", d), &s.u[i]);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <functional>
 
 #include "equations/face_kinds.hpp"
 #include "equations/momentum.hpp"
@@ -102,7 +103,7 @@ void FluidSolver::step(double dt, double fraction_end) {
   if (!state_.rho_old.empty()) update_density();
   project_pressure(dt, r);
   book_mass_flows(dt, r);
-  if (settings_.energy) solve_energy(dt, r);
+  if (settings_.energy) heat_capacity_.empty() ? solve_energy(dt, r) : solve_energy_local_cp(dt, r);
   if (settings_.vapour) solve_vapour(dt, r);
   if (settings_.energy) add_latent_heat_to_energy_books(r, dt);
   time_ += dt;
@@ -162,6 +163,38 @@ void FluidSolver::solve_energy(double dt, StepRecord& r) {
       scalars_->advance(state_, {ScalarEquation::Quantity::temperature, &state_.T, &gamma_, &scalar_source_, T_ref}, dt);
   for (std::size_t p = planes.begin; p < planes.end; ++p) state_.T[p] += T_ref;
   r.energy = {cp * e.in, cp * e.out, cp * e.wall, cp * e.source, 0.0};
+  r.scalar_substeps = e.substeps;
+}
+
+// With the heat capacity of the local state (the ideal gas): phi = h = c_bar (T - T_ref) [J/kg],
+// c_bar the mean c_p between T_ref and T (GasModel::sensible_heat_capacity), with which each cell's
+// enthalpy is stored (heat_capacity_); boundary temperatures enter as their enthalpy. After the
+// transport T follows from h by a fixed-point iteration on c_bar(T) (c_p changes by 2.4 % over
+// 250-650 K: two iterations leave an error below 1e-6 K), and T = T_ref + h / c_bar with the c_bar
+// kept, so that the books' c_bar (T - T_ref) is the transported h to rounding.
+void FluidSolver::solve_energy_local_cp(double dt, StepRecord& r) {
+  const auto planes = active_planes(grid_.layout());
+  set_energy_diffusion(planes, 0.0);  // eps k_eff / c_bar per cell
+  const bool latent = !state_.vapour_source.empty();
+  const double L = latent_heat_at_reference();
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    const double sensible_vapour = state_.vapour_enthalpy_source[p] - (latent ? L * state_.vapour_source[p] : 0.0);
+    scalar_source_[p] = state_.heat_source[p] + sensible_vapour;
+    state_.T[p] = heat_capacity_[p] * (state_.T[p] - T_ref);  // T holds h during the transport
+  }
+  const std::function<double(double, double)> enthalpy = [&](double T, double Y) {
+    return gas_->sensible_heat_capacity(T, Y, T_ref) * (T - T_ref);
+  };
+  const ScalarLedger e = scalars_->advance(
+      state_, {ScalarEquation::Quantity::temperature, &state_.T, &gamma_, &scalar_source_, 0.0, &enthalpy}, dt);
+  for (std::size_t p = planes.begin; p < planes.end; ++p) {
+    const double h = state_.T[p];
+    double c = heat_capacity_[p];
+    for (int it = 0; it < 2; ++it) c = gas_->sensible_heat_capacity(T_ref + h / c, state_.Y[p], T_ref);
+    heat_capacity_[p] = c;
+    state_.T[p] = T_ref + h / c;
+  }
+  r.energy = {e.in, e.out, e.wall, e.source, 0.0};
   r.scalar_substeps = e.substeps;
 }
 

@@ -49,14 +49,16 @@ double relative_imbalance(const QuantityBalance& q, double initial_stored) {
 
 TEST(VariableDensity, HeatedDuctDoublesItsTemperatureWithBooksToRoundingAndTheOutletSpeedOfMassConservation) {
   const double p0 = 101325.0, area = cross_m * cross_m, heated_volume = (heated_to - heated_from) * area;
-  const double cp = humid_air::heat_capacity(inlet_T, inlet_Y);  // c_p of the reference state (the inlet's)
   const double m_in = humid_air::density(inlet_T, p0, inlet_Y) * inlet_u * area;
   const double sv = 2e-3;  // kg/(m3 s) of vapour in the heated part
   const double m_out = m_in + sv * heated_volume;
-  // the heat that doubles the temperature: m_out c_p (T_out - T_ref) = m_in c_p (T_in - T_ref) + Q
-  // (the vapour brings its latent heat at T_ref only, which it keeps)
+  const double Y_out = (m_in * inlet_Y + sv * heated_volume) / m_out;
+  // the heat that doubles the temperature: m_out h(T_out, Y_out) = m_in h(T_in, Y_in) + Q with the
+  // sensible enthalpy h = c_bar (T - T_ref) of the local c_p, c_bar = c_p at (T + T_ref)/2 (the vapour
+  // brings its latent heat at T_ref only, which it keeps)
   const double T_out = 2.0 * inlet_T;
-  const double Q = m_out * cp * (T_out - T_ref) - m_in * cp * (inlet_T - T_ref);
+  const auto h = [](double T, double Y) { return humid_air::heat_capacity(0.5 * (T + T_ref), Y) * (T - T_ref); };
+  const double Q = m_out * h(T_out, Y_out) - m_in * h(inlet_T, inlet_Y);
   FluidSolver s(SceneFile::parse(heated_duct(Q / heated_volume, sv, "ideal_gas")));
   double t = 0.0;
   for (; t < 4.0; t += 0.5) s.advance(t, 0.5);
@@ -71,7 +73,6 @@ TEST(VariableDensity, HeatedDuctDoublesItsTemperatureWithBooksToRoundingAndTheOu
   // the outlet state from the balances: Y by the vapour's, T by the energy's, rho by the ideal gas
   const auto& l = s.grid().layout();
   const auto last = static_cast<std::size_t>(l.at(63, 0, 0));
-  const double Y_out = (m_in * inlet_Y + sv * heated_volume) / m_out;
   const double rho_out = humid_air::density(T_out, p0, Y_out);
   EXPECT_NEAR(s.state().T[last] / T_out, 1.0, 1e-6);
   EXPECT_NEAR(s.state().Y[last] / Y_out, 1.0, 1e-6);
