@@ -51,6 +51,22 @@ TEST(SceneErrors, NamesFileLineAndKey) {
   EXPECT_NE(m5.find("humid_air"), std::string::npos) << m5;
 }
 
+// An unknown density form of humid_air is refused at its key, listing the three forms; the
+// constant model has none.
+TEST(SceneErrors, UnknownDensityFormListsTheForms) {
+  std::string text = testing::cavity_scene(8, 100, 1.0);
+  text.replace(text.find("[fluid.gas]"), text.find("[", text.find("[fluid.gas]") + 1) - text.find("[fluid.gas]"),
+               testing::humid_air_gas(300.0) + "density = \"ideal\"\n");
+  const auto m = error_of(text);
+  EXPECT_NE(m.find("bad.toml:"), std::string::npos) << m;
+  EXPECT_NE(m.find("density"), std::string::npos) << m;
+  EXPECT_NE(m.find("ideal_gas"), std::string::npos) << m;
+  EXPECT_NE(m.find("boussinesq"), std::string::npos) << m;
+  std::string constant = testing::cavity_scene(8, 100, 1.0);
+  constant.replace(constant.find("model = \"constant\""), 18, "model = \"constant\"\ndensity = \"ideal_gas\"");
+  EXPECT_NE(error_of(constant).find("density"), std::string::npos);
+}
+
 // Issue 13, item 9: two inlets and no outlet, an inlet speed of 1e308 and a reference temperature
 // of 1e-300 were all reported, after a step, as "vapour_source larger than the gas can hold"; an
 // inlet at 1e308 K was blamed on relative_humidity. Each is now refused at its key.
