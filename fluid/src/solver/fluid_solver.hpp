@@ -147,7 +147,7 @@ class FluidSolver {
   void solve_vapour(double dt, StepRecord& r);
   // properties.cpp
   void update_properties();
-  void update_density();
+  void update_density(double dt);
   void evaluate_density_into(std::vector<double>& rho, double p0) const;
   void set_density_of_state();
   void set_energy_diffusion(IndexRange planes, double cp);
@@ -193,6 +193,7 @@ class FluidSolver {
   double time_ = 0.0;
   double last_dt_ = 0.0;
   double thermodynamic_pressure_ = 0.0;  // p_0 [Pa]: the operating pressure, or a closed domain's (ideal gas)
+  double thermodynamic_pressure_rate_ = 0.0;  // d p_0 / dt of the step [Pa/s], 0 with an outlet
   // the books and the count of capped solves
   StepRecord last_, totals_, initial_;
   CappedSolves capped_;

@@ -36,7 +36,7 @@ void FluidSolver::set_density_of_state() {
 // equation of state is met one step late. In a closed domain the thermodynamic pressure p_0 follows
 // the temperature so that the gas mass stays (Paolucci 1982, Sandia SAND82-8257; Le Quere et al. 2005,
 // Comput. Fluids 34: p_0 = M / integral of M(Y)/(R T) dV): the density is scaled to keep it.
-void FluidSolver::update_density() {
+void FluidSolver::update_density(double dt) {
   state_.rho_old = state_.rho;
   evaluate_density_into(state_.rho, thermodynamic_pressure_);
   if (!closed_) return;
@@ -49,6 +49,7 @@ void FluidSolver::update_density() {
     after += state_.rho[p] * state_.eps[p] * V;
   });
   const double scale = before / after;
+  thermodynamic_pressure_rate_ = (scale - 1.0) * thermodynamic_pressure_ / dt;
   thermodynamic_pressure_ *= scale;
   for (double& rho : state_.rho) rho *= scale;
 }

@@ -100,7 +100,7 @@ void FluidSolver::step(double dt, double fraction_end) {
   r.dt_s = dt;
   r.courant = courant(dt);
   predict_momentum(dt, r);
-  if (!state_.rho_old.empty()) update_density();
+  if (!state_.rho_old.empty()) update_density(dt);
   project_pressure(dt, r);
   book_mass_flows(dt, r);
   if (settings_.energy) heat_capacity_.empty() ? solve_energy(dt, r) : solve_energy_local_cp(dt, r);
@@ -179,7 +179,9 @@ void FluidSolver::solve_energy_local_cp(double dt, StepRecord& r) {
   const double L = latent_heat_at_reference();
   for (std::size_t p = planes.begin; p < planes.end; ++p) {
     const double sensible_vapour = state_.vapour_enthalpy_source[p] - (latent ? L * state_.vapour_source[p] : 0.0);
-    scalar_source_[p] = state_.heat_source[p] + sensible_vapour;
+    // the low-Mach energy equation's compression work eps d p_0/dt (a closed domain whose pressure
+    // rises as it is heated: the first law at constant volume, Paolucci 1982)
+    scalar_source_[p] = state_.heat_source[p] + sensible_vapour + state_.eps[p] * thermodynamic_pressure_rate_;
     state_.T[p] = heat_capacity_[p] * (state_.T[p] - T_ref);  // T holds h during the transport
   }
   const std::function<double(double, double)> enthalpy = [&](double T, double Y) {

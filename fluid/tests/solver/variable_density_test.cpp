@@ -85,6 +85,43 @@ TEST(VariableDensity, HeatedDuctDoublesItsTemperatureWithBooksToRoundingAndTheOu
   EXPECT_GT(u_out, 1.9 * inlet_u);  // the gas leaves at about twice the inlet speed
 }
 
+// A closed box of ideal gas heated uniformly: its pressure rises with its temperature (p_0 / p_init =
+// T / T_0 at constant volume and mass), and the heat raises the internal energy, not the enthalpy:
+// Q = Delta U = m Delta h - V Delta p_0 (the first law at constant volume; had the compression work
+// been left out, the gas would heat by Q / (m c_p) instead of about Q / (m c_v), 29 % less).
+TEST(VariableDensity, ClosedBoxHeatedUniformlyFollowsTheFirstLawAtConstantVolume) {
+  const double T0 = 300.0, T1 = 330.0, p0 = 101325.0, side = 0.1, volume = side * side * side, t_end = 10.0;
+  const double m = humid_air::density(T0, p0, 0.0) * volume;
+  const auto h = [](double T) { return humid_air::heat_capacity(0.5 * (T + T_ref), 0.0) * (T - T_ref); };
+  const double Q = m * (h(T1) - h(T0)) - volume * p0 * (T1 / T0 - 1.0);
+  const std::string text = fmt::format(R"(
+[fluid]
+vapour = false
+[fluid.initial]
+temperature_K = {T0}
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = {T0}
+density = "ideal_gas"
+[fluid.time]
+max_time_step_s = 0.005
+[fluid.prescribed]
+heat_source_W_m3 = {q}
+{grid}{bc})",
+                                       fmt::arg("T0", T0), fmt::arg("q", Q / (volume * t_end)),
+                                       fmt::arg("grid", testing::grid({side, side, side}, {2, 2, 1})),
+                                       fmt::arg("bc", testing::all_sides(testing::wall)));
+  FluidSolver s(SceneFile::parse(text));
+  s.advance(0.0, t_end);
+  const double T = s.state().T[static_cast<std::size_t>(s.grid().layout().at(0, 0, 0))];
+  fmt::print("closed box: T {:.4f} K (first law {:.4f}), p0 ratio {:.6f} (T/T0 {:.6f})\n", T, T1,
+             s.thermodynamic_pressure() / p0, T1 / T0);
+  EXPECT_NEAR((T - T0) / (T1 - T0), 1.0, 1e-3);
+  EXPECT_NEAR(s.thermodynamic_pressure() / p0, T1 / T0, 1e-3 * (T1 / T0 - 1.0));
+  EXPECT_NEAR(relative_imbalance(s.totals().energy, s.initial().energy.stored), 0.0, 1e-10);
+  EXPECT_NEAR(s.totals().mass.stored / s.initial().mass.stored, 1.0, 1e-13);
+}
+
 TEST(VariableDensity, ReferenceDensityKeepsTheConstantDensity) {
   FluidSolver s(SceneFile::parse(heated_duct(1e5, 0.0, "reference")));
   s.advance(0.0, 0.5);
