@@ -32,10 +32,15 @@ void update_mass_fluxes(const Grid& grid, FlowState& s) {
         s.flux[d][f] = 0.0;
         return;
       }
-      // boundary faces take the density and porosity of their one cell
-      const std::size_t L = (!periodic && c[d] == 0) ? f : f - sd;
-      const std::size_t R = (!periodic && c[d] == n) ? f - sd : f;
-      s.flux[d][f] = 0.25 * (s.rho[L] + s.rho[R]) * (s.eps[L] + s.eps[R]) * s.u[d][f] * A;
+      // boundary faces take the porosity of their one cell and the density of the ghost cell beyond
+      // (a copy of the cell's, but the inlet gas's with a variable density: FluidSolver's
+      // set_inlet_densities)
+      const bool lo = !periodic && c[d] == 0, hi = !periodic && c[d] == n;
+      const std::size_t L = lo ? f : f - sd;
+      const std::size_t R = hi ? f - sd : f;
+      const std::size_t rho_L = hi ? f : f - sd;
+      const std::size_t rho_R = lo ? f - sd : f;
+      s.flux[d][f] = 0.25 * (s.rho[rho_L] + s.rho[rho_R]) * (s.eps[L] + s.eps[R]) * s.u[d][f] * A;
     });
     fill_periodic(l, {grid.periodic(0), grid.periodic(1), grid.periodic(2)}, s.flux[d]);
   }

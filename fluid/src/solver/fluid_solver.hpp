@@ -149,6 +149,7 @@ class FluidSolver {
   void update_properties();
   void update_density(double dt);
   void evaluate_density_into(std::vector<double>& rho, double p0) const;
+  void set_inlet_densities(std::vector<double>& rho, double p0) const;
   void set_density_of_state();
   void set_energy_diffusion(IndexRange planes, double cp);
   void set_vapour_diffusion(IndexRange planes);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "equations/face_kinds.hpp"
 #include "grid/ghosts.hpp"
 #include "solver/fluid_solver.hpp"
 
@@ -22,10 +23,41 @@ void FluidSolver::evaluate_density_into(std::vector<double>& rho, double p0) con
   fill_ghosts(l, bc_.periodic_directions(), rho, GhostRule::copy_nearest);
 }
 
+// The ghost cells beyond inlet faces hold the density of the inlet gas (its T and Y at p_0), which
+// the inlet's mass flux takes (update_mass_fluxes); the other ghosts keep their cell's density.
+void FluidSolver::set_inlet_densities(std::vector<double>& rho, double p0) const {
+  const auto& l = grid_.layout();
+  for (int d = 0; d < 3; ++d) {
+    if (grid_.periodic(d)) continue;
+    const auto sd = static_cast<std::size_t>(l.stride[d]);
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    for (int side = 0; side < 2; ++side) {
+      std::array<int, 3> c{};
+      c[d] = side == 0 ? 0 : l.n[d];
+      for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
+        for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
+          const auto f = static_cast<std::size_t>(l.at(c[0], c[1], c[2]));
+          if (state_.face[d][f] != FaceKind::fixed) continue;
+          const auto cell = boundary_cell(2 * d + side, c, grid_);
+          const auto P = static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2]));
+          const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
+          if (patch.type != BoundaryType::inlet) continue;
+          const double T = patch.temperature_K.value_or(state_.T[P]);
+          const double Y = patch.vapour_mass_fraction;
+          gas_->evaluate_density(std::span<const double>(&T, 1), std::span<const double>(&Y, 1), p0,
+                                 std::span<double>(&rho[side == 0 ? f - sd : f], 1));
+        }
+    }
+  }
+}
+
 // An initial state (or one edited by hand): an ideal gas takes the density of its T and Y at p_0, and
 // a local heat capacity the mean c_p of each cell between T_ref and T.
 void FluidSolver::set_density_of_state() {
-  if (gas_->density_form() == DensityForm::ideal_gas) evaluate_density_into(state_.rho, thermodynamic_pressure_);
+  if (gas_->density_form() == DensityForm::ideal_gas) {
+    evaluate_density_into(state_.rho, thermodynamic_pressure_);
+    set_inlet_densities(state_.rho, thermodynamic_pressure_);
+  }
   for (std::size_t p = 0; p < heat_capacity_.size(); ++p)
     heat_capacity_[p] = gas_->sensible_heat_capacity(state_.T[p], state_.Y[p], T_ref);
 }
@@ -39,7 +71,10 @@ void FluidSolver::set_density_of_state() {
 void FluidSolver::update_density(double dt) {
   state_.rho_old = state_.rho;
   evaluate_density_into(state_.rho, thermodynamic_pressure_);
-  if (!closed_) return;
+  if (!closed_) {
+    set_inlet_densities(state_.rho, thermodynamic_pressure_);
+    return;
+  }
   const double V = grid_.cell_volume();
   double before = 0.0, after = 0.0;
   for_each_cell(grid_.layout(), [&](int, int, int, std::ptrdiff_t pp) {

@@ -83,6 +83,8 @@ TEST(VariableDensity, HeatedDuctDoublesItsTemperatureWithBooksToRoundingAndTheOu
              s.state().T[last], T_out, u_out, m_out / (rho_out * area), humid_air::density(inlet_T, p0, inlet_Y) / rho_out);
   EXPECT_NEAR(u_out / (m_out / (rho_out * area)), 1.0, 1e-6);
   EXPECT_GT(u_out, 1.9 * inlet_u);  // the gas leaves at about twice the inlet speed
+  // the inlet's mass flux takes the inlet gas's density (not that of the first cell)
+  EXPECT_NEAR(s.state().flux[0][static_cast<std::size_t>(l.at(0, 0, 0))] / m_in, 1.0, 1e-14);
 }
 
 // A closed box of ideal gas heated uniformly: its pressure rises with its temperature (p_0 / p_init =
