@@ -79,6 +79,7 @@ if(KILN_BUILD_TESTS)
   add_dependencies(fluid_coupled_tests kiln-fluid)
   # the 128 x 128 Ghia comparisons take minutes on a shared machine: label them slow
   kiln_add_tests(fluid_slow_tests SOURCES tests/equations/cavity_slow_test.cpp tests/support/cavity.cpp
+                 tests/equations/natural_convection_slow_test.cpp tests/support/heated_cavity.cpp
                  LIBS kiln::fluid LABELS slow)
   target_include_directories(fluid_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 endif()

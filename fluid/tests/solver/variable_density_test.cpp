@@ -124,6 +124,45 @@ heat_source_W_m3 = {q}
   EXPECT_NEAR(s.totals().mass.stored / s.initial().mass.stored, 1.0, 1e-13);
 }
 
+// A closed box of ideal gas heated in one corner under gravity (a plume, a rising p_0): restored from
+// its restart state it continues bit for bit, the thermodynamic pressure and heat capacities included.
+TEST(VariableDensity, RestartStateContinuesBitForBit) {
+  const std::string text = fmt::format(R"(
+[fluid]
+gravity_m_s2 = [0.0, -9.81, 0.0]
+[fluid.initial]
+temperature_K = 300.0
+vapour_mass_fraction = 0.01
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = 300.0
+density = "ideal_gas"
+[fluid.time]
+max_time_step_s = 0.01
+[fluid.prescribed]
+{region}{grid}{bc})",
+                                       fmt::arg("region", testing::region_box({0.0, 0.0, -1.0}, {0.03, 0.03, 1.0},
+                                                                              "heat_source_W_m3 = 2e5\nvapour_source_kg_m3_s = 1e-3\n")),
+                                       fmt::arg("grid", testing::grid({0.1, 0.1, 0.01}, {10, 10, 1})),
+                                       fmt::arg("bc", testing::planar(testing::wall, testing::wall, testing::wall, testing::wall)));
+  const auto scene = SceneFile::parse(text);
+  FluidSolver straight(scene), first(scene);
+  straight.advance(0.0, 0.5);
+  straight.advance(0.5, 0.5);
+  first.advance(0.0, 0.5);
+  FluidSolver resumed(scene);
+  resumed.restore(first.restart_state());
+  resumed.advance(0.5, 0.5);
+  EXPECT_EQ(resumed.state().T, straight.state().T);
+  EXPECT_EQ(resumed.state().rho, straight.state().rho);
+  EXPECT_EQ(resumed.state().u[1], straight.state().u[1]);
+  EXPECT_EQ(resumed.thermodynamic_pressure(), straight.thermodynamic_pressure());
+  EXPECT_GT(straight.thermodynamic_pressure(), 101325.0);  // the heat raised it
+  double speed = 0.0;
+  for (const double v : straight.state().u[1]) speed = std::max(speed, std::abs(v));
+  EXPECT_GT(speed, 1e-3);  // and the plume rises
+}
+
 TEST(VariableDensity, ReferenceDensityKeepsTheConstantDensity) {
   FluidSolver s(SceneFile::parse(heated_duct(1e5, 0.0, "reference")));
   s.advance(0.0, 0.5);
