@@ -67,7 +67,8 @@ void FluidSolver::set_density_of_state() {
 // makes the velocity divergence carry the change (projection.hpp). Mass is conserved exactly, the
 // equation of state is met one step late. In a closed domain the thermodynamic pressure p_0 follows
 // the temperature so that the gas mass stays (Paolucci 1982, Sandia SAND82-8257; Le Quere et al. 2005,
-// Comput. Fluids 34: p_0 = M / integral of M(Y)/(R T) dV): the density is scaled to keep it.
+// ESAIM: M2AN 39, 609: p_0 = m / integral of M(Y)/(R T) dV): the density is scaled to keep it, and
+// the rate d p_0/dt of the step feeds the energy equation's compression work (solve_energy_local_cp).
 void FluidSolver::update_density(double dt) {
   state_.rho_old = state_.rho;
   evaluate_density_into(state_.rho, thermodynamic_pressure_);
