@@ -163,6 +163,49 @@ max_time_step_s = 0.01
   EXPECT_GT(speed, 1e-3);  // and the plume rises
 }
 
+// A hot jet (800 K, 20 m/s, through a slot) into a channel of 300 K gas: the density drops by 2.7 at
+// the front, which the projection turns into expansion; T stays within its boundary values (the
+// scalars see fluxes that satisfy the discrete continuity), the books close.
+TEST(VariableDensity, HotJetFrontStaysBoundedAndTheBooksClose) {
+  const std::string text = fmt::format(R"(
+[fluid]
+vapour = false
+gravity_m_s2 = [0.0, -9.81, 0.0]
+[fluid.initial]
+temperature_K = 300.0
+[fluid.gas]
+model = "humid_air"
+reference_temperature_K = 300.0
+density = "ideal_gas"
+[fluid.numerics]
+pressure_tolerance = 1e-12
+{grid}{bc}[[fluid.boundaries.patch]]
+side = "x_min"
+min_m = [0.0, 0.04, -1.0]
+max_m = [0.0, 0.06, 1.0]
+type = "inlet"
+normal_velocity_m_s = 20.0
+temperature_K = 800.0
+)",
+                                       fmt::arg("grid", testing::grid({0.3, 0.1, 0.005}, {60, 20, 1})),
+                                       fmt::arg("bc", testing::planar(testing::wall, testing::outlet, testing::wall, testing::wall)));
+  FluidSolver s(SceneFile::parse(text));
+  for (double t = 0.0; t < 0.02; t += 0.005) s.advance(t, 0.005);
+  double lo = 1e9, hi = 0.0, rho_lo = 1e9;
+  for_each_cell(s.grid().layout(), [&](int, int, int, std::ptrdiff_t pp) {
+    const auto p = static_cast<std::size_t>(pp);
+    lo = std::min(lo, s.state().T[p]);
+    hi = std::max(hi, s.state().T[p]);
+    rho_lo = std::min(rho_lo, s.state().rho[p]);
+  });
+  EXPECT_GE(lo, 300.0 - 1e-9);
+  EXPECT_LE(hi, 800.0 + 1e-9);
+  EXPECT_GT(hi, 700.0);  // the jet is in
+  EXPECT_LT(rho_lo, 0.5);  // and it is light: 0.44 kg/m3 at 800 K
+  EXPECT_NEAR(relative_imbalance(s.totals().energy, s.initial().energy.stored), 0.0, 1e-10);
+  EXPECT_NEAR(relative_imbalance(s.totals().mass, s.initial().mass.stored), 0.0, 1e-8);
+}
+
 TEST(VariableDensity, ReferenceDensityKeepsTheConstantDensity) {
   FluidSolver s(SceneFile::parse(heated_duct(1e5, 0.0, "reference")));
   s.advance(0.0, 0.5);
