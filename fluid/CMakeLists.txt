@@ -67,7 +67,11 @@ if(KILN_BUILD_TESTS)
     tests/turbulence/turbulent_diffusion_test.cpp
     tests/turbulence/k_epsilon_channel_test.cpp
     tests/turbulence/k_epsilon_extremes_test.cpp
-    tests/turbulence/k_omega_sst_channel_test.cpp)
+    tests/turbulence/k_omega_sst_channel_test.cpp
+
+    tests/support/heated_cavity.cpp
+    tests/equations/natural_convection_test.cpp
+    tests/solver/variable_density_test.cpp)
   kiln_add_tests(fluid_tests SOURCES ${fluid_test_sources} LIBS kiln::fluid)
   target_include_directories(fluid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # Coupled runs: kiln-fluid (in-process and as a process) and the plug-flow example against
@@ -83,6 +87,7 @@ if(KILN_BUILD_TESTS)
   add_dependencies(fluid_coupled_tests kiln-fluid)
   # the 128 x 128 Ghia comparisons take minutes on a shared machine: label them slow
   kiln_add_tests(fluid_slow_tests SOURCES tests/equations/cavity_slow_test.cpp tests/support/cavity.cpp
+                 tests/equations/natural_convection_slow_test.cpp tests/support/heated_cavity.cpp
                  LIBS kiln::fluid LABELS slow)
   target_include_directories(fluid_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 endif()

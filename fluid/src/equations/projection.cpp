@@ -8,6 +8,17 @@
 
 namespace kiln::fluid {
 
+namespace {
+// -d(eps rho)/dt of a cell over the step [kg/(m^3 s)]: what continuity asks the net inflow to supply.
+// A variable density (low-Mach, rho of the state at the step's end, rho_old at its start) adds the
+// divergence of the density change to that of the volume fraction's (Najm, Wyckoff & Knio 1998,
+// J. Comput. Phys. 143, eq. 14-16: the pressure equation takes the EOS density's rate of change).
+inline double mass_change_rate(const FlowState& s, std::size_t p, double dt) {
+  if (s.rho_old.empty()) return -s.rho[p] * (s.eps[p] - s.eps_old[p]) / dt;
+  return -(s.rho[p] * s.eps[p] - s.rho_old[p] * s.eps_old[p]) / dt;
+}
+}  // namespace
+
 
 void update_mass_fluxes(const Grid& grid, FlowState& s) {
   const auto& l = grid.layout();
@@ -21,10 +32,15 @@ void update_mass_fluxes(const Grid& grid, FlowState& s) {
         s.flux[d][f] = 0.0;
         return;
       }
-      // boundary faces take the density and porosity of their one cell
-      const std::size_t L = (!periodic && c[d] == 0) ? f : f - sd;
-      const std::size_t R = (!periodic && c[d] == n) ? f - sd : f;
-      s.flux[d][f] = 0.25 * (s.rho[L] + s.rho[R]) * (s.eps[L] + s.eps[R]) * s.u[d][f] * A;
+      // boundary faces take the porosity of their one cell and the density of the ghost cell beyond
+      // (a copy of the cell's, but the inlet gas's with a variable density: FluidSolver's
+      // set_inlet_densities)
+      const bool lo = !periodic && c[d] == 0, hi = !periodic && c[d] == n;
+      const std::size_t L = lo ? f : f - sd;
+      const std::size_t R = hi ? f - sd : f;
+      const std::size_t rho_L = hi ? f : f - sd;
+      const std::size_t rho_R = lo ? f - sd : f;
+      s.flux[d][f] = 0.25 * (s.rho[rho_L] + s.rho[rho_R]) * (s.eps[L] + s.eps[R]) * s.u[d][f] * A;
     });
     fill_periodic(l, {grid.periodic(0), grid.periodic(1), grid.periodic(2)}, s.flux[d]);
   }
@@ -63,7 +79,7 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
   net_outflow(grid_, s, rhs_);
   for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
     const auto p = static_cast<std::size_t>(pp);
-    double src = -s.rho[p] * (s.eps[p] - s.eps_old[p]) / dt;
+    double src = mass_change_rate(s, p, dt);
     if (mass_source) src += (*mass_source)[p];
     rhs_[p] = grid_.is_solid(pp) ? 0.0 : V * src - rhs_[p];
   });
@@ -134,7 +150,7 @@ SolveReport Projection::project(FlowState& s, double dt, const std::vector<doubl
   for_each_cell(l, [&](int, int, int, std::ptrdiff_t pp) {
     const auto p = static_cast<std::size_t>(pp);
     if (grid_.is_solid(pp)) return;
-    double src = -s.rho[p] * (s.eps[p] - s.eps_old[p]) / dt;
+    double src = mass_change_rate(s, p, dt);
     if (mass_source) src += (*mass_source)[p];
     const double res = (V * src - rhs_[p]) * dt / (s.rho[p] * s.eps[p] * V);
     worst = std::max(worst, std::abs(res));

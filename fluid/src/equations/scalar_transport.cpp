@@ -89,7 +89,9 @@ void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const
           const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
           const double inward = side == 0 ? 1.0 : -1.0;  // +d points into the domain on the min side
           const double Fin = inward * F[f];                 // mass flow into the domain
-          const double value = patch_value(patch, eq, bc_);
+          double value = patch_value(patch, eq, bc_);
+          if (eq.enthalpy && !std::isnan(value))
+            value = (*eq.enthalpy)(value, patch.type == BoundaryType::wall ? s.Y[P] : patch.vapour_mass_fraction);
           double conv = 0.0;  // phi flow into the domain by convection
           if (Fin > 0.0) conv = Fin * (std::isnan(value) ? phi[P] : value);
           else conv = Fin * phi[P];
@@ -154,7 +156,7 @@ ScalarLedger ScalarTransport::advance(const FlowState& s, const ScalarEquation& 
   // stable sub-step
   double worst = 0.0;
   for_each_gas_cell(grid_, [&](std::size_t p) {
-    m_old_[p] = s.rho[p] * s.eps_old[p] * V;
+    m_old_[p] = (s.rho_old.empty() ? s.rho[p] : s.rho_old[p]) * s.eps_old[p] * V;  // variable density: rho_old
     m_new_[p] = s.rho[p] * s.eps[p] * V;
     double sum = 0.0;
     for (int d = 0; d < 3; ++d) {

@@ -11,6 +11,7 @@
 // then a convex combination of neighbour values, so phi stays within the range of its neighbours
 // and boundary values (plus the sources), and faces telescope so the stored amount changes by
 // exactly (in - out + wall + source) up to rounding.
+#include <functional>
 #include <vector>
 
 #include "boundaries/boundaries.hpp"
@@ -34,6 +35,9 @@ struct ScalarEquation {
   // sub-step as phi / (1 + dt_sub sink V / m), which keeps a positive phi positive for any sink
   // (turbulence/k_epsilon.hpp: the dissipation of k and epsilon)
   const std::vector<double>* sink = nullptr;
+  /// With a local heat capacity phi is the sensible enthalpy c_bar(T, Y) (T - T_ref) [J/kg]: this
+  /// gives it for a boundary's temperature T [K] and vapour mass fraction Y (offset 0); else nullptr.
+  const std::function<double(double, double)>* enthalpy = nullptr;
 };
 
 /// Integrals over one call (phi units * kg): through boundaries, walls and from sources.

@@ -112,6 +112,9 @@ class FluidSolver {
   /// exchanged and [fluid] vapour is not set).
   void stop_vapour_transport();
   [[nodiscard]] const GasModel& gas() const { return *gas_; }
+  /// p_0 [Pa], the pressure the solved pressure is relative to: the gas model's operating pressure,
+  /// or in a closed domain of ideal gas the thermodynamic pressure that keeps the gas mass.
+  [[nodiscard]] double thermodynamic_pressure() const { return thermodynamic_pressure_; }
   [[nodiscard]] FlowState& state() { return state_; }
   [[nodiscard]] const FlowState& state() const { return state_; }
   /// Call after editing state() by hand (initial fields in tests): refreshes ghosts, fluxes, storage.
@@ -140,9 +143,14 @@ class FluidSolver {
   void predict_momentum(double dt, StepRecord& r);
   void project_pressure(double dt, StepRecord& r);
   void solve_energy(double dt, StepRecord& r);
+  void solve_energy_local_cp(double dt, StepRecord& r);
   void solve_vapour(double dt, StepRecord& r);
   // properties.cpp
   void update_properties();
+  void update_density(double dt);
+  void evaluate_density_into(std::vector<double>& rho, double p0) const;
+  void set_inlet_densities(std::vector<double>& rho, double p0) const;
+  void set_density_of_state();
   void set_energy_diffusion(IndexRange planes, double cp);
   void set_vapour_diffusion(IndexRange planes);
   // balance_books.cpp
@@ -179,11 +187,14 @@ class FluidSolver {
   // the step's work arrays, and the gas volume fraction at the start and end of the window
   std::array<std::vector<double>, 3> u_old_;
   std::vector<double> eps_window_start_, eps_window_end_, gamma_, scalar_source_, mass_source_;
+  std::vector<double> heat_capacity_;  // c_bar per cell, J/(kg K), with a local heat capacity; else empty
   bool closed_ = true;
   bool warned_mach_ = false, warned_temperature_ = false;  // said once per run
   bool mass_source_on_ = false;
   double time_ = 0.0;
   double last_dt_ = 0.0;
+  double thermodynamic_pressure_ = 0.0;  // p_0 [Pa]: the operating pressure, or a closed domain's (ideal gas)
+  double thermodynamic_pressure_rate_ = 0.0;  // d p_0 / dt of the step [Pa/s], 0 with an outlet
   // the books and the count of capped solves
   StepRecord last_, totals_, initial_;
   CappedSolves capped_;

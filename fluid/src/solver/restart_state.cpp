@@ -48,7 +48,8 @@ auto FluidSolver::restart_arrays(Self& self) {
       {"heat_source", &s.heat_source}, {"vapour_source", &s.vapour_source},
       {"vapour_enthalpy_source", &s.vapour_enthalpy_source}, {"eps_window_start", &self.eps_window_start_},
       {"eps_window_end", &self.eps_window_end_}, {"gamma", &self.gamma_}, {"scalar_source", &self.scalar_source_},
-      {"mass_source", &self.mass_source_}};
+      {"mass_source", &self.mass_source_},
+      {"heat_capacity", &self.heat_capacity_}};
   if (self.turbulence_)
     for (const auto& [name, v] : self.turbulence_->fields()) a.emplace_back(name, v);
   for (int d = 0; d < 3; ++d) {
@@ -73,6 +74,7 @@ restart::Arrays FluidSolver::restart_state() const {
   out["totals"] = record_values(totals_);
   out["initial"] = record_values(initial_);
   out["scalars"] = {time_, last_dt_, settings_.vapour ? 1.0 : 0.0, mass_source_on_ ? 1.0 : 0.0};
+  if (gas_->density_form() == DensityForm::ideal_gas) out["thermodynamic_pressure"] = {thermodynamic_pressure_};
   return out;
 }
 
@@ -82,6 +84,8 @@ void FluidSolver::restore(const restart::Arrays& saved) {
   last_dt_ = scalars[1];
   settings_.vapour = scalars[2] != 0.0;
   mass_source_on_ = scalars[3] != 0.0;
+  if (gas_->density_form() == DensityForm::ideal_gas)
+    thermodynamic_pressure_ = restart::take(saved, "thermodynamic_pressure", 1)[0];
   const std::size_t size = grid_.layout().size;
   for (const auto& [name, v] : restart_arrays(*this)) {  // empty: an array the run does not use (no vapour)
     const auto it = saved.find(name);
