@@ -149,7 +149,7 @@ const std::vector<std::string>& SceneTables::fluid_only() {
 const std::vector<std::string>& SceneTables::particles_only() {
   static const std::vector<std::string> tables{"particles", "material", "drying", "heat_transfer",
                                                "mass_transfer", "integrator", "dem", "prescribed_gas",
-                                               "contact", "contact_heat", "drag", "walls", "insertion",
+                                               "contact", "contact_heat", "cohesion", "drag", "walls", "insertion",
                                                "outlets", "liquid_bridge", "zones",
                                                "particle_output"};
   return tables;

@@ -155,6 +155,7 @@ void CellGrid::build_pairs(const ParticleArrays& p, const Domain& domain, double
   out.image.resize(total);
   out.history.assign(total * static_cast<std::size_t>(out.stride), 0.0);
   if (out.keep_normal_force) out.normal_force.assign(total, 0.0);
+  if (out.keep_bridges) out.bridge.assign(total, 0.0);
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::int64_t c = 0; c < ncell; ++c) {
     visit(c, [&](std::int32_t i, std::int32_t j, std::uint8_t img) {
@@ -193,6 +194,7 @@ void carry_pair_history(const PairList& old, const std::vector<std::int32_t>& ol
       if (q < 0) continue;
       const double* src = &old.history[static_cast<std::size_t>(q) * stride];
       for (std::size_t h = 0; h < stride; ++h) dst[h] = h < 3 ? sign * src[h] : src[h];
+      if (fresh.keep_bridges) fresh.bridge[static_cast<std::size_t>(k)] = old.bridge[static_cast<std::size_t>(q)];
     }
   }
 }
@@ -210,6 +212,7 @@ void carry_wall_history(const WallList& old, const std::vector<std::int32_t>& ol
         const auto qq = static_cast<std::size_t>(q);
         if (old.wall[qq] != fresh.wall[kk] || old.element[qq] != fresh.element[kk]) continue;
         std::copy_n(&old.history[qq * stride], stride, &fresh.history[kk * stride]);
+        if (fresh.keep_bridges) fresh.bridge[kk] = old.bridge[qq];
         break;
       }
     }

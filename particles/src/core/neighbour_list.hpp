@@ -27,6 +27,9 @@ struct PairList {
   /// Elastic normal force of each pair in this step [N]; filled only when contact heat needs it.
   Array<double> normal_force;
   bool keep_normal_force = false;
+  /// Liquid volume of each pair's bridge [m3] (0: none); only with cohesion (`keep_bridges`).
+  Array<double> bridge;
+  bool keep_bridges = false;
   int stride = 3;
 
   [[nodiscard]] std::size_t size() const noexcept { return partner.size(); }
@@ -41,6 +44,8 @@ struct WallList {
   Array<double> history;
   Array<double> normal_force;  // elastic normal force of each contact in this step [N]
   bool keep_normal_force = false;
+  Array<double> bridge;  // liquid volume of each candidate's bridge [m3] (0: none), with cohesion only
+  bool keep_bridges = false;
   int stride = 3;
 
   [[nodiscard]] std::size_t size() const noexcept { return wall.size(); }

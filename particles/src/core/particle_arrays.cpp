@@ -13,6 +13,7 @@ void for_each_array(A& a, F&& f) {
   f(a.fx); f(a.fy); f(a.fz); f(a.tx); f(a.ty); f(a.tz); f(a.ex); f(a.ey); f(a.ez);
   f(a.radius); f(a.mass); f(a.inv_mass); f(a.inv_inertia); f(a.temperature); f(a.heat_J);
   f(a.id); f(a.ext);
+  if (a.liquid) { f(a.surface_water_kg); f(a.bridges); }
 }
 
 }  // namespace

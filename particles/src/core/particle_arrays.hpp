@@ -28,6 +28,10 @@ struct ParticleArrays {
   Array<double> heat_J;      // contact and wall heat received since the window began [J]
   Array<std::int64_t> id;    // persistent particle id (never reused)
   Array<std::int32_t> ext;   // external index of each slot
+  // Only with cohesion from the particles' surface water (`liquid`; empty otherwise):
+  Array<double> surface_water_kg;  // the particle's surface (constant-rate) water [kg]
+  Array<std::int32_t> bridges;     // liquid bridges it holds in this step
+  bool liquid = false;
 
   [[nodiscard]] std::size_t size() const noexcept { return x.size(); }
   [[nodiscard]] Vec3 position(std::size_t s) const noexcept { return {x[s], y[s], z[s]}; }

@@ -27,6 +27,37 @@ DemSystem::~DemSystem() = default;
 DemSystem::DemSystem(DemSystem&&) noexcept = default;
 DemSystem& DemSystem::operator=(DemSystem&&) noexcept = default;
 
+void DemSystem::set_cohesion(std::unique_ptr<cohesion::CohesionModel> model) {
+  cohesion_ = std::move(model);
+  const bool on = cohesion_ != nullptr;
+  for (auto* l : {&pairs_, &old_pairs_}) l->keep_bridges = on;
+  for (auto* l : {&wall_list_, &old_wall_list_}) l->keep_bridges = on;
+  p_.liquid = on && cohesion_->liquid().from_surface_water;
+  p_.surface_water_kg.assign(p_.liquid ? p_.size() : 0, 0.0);
+  p_.bridges.assign(p_.liquid ? p_.size() : 0, 0);
+  needs_rebuild_ = true;
+}
+
+void DemSystem::set_surface_water(std::size_t i, double kg) {
+  p_.surface_water_kg[slot(i)] = kg;
+  if (kg > reach_water_kg_) needs_rebuild_ = true;  // its bridges may reach beyond the lists
+}
+
+double DemSystem::bridge_liquid_kg() const {
+  if (!cohesion_) return 0.0;
+  double v = 0;
+  for (double b : pairs_.bridge) v += b;
+  for (double b : wall_list_.bridge) v += b;
+  return v * cohesion_->liquid().density_kg_per_m3;
+}
+
+double DemSystem::list_reach_m(double r_max) {
+  if (!cohesion_) return 0.0;
+  reach_water_kg_ = 0;
+  for (double w : p_.surface_water_kg) reach_water_kg_ = std::max(reach_water_kg_, w);
+  return cohesion_->max_rupture_distance_m(r_max, reach_water_kg_);
+}
+
 void DemSystem::set_threads(int threads) {
   threads_ = std::max(1, threads);
   omp_set_num_threads(threads_);
@@ -146,14 +177,15 @@ void DemSystem::rebuild() {
     auto& c = d == 0 ? p_.x : (d == 1 ? p_.y : p_.z);
     for (double& v : c) v = dom.wrap(v, d);
   }
-  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + skin_);
+  reach_ = list_reach_m(r_max);
+  const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + skin_ + reach_);
   std::vector<std::int32_t> old_of_new(n);
   for (std::size_t k = 0; k < n; ++k) old_of_new[k] = build_slot_[static_cast<std::size_t>(order[k])];
   p_.permute(order);
   for (std::size_t s = 0; s < n; ++s) slot_of_ext_[static_cast<std::size_t>(p_.ext[s])] = static_cast<std::int32_t>(s);
 
   std::swap(old_pairs_, pairs_);
-  grid_.build_pairs(p_, dom, skin_, pairs_);
+  grid_.build_pairs(p_, dom, skin_ + reach_, pairs_);
   carry_pair_history(old_pairs_, old_of_new, pairs_);
 
   std::swap(old_wall_list_, wall_list_);
@@ -165,7 +197,7 @@ void DemSystem::rebuild() {
   for (std::size_t s = 0; s < n; ++s) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       found.clear();
-      walls_[w]->candidates(p_.position(s), p_.radius[s] + skin_, found);
+      walls_[w]->candidates(p_.position(s), p_.radius[s] + skin_ + reach_, found);
       for (std::int32_t e : found) {
         wl.wall.push_back(static_cast<std::int16_t>(w));
         wl.element.push_back(e);
@@ -175,6 +207,7 @@ void DemSystem::rebuild() {
   }
   wl.history.assign(wl.size() * static_cast<std::size_t>(wl.stride), 0.0);
   if (wl.keep_normal_force) wl.normal_force.assign(wl.size(), 0.0);
+  if (wl.keep_bridges) wl.bridge.assign(wl.size(), 0.0);
   carry_wall_history(old_wall_list_, old_of_new, wl);
   wall_geometry_.assign(wl.size(), WallContactPoint{});
 
@@ -199,6 +232,8 @@ void DemSystem::force_pass(bool kick_after) {
   PairContext pc{p_, pairs_, settings_.domain, buffers_, dt};
   WallContext wc{p_, wall_list_, wall_geometry_, dt};
   const int ranges = threads_;
+  // With bridges the kick waits for their forces (the bridge pass runs after the parallel region).
+  const bool kick_inside = kick_after && !cohesion_;
   // One parallel region and one barrier per force evaluation (the machine may be shared): wall
   // geometry and the pair ranges, then per slot chunk the buffers, the wall forces and the kick.
 #pragma omp parallel num_threads(threads_)
@@ -210,7 +245,7 @@ void DemSystem::force_pass(bool kick_after) {
 #pragma omp barrier
     buffers_.reduce(p_, s0, s1);
     if (!walls_.empty()) contact_->wall_forces(wc, s0, s1);
-    if (kick_after) {
+    if (kick_inside) {
       for (std::int64_t s = s0; s < s1; ++s) {
         const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
         p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
@@ -219,6 +254,17 @@ void DemSystem::force_pass(bool kick_after) {
     }
   }
   for (auto& b : buffers_.extra) { b.lo = 0; b.hi = -1; }
+  if (cohesion_) {
+    cohesion_pass();
+    if (kick_after) {
+#pragma omp parallel for schedule(static) num_threads(threads_)
+      for (std::int64_t s = 0; s < n; ++s) {
+        const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
+        p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
+        p_.wx[s] += h * p_.tx[s] * ii; p_.wy[s] += h * p_.ty[s] * ii; p_.wz[s] += h * p_.tz[s] * ii;
+      }
+    }
+  }
   if (heat_ && kick_after) heat_pass();  // heat belongs to the step; the start-up evaluation books none
 }
 
@@ -237,6 +283,11 @@ void DemSystem::wall_geometry(std::int64_t s0, std::int64_t s1) {
       k = e;
     }
   }
+}
+
+void DemSystem::cohesion_pass() {
+  cohesion::BridgeContext c{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, bridge_stats_};
+  cohesion_->bridge_forces(c);
 }
 
 void DemSystem::heat_pass() {
@@ -316,6 +367,7 @@ double DemSystem::bytes_per_particle() const {
                         &a.temperature, &a.heat_J, &x0_, &y0_, &z0_})
     b += bytes(*v);
   b += bytes(a.id) + bytes(a.ext) + bytes(slot_of_ext_) + bytes(build_slot_);
+  b += bytes(a.surface_water_kg) + bytes(a.bridges) + 2 * (bytes(pairs_.bridge) + bytes(wall_list_.bridge));
   // Lists count twice: a rebuild holds the old list (for the history) beside the new one.
   const auto& l = pairs_;
   b += 2 * (bytes(l.offset) + bytes(l.partner) + bytes(l.image) + bytes(l.history) + bytes(l.normal_force));
@@ -348,6 +400,14 @@ void DemSystem::restore(State s, bool keep_lists) {
   p_ = std::move(s.particles);
   pairs_ = std::move(s.pairs);
   wall_list_ = std::move(s.wall_list);
+  if (cohesion_) {  // a restart file holds the bridges (empty ones: none were saved)
+    pairs_.keep_bridges = wall_list_.keep_bridges = true;
+    pairs_.bridge.resize(pairs_.size(), 0.0);
+    wall_list_.bridge.resize(wall_list_.size(), 0.0);
+    p_.liquid = cohesion_->liquid().from_surface_water;
+    p_.surface_water_kg.resize(p_.liquid ? p_.size() : 0, 0.0);
+    p_.bridges.resize(p_.liquid ? p_.size() : 0, 0);
+  }
   time_ = s.time;
   steps_ = s.steps;
   next_id_ = s.next_id;

@@ -19,6 +19,7 @@
 #include <memory>
 #include <vector>
 
+#include "cohesion/cohesion_model.hpp"
 #include "contact/contact_model.hpp"
 #include "contact_heat/contact_heat_model.hpp"
 #include "dem/dem_settings.hpp"
@@ -43,6 +44,20 @@ class DemSystem {
   ~DemSystem();
   DemSystem(DemSystem&&) noexcept;
   DemSystem& operator=(DemSystem&&) noexcept;
+
+  /// Liquid bridges ([cohesion]); without a call none are computed. Lists then reach the largest
+  /// rupture distance beyond contact.
+  void set_cohesion(std::unique_ptr<cohesion::CohesionModel> model);
+  [[nodiscard]] bool has_cohesion() const noexcept { return cohesion_ != nullptr; }
+  /// Surface water of particle i [kg], the liquid its bridges hold (cohesion with liquid =
+  /// "surface_water"; set after each window from ThermalCore).
+  void set_surface_water(std::size_t i, double kg);
+  /// The bridges of the last step (all zero without cohesion).
+  [[nodiscard]] const cohesion::BridgeStats& bridge_stats() const noexcept { return bridge_stats_; }
+  /// Liquid held in bridges now [kg]: the sum of their volumes times the liquid density.
+  [[nodiscard]] double bridge_liquid_kg() const;
+  /// Bridges particle i holds now (surface-water cohesion only).
+  [[nodiscard]] int bridges(std::size_t i) const { return p_.bridges[slot(i)]; }
 
   /// OpenMP threads of the force loops (results are identical for a fixed count).
   void set_threads(int threads);
@@ -138,12 +153,18 @@ class DemSystem {
   void force_pass(bool kick_after);  // contact, wall and heat forces (+ the closing half kick)
   void wall_geometry(std::int64_t s0, std::int64_t s1);
   void heat_pass();
+  void cohesion_pass();
+  [[nodiscard]] double list_reach_m(double r_max);
 
   DemSettings settings_;
   std::unique_ptr<contact::ContactModel> contact_;
   std::vector<std::unique_ptr<walls::Wall>> walls_;
   std::unique_ptr<contact_heat::ContactHeatModel> heat_;
   std::vector<const walls::WallThermal*> wall_thermal_;
+  std::unique_ptr<cohesion::CohesionModel> cohesion_;
+  cohesion::BridgeStats bridge_stats_;
+  double reach_ = 0;           // lists reach this far beyond contact (largest rupture distance) [m]
+  double reach_water_kg_ = 0;  // the largest surface water reach_ was computed for [kg]
 
   ParticleArrays p_;
   std::vector<std::int32_t> slot_of_ext_;

@@ -251,6 +251,7 @@ void CoupledParticles::insert(double t, double dt, const std::function<void(std:
         append_inserted(*thermal, {2 * sys.radius(i), sys.temperature(i), ins->start().moisture_dry_basis},
                         ins->start().moisture_where);
         sys.set_mass_radius(i, thermal->mass_kg(i), 0.5 * thermal->diameter_m()[i]);
+        if (sys.has_cohesion()) dem::set_bridge_liquid(sys, *thermal, i);
       }
     added(a.front(), a.size());
   }
@@ -276,6 +277,7 @@ void CoupledParticles::sync_dem() {
   for (std::size_t i = 0; i < sys.size(); ++i) {
     sys.set_temperature(i, T[i]);
     sys.set_mass_radius(i, thermal->mass_kg(i), 0.5 * thermal->diameter_m()[i]);
+    if (sys.has_cohesion()) dem::set_bridge_liquid(sys, *thermal, i);
   }
 }
 

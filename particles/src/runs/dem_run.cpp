@@ -122,6 +122,9 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   scene.check_unread(SceneTables::fluid_only());
   auto& sys = *d.system;
   if (options.threads > 0) sys.set_threads(options.threads);
+  if (sys.arrays().liquid)
+    scene.table("cohesion").fail("liquid", "\"surface_water\" bridges need a run that dries the particles (a "
+                                           "coupled run); the dem mode has no gas: use liquid = \"fixed\"");
   const double dt = sys.settings().time_step_s;
   const long steps_per_window = dem_steps_per_window(scene, run.window_s, dt);
 

@@ -1,5 +1,6 @@
 #include "runs/dem_scene.hpp"
 
+#include "cohesion/registry.hpp"
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
 #include "kiln/scene/quantities.hpp"
@@ -14,6 +15,10 @@ std::vector<std::size_t> DemScene::insert(double t, double dt) {
     added.insert(added.end(), a.begin(), a.end());
   }
   return added;
+}
+
+void set_bridge_liquid(DemSystem& sys, const ThermalCore& thermal, std::size_t i) {
+  if (sys.arrays().liquid) sys.set_surface_water(i, thermal.surface_water_kg(i));
 }
 
 DemScene build_dem_scene(const SceneFile& scene) {
@@ -62,6 +67,14 @@ DemScene build_dem_scene(const SceneFile& scene) {
   }
   d.outlets = outlets::outlets_from_scene(scene);
   d.system = std::make_unique<DemSystem>(settings, std::move(contact), std::move(walls), std::move(heat));
+  if (scene.has("cohesion")) {
+    const auto table = scene.table("cohesion");
+    auto model = select<cohesion::CohesionModel>(cohesion::cohesion_models(), "cohesion", table);
+    if (model->liquid().from_surface_water && !scene.has("drying"))
+      table.fail("liquid", "\"surface_water\" bridges hold the particles' surface water: it needs [drying] (or "
+                           "liquid = \"fixed\" with liquid_volume_percent)");
+    d.system->set_cohesion(std::move(model));
+  }
   for (const auto& ins : d.inserters) ins->check_walls(d.system->walls());
   return d;
 }

@@ -9,6 +9,7 @@
 #include "insertion/insertion.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "outlets/outlet.hpp"
+#include "thermal/thermal_core.hpp"
 
 namespace kiln::particles::dem {
 
@@ -26,5 +27,8 @@ struct DemScene {
 };
 
 DemScene build_dem_scene(const SceneFile& scene);
+
+/// Hands particle i's surface water to its bridges (cohesion with liquid = "surface_water").
+void set_bridge_liquid(DemSystem& sys, const ThermalCore& thermal, std::size_t i);
 
 }  // namespace kiln::particles::dem

@@ -1,5 +1,6 @@
 #include "runs/model_catalogue.hpp"
 
+#include "cohesion/registry.hpp"
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
 #include "drag/drag_law.hpp"
@@ -23,6 +24,7 @@ std::string model_catalogue_markdown() {
   out += describe_family(walls::wall_types(), "DEM walls (`type = ...`)", "[walls]");
   out += describe_family(insertion::insertion_types(), "DEM insertion (`type = ...`)", "[insertion]");
   out += describe_family(contact_heat::contact_heat_models(), "Contact heat", "contact_heat");
+  out += describe_family(cohesion::cohesion_models(), "DEM cohesion (liquid bridges)", "cohesion");
   out += describe_family(Distribution::kinds(), "Per-particle property distributions (any number drawn per particle)",
                          "particles.diameter_m", "distribution");
   return out;

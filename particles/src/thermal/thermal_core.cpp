@@ -315,6 +315,14 @@ Regime ThermalCore::regime(std::size_t i) const {
   return Regime::wet_surface;
 }
 
+double ThermalCore::surface_water_kg(std::size_t i) const {
+  const auto& im = *impl_;
+  if (!im.layout.drying || im.evaporated(i) || im.dry[i]) return 0.0;
+  const double m = std::max(im.moisture_of(i), 0.0);
+  if (!im.models.drying->has_falling_rate()) return m;
+  return std::max(m - im.constants.critical_moisture_kg[i], 0.0);
+}
+
 std::vector<ThermalCore::HeldArray> ThermalCore::arrays() const { return impl_->arrays(); }
 
 double ThermalCore::bytes_per_particle() const {

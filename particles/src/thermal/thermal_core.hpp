@@ -76,6 +76,9 @@ class ThermalCore {
   /// Total mass (solid + liquid) of particle i [kg]; the DEM reads it after each window.
   [[nodiscard]] double mass_kg(std::size_t i) const;
   [[nodiscard]] Regime regime(std::size_t i) const;
+  /// Water on the surface of particle i [kg]: what lies above the critical moisture (all of it for a
+  /// model without a falling rate), the constant-rate period's water; 0 without drying or when dry.
+  [[nodiscard]] double surface_water_kg(std::size_t i) const;
   /// True for a pure droplet (no solids) whose water has all evaporated: it holds no mass, enthalpy
   /// or diameter and exchanges nothing more (no gas film, no capacity). It keeps its slot, so that
   /// fixed populations keep their order (droplets never move: the DEM needs solids), and shows the
