@@ -4,6 +4,13 @@
 // common_materials.in. Starts from the particles LIGGGHTS settled (bed.dump, from dump_bed.in).
 //
 //   dem_bed_bench --bed bed.dump [--threads 1] [--steps 5000] [--warmup 200] [--scale 1.0] [--rolling cdt|none]
+//                 [--cohesion none|liquid_bridge_mikami|liquid_bridge_willett] [--liquid fixed|surface_water]
+//                 [--liquid-percent 0.1] [--viscosity 1.002e-3]
+//
+// --bed lattice builds the same 18,000 spheres (6 mm, 1000 kg/m3) on a touching simple-cubic lattice
+// (100 x 4 x 45) instead, when LIGGGHTS' settled bed is not at hand. --cohesion adds liquid bridges
+// (theta 30 deg, water) of liquid_percent % of the particle volume: a fixed volume, or the same
+// amount given to every particle as surface water (bridges share it).
 //
 // --scale f cuts (f < 1) or tiles (f > 1) the bed along x, keeping its depth and density, so the
 // particle count grows with f at constant environment per particle (scaling runs). Tiles are exact
@@ -23,6 +30,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "cohesion/registry.hpp"
 #include "contact/registry.hpp"
 #include "dem/dem_system.hpp"
 #include "kiln/scene/scene_file.hpp"
@@ -51,6 +59,22 @@ std::vector<BedParticle> read_dump(const std::string& file) {
   return bed;
 }
 
+// 18,000 spheres of the peer bed (r = 3 mm, rho = 1000 kg/m3) on a simple-cubic lattice, touching.
+std::vector<BedParticle> lattice_bed() {
+  const double r = 0.003, m = 1000.0 * 4.0 / 3.0 * M_PI * r * r * r, a = 2 * r * (1 - 1e-6);
+  std::vector<BedParticle> bed;
+  for (int k = 0; k < 45; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 100; ++i) {
+        BedParticle p;
+        p.x = {r + i * a, r + j * 0.006, r * (1 - 1e-6) + k * a};
+        p.r = r;
+        p.m = m;
+        bed.push_back(p);
+      }
+  return bed;
+}
+
 std::string arg(int argc, char** argv, const std::string& key, const std::string& fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (argv[i] == key) return argv[i + 1];
@@ -62,7 +86,12 @@ std::string arg(int argc, char** argv, const std::string& key, const std::string
 int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::warn);  // figures go to stdout, nothing else
   try {
-    const auto bed = read_dump(arg(argc, argv, "--bed", "bed.dump"));
+    const std::string bed_file = arg(argc, argv, "--bed", "bed.dump");
+    const auto bed = bed_file == "lattice" ? lattice_bed() : read_dump(bed_file);
+    const std::string cohesion = arg(argc, argv, "--cohesion", "none");
+    const std::string liquid = arg(argc, argv, "--liquid", "fixed");
+    const double liquid_percent = std::stod(arg(argc, argv, "--liquid-percent", "0.1"));
+    const std::string viscosity = arg(argc, argv, "--viscosity", "1.002e-3");
     const int threads = std::stoi(arg(argc, argv, "--threads", "1"));
     const int steps = std::stoi(arg(argc, argv, "--steps", "5000"));
     const int warmup = std::stoi(arg(argc, argv, "--warmup", "200"));
@@ -95,6 +124,14 @@ int main(int argc, char** argv) {
     }
     dem::DemSystem system(s, std::move(contact), std::move(walls));
     system.set_threads(threads);
+    if (cohesion != "none") {
+      const auto wet = kiln::SceneFile::parse(
+          "[cohesion]\nmodel = \"" + cohesion + "\"\nliquid = \"" + liquid + "\"\ncontact_angle_rad = 0.5236\nliquid_viscosity_Pa_s = " + viscosity + "\n" +
+              (liquid == "fixed" ? "liquid_volume_percent = " + std::to_string(liquid_percent) + "\n" : ""),
+          "bench.toml");
+      system.set_cohesion(kiln::select<kiln::particles::cohesion::CohesionModel>(
+          kiln::particles::cohesion::cohesion_models(), "cohesion", wet.table("cohesion")));
+    }
     const int tiles = static_cast<int>(std::ceil(scale));
     for (int t = 0; t < tiles; ++t)
       for (const auto& p : bed) {
@@ -102,6 +139,11 @@ int main(int argc, char** argv) {
         if (scale < 1 && x + p.r > width) continue;  // a cut keeps the particles wholly inside
         if (x >= width) continue;
         system.add({{x, p.x.y, p.x.z}, p.v, p.w, p.r, p.m});
+      }
+    if (cohesion != "none" && liquid == "surface_water")
+      for (std::size_t i = 0; i < system.size(); ++i) {
+        const double r = system.radius(i);
+        system.set_surface_water(i, liquid_percent / 100.0 * 4.0 / 3.0 * M_PI * r * r * r * 998.2);
       }
     for (int k = 0; k < warmup; ++k) system.step();
     const auto rebuilds0 = system.rebuilds();
@@ -113,6 +155,9 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(system.size());
     double zmax = 0;
     for (std::size_t i = 0; i < system.size(); ++i) zmax = std::max(zmax, system.position(i).z);
+    const auto& bridges = system.bridge_stats();
+    std::printf("cohesion=%s liquid=%s pair_bridges=%lld wall_bridges=%lld ", cohesion.c_str(), liquid.c_str(),
+                static_cast<long long>(bridges.pair_bridges), static_cast<long long>(bridges.wall_bridges));
     std::printf("code=kiln threads=%d particles=%zu steps=%d loop_s=%.4f ms_per_step=%.4f "
                 "particle_steps_per_s=%.4e ns_per_particle_step=%.2f cpu_s=%.4f cpu_ns_per_particle_step=%.2f "
                 "bytes_per_particle=%.0f contacts=%zu "

@@ -48,16 +48,20 @@ struct BridgeContext {
   const dem::Domain& domain;
   dem::WallList& walls;
   const std::vector<dem::WallContactPoint>& geometry;  // one per wall candidate of this step
-  BridgeStats& stats;
 };
 
-class CohesionModel {
+/// The pair bridges act inside the contact loop (PairForceHook: they share its geometry, memory
+/// traffic and threads), the wall bridges after the wall contacts of each slot range.
+class CohesionModel : public dem::PairForceHook {
  public:
   explicit CohesionModel(const Params& p) : liquid_(BridgeLiquid::from_scene(p)) {}
-  virtual ~CohesionModel() = default;
-  /// Forms, keeps and ruptures the bridges of every listed pair and wall candidate and adds their
-  /// capillary and viscous forces and torques (serial: the pass is light beside the contact loops).
-  virtual void bridge_forces(BridgeContext& c) const = 0;
+  /// Before a step's force loops (serial): state for `ranges` owner ranges; with surface water also
+  /// which bridges exist and how many each particle holds (needs this step's wall geometry).
+  virtual void begin_step(BridgeContext& c, int ranges) const = 0;
+  /// Bridges of the wall candidates of slots [s0, s1), with the state of range `range`.
+  virtual void wall_bridges(BridgeContext& c, std::int64_t s0, std::int64_t s1, int range) const = 0;
+  /// The bridges of the last step.
+  [[nodiscard]] virtual BridgeStats stats() const = 0;
   [[nodiscard]] const BridgeLiquid& liquid() const noexcept { return liquid_; }
   /// Largest rupture distance of any bridge among particles up to `max_radius_m` holding up to
   /// `max_surface_water_kg` of surface water [m]: how far the neighbour lists must reach beyond contact.

@@ -7,34 +7,35 @@
 namespace kiln::particles::cohesion {
 
 /// Mikami, Kamiya & Horio 1998 regression (seed eq. 10-16), with its own coefficients between two
-/// particles and between a particle and a wall. The coefficients depend only on V / R^3: the last
-/// ones are kept (a fixed-volume bed of equal spheres computes them once).
+/// particles and between a particle and a wall. The coefficients and the force at contact depend only
+/// on R and V: those of the last bridge are kept (a fixed-volume bed of equal spheres computes them
+/// once, and its touching bridges need no exponential).
 struct MikamiLaw {
   double surface_tension = 0, theta = 0;
   explicit MikamiLaw(const BridgeLiquid& l) : surface_tension(l.surface_tension_N_per_m), theta(l.contact_angle_rad) {}
 
-  double pair(double radius_m, double separation_m, double volume_m3) const {
-    return mikami_force(coefficients(pair_, volume_m3 / (radius_m * radius_m * radius_m), false), radius_m,
-                        separation_m, surface_tension);
+  struct Cache {
+    double radius = -1, volume = -1, at_contact = 0;
+    MikamiCoefficients k;
+  };
+  double pair(Cache& c, double radius_m, double separation_m, double volume_m3) const {
+    return force(c, radius_m, separation_m, volume_m3, false);
   }
-  double wall(double radius_m, double separation_m, double volume_m3) const {
-    return mikami_force(coefficients(wall_, volume_m3 / (radius_m * radius_m * radius_m), true), radius_m,
-                        separation_m, surface_tension);
+  double wall(Cache& c, double radius_m, double separation_m, double volume_m3) const {
+    return force(c, radius_m, separation_m, volume_m3, true);
   }
 
  private:
-  struct Cache {
-    double v_hat = -1;
-    MikamiCoefficients k;
-  };
-  const MikamiCoefficients& coefficients(Cache& c, double v_hat, bool wall) const {
-    if (v_hat != c.v_hat) {
+  double force(Cache& c, double radius_m, double separation_m, double volume_m3, bool wall) const {
+    if (radius_m != c.radius || volume_m3 != c.volume) {
+      const double v_hat = volume_m3 / (radius_m * radius_m * radius_m);
       c.k = wall ? mikami_wall_coefficients(v_hat, theta) : mikami_pair_coefficients(v_hat, theta);
-      c.v_hat = v_hat;
+      c.radius = radius_m;
+      c.volume = volume_m3;
+      c.at_contact = mikami_force(c.k, radius_m, 0.0, surface_tension);
     }
-    return c.k;
+    return separation_m <= 0 ? c.at_contact : mikami_force(c.k, radius_m, separation_m, surface_tension);
   }
-  mutable Cache pair_, wall_;  // the bridge pass is serial
 };
 
 /// Willett et al. 2000 closed form; a wall is the plane limit of the harmonic-mean radius, 2 R.
@@ -42,10 +43,11 @@ struct WillettLaw {
   double surface_tension = 0, theta = 0;
   explicit WillettLaw(const BridgeLiquid& l) : surface_tension(l.surface_tension_N_per_m), theta(l.contact_angle_rad) {}
 
-  double pair(double radius_m, double separation_m, double volume_m3) const {
+  struct Cache {};
+  double pair(Cache&, double radius_m, double separation_m, double volume_m3) const {
     return willett_force(radius_m, separation_m, volume_m3, surface_tension, theta);
   }
-  double wall(double radius_m, double separation_m, double volume_m3) const {
+  double wall(Cache&, double radius_m, double separation_m, double volume_m3) const {
     return willett_force(2.0 * radius_m, separation_m, volume_m3, surface_tension, theta);
   }
 };

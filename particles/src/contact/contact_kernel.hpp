@@ -51,6 +51,7 @@ void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c, int q) {
   const auto& split = c.buffers.split;
   const int t = q;
   const bool keep_fn = L.keep_normal_force;
+  const dem::PairForceHook* hook = c.hook;
   double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
   double *tx = p.tx.data(), *ty = p.ty.data(), *tz = p.tz.data();
   dem::ForceBuffers::Buffer* buf = nullptr;
@@ -77,10 +78,11 @@ void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c, int q) {
       }
       const double rj = p.radius[j], rsum = ri + rj, r2 = dx * dx + dy * dy + dz * dz;
       double* hist = &L.history[kk * stride];
-      if (r2 >= rsum * rsum) {
+      const bool apart = r2 >= rsum * rsum;
+      if (apart) {
         for (std::size_t h = 0; h < stride; ++h) hist[h] = 0.0;
         if (keep_fn) L.normal_force[kk] = 0.0;
-        continue;
+        if (!hook || L.bridge[kk] <= 0) continue;  // a liquid bridge may hold a separated pair
       }
       const double inv_r = 1.0 / std::sqrt(r2), d = r2 * inv_r;
       const Vec3 n{dx * inv_r, dy * inv_r, dz * inv_r};
@@ -93,10 +95,12 @@ void pair_loop(const Law& law, const Friction& fr, dem::PairContext& c, int q) {
       const double inv = 1.0 / (rsum * msum);  // one division for R* and m*
       const double r_eff = ri * rj * msum * inv, m_eff = mi * mj * rsum * inv;
       double fn_el = 0;
-      const Vec3 f = resolve(law, fr.sliding, n, rsum - d, vc, r_eff, m_eff, c.dt, hist, fn_el);
+      Vec3 f{};
+      if (!apart) f = resolve(law, fr.sliding, n, rsum - d, vc, r_eff, m_eff, c.dt, hist, fn_el);
+      if (hook) f += hook->pair_force(p, L, {static_cast<std::size_t>(i), static_cast<std::size_t>(j), kk, n, d, vc, t});
       const Vec3 nxf = dem::cross(n, f);
       Vec3 tqi = (-arm_i) * nxf, tqj = (-arm_j) * nxf;
-      if (fr.rolling > 0) {  // rotary-drum seed eq. 17/19: mu_r Fn R* along the relative spin
+      if (fr.rolling > 0 && !apart) {  // rotary-drum seed eq. 17/19: mu_r Fn R* along the relative spin
         const Vec3 wr = wi - wj;
         const double wm2 = dem::dot(wr, wr);
         if (wm2 > 0) {

@@ -38,12 +38,32 @@ struct WallContactPoint {
   bool touching = false;
 };
 
+/// One listed pair as the contact loop hands it to a PairForceHook.
+struct HookedPair {
+  std::size_t i, j, k;  // owner slot, partner slot, pair index
+  Vec3 n;               // unit vector from j to i
+  double distance;      // centre distance [m]
+  Vec3 vc;              // velocity of i relative to j at the contact point [m/s]
+  int range;            // owner range of the loop (ForceBuffers::split), for per-range state
+};
+
+/// Forces that another model adds to listed pairs inside the contact loop (cohesion's liquid
+/// bridges), so that they share its geometry, memory traffic and threads: called for every touching
+/// pair and for every separated pair that holds a bridge (PairList::bridge > 0).
+class PairForceHook {
+ public:
+  virtual ~PairForceHook() = default;
+  /// Force on particle i (the opposite acts on j) at the contact point [N].
+  virtual Vec3 pair_force(const ParticleArrays& p, PairList& pairs, const HookedPair& pair) const = 0;
+};
+
 struct PairContext {
   ParticleArrays& p;
   PairList& pairs;
   const Domain& domain;
   ForceBuffers& buffers;
   double dt;
+  const PairForceHook* hook = nullptr;  // null: contact forces only
 };
 
 struct WallContext {

@@ -229,23 +229,29 @@ void DemSystem::force_pass(bool kick_after) {
     buffers_.resize(threads_, p_.size());
     buffers_.balance(pairs_);
   }
-  PairContext pc{p_, pairs_, settings_.domain, buffers_, dt};
+  PairContext pc{p_, pairs_, settings_.domain, buffers_, dt, cohesion_.get()};
   WallContext wc{p_, wall_list_, wall_geometry_, dt};
   const int ranges = threads_;
-  // With bridges the kick waits for their forces (the bridge pass runs after the parallel region).
-  const bool kick_inside = kick_after && !cohesion_;
+  cohesion::BridgeContext bc{p_, pairs_, settings_.domain, wall_list_, wall_geometry_};
+  // Surface-water bridges are counted before the loops, from this step's wall geometry.
+  const bool geometry_first = cohesion_ && cohesion_->liquid().from_surface_water && !walls_.empty();
+  if (geometry_first) wall_geometry(0, n);
+  if (cohesion_) cohesion_->begin_step(bc, ranges);
   // One parallel region and one barrier per force evaluation (the machine may be shared): wall
   // geometry and the pair ranges, then per slot chunk the buffers, the wall forces and the kick.
 #pragma omp parallel num_threads(threads_)
   {
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
     const std::int64_t s0 = n * t / nt, s1 = n * (t + 1) / nt;
-    if (!walls_.empty()) wall_geometry(s0, s1);
+    if (!walls_.empty() && !geometry_first) wall_geometry(s0, s1);
     for (int q = t; q < ranges; q += nt) contact_->pair_forces(pc, q);
 #pragma omp barrier
     buffers_.reduce(p_, s0, s1);
-    if (!walls_.empty()) contact_->wall_forces(wc, s0, s1);
-    if (kick_inside) {
+    if (!walls_.empty()) {
+      contact_->wall_forces(wc, s0, s1);
+      if (cohesion_) cohesion_->wall_bridges(bc, s0, s1, t);
+    }
+    if (kick_after) {
       for (std::int64_t s = s0; s < s1; ++s) {
         const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
         p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
@@ -254,17 +260,7 @@ void DemSystem::force_pass(bool kick_after) {
     }
   }
   for (auto& b : buffers_.extra) { b.lo = 0; b.hi = -1; }
-  if (cohesion_) {
-    cohesion_pass();
-    if (kick_after) {
-#pragma omp parallel for schedule(static) num_threads(threads_)
-      for (std::int64_t s = 0; s < n; ++s) {
-        const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
-        p_.vx[s] += h * p_.fx[s] * im; p_.vy[s] += h * p_.fy[s] * im; p_.vz[s] += h * p_.fz[s] * im;
-        p_.wx[s] += h * p_.tx[s] * ii; p_.wy[s] += h * p_.ty[s] * ii; p_.wz[s] += h * p_.tz[s] * ii;
-      }
-    }
-  }
+  if (cohesion_) bridge_stats_ = cohesion_->stats();
   if (heat_ && kick_after) heat_pass();  // heat belongs to the step; the start-up evaluation books none
 }
 
@@ -283,11 +279,6 @@ void DemSystem::wall_geometry(std::int64_t s0, std::int64_t s1) {
       k = e;
     }
   }
-}
-
-void DemSystem::cohesion_pass() {
-  cohesion::BridgeContext c{p_, pairs_, settings_.domain, wall_list_, wall_geometry_, bridge_stats_};
-  cohesion_->bridge_forces(c);
 }
 
 void DemSystem::heat_pass() {

@@ -153,7 +153,6 @@ class DemSystem {
   void force_pass(bool kick_after);  // contact, wall and heat forces (+ the closing half kick)
   void wall_geometry(std::int64_t s0, std::int64_t s1);
   void heat_pass();
-  void cohesion_pass();
   [[nodiscard]] double list_reach_m(double r_max);
 
   DemSettings settings_;
