@@ -80,6 +80,8 @@ void write_state(const h5::Group& root, const DemSystem::State& s, const Restart
     for (const auto& [name, v] : double_arrays(s.particles)) put(p, name, *v);
     put(p, "id", s.particles.id);
     put(p, "ext", widen(s.particles.ext));
+    put(p, "surface_water_kg", s.particles.surface_water_kg);  // surface-water cohesion only
+    put(p, "bridges", widen(s.particles.bridges));
     put(p, "build_slot", widen(s.build_slot));
     put(p, "x0", s.x0);
     put(p, "y0", s.y0);
@@ -93,6 +95,7 @@ void write_state(const h5::Group& root, const DemSystem::State& s, const Restart
     put(pl, "image", widen(s.pairs.image));
     put(pl, "history", s.pairs.history);
     put(pl, "normal_force", s.pairs.normal_force);
+    put(pl, "bridge", s.pairs.bridge);  // liquid bridges (cohesion only)
     const auto wl = root.create_group("walls");
     wl.set_attribute("stride", static_cast<std::int64_t>(s.wall_list.stride));
     wl.set_attribute("keep_normal_force", static_cast<std::int64_t>(s.wall_list.keep_normal_force));
@@ -101,6 +104,7 @@ void write_state(const h5::Group& root, const DemSystem::State& s, const Restart
     put(wl, "element", widen(s.wall_list.element));
     put(wl, "history", s.wall_list.history);
     put(wl, "normal_force", s.wall_list.normal_force);
+    put(wl, "bridge", s.wall_list.bridge);
     put(wl, "heat_out_J", s.wall_heat_out_J);
     const auto t = root.create_group("text");
     std::string keys;
@@ -123,6 +127,8 @@ DemSystem::State read_state(const h5::Group& root, RestartExtras& extras) {
   for (const auto& [name, v] : double_arrays(s.particles)) *v = get_array(p, name);
   s.particles.id = narrow<Array<std::int64_t>>(get_ints(p, "id"));
   s.particles.ext = narrow<Array<std::int32_t>>(get_ints(p, "ext"));
+  s.particles.surface_water_kg = get_array(p, "surface_water_kg");
+  s.particles.bridges = narrow<Array<std::int32_t>>(get_ints(p, "bridges"));
   s.build_slot = narrow<std::vector<std::int32_t>>(get_ints(p, "build_slot"));
   s.x0 = get_array(p, "x0");
   s.y0 = get_array(p, "y0");
@@ -136,6 +142,7 @@ DemSystem::State read_state(const h5::Group& root, RestartExtras& extras) {
   s.pairs.image = narrow<Array<std::uint8_t>>(get_ints(pl, "image"));
   s.pairs.history = get_array(pl, "history");
   s.pairs.normal_force = get_array(pl, "normal_force");
+  s.pairs.bridge = get_array(pl, "bridge");
   const auto wl = root.open_group("walls");
   s.wall_list.stride = static_cast<int>(wl.int_attribute("stride"));
   s.wall_list.keep_normal_force = wl.int_attribute("keep_normal_force") != 0;
@@ -144,6 +151,7 @@ DemSystem::State read_state(const h5::Group& root, RestartExtras& extras) {
   s.wall_list.element = narrow<Array<std::int32_t>>(get_ints(wl, "element"));
   s.wall_list.history = get_array(wl, "history");
   s.wall_list.normal_force = get_array(wl, "normal_force");
+  s.wall_list.bridge = get_array(wl, "bridge");
   s.wall_heat_out_J = get_doubles(wl, "heat_out_J");
   extras = {};
   const auto t = root.open_group("text");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <fmt/format.h>
 
@@ -13,6 +14,8 @@
 #include "support/drying_scene.hpp"
 #include "support/run_core.hpp"
 #include "kiln/properties/water.hpp"
+#include "kiln/testing/process.hpp"
+#include "runs/restart.hpp"
 #include "runs/thermal_ledger.hpp"
 
 namespace kiln::particles::dem {
@@ -154,6 +157,48 @@ TEST(BridgeWater, LiquidInBridgesIsTheBridgedShareAtEveryStep) {
   EXPECT_GE(most, 8);  // 4 pairs + 4 wall bridges (particle 3 is dry but its neighbours are wet)
   EXPECT_GT(ruptures_seen, 0);
   EXPECT_EQ(last_bridges, 0);
+}
+
+}  // namespace
+}  // namespace kiln::particles::dem
+
+namespace kiln::particles::dem {
+namespace {
+
+// A restart file carries the bridges (their volumes, the particles' surface water and bridge counts):
+// the continued run matches the uninterrupted one bit for bit.
+TEST(BridgeWater, RestartCarriesTheBridges) {
+  const double r = 1e-3;
+  auto build = [&] {
+    auto dem = std::make_unique<DemSystem>(testing::settings(1e-6), testing::soft_contact(), testing::floor_at(0.0));
+    dem->set_threads(1);
+    dem->set_cohesion(testing::cohesion_model(surface_water(0.7, "liquid_bridge_mikami")));
+    return dem;
+  };
+  auto a = build();
+  for (int k = 0; k < 3; ++k) {
+    a->add({{k * (2 * r - 1e-7), 0, r - 1e-7}, {0.05 * k, 0, 0.02 * k}, {}, r, 1e-3});
+    a->set_surface_water(static_cast<std::size_t>(k), 1e-9 * (k + 1));
+  }
+  for (int s = 0; s < 200; ++s) a->step();
+  const kiln::testing::TempDir dir;
+  write_restart(dir.path() / "restart.h5", a->state(), {});
+  a->request_rebuild();
+  RestartExtras extras;
+  auto b = build();
+  b->restore(read_restart(dir.path() / "restart.h5", extras));
+  ASSERT_GT(a->bridge_liquid_kg(), 0.0);
+  EXPECT_EQ(b->bridge_liquid_kg(), a->bridge_liquid_kg());
+  for (int s = 0; s < 1000; ++s) {
+    a->step();
+    b->step();
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a->position(i).x, b->position(i).x);
+    EXPECT_EQ(a->position(i).z, b->position(i).z);
+  }
+  EXPECT_EQ(a->bridge_liquid_kg(), b->bridge_liquid_kg());
+  EXPECT_EQ(a->bridge_stats().pair_bridges, b->bridge_stats().pair_bridges);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <string_view>
 #include <fmt/format.h>
 
 #include "cohesion_test_support.hpp"
@@ -159,6 +161,15 @@ TEST(LiquidBridge, ViscousForcesAgainstLubricationLimits) {
     std::printf("[oracle] s/R = %.3f: pair %.6e N (Reynolds %.6e), wall normal %.6e N (Brenner %.6e), "
                 "tangential %.6e N (Goldman-Cox-Brenner %.6e)\n",
                 s_over_r, -pair.dem.force(0).x, reynolds, dem.force(0).z, brenner, -dem.force(0).x, goldman);
+  }
+}
+
+TEST(LiquidBridge, EveryCohesionModelBuildsFromItsExample) {
+  std::set<std::string_view> names;
+  for (const auto& r : cohesion::cohesion_models()) {
+    EXPECT_TRUE(names.insert(r.name).second) << "duplicate " << r.name;
+    EXPECT_FALSE(r.reference.empty()) << r.name;
+    EXPECT_NE(testing::cohesion_model(std::string(r.example)), nullptr) << r.name;
   }
 }
 
