@@ -1,6 +1,7 @@
 #include "cohesion/cohesion_model.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "cohesion/liquid_bridge.hpp"
 #include "kiln/properties/water.hpp"
@@ -32,6 +33,13 @@ double CohesionModel::max_rupture_distance_m(double max_radius_m, double max_sur
                        ? 2.0 * liquid_.bridged_water_fraction * max_surface_water_kg / liquid_.density_kg_per_m3
                        : liquid_.volume_fraction * 4.0 / 3.0 * M_PI * std::pow(max_radius_m, 3);
   return rupture_distance(v, liquid_.contact_angle_rad);
+}
+
+double CohesionModel::viscous_time_step_s(double radius_m, double mass_kg) const {
+  if (liquid_.viscosity_Pa_s <= 0) return std::numeric_limits<double>::infinity();
+  const double c_wall = viscous_normal_coefficient(liquid_.viscosity_Pa_s, radius_m,
+                                                   liquid_.min_separation_ratio * radius_m);
+  return 2.0 * mass_kg / c_wall;
 }
 
 }  // namespace kiln::particles::cohesion

@@ -66,6 +66,10 @@ class CohesionModel : public dem::PairForceHook {
   /// Largest rupture distance of any bridge among particles up to `max_radius_m` holding up to
   /// `max_surface_water_kg` of surface water [m]: how far the neighbour lists must reach beyond contact.
   [[nodiscard]] double max_rupture_distance_m(double max_radius_m, double max_surface_water_kg) const;
+  /// Largest step that integrates the normal viscous force stably for a particle of this radius and
+  /// mass, 2 m* / c_n at H_min (c_n of seed eq. 18; the same for two equal spheres and for a sphere at a
+  /// wall: m r_ratio / (3 pi mu r)) [s]; infinite without viscosity.
+  [[nodiscard]] double viscous_time_step_s(double radius_m, double mass_kg) const;
 
  protected:
   BridgeLiquid liquid_;

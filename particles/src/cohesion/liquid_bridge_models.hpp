@@ -38,17 +38,21 @@ struct MikamiLaw {
   }
 };
 
-/// Willett et al. 2000 closed form; a wall is the plane limit of the harmonic-mean radius, 2 R.
+/// Willett et al. 2000 closed form; a wall is the plane limit of the harmonic-mean radius, 2 R. At
+/// contact (S+ = 0) the force is 2 pi R gamma cos(theta), taken without the square root.
 struct WillettLaw {
-  double surface_tension = 0, theta = 0;
-  explicit WillettLaw(const BridgeLiquid& l) : surface_tension(l.surface_tension_N_per_m), theta(l.contact_angle_rad) {}
+  double surface_tension = 0, theta = 0, at_contact_per_radius = 0;
+  explicit WillettLaw(const BridgeLiquid& l)
+      : surface_tension(l.surface_tension_N_per_m), theta(l.contact_angle_rad),
+        at_contact_per_radius(2.0 * M_PI * l.surface_tension_N_per_m * std::cos(l.contact_angle_rad)) {}
 
   struct Cache {};
   double pair(Cache&, double radius_m, double separation_m, double volume_m3) const {
+    if (separation_m <= 0) return at_contact_per_radius * radius_m;
     return willett_force(radius_m, separation_m, volume_m3, surface_tension, theta);
   }
-  double wall(Cache&, double radius_m, double separation_m, double volume_m3) const {
-    return willett_force(2.0 * radius_m, separation_m, volume_m3, surface_tension, theta);
+  double wall(Cache& c, double radius_m, double separation_m, double volume_m3) const {
+    return pair(c, 2.0 * radius_m, separation_m, volume_m3);
   }
 };
 

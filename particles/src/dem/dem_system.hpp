@@ -49,6 +49,7 @@ class DemSystem {
   /// rupture distance beyond contact.
   void set_cohesion(std::unique_ptr<cohesion::CohesionModel> model);
   [[nodiscard]] bool has_cohesion() const noexcept { return cohesion_ != nullptr; }
+  [[nodiscard]] const cohesion::CohesionModel* cohesion() const noexcept { return cohesion_.get(); }
   /// Surface water of particle i [kg], the liquid its bridges hold (cohesion with liquid =
   /// "surface_water"; set after each window from ThermalCore).
   void set_surface_water(std::size_t i, double kg);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -30,6 +31,20 @@ void DemStepCheck::operator()() {
     scene_.table("dem").fail("time_step_s", fmt::format("{} exceeds {:.0f}% of the critical step ({:.3e} s); reduce it or set "
                                                         "allow_large_time_step = true",
                                                         dt, 100 * sys_.settings().max_step_fraction, report.limit_s));
+  if (const auto* bridges = sys_.cohesion()) check_viscous_step(*bridges, dt);
+}
+
+// The lubrication force of a liquid bridge is a damper of c_n = 6 pi mu R_v^2 / H_min: explicit steps
+// above 2 m* / c_n amplify it (docs/dem.md, "Viscous forces").
+void DemStepCheck::check_viscous_step(const cohesion::CohesionModel& bridges, double dt) const {
+  double limit = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < sys_.size(); ++i) limit = std::min(limit, bridges.viscous_time_step_s(sys_.radius(i), sys_.mass(i)));
+  const double allowed = sys_.settings().max_step_fraction * limit;
+  if (dt <= allowed || sys_.settings().allow_large_time_step) return;
+  scene_.table("dem").fail("time_step_s", fmt::format("{} exceeds {:.0f}% of the viscous step of the liquid bridges ({:.3e} s, "
+                                                      "2 m / (6 pi mu R^2 / H_min)); reduce it, lower [cohesion] "
+                                                      "liquid_viscosity_Pa_s or raise min_separation_ratio",
+                                                      dt, 100 * sys_.settings().max_step_fraction, limit));
 }
 
 }  // namespace kiln::particles

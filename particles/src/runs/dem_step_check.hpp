@@ -16,6 +16,7 @@ class DemStepCheck {
   void operator()();
 
  private:
+  void check_viscous_step(const cohesion::CohesionModel& bridges, double dt) const;
   const SceneFile& scene_;
   const dem::DemSystem& sys_;
   bool checked_ = false;
