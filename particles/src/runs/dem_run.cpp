@@ -105,6 +105,14 @@ struct DemThermal {
   }
 };
 
+std::string bridge_columns(const dem::DemSystem& sys) {
+  if (!sys.has_cohesion()) return "";
+  const auto& b = sys.bridge_stats();
+  const auto n = b.pair_bridges + b.wall_bridges;
+  return fmt::format(",{},{},{:.6e}", b.pair_bridges, b.wall_bridges,
+                     n > 0 ? b.capillary_force_sum_N / static_cast<double>(n) : 0.0);
+}
+
 void insert(DemScene& d, DemThermal& thermal, double t, double dt) {
   for (auto& ins : d.inserters) {
     const auto added = ins->insert(*d.system, t, dt);
@@ -148,7 +156,9 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
   thermal.start_books(options.output_dir);
   dem::SnapshotWriter snapshots(options.output_dir);
   TextFile summary(options.output_dir / "dem_summary.csv", false);
-  summary.append("time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds\n");
+  // With [cohesion] three more columns: the bridges of the last step and their mean capillary force.
+  summary.append(std::string("time_s,particles,kinetic_energy_J,contacts,inserted_kg,left_kg,rebuilds") +
+                 (sys.has_cohesion() ? ",pair_bridges,wall_bridges,mean_capillary_force_N\n" : "\n"));
   auto write_outputs = [&] {
     std::vector<dem::SnapshotField> extra;
     if (thermal.core && thermal.core->has_drying()) {
@@ -158,8 +168,8 @@ int run_dem(const SceneFile& scene, const RunOptions& options) {
     double inserted = 0, left = 0;
     for (const auto& ins : d.inserters) inserted += ins->inserted_mass_kg();
     for (const auto& o : d.outlets) left += o.mass_kg;
-    summary.append(fmt::format("{:.9g},{},{:.6e},{},{:.9g},{:.9g},{}\n", sys.time(), sys.size(), sys.kinetic_energy_J(),
-                               sys.contacts(), inserted, left, sys.rebuilds()));
+    summary.append(fmt::format("{:.9g},{},{:.6e},{},{:.9g},{:.9g},{}{}\n", sys.time(), sys.size(), sys.kinetic_energy_J(),
+                               sys.contacts(), inserted, left, sys.rebuilds(), bridge_columns(sys)));
     thermal.write_books(d);
   };
   outlets::ThermalView view;
