@@ -45,6 +45,37 @@ DemSystem::~DemSystem() = default;
 DemSystem::DemSystem(DemSystem&&) noexcept = default;
 DemSystem& DemSystem::operator=(DemSystem&&) noexcept = default;
 
+void DemSystem::set_cohesion(std::unique_ptr<cohesion::CohesionModel> model) {
+  cohesion_ = std::move(model);
+  const bool on = cohesion_ != nullptr;
+  for (auto* l : {&pairs_, &old_pairs_}) l->keep_bridges = on;
+  for (auto* l : {&wall_list_, &old_wall_list_}) l->keep_bridges = on;
+  p_.liquid = on && cohesion_->liquid().from_surface_water;
+  p_.surface_water_kg.assign(p_.liquid ? p_.size() : 0, 0.0);
+  p_.bridges.assign(p_.liquid ? p_.size() : 0, 0);
+  needs_rebuild_ = true;
+}
+
+void DemSystem::set_surface_water(std::size_t i, double kg) {
+  p_.surface_water_kg[slot(i)] = kg;
+  if (kg > reach_water_kg_) needs_rebuild_ = true;  // its bridges may reach beyond the lists
+}
+
+double DemSystem::bridge_liquid_kg() const {
+  if (!cohesion_) return 0.0;
+  double v = 0;
+  for (double b : pairs_.bridge) v += b;
+  for (double b : wall_list_.bridge) v += b;
+  return v * cohesion_->liquid().density_kg_per_m3;
+}
+
+double DemSystem::list_reach_m(double r_max) {
+  if (!cohesion_) return 0.0;
+  reach_water_kg_ = 0;
+  for (double w : p_.surface_water_kg) reach_water_kg_ = std::max(reach_water_kg_, w);
+  return cohesion_->max_rupture_distance_m(r_max, reach_water_kg_);
+}
+
 void DemSystem::set_threads(int threads) {
   threads_ = std::max(1, threads);
   omp_set_num_threads(threads_);
@@ -189,9 +220,10 @@ void DemSystem::rebuild() {
     auto& c = d == 0 ? p_.x : (d == 1 ? p_.y : p_.z);
     for (double& v : c) v = dom.wrap(v, d);
   }
-  // A model that conducts across gaps (gas_gap) needs its pairs listed that much further apart.
-  const double reach = heat_ ? heat_->pair_reach_m(r_max) : 0.0;
-  const double list_skin = reach > 0 ? skin_ + reach : skin_;
+  // Lists reach beyond contact as far as the longest liquid bridge (cohesion) or the gas-gap
+  // conduction's cut-off (gas_gap), whichever is further.
+  reach_ = std::max(list_reach_m(r_max), heat_ ? heat_->pair_reach_m(r_max) : 0.0);
+  const double list_skin = skin_ + reach_;
   const std::vector<std::int32_t> order = grid_.sort(p_, dom, 2.0 * r_max + list_skin);
   std::vector<std::int32_t> old_of_new(n);
   for (std::size_t k = 0; k < n; ++k) old_of_new[k] = build_slot_[static_cast<std::size_t>(order[k])];
@@ -221,6 +253,7 @@ void DemSystem::rebuild() {
   }
   wl.history.assign(wl.size() * static_cast<std::size_t>(wl.stride), 0.0);
   if (wl.keep_normal_force) wl.normal_force.assign(wl.size(), 0.0);
+  if (wl.keep_bridges) wl.bridge.assign(wl.size(), 0.0);
   carry_wall_history(old_wall_list_, old_of_new, wl);
   wall_geometry_.assign(wl.size(), WallContactPoint{});
 
@@ -242,20 +275,28 @@ void DemSystem::force_pass(bool kick_after) {
     buffers_.resize(threads_, p_.size());
     buffers_.balance(pairs_);
   }
-  PairContext pc{p_, pairs_, settings_.domain, buffers_, dt};
+  PairContext pc{p_, pairs_, settings_.domain, buffers_, dt, cohesion_.get()};
   WallContext wc{p_, wall_list_, wall_geometry_, dt};
   const int ranges = threads_;
+  cohesion::BridgeContext bc{p_, pairs_, settings_.domain, wall_list_, wall_geometry_};
+  // Surface-water bridges are counted before the loops, from this step's wall geometry.
+  const bool geometry_first = cohesion_ && cohesion_->liquid().from_surface_water && !walls_.empty();
+  if (geometry_first) wall_geometry(0, n);
+  if (cohesion_) cohesion_->begin_step(bc, ranges);
   // One parallel region and one barrier per force evaluation (the machine may be shared): wall
   // geometry and the pair ranges, then per slot chunk the buffers, the wall forces and the kick.
 #pragma omp parallel num_threads(threads_)
   {
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
     const std::int64_t s0 = n * t / nt, s1 = n * (t + 1) / nt;
-    if (!walls_.empty()) wall_geometry(s0, s1);
+    if (!walls_.empty() && !geometry_first) wall_geometry(s0, s1);
     for (int q = t; q < ranges; q += nt) contact_->pair_forces(pc, q);
 #pragma omp barrier
     buffers_.reduce(p_, s0, s1);
-    if (!walls_.empty()) contact_->wall_forces(wc, s0, s1);
+    if (!walls_.empty()) {
+      contact_->wall_forces(wc, s0, s1);
+      if (cohesion_) cohesion_->wall_bridges(bc, s0, s1, t);
+    }
     if (kick_after) {
       for (std::int64_t s = s0; s < s1; ++s) {
         const double im = p_.inv_mass[s], ii = p_.inv_inertia[s];
@@ -265,6 +306,7 @@ void DemSystem::force_pass(bool kick_after) {
     }
   }
   for (auto& b : buffers_.extra) { b.lo = 0; b.hi = -1; }
+  if (cohesion_) bridge_stats_ = cohesion_->stats();
   if (heat_ && kick_after) heat_pass();  // heat belongs to the step; the start-up evaluation books none
 }
 
@@ -394,6 +436,7 @@ double DemSystem::bytes_per_particle() const {
                         &a.temperature, &a.heat_J, &x0_, &y0_, &z0_})
     b += bytes(*v);
   b += bytes(a.id) + bytes(a.ext) + bytes(slot_of_ext_) + bytes(build_slot_);
+  b += bytes(a.surface_water_kg) + bytes(a.bridges) + 2 * (bytes(pairs_.bridge) + bytes(wall_list_.bridge));
   // Lists count twice: a rebuild holds the old list (for the history) beside the new one.
   const auto& l = pairs_;
   b += 2 * (bytes(l.offset) + bytes(l.partner) + bytes(l.image) + bytes(l.history) + bytes(l.normal_force));
@@ -426,6 +469,14 @@ void DemSystem::restore(State s, bool keep_lists) {
   p_ = std::move(s.particles);
   pairs_ = std::move(s.pairs);
   wall_list_ = std::move(s.wall_list);
+  if (cohesion_) {  // a restart file holds the bridges (empty ones: none were saved)
+    pairs_.keep_bridges = wall_list_.keep_bridges = true;
+    pairs_.bridge.resize(pairs_.size(), 0.0);
+    wall_list_.bridge.resize(wall_list_.size(), 0.0);
+    p_.liquid = cohesion_->liquid().from_surface_water;
+    p_.surface_water_kg.resize(p_.liquid ? p_.size() : 0, 0.0);
+    p_.bridges.resize(p_.liquid ? p_.size() : 0, 0);
+  }
   time_ = s.time;
   steps_ = s.steps;
   next_id_ = s.next_id;

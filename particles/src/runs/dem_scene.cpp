@@ -1,5 +1,6 @@
 #include "runs/dem_scene.hpp"
 
+#include "cohesion/registry.hpp"
 #include "contact/registry.hpp"
 #include "contact_heat/registry.hpp"
 #include "kiln/scene/quantities.hpp"
@@ -44,6 +45,10 @@ void DemScene::freeze_if_due() {
   spdlog::info("dem: motion frozen at t = {:.6g} s ([dem] frozen_after_s); contact heat goes on", system->time());
 }
 
+void set_bridge_liquid(DemSystem& sys, const ThermalCore& thermal, std::size_t i) {
+  if (sys.arrays().liquid) sys.set_surface_water(i, thermal.surface_water_kg(i));
+}
+
 DemScene build_dem_scene(const SceneFile& scene) {
   DemScene d;
   const auto dem_table = scene.table("dem");
@@ -79,6 +84,14 @@ DemScene build_dem_scene(const SceneFile& scene) {
   d.outlets = outlets::outlets_from_scene(scene);
   d.system = std::make_unique<DemSystem>(settings, std::move(contact), std::move(walls), std::move(heat));
   if (output_contacts) d.system->set_contact_output(true);
+  if (scene.has("cohesion")) {
+    const auto table = scene.table("cohesion");
+    auto model = select<cohesion::CohesionModel>(cohesion::cohesion_models(), "cohesion", table);
+    if (model->liquid().from_surface_water && !scene.has("drying"))
+      table.fail("liquid", "\"surface_water\" bridges hold the particles' surface water: it needs [drying] (or "
+                           "liquid = \"fixed\" with liquid_volume_percent)");
+    d.system->set_cohesion(std::move(model));
+  }
   for (const auto& ins : d.inserters) ins->check_walls(d.system->walls());
   return d;
 }

@@ -10,6 +10,7 @@
 #include "insertion/insertion.hpp"
 #include "kiln/scene/scene_file.hpp"
 #include "outlets/outlet.hpp"
+#include "thermal/thermal_core.hpp"
 
 namespace kiln::particles::dem {
 
@@ -35,5 +36,8 @@ DemScene build_dem_scene(const SceneFile& scene);
 /// E* (0: none, e.g. particles without DEM).
 std::unique_ptr<contact_heat::ContactHeatModel> contact_heat_from_scene(const SceneFile& scene, double pair_modulus_Pa,
                                                                         double wall_modulus_Pa);
+
+/// Hands particle i's surface water to its bridges (cohesion with liquid = "surface_water").
+void set_bridge_liquid(DemSystem& sys, const ThermalCore& thermal, std::size_t i);
 
 }  // namespace kiln::particles::dem
