@@ -189,7 +189,7 @@ void FluidSolver::solve_energy_local_cp(double dt, StepRecord& r) {
     return gas_->sensible_heat_capacity(T, Y, T_ref) * (T - T_ref);
   };
   const ScalarLedger e = scalars_->advance(
-      state_, {ScalarEquation::Quantity::temperature, &state_.T, &gamma_, &scalar_source_, 0.0, &enthalpy}, dt);
+      state_, {ScalarEquation::Quantity::temperature, &state_.T, &gamma_, &scalar_source_, 0.0, nullptr, nullptr, &enthalpy}, dt);
   for (std::size_t p = planes.begin; p < planes.end; ++p) {
     const double h = state_.T[p];
     double c = heat_capacity_[p];
