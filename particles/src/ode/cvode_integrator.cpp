@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <fmt/format.h>
@@ -48,9 +51,15 @@ Vector make_vector(std::size_t n, SUNContext ctx) {
   return v;
 }
 
+/// CVODE's name of a return flag ("CV_TOO_MUCH_WORK"); CVodeGetReturnFlagName mallocs the text and
+/// leaves freeing it to the caller.
+std::string flag_name(int flag) {
+  const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag), &std::free);
+  return name ? std::string(name.get()) : fmt::format("flag {}", flag);
+}
+
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(fmt::format("CVODE: {} failed with flag {} ({})", what, flag,
-                                                     CVodeGetReturnFlagName(flag)));
+  if (flag < 0) throw std::runtime_error(fmt::format("CVODE: {} failed with flag {} ({})", what, flag, flag_name(flag)));
 }
 
 class CvodeBatchIntegrator final : public BatchIntegrator {
@@ -90,7 +99,7 @@ class CvodeBatchIntegrator final : public BatchIntegrator {
       if (flag < 0)
         throw std::runtime_error(fmt::format("CVODE failed at t = {:.6g} s in a window ending at {:.6g} s: {} "
                                              "(try a smaller [run] window_s or a looser rtol)",
-                                             t, t1, CVodeGetReturnFlagName(flag)));
+                                             t, t1, flag_name(flag)));
     }
     const double* out = N_VGetArrayPointer(y_.get());
     std::copy(out, out + size_, y.begin());
