@@ -208,12 +208,12 @@ kiln_bridge_status kiln_bridge_connect(kiln_bridge_t* h) {
 }
 
 int kiln_bridge_scheme(const kiln_bridge_t* h) {
-  return h && h->peer && !h->ended ? static_cast<int>(h->peer->schema().scheme) : 0;
+  return h && h->peer && !h->ended_exit_status ? static_cast<int>(h->peer->schema().scheme) : 0;
 }
 
 namespace {
 int listed(const kiln_bridge_t* h, const char* name, bool outgoing) {
-  if (!h || !h->peer || h->ended || !name) return 0;
+  if (!h || !h->peer || h->ended_exit_status || !name) return 0;
   const auto& list = outgoing ? h->peer->schema().fluid_writes : h->peer->schema().controller_writes;
   for (const auto& f : list)
     if (f.name == name) return 1;
@@ -309,7 +309,7 @@ kiln_bridge_status kiln_bridge_check(kiln_bridge_t* h) {
 kiln_bridge_status kiln_bridge_abort(kiln_bridge_t* h, const char* reason) {
   return guarded(h, [&] {
     connected(h).abort(reason ? reason : "aborted through the C API");
-    h->ended = std::pair{KILN_BRIDGE_LOCAL_FAILURE, 64 + KILN_BRIDGE_LOCAL_FAILURE};
+    h->ended_exit_status = 64 + KILN_BRIDGE_LOCAL_FAILURE;
     set_error(h, "kiln_bridge: aborted by this code");
   });
 }

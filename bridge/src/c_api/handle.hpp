@@ -5,15 +5,12 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "kiln/bridge.h"
 #include "kiln/bridge/fluid_peer.hpp"
-
-using namespace kiln::bridge;
 
 namespace kiln::bridge::c_api {
 
@@ -26,18 +23,18 @@ struct ApiError : std::runtime_error {
 }  // namespace kiln::bridge::c_api
 
 struct kiln_bridge {
-  FluidSettings settings;
-  FieldOffer offer;
-  std::optional<CellLayout> cells;
-  std::optional<FluidPeer> peer;
-  std::optional<Outbox> out;
+  kiln::bridge::FluidSettings settings;
+  kiln::bridge::FieldOffer offer;
+  std::optional<kiln::bridge::CellLayout> cells;
+  std::optional<kiln::bridge::FluidPeer> peer;
+  std::optional<kiln::bridge::Outbox> out;
   std::vector<std::string> unfilled;  // this window's outgoing fields not yet put or taken
-  std::optional<Fields> in;
+  std::optional<kiln::bridge::Fields> in;
   // Every distinct failure text, kept until destroy, so kiln_bridge_last_error's pointer stays valid.
   std::list<std::string> errors{""};
   int exit_status = 0;
-  // After a protocol failure the session is over: its status and exit status, for every later call.
-  std::optional<std::pair<kiln_bridge_status, int>> ended;
+  // After a protocol failure the session is over: the exit status of that failure, for every later call.
+  std::optional<int> ended_exit_status;
   std::set<std::string> ledgers_started;  // balance.csv files with their header written
 };
 
@@ -57,22 +54,19 @@ template <class F>
 inline kiln_bridge_status guarded(kiln_bridge_t* h, F&& f) noexcept {
   if (!h) return KILN_BRIDGE_INVALID_ARGUMENT;
   try {
-    if (h->ended) {
-      const auto [status, exit_status] = *h->ended;
-      (void)status;
-      throw ApiError(KILN_BRIDGE_SESSION_ENDED,
-                     fmt::format("kiln_bridge: the session already ended ({}); destroy the handle", h->errors.back()));
-    }
+    if (h->ended_exit_status)
+      return fail(h, KILN_BRIDGE_SESSION_ENDED,
+                  fmt::format("kiln_bridge: the session already ended ({}); destroy the handle", h->errors.back()),
+                  *h->ended_exit_status);
     f();
     h->exit_status = 0;
     return KILN_BRIDGE_OK;
   } catch (const BridgeError& e) {
     // A protocol failure ends the session: the handle says so at every later call.
-    h->ended = std::pair{static_cast<kiln_bridge_status>(e.code()), e.exit_status()};
+    h->ended_exit_status = e.exit_status();
     return fail(h, static_cast<kiln_bridge_status>(e.code()), e.what(), e.exit_status());
   } catch (const ApiError& e) {
-    const int exit_status = e.status == KILN_BRIDGE_SESSION_ENDED && h->ended ? h->ended->second : 1;
-    return fail(h, e.status, e.what(), exit_status);
+    return fail(h, e.status, e.what(), 1);
   } catch (const std::bad_alloc&) {
     return fail(h, KILN_BRIDGE_OUT_OF_MEMORY, "out of memory", 1);
   } catch (const std::logic_error& e) {  // invalid_argument and out_of_range are logic errors too
