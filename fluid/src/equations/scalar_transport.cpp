@@ -74,37 +74,29 @@ void ScalarTransport::fluxes(const FlowState& s, const ScalarEquation& eq, const
       continue;
     }
     // boundary faces: serial, they also feed the ledger
-    const int e1 = (d + 1) % 3;
-    const int e2 = (d + 2) % 3;
-    for (int side = 0; side < 2; ++side) {
-      std::array<int, 3> c{};
-      c[d] = side == 0 ? 0 : l.n[d];
-      for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
-        for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
-          const auto f = static_cast<std::size_t>(l.at(c[0], c[1], c[2]));
-          G[f] = 0.0;
-          if (s.face[d][f] == FaceKind::blocked) continue;
-          const auto cell = boundary_cell(2 * d + side, c, grid_);
-          const auto P = static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2]));
-          const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
-          const double inward = side == 0 ? 1.0 : -1.0;  // +d points into the domain on the min side
-          const double Fin = inward * F[f];                 // mass flow into the domain
-          double value = patch_value(patch, eq, bc_);
-          if (eq.enthalpy && !std::isnan(value))
-            value = (*eq.enthalpy)(value, patch.type == BoundaryType::wall ? s.Y[P] : patch.vapour_mass_fraction);
-          double conv = 0.0;  // phi flow into the domain by convection
-          if (Fin > 0.0) conv = Fin * (std::isnan(value) ? phi[P] : value);
-          else conv = Fin * phi[P];
-          double diff = 0.0;  // ... by diffusion (Dirichlet patches)
-          const bool dirichlet = !std::isnan(value) && patch.type != BoundaryType::outlet;
-          if (dirichlet) diff = gamma[P] * A / (0.5 * h[d]) * (value - phi[P]);
-          G[f] = inward * (conv + diff);
-          if (conv > 0.0) ledger.in += weight * conv;
-          else ledger.out -= weight * conv;
-          if (patch.type == BoundaryType::wall) ledger.wall += weight * diff;
-          else ledger.in += weight * diff;
-        }
-    }
+    for_each_boundary_face(l, d, [&](int side, const std::array<int, 3>& c, std::size_t f) {
+      G[f] = 0.0;
+      if (s.face[d][f] == FaceKind::blocked) return;
+      const auto cell = boundary_cell(2 * d + side, c, grid_);
+      const auto P = static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2]));
+      const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
+      const double inward = side == 0 ? 1.0 : -1.0;  // +d points into the domain on the min side
+      const double Fin = inward * F[f];                 // mass flow into the domain
+      double value = patch_value(patch, eq, bc_);
+      if (eq.enthalpy && !std::isnan(value))
+        value = (*eq.enthalpy)(value, patch.type == BoundaryType::wall ? s.Y[P] : patch.vapour_mass_fraction);
+      double conv = 0.0;  // phi flow into the domain by convection
+      if (Fin > 0.0) conv = Fin * (std::isnan(value) ? phi[P] : value);
+      else conv = Fin * phi[P];
+      double diff = 0.0;  // ... by diffusion (Dirichlet patches)
+      const bool dirichlet = !std::isnan(value) && patch.type != BoundaryType::outlet;
+      if (dirichlet) diff = gamma[P] * A / (0.5 * h[d]) * (value - phi[P]);
+      G[f] = inward * (conv + diff);
+      if (conv > 0.0) ledger.in += weight * conv;
+      else ledger.out -= weight * conv;
+      if (patch.type == BoundaryType::wall) ledger.wall += weight * diff;
+      else ledger.in += weight * diff;
+    });
   }
   // rates per cell
   const auto sx = static_cast<std::size_t>(l.stride[0]);

@@ -63,6 +63,20 @@ void for_each_cell(const Layout& l, F&& f) {
     }
 }
 
+/// Calls f(side, {i, j, k}, padded face index) for every face of direction d on the domain's
+/// boundary: side 0 at index 0 along d (the min side), side 1 at n[d] (the max side). Serial, in one
+/// fixed order, so sums over it (the books) do not depend on threads.
+template <class F>
+void for_each_boundary_face(const Layout& l, int d, F&& f) {
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  for (int side = 0; side < 2; ++side) {
+    std::array<int, 3> c{};
+    c[d] = side == 0 ? 0 : l.n[d];
+    for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
+      for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) f(side, c, static_cast<std::size_t>(l.at(c[0], c[1], c[2])));
+  }
+}
+
 /// Calls f(j, k, padded index of cell (0, j, k)) for every row of interior cells, rows in parallel.
 template <class F>
 void for_each_row(const Layout& l, F&& f) {

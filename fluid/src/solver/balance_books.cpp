@@ -63,17 +63,11 @@ void FluidSolver::book_mass_flows(double dt, StepRecord& r) const {
   const double V = grid_.cell_volume();
   for (int d = 0; d < 3; ++d) {
     if (grid_.periodic(d)) continue;
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    for (int side = 0; side < 2; ++side) {
-      std::array<int, 3> c{};
-      c[d] = side == 0 ? 0 : l.n[d];
-      for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
-        for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
-          const double F = state_.flux[d][static_cast<std::size_t>(l.at(c[0], c[1], c[2]))] * (side == 0 ? 1.0 : -1.0);
-          if (F > 0.0) r.mass.in += F * dt;
-          else r.mass.out -= F * dt;
-        }
-    }
+    for_each_boundary_face(l, d, [&](int side, const std::array<int, 3>&, std::size_t f) {
+      const double F = state_.flux[d][f] * (side == 0 ? 1.0 : -1.0);  // into the domain
+      if (F > 0.0) r.mass.in += F * dt;
+      else r.mass.out -= F * dt;
+    });
   }
   if (mass_source_on_)
     for_each_cell(l, [&](int, int, int, std::ptrdiff_t p) {

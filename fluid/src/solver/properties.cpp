@@ -30,24 +30,17 @@ void FluidSolver::set_inlet_densities(std::vector<double>& rho, double p0) const
   for (int d = 0; d < 3; ++d) {
     if (grid_.periodic(d)) continue;
     const auto sd = static_cast<std::size_t>(l.stride[d]);
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    for (int side = 0; side < 2; ++side) {
-      std::array<int, 3> c{};
-      c[d] = side == 0 ? 0 : l.n[d];
-      for (c[e2] = 0; c[e2] < l.n[e2]; ++c[e2])
-        for (c[e1] = 0; c[e1] < l.n[e1]; ++c[e1]) {
-          const auto f = static_cast<std::size_t>(l.at(c[0], c[1], c[2]));
-          if (state_.face[d][f] != FaceKind::fixed) continue;
-          const auto cell = boundary_cell(2 * d + side, c, grid_);
-          const auto P = static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2]));
-          const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
-          if (patch.type != BoundaryType::inlet) continue;
-          const double T = patch.temperature_K.value_or(state_.T[P]);
-          const double Y = patch.vapour_mass_fraction;
-          gas_->evaluate_density(std::span<const double>(&T, 1), std::span<const double>(&Y, 1), p0,
-                                 std::span<double>(&rho[side == 0 ? f - sd : f], 1));
-        }
-    }
+    for_each_boundary_face(l, d, [&](int side, const std::array<int, 3>& c, std::size_t f) {
+      if (state_.face[d][f] != FaceKind::fixed) return;
+      const auto cell = boundary_cell(2 * d + side, c, grid_);
+      const auto P = static_cast<std::size_t>(l.at(cell[0], cell[1], cell[2]));
+      const auto& patch = bc_.at(2 * d + side, cell[0], cell[1], cell[2]);
+      if (patch.type != BoundaryType::inlet) return;
+      const double T = patch.temperature_K.value_or(state_.T[P]);
+      const double Y = patch.vapour_mass_fraction;
+      gas_->evaluate_density(std::span<const double>(&T, 1), std::span<const double>(&Y, 1), p0,
+                             std::span<double>(&rho[side == 0 ? f - sd : f], 1));
+    });
   }
 }
 
